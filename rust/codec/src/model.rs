@@ -1,0 +1,490 @@
+//! The typed model of a trueSpace file: what both readers produce and both writers consume.
+//!
+//! Every field that either flavour stores is kept here, so that binary → model → binary is
+//! byte-identical and binary → ASCII → binary loses nothing. Chunks we cannot interpret are kept
+//! as [`Raw`] bodies in the flavour they came in.
+
+/// The two encodings of the same container.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Flavour {
+    Ascii,
+    Binary,
+}
+
+/// A whole `.cob` or `.scn` file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct File {
+    /// The flavour the file was read in (writers take the flavour as an argument).
+    pub flavour: Flavour,
+    /// Chunks in file order; the last one is normally `END `.
+    pub chunks: Vec<Chunk>,
+}
+
+/// A four-character chunk type such as `PolH`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ChunkType(pub [u8; 4]);
+
+impl ChunkType {
+    pub const END: ChunkType = ChunkType(*b"END ");
+    pub const GROU: ChunkType = ChunkType(*b"Grou");
+    pub const POLH: ChunkType = ChunkType(*b"PolH");
+    pub const MAT1: ChunkType = ChunkType(*b"Mat1");
+    pub const PRTX: ChunkType = ChunkType(*b"PrTx");
+    pub const UNIT: ChunkType = ChunkType(*b"Unit");
+    pub const OLAY: ChunkType = ChunkType(*b"OLay");
+    pub const OBRQ: ChunkType = ChunkType(*b"ObRQ");
+    pub const AXES: ChunkType = ChunkType(*b"Axes");
+    pub const SHBX: ChunkType = ChunkType(*b"ShBx");
+    pub const BITM: ChunkType = ChunkType(*b"BitM");
+    pub const CHAN: ChunkType = ChunkType(*b"Chan");
+    pub const PHAN: ChunkType = ChunkType(*b"PhAn");
+    pub const RSOB: ChunkType = ChunkType(*b"RSOb");
+    pub const LGHT: ChunkType = ChunkType(*b"Lght");
+    pub const CAME: ChunkType = ChunkType(*b"Came");
+    pub const BONE: ChunkType = ChunkType(*b"Bone");
+
+    /// The type as text, with non-printable bytes escaped (`\x00`), for messages and JSON.
+    pub fn display(&self) -> String {
+        self.0.iter().flat_map(|b| std::ascii::escape_default(*b)).map(char::from).collect()
+    }
+}
+
+impl std::fmt::Debug for ChunkType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ChunkType({:?})", self.display())
+    }
+}
+
+impl std::fmt::Display for ChunkType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.display())
+    }
+}
+
+/// The header fields common to both flavours.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ChunkHeader {
+    pub kind: ChunkType,
+    pub major: u16,
+    pub minor: u16,
+    pub id: u32,
+    pub parent: u32,
+}
+
+/// Where a chunk was found in its source file. Not part of the model's equality: a model read
+/// from ASCII equals the same model read from binary.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Span {
+    /// Byte offset of the chunk header in the file.
+    pub offset: u64,
+    /// 1-based line of the header (ASCII only; 0 for binary).
+    pub line: u32,
+    /// The size field as written in the file (binary: body bytes, may be -1; ASCII: as written,
+    /// possibly stale).
+    pub declared_size: i64,
+    /// Bytes the chunk occupies in the file, header included.
+    pub len: u64,
+}
+
+impl PartialEq for Span {
+    fn eq(&self, _: &Span) -> bool {
+        true
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chunk {
+    pub header: ChunkHeader,
+    pub span: Span,
+    pub body: Body,
+}
+
+/// The decoded body of a chunk, one variant per chunk type we understand.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Body {
+    End,
+    Group(Group),
+    PolH(PolyMesh),
+    /// `Mat1`, and `PrTx` (which only differs by carrying a procedural texture).
+    Material(Material),
+    Unit(Unit),
+    Layer(Layer),
+    RadiosityQuality(RadiosityQuality),
+    Axes(LocalAxes),
+    ShaderBox(ShaderBox),
+    Thumbnail(Thumbnail),
+    Channel(Channel),
+    Physics(Physics),
+    Stream(Stream),
+    Light(Light),
+    Camera(Camera),
+    Bone(Bone),
+    /// A chunk we do not interpret (unknown type, or a version we do not know), kept verbatim.
+    Raw(Raw),
+}
+
+/// An uninterpreted chunk body, exactly as it was in the file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Raw {
+    /// The flavour `data` is in; it can only be written back in that flavour.
+    pub flavour: Flavour,
+    /// Binary: the body bytes. ASCII: the text after the header line's newline up to the next
+    /// chunk header.
+    pub data: Vec<u8>,
+}
+
+/// `Name` record: a name and its dupecount (`Sphere,1`).
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Name {
+    pub text: String,
+    pub dupecount: i16,
+}
+
+pub type Vec2 = [f32; 2];
+pub type Vec3 = [f32; 3];
+
+/// Local axes record: centre and the three axis directions, in world coordinates.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct LocalAxes {
+    pub center: Vec3,
+    pub x: Vec3,
+    pub y: Vec3,
+    pub z: Vec3,
+}
+
+/// Object-to-world matrix, row-major, 4 rows (binary stores only the first 3; the 4th is
+/// `[0,0,0,1]` there).
+pub type Transform = [[f32; 4]; 4];
+
+/// The prefix shared by Grou, PolH, Lght, Came and Bone.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NodePrefix {
+    pub name: Name,
+    pub axes: LocalAxes,
+    pub transform: Transform,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    pub node: NodePrefix,
+}
+
+/// One entry of a PolH face list: a face or a hole belonging to the face before it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FaceEntry {
+    /// Binary flags byte (0x08 = hole, 0x10 = backcull). For holes the hole bit is set.
+    pub flags: u8,
+    /// Material index (`mat#` of a child material). Holes store none; kept 0 for them.
+    pub material: u16,
+    /// Range into [`PolyMesh::corners`].
+    pub first_corner: u32,
+    pub corner_count: u16,
+}
+
+impl FaceEntry {
+    pub const HOLE: u8 = 0x08;
+    pub const BACKCULL: u8 = 0x10;
+    pub fn is_hole(&self) -> bool {
+        self.flags & Self::HOLE != 0
+    }
+}
+
+/// A face corner: an index into the vertex list and one into the UV list (signed on disk).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Corner {
+    pub vertex: i32,
+    pub uv: i32,
+}
+
+/// `PolH`: a polygon mesh, V0.02 to V0.08.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolyMesh {
+    pub node: NodePrefix,
+    /// Object-local positions ("World Vertices" in the file, despite the name).
+    pub vertices: Vec<Vec3>,
+    pub uvs: Vec<Vec2>,
+    /// Faces and holes in file order; a hole belongs to the nearest face before it.
+    pub faces: Vec<FaceEntry>,
+    /// All corners of all faces and holes, flattened.
+    pub corners: Vec<Corner>,
+    /// V0.05 and later.
+    pub draw_flags: Option<u32>,
+    /// V0.06 and V0.07 only.
+    pub radiosity_quality: Option<i16>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shader {
+    Flat,
+    Phong,
+    Metal,
+    /// Any other byte, kept for writing back.
+    Other(u8),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Facet {
+    Faceted,
+    /// Smooth across edges whose angle is below the autofacet angle (degrees).
+    Auto,
+    Smooth,
+    Other(u8),
+}
+
+/// `e:` environment map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvironmentMap {
+    pub flags: u8,
+    pub path: Vec<u8>,
+}
+
+/// `t:` texture map (and the image part of `b:`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureMap {
+    pub flags: u8,
+    /// Path bytes as stored (often a Windows path in the writer's code page).
+    pub path: Vec<u8>,
+    pub offset: Vec2,
+    pub repeat: Vec2,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct BumpMap {
+    pub map: TextureMap,
+    pub amplitude: f32,
+}
+
+pub type Rgba = [f32; 4];
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Granite {
+    pub reserved: u8,
+    pub colors: [Rgba; 4],
+    pub amounts: [f32; 4],
+    pub sharpness: f32,
+    pub scale: Vec3,
+    pub seed: i16,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Marble {
+    pub reserved: u8,
+    pub stone: Rgba,
+    pub vein: Rgba,
+    pub sharpness: f32,
+    pub scale: Vec3,
+    pub turbulence: i16,
+    pub grain: i16,
+    pub seed: i16,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Wood {
+    pub reserved: u8,
+    pub spring: Rgba,
+    pub summer: Rgba,
+    pub ratio: f32,
+    pub ring_density: f32,
+    pub ring_width_variation: f32,
+    pub ring_shape_variation: f32,
+    pub center: Vec3,
+    pub scale: Vec3,
+    pub grain: i16,
+    pub seed: i16,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Procedural {
+    Granite(Granite),
+    Marble(Marble),
+    Wood(Wood),
+}
+
+/// `Mat1` (V0.05–V0.08) or `PrTx`: a material of the parent PolH, selected by `number`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    /// True for a `PrTx` chunk.
+    pub is_procedural_chunk: bool,
+    pub number: u16,
+    pub shader: Shader,
+    pub facet: Facet,
+    pub auto_angle: u8,
+    pub color: Vec3,
+    pub alpha: f32,
+    pub ka: f32,
+    pub ks: f32,
+    pub exp: f32,
+    pub ior: f32,
+    /// trueSpace 7's extra diffuse factor (the longer of the two V0.08 layouts).
+    pub kd: Option<f32>,
+    pub environment: Option<EnvironmentMap>,
+    pub texture: Option<TextureMap>,
+    pub procedural: Option<Procedural>,
+    pub bump: Option<BumpMap>,
+}
+
+/// `Unit` V0.01: the unit the file's coordinates are in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Unit {
+    pub units: i16,
+}
+
+/// `OLay` V0.01.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layer {
+    pub layer_index: i16,
+    pub show_notebook: i16,
+    pub object_mode_off: i16,
+}
+
+/// `ObRQ` V0.01: object radiosity settings (8 bytes in binary).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RadiosityQuality {
+    pub quality: i16,
+    pub max_area: i16,
+    pub min_area: i16,
+    pub mesh_accuracy: i16,
+}
+
+/// A parameter value inside a shader box.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShaderValue {
+    /// Type 3.
+    Float(f32),
+    /// Type 6, stored as i32.
+    Bool(i32),
+    /// Type 7: components 0..1.
+    Color(Vec3),
+    /// Type 10.
+    String(Vec<u8>),
+    /// Any other type code with the bytes we could not interpret (binary only).
+    Other { type_code: u32, data: Vec<u8> },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShaderParam {
+    pub name: Vec<u8>,
+    pub value: ShaderValue,
+}
+
+/// One of the four shader records of a `ShBx` (colour, transparency, reflectance, displacement).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShaderRecord {
+    pub class: u8,
+    /// The short name (binary); e.g. `caligari texture`.
+    pub name: Vec<u8>,
+    /// The long name ASCII writes before it (`"texture map"`), when known.
+    pub long_name: Option<Vec<u8>>,
+    pub params: Vec<ShaderParam>,
+    /// V0.03 and later.
+    pub flags: Option<u16>,
+}
+
+/// `ShBx` V0.02–V0.04: trueSpace's shader box, child of a Mat1.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShaderBox {
+    pub records: Vec<ShaderRecord>,
+}
+
+/// `BitM` V0.01: the file's thumbnail (a zlib-compressed BITMAPINFOHEADER image).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Thumbnail {
+    /// The BITMAPINFOHEADER bytes (usually 40).
+    pub header: Vec<u8>,
+    /// Size of the unpacked pixel buffer as declared.
+    pub raw_size: u32,
+    /// The zlib stream, kept as written so it round-trips byte for byte.
+    pub zipped: Vec<u8>,
+}
+
+/// One key of an animation channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Key {
+    pub time: f32,
+    pub acc: f32,
+    /// Move channels: tension, continuity, bias.
+    pub tcb: Option<Vec3>,
+    /// Rotate: quaternion `w x y z`; Move and Vertex: position in `[0..3]`, `[3]` unused (0).
+    pub value: [f32; 4],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChannelKind {
+    Rotate,
+    Move,
+    Vertex,
+}
+
+/// `Chan` V0.11/V0.12: an animation channel of its parent object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Channel {
+    pub name: Vec<u8>,
+    /// As stored (`Rotate`, `Move`, `Vertex`); `kind` is its meaning when known.
+    pub type_name: Vec<u8>,
+    pub kind: Option<ChannelKind>,
+    pub vertex: Option<i32>,
+    pub flags: u16,
+    pub keys: Vec<Key>,
+}
+
+/// `PhAn` V0.07: physics settings. Fields named as trueSpace's ASCII writes them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Physics {
+    /// Each field in binary order with the label ASCII gives it.
+    pub fields: Vec<(&'static str, PhysicsValue)>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PhysicsValue {
+    F32(f32),
+    Vec3(Vec3),
+    I32(i32),
+    I16(i16),
+}
+
+/// `RSOb` V0.01: trueSpace 7's opaque object stream.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stream {
+    pub version: u32,
+    pub data: Vec<u8>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightKind {
+    Infinite,
+    Local,
+    Spot,
+    Other(i16),
+}
+
+/// `Lght`: a light (layout from another public reader; no real sample known).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Light {
+    pub node: NodePrefix,
+    pub kind: LightKind,
+    pub shadows: i16,
+    pub shadow_type: Option<i16>,
+    pub shadow_resolution: Option<i16>,
+    pub shadow_sharpness: Option<i16>,
+    pub color: Vec3,
+    pub angle: f32,
+    pub hotspot: f32,
+    pub falloff: i16,
+}
+
+/// `Came`: a camera. Only the node prefix is known; the rest is kept verbatim.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub node: NodePrefix,
+    /// Bytes (binary) or text (ASCII) after the prefix, in `rest_flavour`.
+    pub rest: Vec<u8>,
+    pub rest_flavour: Flavour,
+}
+
+/// `Bone`: a skeleton bone. Only the node prefix is known; the rest is kept verbatim.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bone {
+    pub node: NodePrefix,
+    pub rest: Vec<u8>,
+    pub rest_flavour: Flavour,
+}
