@@ -28,3 +28,26 @@ pub struct Written {
     pub bytes: Vec<u8>,
     pub warnings: Vec<Warning>,
 }
+
+pub mod ascii;
+pub mod binary;
+
+/// The 32-byte header every Caligari file starts with.
+pub const HEADER_LEN: usize = 32;
+
+/// Reads a file of either flavour, told apart by its header.
+pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
+    match bytes.get(15) {
+        Some(b'A') => ascii::read(bytes),
+        _ => binary::read(bytes),
+    }
+}
+
+/// Writes a model in the flavour asked for. Raw chunks of the other flavour cannot be
+/// converted: they are dropped, each with a `dropped-chunk` warning naming its type and id.
+pub fn write(file: &File, flavour: Flavour) -> Result<Written, Error> {
+    match flavour {
+        Flavour::Ascii => ascii::write(file),
+        Flavour::Binary => binary::write(file),
+    }
+}

@@ -1,0 +1,4 @@
+fn main() {
+    eprintln!("cobweb: not written yet");
+    std::process::exit(2);
+}

@@ -1,0 +1,1 @@
+//! The thin wasm-bindgen face over cobweb-codec and cobweb-gltf. (Being written.)
