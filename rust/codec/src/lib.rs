@@ -11,6 +11,7 @@
 
 pub mod error;
 pub mod model;
+pub mod sample;
 
 pub use error::{Error, ErrorKind, Place, Warning};
 pub use model::*;

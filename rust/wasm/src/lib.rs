@@ -1,1 +1,161 @@
-//! The thin wasm-bindgen face over cobweb-codec and cobweb-gltf. (Being written.)
+//! The thin wasm-bindgen face over cobweb-codec and cobweb-gltf: an opaque `Document` handle
+//! crosses the boundary, bytes and JSON strings go in and out. No format logic lives here.
+//!
+//! Errors are thrown as JS `Error`s whose message is a JSON object
+//! `{"code", "message", "file", "chunk": {"type", "id"} | null, "offset", "line", "column"}`,
+//! so the UI branches on `code` and shows `message` with the place.
+
+use cobweb_codec::{Decoded, Error, Flavour, Warning};
+use cobweb_gltf::{Image, Stats};
+use serde_json::{json, Value};
+use wasm_bindgen::prelude::*;
+
+mod resolver;
+use resolver::DroppedImages;
+
+#[wasm_bindgen]
+pub struct Document {
+    name: String,
+    source: Vec<u8>,
+    decoded: Decoded,
+    images: Vec<Image>,
+    last_warnings: Vec<Warning>,
+    last_stats: Stats,
+}
+
+#[wasm_bindgen]
+impl Document {
+    /// Reads a `.cob`/`.scn` file of either flavour.
+    pub fn open(name: &str, bytes: Vec<u8>) -> Result<Document, JsError> {
+        let decoded = cobweb_codec::read(&bytes).map_err(|e| error(name, &e))?;
+        Ok(Document::new(name.to_string(), bytes, decoded))
+    }
+
+    /// The built-in sample scene, made by the codec itself (shown on first visit).
+    pub fn sample() -> Result<Document, JsError> {
+        let file = cobweb_codec::sample::scene();
+        let bytes = cobweb_codec::write(&file, Flavour::Binary).map_err(|e| error("sample.cob", &e))?.bytes;
+        Document::open("sample.cob", bytes)
+    }
+
+    fn new(name: String, source: Vec<u8>, decoded: Decoded) -> Document {
+        Document { name, source, decoded, images: Vec::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
+    }
+
+    pub fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    /// The file's own bytes, as opened.
+    pub fn source(&self) -> Vec<u8> {
+        self.source.clone()
+    }
+
+    /// The chunk list, as `cobweb info --json` prints it.
+    pub fn info_json(&self) -> String {
+        let info = cobweb_codec::info::info(&self.name, &self.decoded);
+        serde_json::to_string(&info).unwrap_or_else(|e| json!({ "error": e.to_string() }).to_string())
+    }
+
+    /// The decoded fields of one chunk.
+    pub fn chunk_json(&self, index: usize) -> String {
+        match self.decoded.file.chunks.get(index) {
+            Some(chunk) => cobweb_codec::info::chunk_details(chunk).to_string(),
+            None => Value::Null.to_string(),
+        }
+    }
+
+    /// One chunk's bytes as they are in the opened file, header included (for the hex view).
+    pub fn chunk_source(&self, index: usize) -> Vec<u8> {
+        let Some(chunk) = self.decoded.file.chunks.get(index) else { return Vec::new() };
+        let start = usize::try_from(chunk.span.offset).unwrap_or(usize::MAX).min(self.source.len());
+        let len = usize::try_from(chunk.span.len).unwrap_or(usize::MAX);
+        self.source[start..start.saturating_add(len).min(self.source.len())].to_vec()
+    }
+
+    /// The trueSpace thumbnail as RGBA pixels (`[w lo, w hi, h lo, h hi, rgba...]`), if any.
+    pub fn thumbnail_rgba(&self) -> Option<Vec<u8>> {
+        self.decoded.file.chunks.iter().find_map(|c| match &c.body {
+            cobweb_codec::Body::Thumbnail(t) => cobweb_codec::thumbnail::decode(t).ok(),
+            _ => None,
+        }).map(|rgb| {
+            let mut out = Vec::with_capacity(4 + rgb.pixels.len() / 3 * 4);
+            out.extend_from_slice(&(rgb.width as u16).to_le_bytes());
+            out.extend_from_slice(&(rgb.height as u16).to_le_bytes());
+            for p in rgb.pixels.chunks_exact(3) {
+                out.extend_from_slice(&[p[0], p[1], p[2], 255]);
+            }
+            out
+        })
+    }
+
+    /// An image dropped with the model; textures are matched to it by base name.
+    pub fn add_texture(&mut self, name: &str, bytes: Vec<u8>) {
+        self.images.push(Image { name: name.to_string(), bytes });
+    }
+
+    /// Binary glTF of the model.
+    pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
+        let converted = cobweb_gltf::to_glb(&self.decoded.file, &DroppedImages(&self.images))
+            .map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = converted.warnings;
+        self.last_stats = converted.stats;
+        Ok(converted.bytes)
+    }
+
+    /// `.gltf` JSON with its buffer and images embedded.
+    pub fn gltf(&mut self) -> Result<Vec<u8>, JsError> {
+        let converted = cobweb_gltf::to_gltf(&self.decoded.file, &DroppedImages(&self.images))
+            .map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = converted.warnings;
+        Ok(converted.bytes)
+    }
+
+    /// The file written again in `flavour` (`"ascii"` or `"binary"`).
+    pub fn export(&mut self, flavour: &str) -> Result<Vec<u8>, JsError> {
+        let flavour = match flavour {
+            "ascii" => Flavour::Ascii,
+            "binary" => Flavour::Binary,
+            other => return Err(JsError::new(&json!({ "code": "usage", "message": format!("unknown flavour {other:?}") }).to_string())),
+        };
+        let written = cobweb_codec::write(&self.decoded.file, flavour).map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = written.warnings;
+        Ok(written.bytes)
+    }
+
+    /// Warnings of the last `glb`, `gltf` or `export` call.
+    pub fn last_warnings_json(&self) -> String {
+        Value::Array(self.last_warnings.iter().map(|w| warning(&self.name, w)).collect()).to_string()
+    }
+
+    /// Counts from the last `glb` call.
+    pub fn stats_json(&self) -> String {
+        let s = &self.last_stats;
+        json!({ "nodes": s.nodes, "meshes": s.meshes, "vertices": s.vertices, "triangles": s.triangles,
+                "materials": s.materials, "textures": s.textures }).to_string()
+    }
+}
+
+fn place_json(place: &cobweb_codec::Place) -> Value {
+    json!({
+        "chunk": place.chunk.map(|(kind, id)| json!({ "type": kind.display(), "id": id })),
+        "offset": place.offset,
+        "line": place.line,
+        "column": place.column,
+    })
+}
+
+fn error(file: &str, e: &Error) -> JsError {
+    let mut v = place_json(&e.place);
+    v["code"] = json!(e.kind.code());
+    v["message"] = json!(format!("{file}: {e}"));
+    v["file"] = json!(file);
+    JsError::new(&v.to_string())
+}
+
+fn warning(file: &str, w: &Warning) -> Value {
+    let mut v = place_json(&w.place);
+    v["code"] = json!(w.code);
+    v["message"] = json!(format!("{file}: {w}"));
+    v
+}
