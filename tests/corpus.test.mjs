@@ -1,0 +1,58 @@
+// The WASM build reads every real file, and both flavours of a model give the same chunk list.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { corpusFiles, damaged, label, open, thrown, Document } from './wasm.mjs';
+
+for (const path of corpusFiles()) {
+  test(`info of ${label(path)} lists every chunk, END last`, () => {
+    const doc = open(path);
+    const info = JSON.parse(doc.info_json());
+    assert.equal(info.file, label(path));
+    assert.match(info.flavour, /^(ascii|binary)$/);
+    assert.ok(info.chunks.length > 1);
+    assert.equal(info.chunks.at(-1).type, 'END ');
+    for (const c of info.chunks) {
+      for (const key of ['type', 'version', 'id', 'parent', 'offset', 'size']) assert.ok(key in c, key);
+    }
+    doc.free();
+  });
+}
+
+const types = (path) => JSON.parse(open(path).info_json()).chunks.map((c) => c.type);
+
+for (const [bin, ascii] of [
+  ['assimp/molecule.cob', 'assimp/molecule_ascii.cob'],
+  ['assimp/dwarf.cob', 'assimp/dwarf_ascii.cob'],
+]) {
+  test(`${bin} and ${ascii} give the same list of chunk types`, () => {
+    const p = (f) => corpusFiles().find((x) => label(x) === f);
+    assert.deepEqual(types(p(bin)), types(p(ascii)));
+  });
+}
+
+test('the dwarf has its 1481 animation channels', () => {
+  const dwarf = corpusFiles().find((x) => label(x) === 'assimp/dwarf.cob');
+  assert.equal(types(dwarf).filter((t) => t === 'Chan').length, 1481);
+});
+
+test('the CRLF-damaged dwarf is refused with the byte offset of its bad chunk', () => {
+  const err = thrown(() => Document.open('dwarf.broken.cob', readFileSync(damaged)));
+  assert.equal(err.file, 'dwarf.broken.cob');
+  assert.ok(err.offset > 0 && err.offset <= 332390, `offset ${err.offset}`);
+  assert.match(err.message, /dwarf\.broken\.cob/);
+  assert.match(err.message, new RegExp(`byte ${err.offset}`));
+});
+
+test('a file that is not a Caligari file is refused with a code', () => {
+  const err = thrown(() => Document.open('x.cob', new TextEncoder().encode('PK\u0003\u0004 not a model')));
+  assert.equal(err.code, 'not-caligari');
+});
+
+test('the built-in sample opens and lists a group, three meshes and END', () => {
+  const info = JSON.parse(Document.sample().info_json());
+  const t = info.chunks.map((c) => c.type);
+  assert.equal(t.filter((x) => x === 'PolH').length, 3);
+  assert.equal(t[0], 'Grou');
+  assert.equal(t.at(-1), 'END ');
+});
