@@ -1,0 +1,182 @@
+//! `cobweb convert --to T --out-dir DIR INPUT...`: many files, in parallel, one failure never
+//! stopping the others.
+
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::convert::{convert_bytes, same_file, Format};
+use crate::files::{texture_dir, write_file};
+use crate::report::{error_line, guarded, warning_line, Failure, Reporter};
+
+/// One file to convert and where its result goes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Job {
+    pub input: PathBuf,
+    pub output: PathBuf,
+}
+
+fn is_caligari_name(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.eq_ignore_ascii_case("cob") || e.eq_ignore_ascii_case("scn"))
+        .unwrap_or(false)
+}
+
+/// Every .cob/.scn below `dir` (symlinked folders are not followed, so no loops), sorted.
+fn walk(dir: &Path, found: &mut Vec<PathBuf>, failures: &mut Vec<(String, Failure)>) {
+    let entries = match std::fs::read_dir(dir) {
+        Ok(entries) => entries,
+        Err(error) => {
+            let name = dir.display().to_string();
+            failures.push((name.clone(), Failure::Io { action: "list", path: name, error }));
+            return;
+        }
+    };
+    let mut paths: Vec<(PathBuf, bool)> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| (e.path(), e.file_type().map(|t| t.is_dir()).unwrap_or(false)))
+        .collect();
+    paths.sort();
+    for (path, is_dir) in paths {
+        if is_dir {
+            walk(&path, found, failures);
+        } else if is_caligari_name(&path) && path.is_file() {
+            found.push(path);
+        }
+    }
+}
+
+/// The output name for `input`, found under `root` (a folder given on the command line) or
+/// given directly (`root` None): the relative path is kept, the extension follows the format.
+pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Format) -> PathBuf {
+    let relative = root
+        .and_then(|r| input.strip_prefix(r).ok())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| input.file_name().map(PathBuf::from).unwrap_or_else(|| PathBuf::from("output")));
+    let mut out = out_dir.join(relative);
+    match format {
+        Format::Glb => {
+            out.set_extension("glb");
+        }
+        Format::Gltf => {
+            out.set_extension("gltf");
+        }
+        Format::Caligari(_) => {
+            if out.extension().is_none() {
+                out.set_extension("cob");
+            }
+        }
+    }
+    out
+}
+
+/// Turns the command line's inputs into jobs; inputs that cannot be used become failures.
+pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec<(String, Failure)>) {
+    let mut jobs = Vec::new();
+    let mut failures = Vec::new();
+    let mut claimed: HashMap<PathBuf, PathBuf> = HashMap::new();
+    for input in inputs {
+        let path = PathBuf::from(input);
+        let (root, files) = if path.is_dir() {
+            let mut found = Vec::new();
+            walk(&path, &mut found, &mut failures);
+            if found.is_empty() {
+                failures.push((input.clone(), Failure::Other("no .cob or .scn files in this folder".into())));
+            }
+            (Some(path.clone()), found)
+        } else if path.exists() {
+            (None, vec![path.clone()])
+        } else {
+            let error = std::io::Error::from(std::io::ErrorKind::NotFound);
+            failures.push((input.clone(), Failure::Io { action: "read", path: input.clone(), error }));
+            continue;
+        };
+        for file in files {
+            let output = output_path(out_dir, root.as_deref(), &file, format);
+            let name = file.display().to_string();
+            if let Some(other) = claimed.get(&output) {
+                let text = format!("{} would also be written by {}", output.display(), other.display());
+                failures.push((name, Failure::Other(text)));
+            } else if same_file(&file, &output) {
+                failures.push((name, Failure::Other(format!("the output {} is the input itself", output.display()))));
+            } else {
+                claimed.insert(output.clone(), file.clone());
+                jobs.push(Job { input: file, output });
+            }
+        }
+    }
+    (jobs, failures)
+}
+
+fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning>, Failure> {
+    let bytes = std::fs::read(&job.input).map_err(|error| Failure::Io {
+        action: "read",
+        path: job.input.display().to_string(),
+        error,
+    })?;
+    let textures = texture_dir(&job.input.to_string_lossy());
+    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref())?;
+    write_file(&job.output, &out)?;
+    Ok(warnings)
+}
+
+/// Runs the batch; true when every input converted.
+pub fn run(inputs: &[String], out_dir: &Path, format: Format, reporter: Reporter) -> bool {
+    let (jobs, mut failures) = plan(inputs, out_dir, format);
+    for (name, failure) in &failures {
+        reporter.error(name, failure);
+    }
+    let bar = if !reporter.quiet && std::io::stderr().is_terminal() {
+        let bar = ProgressBar::new(jobs.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {wide_msg}") {
+            bar.set_style(style);
+        }
+        bar
+    } else {
+        ProgressBar::hidden()
+    };
+    let failed = Mutex::new(Vec::new());
+    jobs.par_iter().for_each(|job| {
+        let name = job.input.display().to_string();
+        let result = guarded(|| convert_job(job, format));
+        bar.set_message(name.clone());
+        match result {
+            Ok(warnings) => {
+                if !reporter.quiet && !warnings.is_empty() {
+                    let lines: Vec<String> = warnings.iter().map(|w| warning_line(&name, w)).collect();
+                    bar.suspend(|| eprintln!("{}", lines.join("\n")));
+                }
+            }
+            Err(failure) => {
+                bar.suspend(|| eprintln!("{}", error_line(&name, &failure)));
+                if let Ok(mut failed) = failed.lock() {
+                    failed.push((name, failure));
+                }
+            }
+        }
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    let mut job_failures = failed.into_inner().unwrap_or_default();
+    job_failures.sort_by(|a, b| a.0.cmp(&b.0));
+    let converted = jobs.len() - job_failures.len();
+    failures.extend(job_failures);
+    let mut summary = format!("converted {converted} of {} files into {}", jobs.len(), out_dir.display());
+    if failures.is_empty() {
+        reporter.note(&summary);
+        return true;
+    }
+    summary.push_str(&format!("; {} failed:", failures.len()));
+    for (name, _) in &failures {
+        summary.push_str("\n  ");
+        summary.push_str(name);
+    }
+    // Even a quiet batch owes its user the list of what failed.
+    eprintln!("{summary}");
+    false
+}

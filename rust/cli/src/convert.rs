@@ -1,0 +1,110 @@
+//! Converting one file: bytes in, bytes out, with the warnings both steps gave.
+
+use std::path::Path;
+
+use cobweb_codec::{Flavour, Warning};
+
+use crate::args::{FlavourArg, Target};
+use crate::files::{display_name, read_input, texture_dir, write_output, STDIO};
+use crate::report::{guarded, Failure, Reporter};
+use crate::textures::BesideInput;
+
+/// What to write.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Glb,
+    Gltf,
+    /// A trueSpace file; `None` keeps the input's flavour.
+    Caligari(Option<Flavour>),
+}
+
+impl Format {
+    pub fn from_target(target: Target, flavour: Option<FlavourArg>) -> Format {
+        match target {
+            Target::Glb => Format::Glb,
+            Target::Gltf => Format::Gltf,
+            Target::Ascii => Format::Caligari(Some(Flavour::Ascii)),
+            Target::Binary => Format::Caligari(Some(Flavour::Binary)),
+        }
+        .with_flavour(flavour)
+    }
+
+    /// From an output file name's extension, case-insensitively.
+    pub fn from_extension(path: &str, flavour: Option<FlavourArg>) -> Option<Format> {
+        let ext = Path::new(path).extension()?.to_str()?.to_ascii_lowercase();
+        let format = match ext.as_str() {
+            "glb" => Format::Glb,
+            "gltf" => Format::Gltf,
+            "cob" | "scn" => Format::Caligari(None),
+            _ => return None,
+        };
+        Some(format.with_flavour(flavour))
+    }
+
+    fn with_flavour(self, flavour: Option<FlavourArg>) -> Format {
+        match (self, flavour) {
+            (Format::Caligari(None), Some(f)) => Format::Caligari(Some(f.flavour())),
+            (other, _) => other,
+        }
+    }
+}
+
+/// Decodes `bytes` and produces `format`. The input bytes and the model are dropped as soon as
+/// the next step no longer needs them: on a 67 MB file that is most of the peak memory.
+pub fn convert_bytes(bytes: Vec<u8>, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning>), Failure> {
+    let decoded = cobweb_codec::read(&bytes).map_err(Failure::Read)?;
+    drop(bytes);
+    let mut warnings = decoded.warnings;
+    let file = decoded.file;
+    let out = match format {
+        Format::Caligari(flavour) => {
+            let written = cobweb_codec::write(&file, flavour.unwrap_or(file.flavour)).map_err(Failure::Convert)?;
+            warnings.extend(written.warnings);
+            written.bytes
+        }
+        Format::Glb | Format::Gltf => {
+            let resolver: Box<dyn cobweb_gltf::TextureResolver> = match textures {
+                Some(dir) => Box::new(BesideInput::new(dir)),
+                None => Box::new(cobweb_gltf::NoTextures),
+            };
+            let converted = if format == Format::Glb {
+                cobweb_gltf::to_glb(&file, resolver.as_ref())
+            } else {
+                cobweb_gltf::to_gltf(&file, resolver.as_ref())
+            }
+            .map_err(Failure::Convert)?;
+            warnings.extend(converted.warnings);
+            converted.bytes
+        }
+    };
+    Ok((out, warnings))
+}
+
+/// `cobweb convert INPUT OUTPUT`; true on success.
+pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter) -> bool {
+    let name = display_name(input);
+    let result = guarded(|| {
+        if input != STDIO && output != STDIO && same_file(Path::new(input), Path::new(output)) {
+            return Err(Failure::Other(format!("the output {output} is the input itself")));
+        }
+        let bytes = read_input(input)?;
+        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref())?;
+        reporter.warnings(&name, &warnings);
+        write_output(output, &out)
+    });
+    match result {
+        Ok(()) => true,
+        Err(failure) => {
+            reporter.error(&name, &failure);
+            false
+        }
+    }
+}
+
+/// True when both paths exist and are the same file (writing one would destroy the other).
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}

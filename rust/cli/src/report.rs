@@ -1,0 +1,107 @@
+//! How a run talks to its user: `error: FILE: ...` and `warning: FILE: ...` on stderr, results
+//! on stdout, and what can go wrong with one file.
+
+use std::fmt;
+
+use cobweb_codec::{Error, Place, Warning};
+
+/// Why one file could not be handled. Display gives the text after `error: FILE: `.
+#[derive(Debug)]
+pub enum Failure {
+    /// The input is not a readable trueSpace file; the codec says where.
+    Read(Error),
+    /// The model could not be written or converted as asked.
+    Convert(Error),
+    /// The operating system refused (missing file, unwritable folder...).
+    Io { action: &'static str, path: String, error: std::io::Error },
+    /// Anything else worth a line (an output that would overwrite its input, ...).
+    Other(String),
+    /// A bug in cobweb: caught so that one file cannot take the others down.
+    Panic(String),
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Read(e) => write!(f, "{e}"),
+            Failure::Convert(e) if is_nowhere(&e.place) => write!(f, "cannot convert: {}", e.message),
+            Failure::Convert(e) => write!(f, "cannot convert: {e}"),
+            Failure::Io { action, path, error } => write!(f, "cannot {action} {path}: {error}"),
+            Failure::Other(text) => f.write_str(text),
+            Failure::Panic(text) => write!(f, "internal error (a bug in cobweb, please report it): {text}"),
+        }
+    }
+}
+
+/// A place that points nowhere (writers report problems of the model, not of a file position).
+fn is_nowhere(place: &Place) -> bool {
+    place.chunk.is_none() && place.offset == 0 && place.line == 0
+}
+
+/// Where a chunk is, for messages: `chunk PolH id 5 at byte 1234` or `... at line 17`.
+pub fn chunk_place(kind: cobweb_codec::ChunkType, id: u32, span: &cobweb_codec::Span) -> String {
+    let kind = kind.display();
+    if span.line > 0 {
+        format!("chunk {} id {} at line {}", kind.trim_end(), id, span.line)
+    } else {
+        format!("chunk {} id {} at byte {}", kind.trim_end(), id, span.offset)
+    }
+}
+
+/// Prints diagnostics; errors are always shown, the rest only without `--quiet`.
+#[derive(Clone, Copy, Debug)]
+pub struct Reporter {
+    pub quiet: bool,
+}
+
+impl Reporter {
+    pub fn error(&self, file: &str, what: &dyn fmt::Display) {
+        eprintln!("{}", error_line(file, what));
+    }
+
+    pub fn warnings(&self, file: &str, warnings: &[Warning]) {
+        if self.quiet {
+            return;
+        }
+        for w in warnings {
+            eprintln!("{}", warning_line(file, w));
+        }
+    }
+
+    /// A result line on stdout (`FILE: ok`), left out with `--quiet`.
+    pub fn result(&self, text: &str) {
+        if !self.quiet {
+            println!("{text}");
+        }
+    }
+
+    /// A line for the user that is not a result (summaries, "ok").
+    pub fn note(&self, text: &str) {
+        if !self.quiet {
+            eprintln!("{text}");
+        }
+    }
+}
+
+pub fn error_line(file: &str, what: &dyn fmt::Display) -> String {
+    format!("error: {file}: {what}")
+}
+
+pub fn warning_line(file: &str, w: &Warning) -> String {
+    format!("warning: {file}: {w}")
+}
+
+/// Runs `work`, turning a panic into a [`Failure::Panic`] so the caller can go on.
+pub fn guarded<T>(work: impl FnOnce() -> Result<T, Failure>) -> Result<T, Failure> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(work)) {
+        Ok(result) => result,
+        Err(payload) => {
+            let text = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "panic".to_string());
+            Err(Failure::Panic(text))
+        }
+    }
+}

@@ -1,0 +1,88 @@
+//! Batch conversion: folders recursed, names kept, failures listed, the rest converted.
+
+mod common;
+
+use std::path::Path;
+
+use common::*;
+
+fn copy(from: &str, to: &Path) {
+    std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+    std::fs::copy(corpus_file(from), to).unwrap();
+}
+
+#[test]
+fn a_folder_with_one_bad_file_converts_the_rest_and_exits_1() {
+    let work = tempfile::tempdir().unwrap();
+    let input = work.path().join("in");
+    copy("dwarf.cob", &input.join("a/dwarf.cob"));
+    copy("molecule_ascii.cob", &input.join("b/Molecule.COB"));
+    copy("spider_6_6.cob", &input.join("spider.scn"));
+    copy(BROKEN, &input.join("b/broken.cob"));
+    std::fs::write(input.join("notes.txt"), "not a model").unwrap();
+    let out_dir = work.path().join("out");
+
+    let run = cobweb(&["convert", "--to", "glb", "--out-dir", out_dir.to_str().unwrap(), input.to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    for done in ["a/dwarf.glb", "b/Molecule.glb", "spider.glb"] {
+        let bytes = std::fs::read(out_dir.join(done)).unwrap_or_else(|_| panic!("{done} written; {}", run.stderr));
+        glb_json(&bytes);
+    }
+    assert!(!out_dir.join("b/broken.glb").exists());
+    assert!(!out_dir.join("notes.glb").exists(), "only .cob/.scn files are picked up in folders");
+    let broken = input.join("b/broken.cob").display().to_string();
+    assert!(run.stderr.contains(&format!("error: {broken}: chunk ")), "{}", run.stderr);
+    assert!(run.stderr.contains("1 failed"), "{}", run.stderr);
+    assert!(run.stderr.lines().any(|l| l.trim() == broken), "the summary lists the failure: {}", run.stderr);
+}
+
+#[test]
+fn files_and_folders_mix_and_flavours_keep_their_extension() {
+    let work = tempfile::tempdir().unwrap();
+    let folder = work.path().join("models");
+    copy("spider_4_3_ascii.cob", &folder.join("deep/er/spider.cob"));
+    let out_dir = work.path().join("out");
+    let run = cobweb(&[
+        "convert",
+        "--to",
+        "binary",
+        "--out-dir",
+        out_dir.to_str().unwrap(),
+        folder.to_str().unwrap(),
+        &corpus_file("dwarf_ascii.cob"),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for name in ["deep/er/spider.cob", "dwarf_ascii.cob"] {
+        let bytes = std::fs::read(out_dir.join(name)).unwrap();
+        assert_eq!(&bytes[..16], b"Caligari V00.01B", "{name}");
+    }
+}
+
+#[test]
+fn two_inputs_that_would_write_the_same_output_fail_the_second() {
+    let work = tempfile::tempdir().unwrap();
+    let out_dir = work.path().join("out");
+    copy("molecule.cob", &work.path().join("x/dwarf.cob"));
+    let run = cobweb(&[
+        "convert",
+        "--to",
+        "gltf",
+        "--out-dir",
+        out_dir.to_str().unwrap(),
+        &corpus_file("dwarf.cob"),
+        work.path().join("x/dwarf.cob").to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains("would also be written"), "{}", run.stderr);
+    assert!(out_dir.join("dwarf.gltf").is_file());
+}
+
+#[test]
+fn quiet_batch_prints_nothing_when_all_is_well() {
+    let work = tempfile::tempdir().unwrap();
+    let out_dir = work.path().join("out");
+    let run = cobweb(&["--quiet", "convert", "--to", "glb", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("molecule.cob")]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(run.stderr, "");
+    assert!(out_dir.join("molecule.glb").is_file());
+}

@@ -1,0 +1,130 @@
+//! `cobweb convert INPUT OUTPUT`: every output format, and back again.
+
+mod common;
+
+use common::*;
+
+fn out(dir: &tempfile::TempDir, name: &str) -> String {
+    dir.path().join(name).display().to_string()
+}
+
+#[test]
+fn glb_output_is_a_valid_container_with_the_meshes() {
+    let dir = tempfile::tempdir().unwrap();
+    for file in BINARY_FILES.iter().chain(ASCII_FILES.iter()) {
+        let target = out(&dir, "x.glb");
+        let run = cobweb(&["convert", &corpus_file(file), &target]);
+        assert_eq!(run.code, 0, "{file}: {}", run.stderr);
+        let json = glb_json(&std::fs::read(&target).unwrap());
+        assert_eq!(json["asset"]["version"], "2.0", "{file}");
+        assert!(!json["meshes"].as_array().expect("meshes").is_empty(), "{file}");
+    }
+}
+
+#[test]
+fn textures_beside_the_input_are_embedded() {
+    // dwarf.cob names dwarf.jpg and axe.jpg, which sit in textures/ beside it.
+    let dir = tempfile::tempdir().unwrap();
+    let target = out(&dir, "dwarf.glb");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), &target]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let json = glb_json(&std::fs::read(&target).unwrap());
+    let images = json["images"].as_array().expect("the dwarf has images");
+    assert!(!images.is_empty());
+}
+
+#[test]
+fn gltf_output_is_json_with_the_buffer_embedded() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = out(&dir, "molecule.gltf");
+    let run = cobweb(&["convert", &corpus_file("molecule.cob"), &target]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&target).unwrap()).unwrap();
+    assert_eq!(json["asset"]["version"], "2.0");
+    let uri = json["buffers"][0]["uri"].as_str().expect("an embedded buffer");
+    assert!(uri.starts_with("data:"), "{}", &uri[..uri.len().min(40)]);
+    assert_eq!(json["meshes"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn binary_to_ascii_and_back_gives_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    for file in BINARY_FILES {
+        let ascii = out(&dir, "a.cob");
+        let back = out(&dir, "b.cob");
+        let run = cobweb(&["convert", "--flavour", "ascii", &corpus_file(file), &ascii]);
+        assert_eq!(run.code, 0, "{file}: {}", run.stderr);
+        let text = std::fs::read(&ascii).unwrap();
+        assert_eq!(&text[..16], b"Caligari V00.01A", "{file}");
+        let run = cobweb(&["convert", "--flavour", "binary", &ascii, &back]);
+        assert_eq!(run.code, 0, "{file}: {}", run.stderr);
+        assert!(std::fs::read(&back).unwrap() == std::fs::read(corpus_file(file)).unwrap(), "{file} round trip");
+    }
+}
+
+#[test]
+fn ascii_to_binary_keeps_every_chunk() {
+    let dir = tempfile::tempdir().unwrap();
+    for file in ASCII_FILES {
+        let binary = out(&dir, "b.scn");
+        let run = cobweb(&["convert", "--flavour", "binary", &corpus_file(file), &binary]);
+        assert_eq!(run.code, 0, "{file}: {}", run.stderr);
+        assert_eq!(&std::fs::read(&binary).unwrap()[..16], b"Caligari V00.01B");
+        let count = |path: &str| {
+            let run = cobweb(&["info", "--json", path]);
+            assert_eq!(run.code, 0, "{path}: {}", run.stderr);
+            let doc: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+            doc["chunks"].as_array().unwrap().len()
+        };
+        assert_eq!(count(&binary), count(&corpus_file(file)), "{file}");
+    }
+}
+
+#[test]
+fn a_caligari_output_keeps_the_input_flavour_unless_told() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = out(&dir, "same.cob");
+    let run = cobweb(&["convert", &corpus_file("spider_6_6_ascii.cob"), &target]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(&std::fs::read(&target).unwrap()[..16], b"Caligari V00.01A");
+    let run = cobweb(&["convert", "--to", "binary", &corpus_file("spider_6_6_ascii.cob"), &target]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(&std::fs::read(&target).unwrap()[..16], b"Caligari V00.01B");
+}
+
+#[test]
+fn the_damaged_dwarf_is_rejected_with_the_offset_of_its_bad_chunk() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = out(&dir, "broken.glb");
+    let run = cobweb(&["convert", &corpus_file(BROKEN), &target]);
+    assert_eq!(run.code, 1);
+    let line = run.stderr.lines().find(|l| l.starts_with("error: ")).expect("an error line");
+    assert!(line.starts_with(&format!("error: {}: chunk ", corpus_file(BROKEN))), "{line}");
+    // The CRLF damage is inside the Chan chunk at byte 331799, whose declared size ends at
+    // 332390, where the next header is garbage: the reader must point into that range.
+    let offset: u64 = line
+        .split("at byte ")
+        .nth(1)
+        .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no byte offset in {line}"));
+    assert!((331_799..=332_390).contains(&offset), "{line}");
+    assert!(!std::path::Path::new(&target).exists(), "nothing is written for a bad input");
+}
+
+#[test]
+fn an_output_that_is_the_input_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let copy = out(&dir, "m.cob");
+    std::fs::copy(corpus_file("molecule.cob"), &copy).unwrap();
+    let run = cobweb(&["convert", &copy, &copy]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(std::fs::read(&copy).unwrap() == std::fs::read(corpus_file("molecule.cob")).unwrap());
+}
+
+#[test]
+fn a_missing_input_is_an_error_naming_it() {
+    let run = cobweb(&["convert", "/nonexistent/x.cob", "/tmp/never.glb"]);
+    assert_eq!(run.code, 1);
+    assert!(run.stderr.starts_with("error: /nonexistent/x.cob: cannot read"), "{}", run.stderr);
+}
