@@ -7,6 +7,12 @@
 //! for w in &decoded.warnings { eprintln!("warning: {w}"); }
 //! let ascii = cobweb_codec::write(&decoded.file, cobweb_codec::Flavour::Ascii).unwrap();
 //! std::fs::write("dwarf_ascii.cob", &ascii.bytes).unwrap();
+//!
+//! // Parent links (ids repeat, so they are resolved by position) and a summary of the chunks.
+//! let (parents, _orphans) = cobweb_codec::tree::parents(&decoded.file);
+//! let info = cobweb_codec::info::info("dwarf.cob", &decoded);
+//! println!("{}", serde_json::to_string(&info).unwrap());
+//! # let _ = parents;
 //! ```
 
 pub mod error;
@@ -32,15 +38,25 @@ pub struct Written {
 
 pub mod ascii;
 pub mod binary;
+pub mod info;
+pub mod synth;
+pub mod thumbnail;
+pub mod tree;
 
 /// The 32-byte header every Caligari file starts with.
-pub const HEADER_LEN: usize = 32;
+pub const HEADER_LEN: usize = binary::header::LEN;
+
+/// The flavour a file's header announces, or why it is not a file we can read (not Caligari,
+/// truncated header, big-endian, unknown flavour letter).
+pub fn flavour_of(bytes: &[u8]) -> Result<Flavour, Error> {
+    binary::header::check(bytes).map(|(flavour, _)| flavour)
+}
 
 /// Reads a file of either flavour, told apart by its header.
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
-    match bytes.get(15) {
-        Some(b'A') => ascii::read(bytes),
-        _ => binary::read(bytes),
+    match flavour_of(bytes)? {
+        Flavour::Ascii => ascii::read(bytes),
+        Flavour::Binary => binary::read(bytes),
     }
 }
 

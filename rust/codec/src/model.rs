@@ -5,14 +5,15 @@
 //! as [`Raw`] bodies in the flavour they came in.
 
 /// The two encodings of the same container.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[serde(rename_all = "lowercase")]
 pub enum Flavour {
     Ascii,
     Binary,
 }
 
 /// A whole `.cob` or `.scn` file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct File {
     /// The flavour the file was read in (writers take the flavour as an argument).
     pub flavour: Flavour,
@@ -49,6 +50,12 @@ impl ChunkType {
     }
 }
 
+impl serde::Serialize for ChunkType {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.display())
+    }
+}
+
 impl std::fmt::Debug for ChunkType {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "ChunkType({:?})", self.display())
@@ -62,7 +69,7 @@ impl std::fmt::Display for ChunkType {
 }
 
 /// The header fields common to both flavours.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ChunkHeader {
     pub kind: ChunkType,
     pub major: u16,
@@ -73,7 +80,7 @@ pub struct ChunkHeader {
 
 /// Where a chunk was found in its source file. Not part of the model's equality: a model read
 /// from ASCII equals the same model read from binary.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(serde::Serialize, Clone, Copy, Debug, Default)]
 pub struct Span {
     /// Byte offset of the chunk header in the file.
     pub offset: u64,
@@ -92,7 +99,7 @@ impl PartialEq for Span {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Chunk {
     pub header: ChunkHeader,
     pub span: Span,
@@ -100,7 +107,7 @@ pub struct Chunk {
 }
 
 /// The decoded body of a chunk, one variant per chunk type we understand.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub enum Body {
     End,
     Group(Group),
@@ -124,18 +131,21 @@ pub enum Body {
 }
 
 /// An uninterpreted chunk body, exactly as it was in the file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Raw {
     /// The flavour `data` is in; it can only be written back in that flavour.
     pub flavour: Flavour,
     /// Binary: the body bytes. ASCII: the text after the header line's newline up to the next
     /// chunk header.
+    #[serde(serialize_with = "serde_text::byte_count")]
     pub data: Vec<u8>,
 }
 
 /// `Name` record: a name and its dupecount (`Sphere,1`).
-#[derive(Clone, Debug, PartialEq, Eq, Default)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq, Eq, Default)]
 pub struct Name {
+    /// One char per stored byte (the file's bytes read as Latin-1), so that any name, whatever
+    /// code page wrote it, is written back byte for byte.
     pub text: String,
     pub dupecount: i16,
 }
@@ -144,7 +154,7 @@ pub type Vec2 = [f32; 2];
 pub type Vec3 = [f32; 3];
 
 /// Local axes record: centre and the three axis directions, in world coordinates.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Default)]
 pub struct LocalAxes {
     pub center: Vec3,
     pub x: Vec3,
@@ -157,20 +167,20 @@ pub struct LocalAxes {
 pub type Transform = [[f32; 4]; 4];
 
 /// The prefix shared by Grou, PolH, Lght, Came and Bone.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct NodePrefix {
     pub name: Name,
     pub axes: LocalAxes,
     pub transform: Transform,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Group {
     pub node: NodePrefix,
 }
 
 /// One entry of a PolH face list: a face or a hole belonging to the face before it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FaceEntry {
     /// Binary flags byte (0x08 = hole, 0x10 = backcull). For holes the hole bit is set.
     pub flags: u8,
@@ -190,14 +200,14 @@ impl FaceEntry {
 }
 
 /// A face corner: an index into the vertex list and one into the UV list (signed on disk).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct Corner {
     pub vertex: i32,
     pub uv: i32,
 }
 
 /// `PolH`: a polygon mesh, V0.02 to V0.08.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct PolyMesh {
     pub node: NodePrefix,
     /// Object-local positions ("World Vertices" in the file, despite the name).
@@ -213,7 +223,21 @@ pub struct PolyMesh {
     pub radiosity_quality: Option<i16>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+impl PolyMesh {
+    /// The face an entry of [`PolyMesh::faces`] belongs to: itself for a face, the nearest face
+    /// before it for a hole (`None` for a hole with no face before it).
+    pub fn outline_of(&self, entry: usize) -> Option<usize> {
+        self.faces.get(..=entry)?.iter().rposition(|f| !f.is_hole())
+    }
+
+    /// The corners of one face or hole (empty if its range is out of bounds).
+    pub fn corners_of(&self, face: &FaceEntry) -> &[Corner] {
+        let start = face.first_corner as usize;
+        self.corners.get(start..start + face.corner_count as usize).unwrap_or(&[])
+    }
+}
+
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shader {
     Flat,
     Phong,
@@ -222,7 +246,7 @@ pub enum Shader {
     Other(u8),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Facet {
     Faceted,
     /// Smooth across edges whose angle is below the autofacet angle (degrees).
@@ -232,23 +256,25 @@ pub enum Facet {
 }
 
 /// `e:` environment map.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct EnvironmentMap {
     pub flags: u8,
+    #[serde(serialize_with = "serde_text::lossy")]
     pub path: Vec<u8>,
 }
 
 /// `t:` texture map (and the image part of `b:`).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct TextureMap {
     pub flags: u8,
     /// Path bytes as stored (often a Windows path in the writer's code page).
+    #[serde(serialize_with = "serde_text::lossy")]
     pub path: Vec<u8>,
     pub offset: Vec2,
     pub repeat: Vec2,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct BumpMap {
     pub map: TextureMap,
     pub amplitude: f32,
@@ -256,7 +282,7 @@ pub struct BumpMap {
 
 pub type Rgba = [f32; 4];
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Granite {
     pub reserved: u8,
     pub colors: [Rgba; 4],
@@ -266,7 +292,7 @@ pub struct Granite {
     pub seed: i16,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Marble {
     pub reserved: u8,
     pub stone: Rgba,
@@ -278,7 +304,7 @@ pub struct Marble {
     pub seed: i16,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Wood {
     pub reserved: u8,
     pub spring: Rgba,
@@ -293,7 +319,7 @@ pub struct Wood {
     pub seed: i16,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub enum Procedural {
     Granite(Granite),
     Marble(Marble),
@@ -301,7 +327,7 @@ pub enum Procedural {
 }
 
 /// `Mat1` (V0.05–V0.08) or `PrTx`: a material of the parent PolH, selected by `number`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Material {
     /// True for a `PrTx` chunk.
     pub is_procedural_chunk: bool,
@@ -324,13 +350,13 @@ pub struct Material {
 }
 
 /// `Unit` V0.01: the unit the file's coordinates are in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Unit {
     pub units: i16,
 }
 
 /// `OLay` V0.01.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Layer {
     pub layer_index: i16,
     pub show_notebook: i16,
@@ -338,7 +364,7 @@ pub struct Layer {
 }
 
 /// `ObRQ` V0.01: object radiosity settings (8 bytes in binary).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq)]
 pub struct RadiosityQuality {
     pub quality: i16,
     pub max_area: i16,
@@ -347,7 +373,7 @@ pub struct RadiosityQuality {
 }
 
 /// A parameter value inside a shader box.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub enum ShaderValue {
     /// Type 3.
     Float(f32),
@@ -356,24 +382,31 @@ pub enum ShaderValue {
     /// Type 7: components 0..1.
     Color(Vec3),
     /// Type 10.
-    String(Vec<u8>),
+    String(#[serde(serialize_with = "serde_text::lossy")] Vec<u8>),
     /// Any other type code with the bytes we could not interpret (binary only).
-    Other { type_code: u32, data: Vec<u8> },
+    Other {
+        type_code: u32,
+        #[serde(serialize_with = "serde_text::byte_count")]
+        data: Vec<u8>,
+    },
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct ShaderParam {
+    #[serde(serialize_with = "serde_text::lossy")]
     pub name: Vec<u8>,
     pub value: ShaderValue,
 }
 
 /// One of the four shader records of a `ShBx` (colour, transparency, reflectance, displacement).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct ShaderRecord {
     pub class: u8,
     /// The short name (binary); e.g. `caligari texture`.
+    #[serde(serialize_with = "serde_text::lossy")]
     pub name: Vec<u8>,
     /// The long name ASCII writes before it (`"texture map"`), when known.
+    #[serde(serialize_with = "serde_text::lossy_opt")]
     pub long_name: Option<Vec<u8>>,
     pub params: Vec<ShaderParam>,
     /// V0.03 and later.
@@ -381,24 +414,26 @@ pub struct ShaderRecord {
 }
 
 /// `ShBx` V0.02–V0.04: trueSpace's shader box, child of a Mat1.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct ShaderBox {
     pub records: Vec<ShaderRecord>,
 }
 
 /// `BitM` V0.01: the file's thumbnail (a zlib-compressed BITMAPINFOHEADER image).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Thumbnail {
     /// The BITMAPINFOHEADER bytes (usually 40).
+    #[serde(serialize_with = "serde_text::hex")]
     pub header: Vec<u8>,
     /// Size of the unpacked pixel buffer as declared.
     pub raw_size: u32,
     /// The zlib stream, kept as written so it round-trips byte for byte.
+    #[serde(serialize_with = "serde_text::byte_count")]
     pub zipped: Vec<u8>,
 }
 
 /// One key of an animation channel.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq)]
 pub struct Key {
     pub time: f32,
     pub acc: f32,
@@ -408,7 +443,7 @@ pub struct Key {
     pub value: [f32; 4],
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ChannelKind {
     Rotate,
     Move,
@@ -416,10 +451,12 @@ pub enum ChannelKind {
 }
 
 /// `Chan` V0.11/V0.12: an animation channel of its parent object.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Channel {
+    #[serde(serialize_with = "serde_text::lossy")]
     pub name: Vec<u8>,
     /// As stored (`Rotate`, `Move`, `Vertex`); `kind` is its meaning when known.
+    #[serde(serialize_with = "serde_text::lossy")]
     pub type_name: Vec<u8>,
     pub kind: Option<ChannelKind>,
     pub vertex: Option<i32>,
@@ -428,13 +465,13 @@ pub struct Channel {
 }
 
 /// `PhAn` V0.07: physics settings. Fields named as trueSpace's ASCII writes them.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Physics {
     /// Each field in binary order with the label ASCII gives it.
     pub fields: Vec<(&'static str, PhysicsValue)>,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub enum PhysicsValue {
     F32(f32),
     Vec3(Vec3),
@@ -443,7 +480,7 @@ pub enum PhysicsValue {
 }
 
 /// The type of one `PhAn` field: how binary stores it and how ASCII prints it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PhysicsKind {
     F32,
     Vec3,
@@ -476,13 +513,14 @@ pub const PHYSICS_V07_LAYOUT: &[(&str, PhysicsKind)] = &[
 ];
 
 /// `RSOb` V0.01: trueSpace 7's opaque object stream.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Stream {
     pub version: u32,
+    #[serde(serialize_with = "serde_text::byte_count")]
     pub data: Vec<u8>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightKind {
     Infinite,
     Local,
@@ -491,7 +529,7 @@ pub enum LightKind {
 }
 
 /// `Lght`: a light (layout from another public reader; no real sample known).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Light {
     pub node: NodePrefix,
     pub kind: LightKind,
@@ -506,18 +544,62 @@ pub struct Light {
 }
 
 /// `Came`: a camera. Only the node prefix is known; the rest is kept verbatim.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Camera {
     pub node: NodePrefix,
     /// Bytes (binary) or text (ASCII) after the prefix, in `rest_flavour`.
+    #[serde(serialize_with = "serde_text::byte_count")]
     pub rest: Vec<u8>,
     pub rest_flavour: Flavour,
 }
 
 /// `Bone`: a skeleton bone. Only the node prefix is known; the rest is kept verbatim.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
 pub struct Bone {
     pub node: NodePrefix,
+    #[serde(serialize_with = "serde_text::byte_count")]
     pub rest: Vec<u8>,
     pub rest_flavour: Flavour,
+}
+
+/// How byte strings appear in JSON: paths and names as text, opaque blobs by their length.
+pub mod serde_text {
+    use serde::Serializer;
+
+    /// Bytes as text: UTF-8 when they are valid UTF-8, else Latin-1 (one char per byte), so a
+    /// Windows path in any code page still reads as a path.
+    pub fn to_text(bytes: &[u8]) -> String {
+        match std::str::from_utf8(bytes) {
+            Ok(s) => s.to_owned(),
+            Err(_) => bytes.iter().map(|&b| char::from(b)).collect(),
+        }
+    }
+
+    pub fn lossy<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&to_text(bytes))
+    }
+
+    pub fn lossy_opt<S: Serializer>(bytes: &Option<Vec<u8>>, s: S) -> Result<S::Ok, S::Error> {
+        match bytes {
+            Some(b) => s.serialize_some(&to_text(b)),
+            None => s.serialize_none(),
+        }
+    }
+
+    /// Opaque data (zlib streams, raw bodies) would swamp a JSON view: give its size instead.
+    pub fn byte_count<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_u64(bytes.len() as u64)
+    }
+
+    pub fn hex<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {
+        use std::fmt::Write;
+        let mut out = String::with_capacity(bytes.len() * 3);
+        for (i, b) in bytes.iter().enumerate() {
+            if i > 0 {
+                out.push(' ');
+            }
+            let _ = write!(out, "{b:02x}");
+        }
+        s.serialize_str(&out)
+    }
 }

@@ -1,0 +1,69 @@
+//! The binary flavour: a 32-byte header, then chunks of a 20-byte header (type, major, minor,
+//! id, parent, size) and a body. [`read`] walks the chunks and decodes every body it knows;
+//! [`write`] mirrors it, so that a file read and written back is byte-identical.
+
+mod chan;
+pub mod cursor;
+pub mod header;
+mod material;
+mod node;
+mod out;
+mod polh;
+mod read;
+mod shbx;
+mod small;
+mod write;
+
+use crate::model::ChunkType;
+
+pub use read::read;
+pub use write::write;
+
+/// Bytes of a binary chunk header.
+pub const CHUNK_HEADER_LEN: usize = 20;
+/// The size field's "unknown" value (-1).
+pub const UNKNOWN_SIZE: u32 = u32::MAX;
+
+/// The chunk versions whose layout this module decodes; any other is kept raw.
+pub fn known_version(kind: ChunkType, major: u16, minor: u16) -> bool {
+    let m = minor;
+    match &kind.0 {
+        b"END " => (major, m) == (1, 0),
+        b"PolH" => major == 0 && (2..=8).contains(&m),
+        b"Mat1" => major == 0 && (5..=8).contains(&m),
+        b"PrTx" => major == 0 && (1..=8).contains(&m),
+        b"ShBx" => major == 0 && (2..=4).contains(&m),
+        b"Chan" => major == 0 && (11..=12).contains(&m),
+        b"PhAn" => (major, m) == (0, 7),
+        b"Lght" => major == 0 && (1..=8).contains(&m),
+        b"Came" | b"Bone" => major == 0,
+        b"Grou" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"BitM" | b"RSOb" => (major, m) == (0, 1),
+        _ => false,
+    }
+}
+
+/// Whether this is a chunk type this crate has a layout for (in some version).
+pub fn known_type(kind: ChunkType) -> bool {
+    matches!(
+        &kind.0,
+        b"END " | b"Grou" | b"PolH" | b"Mat1" | b"PrTx" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM"
+            | b"Chan" | b"PhAn" | b"RSOb" | b"Lght" | b"Came" | b"Bone"
+    )
+}
+
+/// A chunk type is four printable ASCII characters (`END ` has a space); anything else means
+/// the reader has lost its place in the file.
+pub fn valid_type(t: &[u8]) -> bool {
+    t.len() == 4 && t.iter().all(|b| (0x20..0x7f).contains(b))
+}
+
+/// Whether a chunk header could start at `pos` (or the file ends there): used to find the end
+/// of bodies whose size is -1, and to diagnose damaged files.
+pub fn plausible_header(file: &[u8], pos: usize) -> bool {
+    if pos == file.len() {
+        return true;
+    }
+    let Some(h) = file.get(pos..pos + CHUNK_HEADER_LEN) else { return false };
+    let size = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
+    valid_type(&h[..4]) && (size == UNKNOWN_SIZE || (pos + CHUNK_HEADER_LEN) as u64 + u64::from(size) <= file.len() as u64)
+}

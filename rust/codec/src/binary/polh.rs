@@ -1,0 +1,120 @@
+//! `PolH` V0.02–V0.08: the polygon mesh, the bulk of every file, so its arrays are read and
+//! written in one pass over the bytes.
+
+use super::cursor::{i32_at, Cursor};
+use super::node::{read_prefix, write_prefix};
+use super::out::Out;
+use crate::model::*;
+use crate::{Error, ErrorKind};
+
+/// What follows the face list in each version.
+pub fn tail(minor: u16) -> (bool, bool) {
+    let draw_flags = minor >= 5;
+    let radiosity = minor == 6 || minor == 7;
+    (draw_flags, radiosity)
+}
+
+pub fn read(cur: &mut Cursor, minor: u16) -> Result<PolyMesh, Error> {
+    let node = read_prefix(cur)?;
+    let nv = cur.u32("vertex count")?;
+    let nv = cur.check_count(nv.into(), 12, "vertex")?;
+    let vertices = cur.vec3_array(nv, "vertices")?;
+    let nuv = cur.u32("UV count")?;
+    let nuv = cur.check_count(nuv.into(), 8, "UV")?;
+    let uvs = cur.vec2_array(nuv, "UVs")?;
+    let nf = cur.u32("face count")?;
+    // The smallest entry is a hole with no corners: flags byte + u16 count.
+    let nf = cur.check_count(nf.into(), 3, "face")?;
+    let (faces, corners) = read_faces(cur, nf)?;
+    let (has_flags, has_radiosity) = tail(minor);
+    let draw_flags = if has_flags { Some(cur.u32("draw flags")?) } else { None };
+    let radiosity_quality = if has_radiosity { Some(cur.i16("radiosity quality")?) } else { None };
+    Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
+}
+
+fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner>), Error> {
+    let start = cur.pos();
+    let data = &cur.file()[start..start + cur.remaining()];
+    let mut faces = Vec::with_capacity(nf);
+    // Quads dominate real meshes; a guess bounded by the bytes that remain.
+    let mut corners: Vec<Corner> = Vec::with_capacity((nf * 4).min(data.len() / 8));
+    let mut p = 0usize;
+    for index in 0..nf {
+        let short = |p: usize| {
+            Error::new(
+                ErrorKind::Truncated,
+                crate::Place { offset: (start + p) as u64, ..cur.place() },
+                format!("face {index} of {nf} runs past the end of the chunk"),
+            )
+        };
+        let Some(&flags) = data.get(p) else { return Err(short(p)) };
+        let hole = flags & FaceEntry::HOLE != 0;
+        let head = if hole { 3 } else { 5 };
+        let Some(h) = data.get(p..p + head) else { return Err(short(p)) };
+        let count = u16::from_le_bytes([h[1], h[2]]);
+        let material = if hole { 0 } else { u16::from_le_bytes([h[3], h[4]]) };
+        p += head;
+        let len = count as usize * 8;
+        let Some(c) = data.get(p..p + len) else { return Err(short(p)) };
+        let first_corner = u32::try_from(corners.len()).map_err(|_| short(p))?;
+        corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) }));
+        p += len;
+        faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+    }
+    cur.set_pos(start + p);
+    Ok((faces, corners))
+}
+
+pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
+    let (has_flags, has_radiosity) = tail(minor);
+    if has_flags != mesh.draw_flags.is_some() || has_radiosity != mesh.radiosity_quality.is_some() {
+        return Err(out.error(format!(
+            "PolH V0.{minor:02} {} draw flags and {} radiosity quality, but the mesh has {} and {}",
+            if has_flags { "stores" } else { "has no" },
+            if has_radiosity { "stores" } else { "has no" },
+            if mesh.draw_flags.is_some() { "them" } else { "none" },
+            if mesh.radiosity_quality.is_some() { "one" } else { "none" },
+        )));
+    }
+    write_prefix(out, &mesh.node)?;
+    out.count(mesh.vertices.len(), "vertex count")?;
+    out.buf.reserve(mesh.vertices.len() * 12 + mesh.uvs.len() * 8 + mesh.faces.len() * 5 + mesh.corners.len() * 8 + 16);
+    for v in &mesh.vertices {
+        for x in v {
+            out.buf.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    out.count(mesh.uvs.len(), "UV count")?;
+    for v in &mesh.uvs {
+        for x in v {
+            out.buf.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    out.count(mesh.faces.len(), "face count")?;
+    for (i, f) in mesh.faces.iter().enumerate() {
+        let start = f.first_corner as usize;
+        let Some(corners) = mesh.corners.get(start..start + f.corner_count as usize) else {
+            return Err(out.error(format!(
+                "face {i} refers to corners {start}..{} but the mesh has {}",
+                start + f.corner_count as usize,
+                mesh.corners.len()
+            )));
+        };
+        out.buf.push(f.flags);
+        out.buf.extend_from_slice(&f.corner_count.to_le_bytes());
+        if !f.is_hole() {
+            out.buf.extend_from_slice(&f.material.to_le_bytes());
+        }
+        for c in corners {
+            out.buf.extend_from_slice(&c.vertex.to_le_bytes());
+            out.buf.extend_from_slice(&c.uv.to_le_bytes());
+        }
+    }
+    if let Some(d) = mesh.draw_flags {
+        out.u32(d);
+    }
+    if let Some(r) = mesh.radiosity_quality {
+        out.i16(r);
+    }
+    Ok(())
+}

@@ -1,0 +1,225 @@
+//! Walks the chunk headers and decodes each body with its type's layout.
+
+use super::cursor::Cursor;
+use super::{chan, header, material, node, polh, shbx, small};
+use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::model::*;
+use crate::{Decoded, Error, ErrorKind, Place, Warning};
+
+pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
+    let (flavour, mut warnings) = header::check(bytes)?;
+    if flavour != Flavour::Binary {
+        return Err(Error::new(
+            ErrorKind::Unsupported,
+            Place { offset: 15, ..Place::default() },
+            "this is an ASCII trueSpace file; the binary reader reads binary files only",
+        ));
+    }
+    let mut chunks: Vec<Chunk> = Vec::new();
+    let mut pos = header::LEN;
+    loop {
+        if pos == bytes.len() {
+            warnings.push(Warning {
+                code: "missing-end",
+                place: Place { offset: pos as u64, ..Place::default() },
+                message: "the file ends without an END chunk".into(),
+            });
+            break;
+        }
+        let prev = chunks.last().map(|c| (c.header.kind, c.header.id, c.span.offset));
+        let Some(h) = bytes.get(pos..pos + CHUNK_HEADER_LEN) else {
+            return Err(Error::new(
+                ErrorKind::Truncated,
+                Place { chunk: prev.map(|p| (p.0, p.1)), offset: pos as u64, ..Place::default() },
+                format!(
+                    "the file ends {} bytes into the next chunk header (a header is 20 bytes): it is truncated",
+                    bytes.len() - pos
+                ),
+            ));
+        };
+        if !valid_type(&h[..4]) {
+            return Err(garbage_header(bytes, pos, prev));
+        }
+        let u16_at = |i: usize| u16::from_le_bytes([h[i], h[i + 1]]);
+        let u32_at = |i: usize| u32::from_le_bytes([h[i], h[i + 1], h[i + 2], h[i + 3]]);
+        let head = ChunkHeader { kind: ChunkType([h[0], h[1], h[2], h[3]]), major: u16_at(4), minor: u16_at(6), id: u32_at(8), parent: u32_at(12) };
+        let size = u32_at(16);
+        let body_start = pos + CHUNK_HEADER_LEN;
+        let end = if size == UNKNOWN_SIZE {
+            None
+        } else {
+            let end = body_start as u64 + u64::from(size);
+            if end > bytes.len() as u64 {
+                return Err(Error::new(
+                    ErrorKind::BadChunkHeader,
+                    Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
+                    format!(
+                        "its size field says {size} bytes but only {} remain in the file: the file is truncated or the header is damaged",
+                        bytes.len() - body_start
+                    ),
+                ));
+            }
+            Some(end as usize)
+        };
+        let (body, body_end) = decode(bytes, &head, body_start, end, &mut warnings)?;
+        chunks.push(Chunk {
+            header: head,
+            span: Span {
+                offset: pos as u64,
+                line: 0,
+                declared_size: if size == UNKNOWN_SIZE { -1 } else { i64::from(size) },
+                len: (body_end - pos) as u64,
+            },
+            body,
+        });
+        pos = body_end;
+        if head.kind == ChunkType::END {
+            if pos < bytes.len() {
+                warnings.push(Warning {
+                    code: "trailing-bytes",
+                    place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
+                    message: format!("{} bytes after the END chunk are ignored", bytes.len() - pos),
+                });
+            }
+            break;
+        }
+    }
+    Ok(Decoded { file: File { flavour: Flavour::Binary, chunks }, warnings })
+}
+
+/// The error for a header whose type is not four printable characters. The usual cause is that
+/// the body before it was not as long as its size said (a text-mode transfer that turned CR LF
+/// into LF, or the reverse): look for a real header a few bytes off and say so.
+fn garbage_header(bytes: &[u8], pos: usize, prev: Option<(ChunkType, u32, u64)>) -> Error {
+    let shown = ChunkType([bytes[pos], bytes[pos + 1], bytes[pos + 2], bytes[pos + 3]]).display();
+    let real = |p: usize| {
+        plausible_header(bytes, p)
+            && p + CHUNK_HEADER_LEN <= bytes.len()
+            && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]))
+    };
+    let mut hint = String::new();
+    for k in 1..=8usize {
+        let earlier = pos.checked_sub(k).filter(|&p| prev.is_some_and(|(_, _, off)| p as u64 > off + 20));
+        if let Some(p) = earlier.filter(|&p| real(p)) {
+            hint = format!(
+                "; a {} chunk header starts {k} byte{} earlier, at byte {p}, so the chunk before it is {k} byte{} shorter than its size field says: the file looks damaged by a text-mode transfer that turned CR LF into LF",
+                String::from_utf8_lossy(&bytes[p..p + 4]),
+                if k == 1 { "" } else { "s" },
+                if k == 1 { "" } else { "s" },
+            );
+            break;
+        }
+        if real(pos + k) {
+            hint = format!(
+                "; a {} chunk header starts {k} byte{} later, at byte {}, so the chunk before it is longer than its size field says: the file looks damaged by a text-mode transfer that turned LF into CR LF",
+                String::from_utf8_lossy(&bytes[pos + k..pos + k + 4]),
+                if k == 1 { "" } else { "s" },
+                pos + k
+            );
+            break;
+        }
+    }
+    let (chunk, what) = match prev {
+        Some((kind, id, off)) => (
+            Some((kind, id)),
+            format!("the body of this chunk (header at byte {off}) runs into a damaged chunk header at byte {pos}, of type \"{shown}\""),
+        ),
+        None => (None, format!("the first chunk header, at byte {pos}, has the garbage type \"{shown}\"")),
+    };
+    Error::new(ErrorKind::BadChunkHeader, Place { chunk, offset: pos as u64, ..Place::default() }, format!("{what}{hint}"))
+}
+
+/// Decodes one body. `end` is the body's end, or `None` for size -1: then the layout itself
+/// must say where the body ends.
+fn decode(
+    file: &[u8],
+    head: &ChunkHeader,
+    start: usize,
+    end: Option<usize>,
+    warnings: &mut Vec<Warning>,
+) -> Result<(Body, usize), Error> {
+    let place = |offset: usize| Place { chunk: Some((head.kind, head.id)), offset: offset as u64, ..Place::default() };
+    let version = format!("V{}.{:02}", head.major, head.minor);
+    if !known_version(head.kind, head.major, head.minor) {
+        let Some(end) = end else {
+            return Err(Error::new(
+                ErrorKind::BadChunkHeader,
+                place(start - CHUNK_HEADER_LEN),
+                format!("its size is -1 (unknown) and {} {version} has no layout we know, so its end cannot be found", head.kind),
+            ));
+        };
+        let (code, message) = if known_type(head.kind) {
+            ("unknown-version", format!("{} {version} is a version we do not know; it is kept as it is", head.kind))
+        } else {
+            ("unknown-chunk", format!("chunk type {:?} is not one we know; it is kept as it is", head.kind.display()))
+        };
+        warnings.push(Warning { code, place: place(start - CHUNK_HEADER_LEN), message });
+        return Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end));
+    }
+    let sized = end.is_some();
+    let mut cur = Cursor::new(file, start, end.unwrap_or(file.len()), (head.kind, head.id));
+    let result = typed(&mut cur, head, sized);
+    match (result, end) {
+        (Ok(body), Some(end)) if cur.at_end() => Ok((body, end)),
+        (Ok(body), None) => Ok((body, cur.pos())),
+        (Ok(_), Some(end)) => {
+            let left = end - cur.pos();
+            warnings.push(Warning {
+                code: "undecoded-chunk",
+                place: place(cur.pos()),
+                message: format!("{} {version}: {left} bytes are left after its layout; the chunk is kept as it is", head.kind),
+            });
+            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end))
+        }
+        (Err(e), Some(end)) if e.kind != ErrorKind::CountTooLarge => {
+            warnings.push(Warning {
+                code: "undecoded-chunk",
+                place: e.place,
+                message: format!("{} {version} does not match its layout ({}); the chunk is kept as it is", head.kind, e.message),
+            });
+            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end))
+        }
+        (Err(mut e), None) => {
+            e.message = format!("{} (its size is -1, so its end must come from its layout)", e.message);
+            Err(e)
+        }
+        (Err(e), _) => Err(e),
+    }
+}
+
+fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Error> {
+    let minor = head.minor;
+    Ok(match &head.kind.0 {
+        b"END " => Body::End,
+        b"Grou" => Body::Group(node::read_group(cur)?),
+        b"PolH" => Body::PolH(polh::read(cur, minor)?),
+        b"Mat1" => Body::Material(material::read(cur, false, minor, sized)?),
+        b"PrTx" => Body::Material(material::read(cur, true, minor, sized)?),
+        b"Unit" => Body::Unit(small::read_unit(cur)?),
+        b"OLay" => Body::Layer(small::read_layer(cur)?),
+        b"ObRQ" => Body::RadiosityQuality(small::read_radiosity(cur)?),
+        b"Axes" => Body::Axes(cur.axes()?),
+        b"ShBx" => Body::ShaderBox(shbx::read(cur, minor, sized)?),
+        b"BitM" => Body::Thumbnail(small::read_thumbnail(cur)?),
+        b"Chan" => Body::Channel(chan::read(cur)?),
+        b"PhAn" => Body::Physics(small::read_physics(cur)?),
+        b"RSOb" => Body::Stream(small::read_stream(cur)?),
+        b"Lght" => Body::Light(node::read_light(cur, minor)?),
+        b"Came" | b"Bone" if !sized => {
+            return Err(Error::new(
+                ErrorKind::BadChunkHeader,
+                cur.place(),
+                format!("{} is only partly understood, so with size -1 its end cannot be found", head.kind),
+            ))
+        }
+        b"Came" => {
+            let (node, rest) = node::read_rest(cur)?;
+            Body::Camera(Camera { node, rest, rest_flavour: Flavour::Binary })
+        }
+        b"Bone" => {
+            let (node, rest) = node::read_rest(cur)?;
+            Body::Bone(Bone { node, rest, rest_flavour: Flavour::Binary })
+        }
+        _ => return Err(cur.bad("no layout")),
+    })
+}

@@ -1,0 +1,141 @@
+//! Writes a model as binary, mirroring [`super::read`]: same layouts, same field order, so that
+//! every file read and written back is byte-identical.
+
+use super::out::Out;
+use super::{chan, header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::model::*;
+use crate::{Error, ErrorKind, Place, Warning, Written};
+
+pub fn write(file: &File) -> Result<Written, Error> {
+    let mut buf = Vec::with_capacity(estimate(file));
+    buf.extend_from_slice(&header::bytes(Flavour::Binary));
+    let mut warnings = Vec::new();
+    for chunk in &file.chunks {
+        let h = &chunk.header;
+        let place = |offset: usize| Place { chunk: Some((h.kind, h.id)), offset: offset as u64, ..Place::default() };
+        let ascii_only = match &chunk.body {
+            Body::Raw(r) => r.flavour == Flavour::Ascii,
+            Body::Camera(Camera { rest_flavour, .. }) | Body::Bone(Bone { rest_flavour, .. }) => *rest_flavour == Flavour::Ascii,
+            _ => false,
+        };
+        if ascii_only {
+            warnings.push(Warning {
+                code: "dropped-chunk",
+                place: place(buf.len()),
+                message: format!(
+                    "{} V{}.{:02} id {} holds ASCII text we do not interpret, which cannot be written as binary; it was left out",
+                    h.kind, h.major, h.minor, h.id
+                ),
+            });
+            continue;
+        }
+        check_body_matches(h, &chunk.body).map_err(|m| Error::new(ErrorKind::CannotWrite, place(buf.len()), m))?;
+        let start = buf.len();
+        buf.extend_from_slice(&h.kind.0);
+        buf.extend_from_slice(&h.major.to_le_bytes());
+        buf.extend_from_slice(&h.minor.to_le_bytes());
+        buf.extend_from_slice(&h.id.to_le_bytes());
+        buf.extend_from_slice(&h.parent.to_le_bytes());
+        buf.extend_from_slice(&[0; 4]);
+        let mut out = Out { buf: &mut buf, chunk: (h.kind, h.id) };
+        body(&mut out, h, &chunk.body)?;
+        let len = buf.len() - start - CHUNK_HEADER_LEN;
+        let size = u32::try_from(len)
+            .ok()
+            .filter(|&s| s != UNKNOWN_SIZE)
+            .ok_or_else(|| Error::new(ErrorKind::CannotWrite, place(start), format!("its body is {len} bytes; a chunk holds less than 4 GiB")))?;
+        let size = if chunk.span.declared_size == -1 && unsized_ok(&chunk.body) { UNKNOWN_SIZE } else { size };
+        buf[start + 16..start + 20].copy_from_slice(&size.to_le_bytes());
+    }
+    Ok(Written { bytes: buf, warnings })
+}
+
+/// A chunk read with size -1 is written with size -1 when reading it back finds the same end.
+fn unsized_ok(body: &Body) -> bool {
+    match body {
+        Body::Raw(_) | Body::Camera(_) | Body::Bone(_) => false,
+        Body::ShaderBox(s) => shbx::unsized_ok(s),
+        _ => true,
+    }
+}
+
+fn estimate(file: &File) -> usize {
+    file.chunks
+        .iter()
+        .map(|c| {
+            CHUNK_HEADER_LEN
+                + match &c.body {
+                    Body::PolH(m) => 200 + m.vertices.len() * 12 + m.uvs.len() * 8 + m.faces.len() * 5 + m.corners.len() * 8,
+                    Body::Raw(r) => r.data.len(),
+                    Body::Thumbnail(t) => 64 + t.zipped.len(),
+                    Body::Stream(s) => 12 + s.data.len(),
+                    Body::Channel(c) => 64 + c.keys.len() * 32,
+                    _ => 128,
+                }
+        })
+        .sum::<usize>()
+        + header::LEN
+}
+
+fn check_body_matches(h: &ChunkHeader, body: &Body) -> Result<(), String> {
+    let expected: &[u8; 4] = match body {
+        Body::Raw(_) => return Ok(()),
+        Body::End => b"END ",
+        Body::Group(_) => b"Grou",
+        Body::PolH(_) => b"PolH",
+        Body::Material(m) if m.is_procedural_chunk => b"PrTx",
+        Body::Material(_) => b"Mat1",
+        Body::Unit(_) => b"Unit",
+        Body::Layer(_) => b"OLay",
+        Body::RadiosityQuality(_) => b"ObRQ",
+        Body::Axes(_) => b"Axes",
+        Body::ShaderBox(_) => b"ShBx",
+        Body::Thumbnail(_) => b"BitM",
+        Body::Channel(_) => b"Chan",
+        Body::Physics(_) => b"PhAn",
+        Body::Stream(_) => b"RSOb",
+        Body::Light(_) => b"Lght",
+        Body::Camera(_) => b"Came",
+        Body::Bone(_) => b"Bone",
+    };
+    if &h.kind.0 != expected {
+        return Err(format!("a {} body cannot be written under the chunk type {}", ChunkType(*expected), h.kind));
+    }
+    if !known_version(h.kind, h.major, h.minor) {
+        return Err(format!(
+            "{} V{}.{:02} has no layout this writer knows; keep such a chunk as a raw body",
+            h.kind, h.major, h.minor
+        ));
+    }
+    Ok(())
+}
+
+fn body(out: &mut Out, h: &ChunkHeader, body: &Body) -> Result<(), Error> {
+    let minor = h.minor;
+    match body {
+        Body::End => {}
+        Body::Group(g) => node::write_prefix(out, &g.node)?,
+        Body::PolH(m) => polh::write(out, m, minor)?,
+        Body::Material(m) => material::write(out, m, minor)?,
+        Body::Unit(u) => small::write_unit(out, u),
+        Body::Layer(l) => small::write_layer(out, l),
+        Body::RadiosityQuality(r) => small::write_radiosity(out, r),
+        Body::Axes(a) => out.axes(a),
+        Body::ShaderBox(s) => shbx::write(out, s, minor)?,
+        Body::Thumbnail(t) => small::write_thumbnail(out, t)?,
+        Body::Channel(c) => chan::write(out, c)?,
+        Body::Physics(p) => small::write_physics(out, p)?,
+        Body::Stream(s) => small::write_stream(out, s),
+        Body::Light(l) => node::write_light(out, l, minor)?,
+        Body::Camera(c) => {
+            node::write_prefix(out, &c.node)?;
+            out.bytes(&c.rest);
+        }
+        Body::Bone(b) => {
+            node::write_prefix(out, &b.node)?;
+            out.bytes(&b.rest);
+        }
+        Body::Raw(r) => out.bytes(&r.data),
+    }
+    Ok(())
+}

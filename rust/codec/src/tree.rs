@@ -1,0 +1,51 @@
+//! Parent links. Ids are not unique (`OLay` reuses its object's id; `BitM`, `RSOb` and `END`
+//! use 0), so a parent id names the nearest EARLIER chunk with that id that can own children.
+
+use std::collections::HashMap;
+
+use crate::model::{ChunkType, File};
+use crate::{Place, Warning};
+
+/// Chunk types that never own other chunks: they describe the chunk they follow or the file.
+/// Anything else (including types we do not know, as `.scn` files have) may be a parent.
+pub fn can_own_children(kind: ChunkType) -> bool {
+    !matches!(
+        &kind.0,
+        b"END " | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM" | b"Chan" | b"PhAn" | b"RSOb"
+    )
+}
+
+/// For each chunk, the index of its parent chunk (`None` for parent 0 = the root, and for a
+/// parent id that matches no earlier owner, which also gives an `orphan-parent` warning).
+pub fn parents(file: &File) -> (Vec<Option<usize>>, Vec<Warning>) {
+    let mut owners: HashMap<u32, usize> = HashMap::new();
+    let mut out = Vec::with_capacity(file.chunks.len());
+    let mut warnings = Vec::new();
+    for (i, chunk) in file.chunks.iter().enumerate() {
+        let h = &chunk.header;
+        let parent = match h.parent {
+            0 => None,
+            p => match owners.get(&p) {
+                Some(&owner) => Some(owner),
+                None => {
+                    warnings.push(Warning {
+                        code: "orphan-parent",
+                        place: Place {
+                            chunk: Some((h.kind, h.id)),
+                            offset: chunk.span.offset,
+                            line: chunk.span.line,
+                            column: if chunk.span.line > 0 { 1 } else { 0 },
+                        },
+                        message: format!("its parent id {p} matches no earlier chunk that can own it; it is shown at the top level"),
+                    });
+                    None
+                }
+            },
+        };
+        out.push(parent);
+        if h.id != 0 && can_own_children(h.kind) {
+            owners.insert(h.id, i);
+        }
+    }
+    (out, warnings)
+}
