@@ -4,11 +4,10 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use cobweb_codec::{Body, ChannelKind, ChunkType, File, PolyMesh};
+use cobweb_codec::{tree, Body, ChannelKind, ChunkType, File, PolyMesh};
 
 use crate::files::{display_name, read_input};
 use crate::report::{chunk_place, guarded, Failure, Reporter};
-use crate::tree;
 
 /// At most this many index problems are listed per chunk; the rest are counted.
 const LISTED_PER_CHUNK: usize = 10;
@@ -103,9 +102,10 @@ fn used_materials(mesh: &PolyMesh) -> BTreeMap<u16, (usize, usize)> {
 /// Every problem in the file, in file order of the chunks they concern.
 pub fn check(file: &File) -> Vec<Problem> {
     let mut problems = Vec::new();
-    let parents = tree::parents(file);
-    for index in tree::orphans(file, &parents) {
-        let parent = file.chunks[index].header.parent;
+    let (parents, _) = tree::parents(file);
+    let orphans = file.chunks.iter().zip(&parents).enumerate().filter(|(_, (c, p))| c.header.parent != 0 && p.is_none());
+    for (index, (chunk, _)) in orphans {
+        let parent = chunk.header.parent;
         ChunkProblems::new(file, index, &mut problems)
             .push(format!("its parent id {parent} names no earlier chunk that can own it"));
     }
