@@ -1,0 +1,316 @@
+//! A byte-level cursor over one chunk body: whitespace-separated tokens the way trueSpace's
+//! scanf-style reader sees them, with errors that carry the line and column.
+//!
+//! Line and column are worked out only when an error is made (counting newlines back to the chunk
+//! start), so the hot path (vertex lists) pays nothing for them.
+
+use crate::error::{Error, ErrorKind, Place};
+use crate::model::ChunkType;
+
+pub struct Cursor<'a> {
+    /// The whole file, so that offsets and lines are file-wide.
+    file: &'a [u8],
+    pub pos: usize,
+    /// End of this chunk's body.
+    pub end: usize,
+    /// Offset and 1-based line of `line_start_pos`, a position known to start a line.
+    anchor_pos: usize,
+    anchor_line: u32,
+    pub chunk: Option<(ChunkType, u32)>,
+}
+
+impl<'a> Cursor<'a> {
+    pub fn new(file: &'a [u8], start: usize, end: usize, line: u32, chunk: Option<(ChunkType, u32)>) -> Cursor<'a> {
+        Cursor { file, pos: start, end, anchor_pos: start, anchor_line: line, chunk }
+    }
+
+    /// The place of byte `pos`, for messages.
+    pub fn place_at(&self, pos: usize) -> Place {
+        place_in(self.file, self.anchor_pos, self.anchor_line, pos, self.chunk)
+    }
+
+    pub fn err(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
+        Error::new(kind, self.place_at(self.pos), message)
+    }
+
+    /// An error describing what was expected and what is actually at the cursor.
+    pub fn expected(&self, what: &str) -> Error {
+        let found = self.peek_token();
+        let message = if found.is_empty() {
+            format!("expected {what}, but the chunk ends here")
+        } else {
+            format!("expected {what}, found `{}`", show(found))
+        };
+        let kind = if found.is_empty() { ErrorKind::Truncated } else { ErrorKind::BadBody };
+        self.err(kind, message)
+    }
+
+    pub fn bytes(&self) -> &'a [u8] {
+        &self.file[self.pos.min(self.end)..self.end]
+    }
+
+    pub fn remaining(&self) -> usize {
+        self.end.saturating_sub(self.pos)
+    }
+
+    /// Skips spaces, tabs, CR and LF.
+    #[inline]
+    pub fn skip_ws(&mut self) {
+        let b = self.file;
+        while self.pos < self.end && matches!(b[self.pos], b' ' | b'\t' | b'\r' | b'\n') {
+            self.pos += 1;
+        }
+    }
+
+    /// Skips spaces and tabs only (stays on the line).
+    #[inline]
+    pub fn skip_blanks(&mut self) {
+        let b = self.file;
+        while self.pos < self.end && matches!(b[self.pos], b' ' | b'\t') {
+            self.pos += 1;
+        }
+    }
+
+    pub fn at_end(&mut self) -> bool {
+        self.skip_ws();
+        self.pos >= self.end
+    }
+
+    fn peek_token(&self) -> &'a [u8] {
+        let mut p = self.pos;
+        let b = self.file;
+        while p < self.end && matches!(b[p], b' ' | b'\t' | b'\r' | b'\n') {
+            p += 1;
+        }
+        let s = p;
+        while p < self.end && !matches!(b[p], b' ' | b'\t' | b'\r' | b'\n') && p - s < 40 {
+            p += 1;
+        }
+        &b[s..p]
+    }
+
+    /// True (and consumed) when the next text is `word` (after whitespace).
+    pub fn eat(&mut self, word: &[u8]) -> bool {
+        let save = self.pos;
+        self.skip_ws();
+        if self.bytes().starts_with(word) {
+            self.pos += word.len();
+            true
+        } else {
+            self.pos = save;
+            false
+        }
+    }
+
+    /// True when the next text is `word`, without consuming it.
+    pub fn looking_at(&mut self, word: &[u8]) -> bool {
+        let save = self.pos;
+        self.skip_ws();
+        let r = self.bytes().starts_with(word);
+        self.pos = save;
+        r
+    }
+
+    pub fn expect(&mut self, word: &[u8]) -> Result<(), Error> {
+        if self.eat(word) {
+            Ok(())
+        } else {
+            self.skip_ws();
+            Err(self.expected(&format!("`{}`", show(word))))
+        }
+    }
+
+    /// A float; integers, `e-006` exponents, `inf`, `nan` and our `nan:7fc00001` form accepted.
+    #[inline]
+    pub fn f32(&mut self) -> Result<f32, Error> {
+        self.skip_ws();
+        let s = self.bytes();
+        match fast_float2::parse_partial::<f32, _>(s) {
+            Ok((v, n)) if n > 0 => {
+                if v.is_nan() {
+                    return self.nan_tail(n);
+                }
+                self.pos += n;
+                Ok(v)
+            }
+            _ => Err(self.expected("a number")),
+        }
+    }
+
+    /// After fast-float read a NaN: our lossless form appends `:XXXXXXXX`, the bit pattern.
+    fn nan_tail(&mut self, n: usize) -> Result<f32, Error> {
+        let rest = &self.bytes()[n..];
+        if rest.first() == Some(&b':') && rest.len() >= 9 {
+            if let Some(bits) = std::str::from_utf8(&rest[1..9]).ok().and_then(|h| u32::from_str_radix(h, 16).ok()) {
+                self.pos += n + 9;
+                return Ok(f32::from_bits(bits));
+            }
+        }
+        self.pos += n;
+        Ok(f32::NAN)
+    }
+
+    /// An integer. A float that happens to be integral (`3.0`) is accepted too.
+    #[inline]
+    pub fn int(&mut self) -> Result<i64, Error> {
+        self.skip_ws();
+        let s = self.bytes();
+        let mut i = 0;
+        let neg = match s.first() {
+            Some(b'-') => {
+                i = 1;
+                true
+            }
+            Some(b'+') => {
+                i = 1;
+                false
+            }
+            _ => false,
+        };
+        let start = i;
+        let mut v: i64 = 0;
+        while i < s.len() && s[i].is_ascii_digit() {
+            if i - start >= 18 {
+                return Err(self.err(ErrorKind::BadBody, "this integer is too long"));
+            }
+            v = v * 10 + i64::from(s[i] - b'0');
+            i += 1;
+        }
+        if i == start {
+            return Err(self.expected("an integer"));
+        }
+        if i < s.len() && matches!(s[i], b'.' | b'e' | b'E') {
+            let save = self.pos;
+            let f = self.f32()?;
+            if f.fract() == 0.0 && f.abs() < 1e15 {
+                return Ok(f as i64);
+            }
+            self.pos = save;
+            return Err(self.expected("an integer"));
+        }
+        self.pos += i;
+        Ok(if neg { -v } else { v })
+    }
+
+    pub fn int_in<T: TryFrom<i64>>(&mut self, what: &str) -> Result<T, Error> {
+        let save = self.pos;
+        let v = self.int()?;
+        T::try_from(v).map_err(|_| {
+            self.pos = save;
+            self.skip_ws();
+            self.err(ErrorKind::BadBody, format!("{what} {v} is out of range"))
+        })
+    }
+
+    pub fn i16(&mut self, what: &str) -> Result<i16, Error> {
+        self.int_in(what)
+    }
+    pub fn u16(&mut self, what: &str) -> Result<u16, Error> {
+        self.int_in(what)
+    }
+    pub fn i32(&mut self, what: &str) -> Result<i32, Error> {
+        self.int_in(what)
+    }
+    pub fn u32(&mut self, what: &str) -> Result<u32, Error> {
+        self.int_in(what)
+    }
+    pub fn u8(&mut self, what: &str) -> Result<u8, Error> {
+        self.int_in(what)
+    }
+
+    pub fn vec3(&mut self) -> Result<[f32; 3], Error> {
+        Ok([self.f32()?, self.f32()?, self.f32()?])
+    }
+
+    /// `a,b,c`: numbers separated by commas (spaces around them allowed).
+    pub fn f32_list<const N: usize>(&mut self) -> Result<[f32; N], Error> {
+        let mut out = [0.0; N];
+        for (i, v) in out.iter_mut().enumerate() {
+            if i > 0 {
+                self.expect(b",")?;
+            }
+            *v = self.f32()?;
+        }
+        Ok(out)
+    }
+
+    /// The rest of the current line after blanks, without its line ending; moves past it.
+    pub fn rest_of_line(&mut self) -> &'a [u8] {
+        self.skip_blanks();
+        let s = self.bytes();
+        let n = s.iter().position(|&c| c == b'\n').unwrap_or(s.len());
+        self.pos += (n + 1).min(s.len());
+        let line = &s[..n];
+        line.strip_suffix(b"\r").unwrap_or(line)
+    }
+
+    /// Exactly `n` bytes (may span lines), for length-prefixed paths.
+    pub fn take(&mut self, n: usize) -> Result<&'a [u8], Error> {
+        if n > self.remaining() {
+            return Err(self.err(ErrorKind::CountTooLarge, format!("a length of {n} bytes runs past the end of the chunk")));
+        }
+        let s = &self.file[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+
+    /// Checks that `count` items of at least `min_bytes` each can still fit in the chunk, before
+    /// anything is allocated for them.
+    pub fn check_count(&self, count: u64, min_bytes: u64, what: &str, at: usize) -> Result<usize, Error> {
+        let room = self.remaining() as u64;
+        if count.saturating_mul(min_bytes) > room {
+            return Err(Error::new(
+                ErrorKind::CountTooLarge,
+                self.place_at(at),
+                format!("{what} count {count} cannot be right: the rest of the chunk ({room} bytes) holds at most {}", room / min_bytes.max(1)),
+            ));
+        }
+        usize::try_from(count).map_err(|_| self.err(ErrorKind::CountTooLarge, format!("{what} count {count} is too large")))
+    }
+
+    /// Hex bytes `28 00 5e ...` up to the end of the line.
+    pub fn hex_line(&mut self) -> Result<Vec<u8>, Error> {
+        self.skip_blanks();
+        let content_start = self.pos;
+        let line = self.rest_of_line();
+        let mut out = Vec::with_capacity(line.len() / 3 + 1);
+        let mut i = 0;
+        while i < line.len() {
+            let c = line[i];
+            if c == b' ' || c == b'\t' {
+                i += 1;
+                continue;
+            }
+            match (hex_val(c), line.get(i + 1).copied().and_then(hex_val)) {
+                (Some(h), Some(l)) => out.push(h << 4 | l),
+                _ => return Err(Error::new(ErrorKind::BadBody, self.place_at(content_start + i), "expected two hex digits")),
+            }
+            i += 2;
+        }
+        Ok(out)
+    }
+}
+
+fn hex_val(c: u8) -> Option<u8> {
+    match c {
+        b'0'..=b'9' => Some(c - b'0'),
+        b'a'..=b'f' => Some(c - b'a' + 10),
+        b'A'..=b'F' => Some(c - b'A' + 10),
+        _ => None,
+    }
+}
+
+/// The place of `pos`, counting lines from a known line start.
+pub fn place_in(file: &[u8], anchor_pos: usize, anchor_line: u32, pos: usize, chunk: Option<(ChunkType, u32)>) -> Place {
+    let pos = pos.min(file.len());
+    let (from, base) = if pos >= anchor_pos { (anchor_pos, anchor_line) } else { (0, 1) };
+    let seg = &file[from..pos];
+    let newlines = seg.iter().filter(|&&c| c == b'\n').count() as u32;
+    let line_start = seg.iter().rposition(|&c| c == b'\n').map(|i| from + i + 1).unwrap_or(from);
+    Place { chunk, offset: pos as u64, line: base + newlines, column: (pos - line_start) as u32 + 1 }
+}
+
+/// Bytes shown in a message: printable ASCII as is, the rest escaped.
+pub fn show(b: &[u8]) -> String {
+    b.iter().flat_map(|c| std::ascii::escape_default(*c)).map(char::from).collect()
+}

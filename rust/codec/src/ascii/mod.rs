@@ -1,0 +1,287 @@
+//! The ASCII flavour: reader and writer.
+//!
+//! Chunk boundaries are found by content (a line that parses as a chunk header), since sizes in
+//! hand-edited files are stale. Each body is decoded by its type's module; a body that does not
+//! decode, or a type or version we do not know, is kept verbatim as [`Raw`] text with a warning.
+
+mod blob;
+mod chan;
+mod cursor;
+mod material;
+mod node;
+mod out;
+mod polh;
+mod scan;
+mod scene;
+mod shbx;
+mod small;
+mod text;
+
+use crate::error::{Error, ErrorKind, Place, Warning};
+use crate::model::*;
+use crate::{Decoded, Written};
+use cursor::{place_in, Cursor};
+use out::Out;
+use std::collections::HashSet;
+
+pub use shbx::default_long_name;
+
+const FILE_HEADER: &[u8; 32] = b"Caligari V00.01ALH             \n";
+
+pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
+    let mut pos = scan::file_header(bytes)?;
+    let mut warnings = Vec::new();
+    let mut chunks = Vec::new();
+    let mut seen_ids = HashSet::new();
+    let mut line: u32 = 2;
+    let crlf = bytes.windows(2).take(4096).any(|w| w == b"\r\n");
+    if crlf {
+        warnings.push(warn("crlf", Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
+    }
+    loop {
+        // Blank lines between chunks carry nothing.
+        while pos < bytes.len() && matches!(bytes[pos], b'\n' | b'\r' | b' ' | b'\t') {
+            if bytes[pos] == b'\n' {
+                line += 1;
+            }
+            pos += 1;
+        }
+        if pos >= bytes.len() {
+            let place = Place { chunk: chunks.last().map(|c: &Chunk| (c.header.kind, c.header.id)), offset: pos as u64, line, column: 1 };
+            warnings.push(warn("no-end", place, "the file ends without an `END ` chunk; it may be truncated"));
+            break;
+        }
+        let Some(h) = scan::header_line(bytes, pos) else {
+            let place = place_in(bytes, pos, line, pos, chunks.last().map(|c: &Chunk| (c.header.kind, c.header.id)));
+            let end = bytes[pos..].iter().position(|&c| c == b'\n').map_or(bytes.len(), |i| pos + i).min(pos + 60);
+            return Err(Error::new(
+                ErrorKind::BadChunkHeader,
+                Place { chunk: None, ..place },
+                format!(
+                    "expected a chunk header such as `PolH V0.08 Id 1 Parent 0 Size 00000100`, found `{}`",
+                    cursor::show(&bytes[pos..end])
+                ),
+            ));
+        };
+        let who = Some((h.header.kind, h.header.id));
+        let header_place = Place { chunk: who, offset: h.start as u64, line, column: 1 };
+        if h.header.parent != 0 && !seen_ids.contains(&h.header.parent) {
+            warnings.push(warn(
+                "orphan-parent",
+                header_place,
+                format!("parent id {} matches no earlier chunk; the chunk is kept at the top level", h.header.parent),
+            ));
+        }
+        seen_ids.insert(h.header.id);
+
+        if h.header.kind == ChunkType::END {
+            let rest = &bytes[h.body_start.min(bytes.len())..];
+            if !rest.iter().all(u8::is_ascii_whitespace) {
+                warnings.push(warn("trailing-data", header_place, format!("{} bytes after the `END ` chunk are ignored", rest.len())));
+            }
+            let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (h.newline - h.start) as u64 };
+            chunks.push(Chunk { header: h.header, span, body: Body::End });
+            break;
+        }
+
+        let (end, trusted) = scan::body_end(bytes, &h);
+        if !trusted && !size_fits_without_cr(bytes, &h, end) {
+            warnings.push(warn(
+                "stale-size",
+                header_place,
+                format!("Size says {} but the body runs to the next chunk header ({} bytes); the file was probably edited by hand", h.declared_size, end - h.newline),
+            ));
+        }
+        let body_line = line + 1;
+        let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+        let body = match decode(&h.header, &mut c) {
+            Decoded1::Body(b) => b,
+            Decoded1::Unknown(code, why) => {
+                warnings.push(warn(code, header_place, why));
+                raw(bytes, h.body_start, end)
+            }
+            Decoded1::Failed(e) => {
+                warnings.push(Warning { code: "bad-body", place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
+                raw(bytes, h.body_start, end)
+            }
+        };
+        let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
+        chunks.push(Chunk { header: h.header, span, body });
+        line += count_newlines(&bytes[h.start..end]);
+        pos = end;
+    }
+    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks }, warnings })
+}
+
+/// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
+/// chunk (the file gets one `crlf` warning).
+fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool {
+    let crs = bytes[h.start..end].iter().filter(|&&c| c == b'\r').count() as i64;
+    crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
+}
+
+fn count_newlines(b: &[u8]) -> u32 {
+    b.iter().filter(|&&c| c == b'\n').count() as u32
+}
+
+fn raw(bytes: &[u8], start: usize, end: usize) -> Body {
+    Body::Raw(Raw { flavour: Flavour::Ascii, data: bytes[start.min(end)..end].to_vec() })
+}
+
+fn warn(code: &'static str, place: Place, message: impl Into<String>) -> Warning {
+    Warning { code, place, message: message.into() }
+}
+
+enum Decoded1 {
+    Body(Body),
+    Unknown(&'static str, String),
+    Failed(Error),
+}
+
+fn decode(h: &ChunkHeader, c: &mut Cursor) -> Decoded1 {
+    let v = (h.major, h.minor);
+    let known = |b: bool| b;
+    let result: Option<Result<Body, Error>> = match &h.kind.0 {
+        b"Grou" if known(v == (0, 1)) => Some(node::read_node(c).map(|node| Body::Group(Group { node }))),
+        b"PolH" if known(h.major == 0 && (2..=8).contains(&h.minor)) => Some(polh::read(c).map(Body::PolH)),
+        b"Mat1" if known(h.major == 0 && (5..=8).contains(&h.minor)) => Some(material::read(c, false).map(Body::Material)),
+        b"PrTx" if known(h.major == 0 && (1..=8).contains(&h.minor)) => Some(material::read(c, true).map(Body::Material)),
+        b"Unit" if v == (0, 1) => Some(small::read_unit(c).map(Body::Unit)),
+        b"OLay" if v == (0, 1) => Some(small::read_layer(c).map(Body::Layer)),
+        b"ObRQ" if v == (0, 1) => Some(small::read_radiosity(c).map(Body::RadiosityQuality)),
+        b"Axes" if v == (0, 1) => Some(small::read_axes_chunk(c).map(Body::Axes)),
+        b"ShBx" if h.major == 0 && (2..=4).contains(&h.minor) => Some(shbx::read(c).map(Body::ShaderBox)),
+        b"BitM" if v == (0, 1) => Some(blob::read_thumbnail(c).map(Body::Thumbnail)),
+        b"Chan" if h.major == 0 && (11..=12).contains(&h.minor) => Some(chan::read(c).map(Body::Channel)),
+        b"PhAn" if v == (0, 7) => Some(small::read_physics(c).map(Body::Physics)),
+        b"RSOb" if v == (0, 1) => Some(blob::read_stream(c).map(Body::Stream)),
+        b"Lght" if h.major == 0 => Some(scene::read_light(c).map(Body::Light)),
+        b"Came" if h.major == 0 => Some(scene::read_camera(c).map(Body::Camera)),
+        b"Bone" if h.major == 0 => Some(scene::read_bone(c).map(Body::Bone)),
+        _ => None,
+    };
+    let known_type = matches!(
+        &h.kind.0,
+        b"Grou" | b"PolH" | b"Mat1" | b"PrTx" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM" | b"Chan" | b"PhAn" | b"RSOb" | b"Lght" | b"Came" | b"Bone"
+    );
+    match result {
+        None if known_type => Decoded1::Unknown(
+            "unknown-version",
+            format!("{} V{}.{:02} is a version this reader does not know; the chunk is kept as text", h.kind.display().trim_end(), h.major, h.minor),
+        ),
+        None => Decoded1::Unknown("unknown-chunk", format!("chunk type `{}` is not known; the chunk is kept as text", h.kind.display())),
+        Some(Err(e)) => Decoded1::Failed(e),
+        Some(Ok(body)) => {
+            if c.at_end() {
+                Decoded1::Body(body)
+            } else {
+                Decoded1::Failed(c.expected("the end of the chunk"))
+            }
+        }
+    }
+}
+
+pub fn write(file: &File) -> Result<Written, Error> {
+    let mut bytes = FILE_HEADER.to_vec();
+    let mut warnings = Vec::new();
+    let n = file.chunks.len();
+    for (i, chunk) in file.chunks.iter().enumerate() {
+        let h = &chunk.header;
+        let place = Place { chunk: Some((h.kind, h.id)), ..Place::default() };
+        if let Body::End = chunk.body {
+            push_header(&mut bytes, h);
+            bytes.extend_from_slice(format!("{:>8}", 0).as_bytes());
+            if i + 1 < n {
+                bytes.push(b'\n');
+            }
+            continue;
+        }
+        let mut o = Out::default();
+        let res: Result<(), String> = match &chunk.body {
+            Body::End => Ok(()),
+            Body::Group(g) => {
+                node::write_node(&mut o, &g.node);
+                Ok(())
+            }
+            Body::PolH(m) => polh::write(&mut o, m),
+            Body::Material(m) => {
+                material::write(&mut o, m);
+                Ok(())
+            }
+            Body::Unit(u) => {
+                small::write_unit(&mut o, u);
+                Ok(())
+            }
+            Body::Layer(l) => {
+                small::write_layer(&mut o, l);
+                Ok(())
+            }
+            Body::RadiosityQuality(r) => {
+                small::write_radiosity(&mut o, r);
+                Ok(())
+            }
+            Body::Axes(a) => {
+                small::write_axes_chunk(&mut o, a);
+                Ok(())
+            }
+            Body::ShaderBox(s) => {
+                shbx::write(&mut o, s);
+                Ok(())
+            }
+            Body::Thumbnail(t) => {
+                blob::write_thumbnail(&mut o, t);
+                Ok(())
+            }
+            Body::Channel(ch) => chan::write(&mut o, ch),
+            Body::Physics(p) => {
+                small::write_physics(&mut o, p);
+                Ok(())
+            }
+            Body::Stream(s) => {
+                blob::write_stream(&mut o, s);
+                Ok(())
+            }
+            Body::Light(l) => {
+                scene::write_light(&mut o, l);
+                Ok(())
+            }
+            Body::Camera(cam) => {
+                scene::write_camera(&mut o, cam);
+                Ok(())
+            }
+            Body::Bone(b) => {
+                scene::write_bone(&mut o, b);
+                Ok(())
+            }
+            Body::Raw(r) if r.flavour == Flavour::Ascii => {
+                o.b(&r.data);
+                Ok(())
+            }
+            Body::Raw(_) => {
+                warnings.push(warn(
+                    "dropped-chunk",
+                    place,
+                    format!("chunk {} id {} came from a binary file and is not understood, so it cannot be written as ASCII; it was left out", h.kind.display().trim_end(), h.id),
+                ));
+                continue;
+            }
+        };
+        if let Err(why) = res {
+            return Err(Error::new(ErrorKind::CannotWrite, place, why));
+        }
+        // The next header must start a line.
+        if i + 1 < n && o.buf.last().is_some_and(|&c| c != b'\n') {
+            o.buf.push(b'\n');
+        }
+        push_header(&mut bytes, h);
+        bytes.extend_from_slice(format!("{:08}\n", o.buf.len() + 1).as_bytes());
+        bytes.extend_from_slice(&o.buf);
+    }
+    Ok(Written { bytes, warnings })
+}
+
+/// `PolH V0.08 Id 1 Parent 0 Size ` (the size is added by the caller).
+fn push_header(bytes: &mut Vec<u8>, h: &ChunkHeader) {
+    bytes.extend_from_slice(&h.kind.0);
+    bytes.extend_from_slice(format!(" V{}.{:02} Id {} Parent {} Size ", h.major, h.minor, h.id, h.parent).as_bytes());
+}

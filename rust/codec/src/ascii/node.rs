@@ -1,0 +1,96 @@
+//! The records shared by Grou, PolH, Lght, Came and Bone: `Name`, local axes and `Transform`.
+
+use super::cursor::Cursor;
+use super::out::Out;
+use super::text::{bytes_from_text, parse_quoted, push_quoted, text_from_bytes};
+use crate::error::Error;
+use crate::model::{LocalAxes, Name, NodePrefix};
+
+pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
+    c.expect(b"Name")?;
+    let name = parse_name(c.rest_of_line());
+    let axes = read_axes(c)?;
+    c.expect(b"Transform")?;
+    let mut transform = [[0.0; 4]; 4];
+    for row in transform.iter_mut() {
+        for v in row.iter_mut() {
+            *v = c.f32()?;
+        }
+    }
+    Ok(NodePrefix { name, axes, transform })
+}
+
+pub fn write_node(o: &mut Out, n: &NodePrefix) {
+    o.s("Name ");
+    write_name(&mut o.buf, &n.name);
+    o.nl();
+    write_axes(o, &n.axes);
+    o.s("Transform").nl();
+    for row in &n.transform {
+        o.fs(row, " ").nl();
+    }
+}
+
+pub fn read_axes(c: &mut Cursor) -> Result<LocalAxes, Error> {
+    c.expect(b"center")?;
+    let center = c.vec3()?;
+    c.expect(b"x axis")?;
+    let x = c.vec3()?;
+    c.expect(b"y axis")?;
+    let y = c.vec3()?;
+    c.expect(b"z axis")?;
+    let z = c.vec3()?;
+    Ok(LocalAxes { center, x, y, z })
+}
+
+pub fn write_axes(o: &mut Out, a: &LocalAxes) {
+    o.s("center ").fs(&a.center, " ").nl();
+    o.s("x axis ").fs(&a.x, " ").nl();
+    o.s("y axis ").fs(&a.y, " ").nl();
+    o.s("z axis ").fs(&a.z, " ").nl();
+}
+
+/// `Sphere,1` → ("Sphere", 1); `NoName` → (""); our quoted form `"a,1",0` when plain is ambiguous.
+pub fn parse_name(line: &[u8]) -> Name {
+    if let Some((text, rest)) = parse_quoted(line) {
+        let dupe = if rest.is_empty() { Some(0) } else { rest.strip_prefix(b",").and_then(parse_i16) };
+        if let Some(dupecount) = dupe {
+            return Name { text: text_from_bytes(&text), dupecount };
+        }
+    }
+    let (text, dupecount) = match line.iter().rposition(|&c| c == b',') {
+        Some(i) => match parse_i16(&line[i + 1..]) {
+            Some(d) => (&line[..i], d),
+            None => (line, 0),
+        },
+        None => (line, 0),
+    };
+    let text = if text == b"NoName" { String::new() } else { text_from_bytes(text) };
+    Name { text, dupecount }
+}
+
+fn parse_i16(s: &[u8]) -> Option<i16> {
+    let digits = s.strip_prefix(b"-").unwrap_or(s);
+    if digits.is_empty() || digits.len() > 5 || !digits.iter().all(u8::is_ascii_digit) {
+        return None;
+    }
+    std::str::from_utf8(s).ok()?.parse().ok()
+}
+
+pub fn write_name(buf: &mut Vec<u8>, name: &Name) {
+    let text = bytes_from_text(&name.text);
+    let mut plain = if text.is_empty() { b"NoName".to_vec() } else { text.clone() };
+    if name.dupecount != 0 {
+        plain.extend_from_slice(format!(",{}", name.dupecount).as_bytes());
+    }
+    if !plain.contains(&b'\n') && parse_name(strip_cr(&plain)) == *name && plain.last() != Some(&b'\r') && !plain.starts_with(b" ") && !plain.starts_with(b"\t") {
+        buf.extend_from_slice(&plain);
+    } else {
+        push_quoted(buf, &text);
+        buf.extend_from_slice(format!(",{}", name.dupecount).as_bytes());
+    }
+}
+
+fn strip_cr(s: &[u8]) -> &[u8] {
+    s.strip_suffix(b"\r").unwrap_or(s)
+}

@@ -1,0 +1,131 @@
+//! `PolH` V0.02–V0.08: node prefix, `World Vertices`, `Texture Vertices`, `Faces` (faces and
+//! `Hole` entries with their `<v,uv>` corners), then `DrawFlags` (V0.05+) and
+//! `Radiosity Quality:` (V0.06/V0.07).
+
+use super::cursor::Cursor;
+use super::node::{read_node, write_node};
+use super::out::{push_f32, push_int, Out};
+use crate::error::Error;
+use crate::model::{Corner, FaceEntry, PolyMesh};
+
+pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
+    let node = read_node(c)?;
+
+    c.expect(b"World Vertices")?;
+    let at = c.pos;
+    let n = c.int()?;
+    // Shortest vertex line: `0 0 0\n`.
+    let n = c.check_count(n.max(0) as u64, 6, "vertex", at)?;
+    let mut vertices = Vec::with_capacity(n);
+    for _ in 0..n {
+        vertices.push([c.f32()?, c.f32()?, c.f32()?]);
+    }
+
+    c.expect(b"Texture Vertices")?;
+    let at = c.pos;
+    let n = c.int()?;
+    let n = c.check_count(n.max(0) as u64, 4, "texture vertex", at)?;
+    let mut uvs = Vec::with_capacity(n);
+    for _ in 0..n {
+        uvs.push([c.f32()?, c.f32()?]);
+    }
+
+    c.expect(b"Faces")?;
+    let at = c.pos;
+    let n = c.int()?;
+    // Shortest face entry: `Hole verts 0\n`.
+    let n = c.check_count(n.max(0) as u64, 13, "face", at)?;
+    let mut faces = Vec::with_capacity(n);
+    let mut corners = Vec::with_capacity(n * 3);
+    for _ in 0..n {
+        let (flags, material) = if c.eat(b"Hole") {
+            (None, 0)
+        } else {
+            c.expect(b"Face")?;
+            (Some(0), 0)
+        };
+        c.expect(b"verts")?;
+        let at = c.pos;
+        let count: u16 = c.u16("the vertex count of a face")?;
+        let (flags, material) = match flags {
+            None => {
+                let f = if c.eat(b"flags") { c.u8("face flags")? | FaceEntry::HOLE } else { FaceEntry::HOLE };
+                (f, material)
+            }
+            Some(_) => {
+                c.expect(b"flags")?;
+                let f = c.u8("face flags")?;
+                c.expect(b"mat")?;
+                (f, c.u16("a material index")?)
+            }
+        };
+        c.check_count(u64::from(count), 5, "face corner", at)?;
+        let first_corner = corners.len() as u32;
+        for _ in 0..count {
+            c.expect(b"<")?;
+            let vertex = c.i32("a vertex index")?;
+            c.expect(b",")?;
+            let uv = c.i32("a texture vertex index")?;
+            c.expect(b">")?;
+            corners.push(Corner { vertex, uv });
+        }
+        faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+    }
+
+    let draw_flags = if c.eat(b"DrawFlags") { Some(c.u32("DrawFlags")?) } else { None };
+    let radiosity_quality = if c.eat(b"Radiosity Quality:") { Some(c.i16("the radiosity quality")?) } else { None };
+    Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
+}
+
+pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
+    write_node(o, &m.node);
+    o.s("World Vertices ").i(m.vertices.len() as i64).nl();
+    o.buf.reserve(m.vertices.len() * 30 + m.uvs.len() * 20 + m.corners.len() * 12 + m.faces.len() * 30);
+    for v in &m.vertices {
+        push_f32(&mut o.buf, v[0], false);
+        o.buf.push(b' ');
+        push_f32(&mut o.buf, v[1], false);
+        o.buf.push(b' ');
+        push_f32(&mut o.buf, v[2], false);
+        o.buf.push(b'\n');
+    }
+    o.s("Texture Vertices ").i(m.uvs.len() as i64).nl();
+    for v in &m.uvs {
+        push_f32(&mut o.buf, v[0], false);
+        o.buf.push(b' ');
+        push_f32(&mut o.buf, v[1], false);
+        o.buf.push(b'\n');
+    }
+    o.s("Faces ").i(m.faces.len() as i64).nl();
+    for f in &m.faces {
+        if f.is_hole() && f.material == 0 {
+            o.s("Hole verts ").i(i64::from(f.corner_count));
+            if f.flags != FaceEntry::HOLE {
+                o.s(" flags ").i(i64::from(f.flags));
+            }
+        } else {
+            o.s("Face verts ").i(i64::from(f.corner_count)).s(" flags ").i(i64::from(f.flags)).s(" mat ").i(i64::from(f.material));
+        }
+        o.nl();
+        let start = f.first_corner as usize;
+        let end = start + usize::from(f.corner_count);
+        let Some(face_corners) = m.corners.get(start..end) else {
+            return Err(format!("a face refers to corners {start}..{end}, but the mesh has only {}", m.corners.len()));
+        };
+        for k in face_corners {
+            o.buf.push(b'<');
+            push_int(&mut o.buf, i64::from(k.vertex));
+            o.buf.push(b',');
+            push_int(&mut o.buf, i64::from(k.uv));
+            o.buf.extend_from_slice(b"> ");
+        }
+        o.nl();
+    }
+    if let Some(d) = m.draw_flags {
+        o.s("DrawFlags ").i(i64::from(d)).nl();
+    }
+    if let Some(r) = m.radiosity_quality {
+        o.s("Radiosity Quality: ").i(i64::from(r)).nl();
+    }
+    Ok(())
+}

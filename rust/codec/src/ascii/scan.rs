@@ -1,0 +1,138 @@
+//! The ASCII container: the file header line and chunk header lines
+//! (`PolH V0.08 Id 497163284 Parent 497130340 Size 00013948`), with chunk boundaries found by
+//! content. The Size field is only a hint: hand-edited files carry stale sizes.
+
+use crate::error::{Error, ErrorKind, Place};
+use crate::model::{ChunkHeader, ChunkType};
+
+/// A chunk header line as found in the file.
+#[derive(Clone, Copy, Debug)]
+pub struct HeaderLine {
+    pub header: ChunkHeader,
+    pub declared_size: i64,
+    /// Offset of the first byte of the line.
+    pub start: usize,
+    /// Offset just past the line's `\n` (or the end of the file).
+    pub body_start: usize,
+    /// Offset of the `\n` ending the line (the file length when there is none).
+    pub newline: usize,
+}
+
+/// Checks the 32-byte file header; returns where the first chunk starts.
+pub fn file_header(bytes: &[u8]) -> Result<usize, Error> {
+    let at = |offset: usize| Place { chunk: None, offset: offset as u64, line: 1, column: offset as u32 + 1 };
+    if bytes.len() < 15 || &bytes[..15] != b"Caligari V00.01" {
+        let kind = if b"Caligari V00.01".starts_with(&bytes[..bytes.len().min(15)]) { ErrorKind::Truncated } else { ErrorKind::NotCaligari };
+        return Err(Error::new(kind, at(0), "this is not a trueSpace file: it does not start with `Caligari V00.01`"));
+    }
+    if bytes.len() < 18 {
+        return Err(Error::new(ErrorKind::Truncated, at(bytes.len()), "the file ends inside its 32-byte header"));
+    }
+    match &bytes[16..18] {
+        b"LH" => {}
+        b"HL" => return Err(Error::new(ErrorKind::Unsupported, at(16), "big-endian (`HL`) trueSpace files are not supported; no real file uses them")),
+        other => return Err(Error::new(ErrorKind::Unsupported, at(16), format!("unknown byte order `{}` in the header (expected `LH`)", super::cursor::show(other)))),
+    }
+    // The rest of the line is padding; a CRLF conversion turns its `\n` into `\r\n`.
+    let rest = &bytes[18..];
+    let nl = rest.iter().position(|&c| c == b'\n').map(|i| i + 18);
+    match nl {
+        Some(nl) if bytes[18..nl].iter().all(|&c| c == b' ' || c == b'\r') => Ok(nl + 1),
+        Some(nl) if nl < 64 => Err(Error::new(ErrorKind::BadChunkHeader, at(18), "the file header should end in 13 spaces and a newline")),
+        _ if bytes.len() < 32 => Err(Error::new(ErrorKind::Truncated, at(bytes.len()), "the file ends inside its 32-byte header")),
+        _ => Err(Error::new(ErrorKind::BadChunkHeader, at(18), "the file header should end in 13 spaces and a newline")),
+    }
+}
+
+/// Parses the line starting at `start` as a chunk header, if it is one.
+pub fn header_line(bytes: &[u8], start: usize) -> Option<HeaderLine> {
+    let rest = bytes.get(start..)?;
+    if rest.len() < 6 || &rest[4..6] != b" V" || !rest[..4].iter().all(|c| (0x20..0x7f).contains(c)) {
+        return None;
+    }
+    let newline = rest.iter().position(|&c| c == b'\n').map(|i| start + i).unwrap_or(bytes.len());
+    let mut line = &bytes[start + 6..newline];
+    if let Some(l) = line.strip_suffix(b"\r") {
+        line = l;
+    }
+    let mut p = Fields { s: line };
+    let major = p.num()?;
+    p.lit(b".")?;
+    let minor = p.num()?;
+    p.lit(b" Id ")?;
+    let id = p.num()?;
+    p.lit(b" Parent ")?;
+    let parent = p.num()?;
+    p.lit(b" Size ")?;
+    p.blanks();
+    let neg = p.s.first() == Some(&b'-');
+    if neg {
+        p.s = &p.s[1..];
+    }
+    let size = p.num()?;
+    p.blanks();
+    if !p.s.is_empty() {
+        return None;
+    }
+    let kind = ChunkType([rest[0], rest[1], rest[2], rest[3]]);
+    Some(HeaderLine {
+        header: ChunkHeader { kind, major: u16::try_from(major).ok()?, minor: u16::try_from(minor).ok()?, id: u32::try_from(id).ok()?, parent: u32::try_from(parent).ok()? },
+        declared_size: if neg { -(size as i64) } else { size as i64 },
+        start,
+        body_start: (newline + 1).min(bytes.len()),
+        newline,
+    })
+}
+
+struct Fields<'a> {
+    s: &'a [u8],
+}
+
+impl Fields<'_> {
+    fn num(&mut self) -> Option<u64> {
+        let n = self.s.iter().take_while(|c| c.is_ascii_digit()).count();
+        if n == 0 || n > 12 {
+            return None;
+        }
+        let v = self.s[..n].iter().fold(0u64, |a, &c| a * 10 + u64::from(c - b'0'));
+        self.s = &self.s[n..];
+        Some(v)
+    }
+    fn lit(&mut self, l: &[u8]) -> Option<()> {
+        self.s = self.s.strip_prefix(l)?;
+        Some(())
+    }
+    fn blanks(&mut self) {
+        while let Some((b' ' | b'\t', r)) = self.s.split_first() {
+            self.s = r;
+        }
+    }
+}
+
+/// Where this chunk's body ends: at the next chunk header line (or the end of the file).
+/// Returns the end and whether the declared size pointed there.
+pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
+    // Fast path: trust the size when it lands exactly on a header line.
+    if h.declared_size >= 1 {
+        let end = h.newline as u64 + h.declared_size as u64;
+        if let Ok(end) = usize::try_from(end) {
+            if end == bytes.len() && end > h.newline {
+                return (end, true);
+            }
+            if end < bytes.len() && end > h.newline && bytes[end - 1] == b'\n' && header_line(bytes, end).is_some() {
+                return (end, true);
+            }
+        }
+    }
+    let mut p = h.body_start;
+    while p < bytes.len() {
+        if header_line(bytes, p).is_some() {
+            return (p, false);
+        }
+        match bytes[p..].iter().position(|&c| c == b'\n') {
+            Some(i) => p += i + 1,
+            None => break,
+        }
+    }
+    (bytes.len(), false)
+}

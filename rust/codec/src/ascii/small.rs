@@ -1,0 +1,91 @@
+//! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ`, `Axes` and `PhAn`.
+
+use super::cursor::Cursor;
+use super::node::{read_axes, write_axes};
+use super::out::Out;
+use crate::error::Error;
+use crate::model::*;
+
+pub fn read_unit(c: &mut Cursor) -> Result<Unit, Error> {
+    c.expect(b"Units")?;
+    Ok(Unit { units: c.i16("the unit")? })
+}
+
+pub fn write_unit(o: &mut Out, u: &Unit) {
+    o.s("Units ").i(i64::from(u.units)).nl();
+}
+
+pub fn read_layer(c: &mut Cursor) -> Result<Layer, Error> {
+    c.expect(b"Layer Index")?;
+    let layer_index = c.i16("the layer index")?;
+    c.expect(b"Show Notebook")?;
+    let show_notebook = c.i16("Show Notebook")?;
+    c.expect(b"Object Mode Off")?;
+    let object_mode_off = c.i16("Object Mode Off")?;
+    Ok(Layer { layer_index, show_notebook, object_mode_off })
+}
+
+pub fn write_layer(o: &mut Out, l: &Layer) {
+    o.s("Layer Index ").i(i64::from(l.layer_index)).nl();
+    o.s("Show Notebook ").i(i64::from(l.show_notebook)).nl();
+    o.s("Object Mode Off ").i(i64::from(l.object_mode_off)).nl();
+}
+
+const RADIOSITY: [&str; 4] = [
+    "Object Radiosity Quality:",
+    "Object Radiosity Max Area:",
+    "Object Radiosity Min Area:",
+    "Object Radiosity Mesh Accuracy:",
+];
+
+pub fn read_radiosity(c: &mut Cursor) -> Result<RadiosityQuality, Error> {
+    let mut v = [0i16; 4];
+    for (label, slot) in RADIOSITY.iter().zip(v.iter_mut()) {
+        c.expect(label.as_bytes())?;
+        *slot = c.i16(&label[..label.len() - 1])?;
+    }
+    Ok(RadiosityQuality { quality: v[0], max_area: v[1], min_area: v[2], mesh_accuracy: v[3] })
+}
+
+pub fn write_radiosity(o: &mut Out, r: &RadiosityQuality) {
+    let v = [r.quality, r.max_area, r.min_area, r.mesh_accuracy];
+    for (label, x) in RADIOSITY.iter().zip(v) {
+        o.s(label).s(" ").i(i64::from(x)).nl();
+    }
+}
+
+pub fn read_axes_chunk(c: &mut Cursor) -> Result<LocalAxes, Error> {
+    read_axes(c)
+}
+
+pub fn write_axes_chunk(o: &mut Out, a: &LocalAxes) {
+    write_axes(o, a);
+}
+
+pub fn read_physics(c: &mut Cursor) -> Result<Physics, Error> {
+    let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
+    for &(label, kind) in PHYSICS_V07_LAYOUT {
+        c.expect(label.as_bytes())?;
+        let v = match kind {
+            PhysicsKind::F32 => PhysicsValue::F32(c.f32()?),
+            PhysicsKind::Vec3 => PhysicsValue::Vec3(c.vec3()?),
+            PhysicsKind::I32 => PhysicsValue::I32(c.i32(label)?),
+            PhysicsKind::I16 => PhysicsValue::I16(c.i16(label)?),
+        };
+        fields.push((label, v));
+    }
+    Ok(Physics { fields })
+}
+
+pub fn write_physics(o: &mut Out, p: &Physics) {
+    for (label, v) in &p.fields {
+        o.s(label).s(" ");
+        match v {
+            PhysicsValue::F32(x) => o.f(*x),
+            PhysicsValue::Vec3(x) => o.fs(x, " "),
+            PhysicsValue::I32(x) => o.i(i64::from(*x)),
+            PhysicsValue::I16(x) => o.i(i64::from(*x)),
+        };
+        o.nl();
+    }
+}
