@@ -30,6 +30,9 @@ fn at(offset: usize) -> Place {
 /// Checks the header and says which flavour follows. Padding that differs from trueSpace's is
 /// only a warning (the writer puts the standard padding back).
 pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
+    if bytes.is_empty() {
+        return Err(Error::new(ErrorKind::NotCaligari, at(0), "the file is empty"));
+    }
     let prefix = &bytes[..bytes.len().min(15)];
     let expected = [MAGIC, VERSION].concat();
     if prefix != &expected[..prefix.len()] || (bytes.len() >= 9 && &bytes[..9] != MAGIC) {

@@ -102,7 +102,7 @@ fn garbage_header(bytes: &[u8], pos: usize, prev: Option<(ChunkType, u32, u64)>)
         let earlier = pos.checked_sub(k).filter(|&p| prev.is_some_and(|(_, _, off)| p as u64 > off + 20));
         if let Some(p) = earlier.filter(|&p| real(p)) {
             hint = format!(
-                "; a {} chunk header starts {k} byte{} earlier, at byte {p}, so the chunk before it is {k} byte{} shorter than its size field says: the file looks damaged by a text-mode transfer that turned CR LF into LF",
+                "; a {} chunk header starts {k} byte{} earlier, at byte {p}, so this chunk's body is {k} byte{} shorter than its size field says: the file looks damaged by a text-mode transfer that turned CR LF into LF",
                 String::from_utf8_lossy(&bytes[p..p + 4]),
                 if k == 1 { "" } else { "s" },
                 if k == 1 { "" } else { "s" },
@@ -111,7 +111,7 @@ fn garbage_header(bytes: &[u8], pos: usize, prev: Option<(ChunkType, u32, u64)>)
         }
         if real(pos + k) {
             hint = format!(
-                "; a {} chunk header starts {k} byte{} later, at byte {}, so the chunk before it is longer than its size field says: the file looks damaged by a text-mode transfer that turned LF into CR LF",
+                "; a {} chunk header starts {k} byte{} later, at byte {}, so this chunk's body is longer than its size field says: the file looks damaged by a text-mode transfer that turned LF into CR LF",
                 String::from_utf8_lossy(&bytes[pos + k..pos + k + 4]),
                 if k == 1 { "" } else { "s" },
                 pos + k

@@ -1,0 +1,195 @@
+//! Bad input: each case is refused with the right kind, the chunk and the byte offset, or kept
+//! with a warning when it is only something we do not understand.
+
+mod common;
+
+use cobweb_codec::*;
+use common::*;
+
+fn header(flavour: u8, order: &[u8; 2]) -> Vec<u8> {
+    let mut h = b"Caligari V00.01".to_vec();
+    h.push(flavour);
+    h.extend_from_slice(order);
+    h.extend_from_slice(b"             \n");
+    h
+}
+
+fn raw_chunk(kind: &[u8; 4], minor: u16, id: u32, size: u32, body: &[u8]) -> Vec<u8> {
+    let mut c = kind.to_vec();
+    c.extend_from_slice(&0u16.to_le_bytes());
+    c.extend_from_slice(&minor.to_le_bytes());
+    c.extend_from_slice(&id.to_le_bytes());
+    c.extend_from_slice(&0u32.to_le_bytes());
+    c.extend_from_slice(&size.to_le_bytes());
+    c.extend_from_slice(body);
+    c
+}
+
+const END: &[u8] = b"END \x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00";
+
+#[test]
+fn a_file_that_is_not_caligari_is_refused_as_such() {
+    let e = read(b"PK\x03\x04 this is a zip file, not a trueSpace one").unwrap_err();
+    assert_eq!(e.kind, ErrorKind::NotCaligari);
+    assert_eq!(e.place.offset, 0);
+    assert_eq!(read(b"").unwrap_err().kind, ErrorKind::NotCaligari);
+}
+
+#[test]
+fn a_truncated_header_is_refused_as_truncated() {
+    let e = read(b"Caligari V00.01BLH  ").unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Truncated);
+    assert_eq!(e.place.offset, 20);
+}
+
+#[test]
+fn big_endian_and_unknown_flavours_are_refused_as_unsupported() {
+    let e = read(&header(b'B', b"HL")).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Unsupported);
+    assert!(e.message.contains("big-endian"), "{}", e.message);
+    let e = read(&header(b'X', b"LH")).unwrap_err();
+    assert_eq!((e.kind, e.place.offset), (ErrorKind::Unsupported, 15));
+    let mut v2 = header(b'B', b"LH");
+    v2[14] = b'2';
+    assert_eq!(read(&v2).unwrap_err().kind, ErrorKind::Unsupported);
+}
+
+#[test]
+fn the_crlf_damaged_dwarf_is_refused_at_its_first_bad_chunk_header() {
+    let bytes = corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob");
+    let e = read(&bytes).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.place.offset, 332390);
+    // The chunk whose body ran into the damaged header.
+    assert_eq!(e.place.chunk, Some((ChunkType::CHAN, 245783648)));
+    assert!(e.message.contains("han\\x00"), "{}", e.message);
+    assert!(e.message.contains("332389") && e.message.contains("CR LF"), "{}", e.message);
+    assert!(e.to_string().starts_with("chunk Chan id 245783648 at byte 332390: "), "{e}");
+}
+
+#[test]
+fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
+    let mut body = Vec::new();
+    body.extend_from_slice(&0i16.to_le_bytes());
+    body.extend_from_slice(&4u16.to_le_bytes());
+    body.extend_from_slice(b"Huge");
+    body.extend_from_slice(&[0u8; 96]);
+    body.extend_from_slice(&(1u32 << 31).to_le_bytes());
+    body.resize(1000, 0);
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"PolH", 8, 7, body.len() as u32, &body));
+    f.extend_from_slice(END);
+    let e = read(&f).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::CountTooLarge);
+    assert_eq!(e.place.chunk, Some((ChunkType::POLH, 7)));
+    assert_eq!(e.place.offset, 32 + 20 + 108);
+    assert!(e.message.contains("2147483648"), "{}", e.message);
+}
+
+#[test]
+fn a_size_beyond_the_end_of_the_file_is_a_bad_chunk_header() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 3, 5000, &[2, 0]));
+    let e = read(&f).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!((e.place.chunk, e.place.offset), (Some((ChunkType::UNIT, 3)), 32));
+}
+
+#[test]
+fn a_file_ending_inside_a_chunk_header_is_truncated() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 3, 2, &[2, 0]));
+    f.extend_from_slice(&END[..9]);
+    let e = read(&f).unwrap_err();
+    assert_eq!((e.kind, e.place.offset), (ErrorKind::Truncated, 32 + 22));
+}
+
+#[test]
+fn garbage_chunk_type_bytes_are_a_bad_chunk_header() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"\x01\x02\x03\x04", 1, 3, 0, &[]));
+    let e = read(&f).unwrap_err();
+    assert_eq!((e.kind, e.place.offset), (ErrorKind::BadChunkHeader, 32));
+}
+
+#[test]
+fn an_unknown_chunk_is_kept_raw_with_a_warning_and_written_back() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Scen", 3, 9, 5, b"hello"));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    assert_eq!(d.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["unknown-chunk"]);
+    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Binary, data: b"hello".to_vec() }));
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+#[test]
+fn a_known_type_in_an_unknown_version_is_kept_raw_with_a_warning() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"PolH", 9, 9, 3, b"abc"));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    assert_eq!(d.warnings[0].code, "unknown-version");
+    assert_eq!(d.warnings[0].place.chunk, Some((ChunkType::POLH, 9)));
+    assert!(matches!(d.file.chunks[0].body, Body::Raw(_)));
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+#[test]
+fn a_body_longer_than_its_layout_is_kept_raw_with_a_warning() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 4, 3, &[2, 0, 9]));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    assert_eq!(d.warnings[0].code, "undecoded-chunk");
+    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Binary, data: vec![2, 0, 9] }));
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+#[test]
+fn an_unknown_chunk_with_size_minus_one_cannot_be_skipped_and_is_an_error() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Scen", 1, 5, u32::MAX, b"whatever"));
+    f.extend_from_slice(END);
+    let e = read(&f).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.place.chunk, Some((ChunkType(*b"Scen"), 5)));
+}
+
+#[test]
+fn a_file_without_end_reads_with_a_warning() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 4, 2, &[2, 0]));
+    let d = read(&f).unwrap();
+    assert_eq!(d.warnings[0].code, "missing-end");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+#[test]
+fn the_ascii_only_raw_chunks_are_dropped_from_binary_output_with_a_warning() {
+    let f = file(vec![
+        chunk(b"Scen", 0, 1, 12, 0, Body::Raw(Raw { flavour: Flavour::Ascii, data: b"Scene stuff\n".to_vec() })),
+        end(),
+    ]);
+    let w = binary::write(&f).unwrap();
+    assert_eq!(w.warnings.len(), 1);
+    assert_eq!(w.warnings[0].code, "dropped-chunk");
+    assert_eq!(w.warnings[0].place.chunk, Some((ChunkType(*b"Scen"), 12)));
+    assert!(w.warnings[0].message.contains("Scen") && w.warnings[0].message.contains("12"));
+    assert_eq!(binary::read(&w.bytes).unwrap().file.chunks.len(), 1);
+}
+
+#[test]
+fn the_writer_refuses_a_body_under_the_wrong_chunk_type() {
+    let f = file(vec![chunk(b"PolH", 0, 8, 1, 0, Body::Unit(Unit { units: 1 })), end()]);
+    let e = binary::write(&f).unwrap_err();
+    assert_eq!((e.kind, e.place.chunk), (ErrorKind::CannotWrite, Some((ChunkType::POLH, 1))));
+}
+
+#[test]
+fn the_top_level_read_refuses_what_the_header_does_not_announce() {
+    assert_eq!(flavour_of(&header(b'A', b"LH")).unwrap(), Flavour::Ascii);
+    assert_eq!(flavour_of(&header(b'B', b"LH")).unwrap(), Flavour::Binary);
+    let e = binary::read(&header(b'A', b"LH")).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Unsupported);
+}
