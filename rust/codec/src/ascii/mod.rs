@@ -22,7 +22,6 @@ use crate::model::*;
 use crate::{Decoded, Written};
 use cursor::{place_in, Cursor};
 use out::Out;
-use std::collections::HashSet;
 
 pub use shbx::default_long_name;
 
@@ -32,7 +31,6 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
     let mut pos = scan::file_header(bytes)?;
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
-    let mut seen_ids = HashSet::new();
     let mut line: u32 = 2;
     let crlf = bytes.windows(2).take(4096).any(|w| w == b"\r\n");
     if crlf {
@@ -65,14 +63,6 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         };
         let who = Some((h.header.kind, h.header.id));
         let header_place = Place { chunk: who, offset: h.start as u64, line, column: 1 };
-        if h.header.parent != 0 && !seen_ids.contains(&h.header.parent) {
-            warnings.push(warn(
-                "orphan-parent",
-                header_place,
-                format!("parent id {} matches no earlier chunk; the chunk is kept at the top level", h.header.parent),
-            ));
-        }
-        seen_ids.insert(h.header.id);
 
         if h.header.kind == ChunkType::END {
             let rest = &bytes[h.body_start.min(bytes.len())..];
@@ -199,10 +189,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
         let mut o = Out::default();
         let res: Result<(), String> = match &chunk.body {
             Body::End => Ok(()),
-            Body::Group(g) => {
-                node::write_node(&mut o, &g.node);
-                Ok(())
-            }
+            Body::Group(g) => node::write_node(&mut o, &g.node),
             Body::PolH(m) => polh::write(&mut o, m),
             Body::Material(m) => {
                 material::write(&mut o, m);
@@ -241,18 +228,9 @@ pub fn write(file: &File) -> Result<Written, Error> {
                 blob::write_stream(&mut o, s);
                 Ok(())
             }
-            Body::Light(l) => {
-                scene::write_light(&mut o, l);
-                Ok(())
-            }
-            Body::Camera(cam) => {
-                scene::write_camera(&mut o, cam);
-                Ok(())
-            }
-            Body::Bone(b) => {
-                scene::write_bone(&mut o, b);
-                Ok(())
-            }
+            Body::Light(l) => scene::write_light(&mut o, l),
+            Body::Camera(cam) => scene::write_camera(&mut o, cam),
+            Body::Bone(b) => scene::write_bone(&mut o, b),
             Body::Raw(r) if r.flavour == Flavour::Ascii => {
                 o.b(&r.data);
                 Ok(())

@@ -20,15 +20,16 @@ pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
     Ok(NodePrefix { name, axes, transform })
 }
 
-pub fn write_node(o: &mut Out, n: &NodePrefix) {
+pub fn write_node(o: &mut Out, n: &NodePrefix) -> Result<(), String> {
     o.s("Name ");
-    write_name(&mut o.buf, &n.name);
+    write_name(&mut o.buf, &n.name)?;
     o.nl();
     write_axes(o, &n.axes);
     o.s("Transform").nl();
     for row in &n.transform {
         o.fs(row, " ").nl();
     }
+    Ok(())
 }
 
 pub fn read_axes(c: &mut Cursor) -> Result<LocalAxes, Error> {
@@ -77,8 +78,10 @@ fn parse_i16(s: &[u8]) -> Option<i16> {
     std::str::from_utf8(s).ok()?.parse().ok()
 }
 
-pub fn write_name(buf: &mut Vec<u8>, name: &Name) {
-    let text = bytes_from_text(&name.text);
+pub fn write_name(buf: &mut Vec<u8>, name: &Name) -> Result<(), String> {
+    let text = bytes_from_text(&name.text).ok_or_else(|| {
+        format!("name {:?} has a character that a trueSpace name (one byte per character) cannot hold", name.text)
+    })?;
     let mut plain = if text.is_empty() { b"NoName".to_vec() } else { text.clone() };
     if name.dupecount != 0 {
         plain.extend_from_slice(format!(",{}", name.dupecount).as_bytes());
@@ -89,6 +92,7 @@ pub fn write_name(buf: &mut Vec<u8>, name: &Name) {
         push_quoted(buf, &text);
         buf.extend_from_slice(format!(",{}", name.dupecount).as_bytes());
     }
+    Ok(())
 }
 
 fn strip_cr(s: &[u8]) -> &[u8] {

@@ -78,7 +78,7 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
 }
 
 pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
-    write_node(o, &m.node);
+    write_node(o, &m.node)?;
     o.s("World Vertices ").i(m.vertices.len() as i64).nl();
     o.buf.reserve(m.vertices.len() * 30 + m.uvs.len() * 20 + m.corners.len() * 12 + m.faces.len() * 30);
     for v in &m.vertices {

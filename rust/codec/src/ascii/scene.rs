@@ -39,8 +39,8 @@ pub fn read_light(c: &mut Cursor) -> Result<Light, Error> {
     Ok(Light { node, kind, shadows, shadow_type, shadow_resolution, shadow_sharpness, color, angle, hotspot, falloff })
 }
 
-pub fn write_light(o: &mut Out, l: &Light) {
-    write_node(o, &l.node);
+pub fn write_light(o: &mut Out, l: &Light) -> Result<(), String> {
+    write_node(o, &l.node)?;
     o.s("Light type ");
     match l.kind {
         LightKind::Infinite => o.s("infinite"),
@@ -60,6 +60,7 @@ pub fn write_light(o: &mut Out, l: &Light) {
     }
     o.nl().s("rgb ").fs(&l.color, ",").nl();
     o.s("angle ").f(l.angle).s(" hotspot ").f(l.hotspot).s(" falloff ").i(i64::from(l.falloff)).nl();
+    Ok(())
 }
 
 /// The node prefix, then whatever follows it, kept.
@@ -81,8 +82,8 @@ fn read_prefixed(c: &mut Cursor) -> Result<(NodePrefix, Vec<u8>, Flavour), Error
     Ok((node, rest, Flavour::Ascii))
 }
 
-fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour) {
-    write_node(o, node);
+fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour) -> Result<(), String> {
+    write_node(o, node)?;
     match flavour {
         Flavour::Binary => {
             o.s("BinaryData:").hex(rest).nl();
@@ -91,6 +92,7 @@ fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour)
             o.b(rest);
         }
     }
+    Ok(())
 }
 
 pub fn read_camera(c: &mut Cursor) -> Result<Camera, Error> {
@@ -98,8 +100,8 @@ pub fn read_camera(c: &mut Cursor) -> Result<Camera, Error> {
     Ok(Camera { node, rest, rest_flavour })
 }
 
-pub fn write_camera(o: &mut Out, cam: &Camera) {
-    write_prefixed(o, &cam.node, &cam.rest, cam.rest_flavour);
+pub fn write_camera(o: &mut Out, cam: &Camera) -> Result<(), String> {
+    write_prefixed(o, &cam.node, &cam.rest, cam.rest_flavour)
 }
 
 pub fn read_bone(c: &mut Cursor) -> Result<Bone, Error> {
@@ -107,6 +109,6 @@ pub fn read_bone(c: &mut Cursor) -> Result<Bone, Error> {
     Ok(Bone { node, rest, rest_flavour })
 }
 
-pub fn write_bone(o: &mut Out, b: &Bone) {
-    write_prefixed(o, &b.node, &b.rest, b.rest_flavour);
+pub fn write_bone(o: &mut Out, b: &Bone) -> Result<(), String> {
+    write_prefixed(o, &b.node, &b.rest, b.rest_flavour)
 }

@@ -85,15 +85,13 @@ pub fn write_field(out: &mut Vec<u8>, text: &[u8]) {
     }
 }
 
-/// Name text is a `String` in the model; the file holds bytes in the writer's code page.
-/// Valid UTF-8 is taken as such, anything else byte for byte as Latin-1 (lossless either way).
+/// Name text is a `String` in the model, one char per stored byte (Latin-1), as the binary
+/// reader makes it, so that any code page survives.
 pub fn text_from_bytes(b: &[u8]) -> String {
-    match std::str::from_utf8(b) {
-        Ok(s) => s.to_owned(),
-        Err(_) => b.iter().map(|&c| char::from(c)).collect(),
-    }
+    b.iter().map(|&c| char::from(c)).collect()
 }
 
-pub fn bytes_from_text(s: &str) -> Vec<u8> {
-    s.as_bytes().to_vec()
+/// The stored bytes of a name; `None` when it has a character no single byte can hold.
+pub fn bytes_from_text(s: &str) -> Option<Vec<u8>> {
+    s.chars().map(|c| u8::try_from(u32::from(c)).ok()).collect()
 }
