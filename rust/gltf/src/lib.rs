@@ -3,6 +3,12 @@
 
 use cobweb_codec::{Error, ErrorKind, File, Place, Warning};
 
+mod math;
+pub mod scene;
+pub mod triangulate;
+pub mod mesh;
+
+
 /// An image file the caller found for a texture path named in the model.
 #[derive(Clone, Debug)]
 pub struct Image {

@@ -1,0 +1,144 @@
+use super::*;
+use cobweb_codec::{Corner, FaceEntry, LocalAxes, Name, NodePrefix};
+
+/// A PolH as trueSpace writes it: polygons given counter-clockwise seen from outside are
+/// stored reversed (clockwise), like every corpus mesh. UV index = vertex index.
+pub fn polh(vertices: Vec<[f32; 3]>, polygons: &[(bool, u16, Vec<i32>)]) -> PolyMesh {
+    let mut faces = Vec::new();
+    let mut corners = Vec::new();
+    for (hole, mat, vs) in polygons {
+        faces.push(FaceEntry {
+            flags: if *hole { FaceEntry::HOLE } else { 0 },
+            material: *mat,
+            first_corner: corners.len() as u32,
+            corner_count: vs.len() as u16,
+        });
+        corners.extend(vs.iter().rev().map(|&v| Corner { vertex: v, uv: v }));
+    }
+    let uvs = vertices.iter().map(|p| [p[0], p[1]]).collect();
+    PolyMesh {
+        node: NodePrefix {
+            name: Name { text: "Test".into(), dupecount: 0 },
+            axes: LocalAxes::default(),
+            transform: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]],
+        },
+        vertices,
+        uvs,
+        faces,
+        corners,
+        draw_flags: None,
+        radiosity_quality: None,
+    }
+}
+
+/// A unit cube around the origin, faces counter-clockwise seen from outside.
+pub fn cube() -> PolyMesh {
+    let v = (0..8).map(|i| [if i & 1 == 0 { -1.0 } else { 1.0 }, if i & 2 == 0 { -1.0 } else { 1.0 }, if i & 4 == 0 { -1.0 } else { 1.0 }]).collect();
+    let quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+    polh(v, &quads.iter().map(|q| (false, 0, q.to_vec())).collect::<Vec<_>>())
+}
+
+fn shading(mode: NormalMode) -> impl Fn(u16) -> FaceShading {
+    move |_| FaceShading { mode, class: 0 }
+}
+
+fn geometric(b: &Built, t: &[u32]) -> [f32; 3] {
+    let p = |i: u32| b.positions[i as usize];
+    let (a, c, d) = (p(t[0]), p(t[1]), p(t[2]));
+    let e1 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let e2 = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
+    [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+}
+
+fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[test]
+fn faceted_cube_faces_outward_with_flat_normals() {
+    let b = build(&cube(), &shading(NormalMode::Faceted), false, None);
+    let indices = &b.groups[0].indices;
+    assert_eq!(indices.len(), 36, "12 triangles");
+    assert_eq!(b.positions.len(), 24, "each corner split per face");
+    for t in indices.chunks(3) {
+        let g = geometric(&b, t);
+        let centre: Vec<f32> = (0..3).map(|k| t.iter().map(|&i| b.positions[i as usize][k]).sum::<f32>() / 3.0).collect();
+        assert!(dot(g, [centre[0], centre[1], centre[2]]) > 0.0, "counter-clockwise front faces outward");
+        for &i in t {
+            let n = b.normals[i as usize];
+            assert!(dot(n, g) / dot(g, g).sqrt() > 0.999, "flat normal = face normal");
+        }
+    }
+}
+
+#[test]
+fn smooth_cube_shares_corners_with_diagonal_normals() {
+    let b = build(&cube(), &shading(NormalMode::Smooth), false, None);
+    assert_eq!(b.positions.len(), 8);
+    for (p, n) in b.positions.iter().zip(&b.normals) {
+        let s = 1.0 / 3.0f32.sqrt();
+        assert!((dot(*p, *n) / 3.0f32.sqrt() - 1.0).abs() < 1e-5, "normal {n:?} at {p:?} points along the diagonal ({s})");
+    }
+}
+
+#[test]
+fn auto_facet_creases_edges_beyond_its_angle() {
+    let sharp = build(&cube(), &shading(NormalMode::Auto(40.0)), false, None);
+    assert_eq!(sharp.positions.len(), 24, "90° edges are creases at auto40");
+    let soft = build(&cube(), &shading(NormalMode::Auto(100.0)), false, None);
+    assert_eq!(soft.positions.len(), 8, "90° edges are smooth at auto100");
+}
+
+#[test]
+fn uvs_split_vertices_and_v_is_flipped() {
+    let mut m = cube();
+    m.uvs = vec![[0.25, 0.25]; 8];
+    m.uvs[0] = [0.5, 0.1];
+    let b = build(&m, &shading(NormalMode::Smooth), false, None);
+    let uvs = b.uvs.expect("uvs");
+    let at0 = b.positions.iter().position(|p| *p == [-1.0, -1.0, -1.0]).expect("vertex 0");
+    assert!((uvs[at0][1] - 0.9).abs() < 1e-6, "V flipped");
+}
+
+#[test]
+fn each_material_gets_its_own_triangle_list() {
+    let mut m = cube();
+    for (i, f) in m.faces.iter_mut().enumerate() {
+        f.material = (i % 2) as u16 * 3;
+    }
+    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let mats: Vec<(u16, usize)> = b.groups.iter().map(|g| (g.material, g.indices.len())).collect();
+    assert_eq!(mats, vec![(0, 18), (3, 18)]);
+}
+
+#[test]
+fn faces_pointing_outside_the_lists_are_dropped_and_counted() {
+    let mut m = cube();
+    m.corners[0].vertex = 99;
+    m.faces[5].corner_count = 60000;
+    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    assert_eq!(b.bad_corners, 2);
+    assert_eq!(b.groups[0].indices.len(), 4 * 6);
+}
+
+#[test]
+fn degenerate_faces_are_counted_and_skipped() {
+    let m = polh(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]], &[(false, 0, vec![0, 1, 2]), (false, 0, vec![0, 1, 3])]);
+    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    assert_eq!(b.degenerate, 1);
+    assert_eq!(b.groups[0].indices.len(), 3);
+}
+
+#[test]
+fn a_face_with_a_hole_keeps_the_hole_open() {
+    let v = vec![[-2.0, -2.0, 0.0], [2.0, -2.0, 0.0], [2.0, 2.0, 0.0], [-2.0, 2.0, 0.0], [-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]];
+    let m = polh(v, &[(false, 0, vec![0, 1, 2, 3]), (true, 0, vec![7, 6, 5, 4])]);
+    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let idx = &b.groups[0].indices;
+    assert_eq!(idx.len(), 8 * 3);
+    for t in idx.chunks(3) {
+        let c: Vec<f32> = (0..2).map(|k| t.iter().map(|&i| b.positions[i as usize][k]).sum::<f32>() / 3.0).collect();
+        assert!(!(c[0].abs() < 1.0 && c[1].abs() < 1.0), "centroid {c:?} inside the hole");
+        assert!(geometric(&b, t)[2] > 0.0, "faces +Z as listed counter-clockwise from +Z");
+    }
+}

@@ -1,0 +1,246 @@
+//! Faces → triangles. Triangles and convex quads take a fast path (the benchmark sphere is
+//! half a million quads); everything else — concave n-gons, faces with holes, collinear and
+//! repeated points — goes through spade's constrained Delaunay triangulation in the face's own
+//! plane, with the outline and hole edges as constraints and an even-odd test dropping the
+//! triangles outside the outline or inside a hole.
+
+use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
+
+/// How a face came out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Triangulated,
+    /// Zero area or fewer than three distinct points: nothing emitted.
+    Degenerate,
+    /// The CDT could not take the face (non-finite or self-crossing input); a fan was emitted.
+    Fallback,
+}
+
+/// Reusable scratch space, so that triangulating a million faces allocates nothing per face.
+pub struct Triangulator {
+    cdt: ConstrainedDelaunayTriangulation<Point2<f64>>,
+    flat: Vec<[f64; 2]>,
+    corner_of_handle: Vec<u32>,
+    handles: Vec<spade::handles::FixedVertexHandle>,
+}
+
+impl Default for Triangulator {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+type V3 = [f64; 3];
+
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn cross(a: V3, b: V3) -> V3 {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn len2(a: V3) -> f64 {
+    dot(a, a)
+}
+fn f64s(p: [f32; 3]) -> V3 {
+    [p[0] as f64, p[1] as f64, p[2] as f64]
+}
+
+/// Newell's normal of a ring: its length is twice the ring's area, its direction follows the
+/// ring's winding by the right-hand rule.
+pub fn newell(points: &[[f32; 3]]) -> V3 {
+    let mut n = [0.0; 3];
+    let count = points.len();
+    for i in 0..count {
+        let a = f64s(points[i]);
+        let b = f64s(points[(i + 1) % count]);
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    n
+}
+
+/// Area below which a face counts as flat: relative to its size, at f32 precision.
+fn is_negligible(area2: f64, extent2: f64) -> bool {
+    !(area2.is_finite() && area2 > extent2 * 1e-12 && area2 > 0.0)
+}
+
+impl Triangulator {
+    pub fn new() -> Triangulator {
+        Triangulator { cdt: ConstrainedDelaunayTriangulation::new(), flat: Vec::new(), corner_of_handle: Vec::new(), handles: Vec::new() }
+    }
+
+    /// Triangulates one face. `points` holds the outline's corners followed by each hole's;
+    /// `rings` their lengths (outline first). Triangles are pushed as indices into `points`,
+    /// counter-clockwise around the outline's right-hand-rule normal.
+    pub fn face(&mut self, points: &[[f32; 3]], rings: &[usize], out: &mut Vec<[u32; 3]>) -> Outcome {
+        let outline = rings.first().copied().unwrap_or(0).min(points.len());
+        if outline < 3 {
+            return Outcome::Degenerate;
+        }
+        if rings.len() == 1 && outline == 3 {
+            let [a, b, c] = [f64s(points[0]), f64s(points[1]), f64s(points[2])];
+            let extent = len2(sub(b, a)).max(len2(sub(c, b))).max(len2(sub(a, c)));
+            if is_negligible(len2(cross(sub(b, a), sub(c, a))), extent * extent) {
+                return Outcome::Degenerate;
+            }
+            out.push([0, 1, 2]);
+            return Outcome::Triangulated;
+        }
+        if rings.len() == 1 && outline == 4 {
+            if let Some(tris) = convex_quad(points) {
+                out.extend_from_slice(&tris);
+                return Outcome::Triangulated;
+            }
+        }
+        self.general(points, rings, outline, out)
+    }
+
+    fn general(&mut self, points: &[[f32; 3]], rings: &[usize], outline: usize, out: &mut Vec<[u32; 3]>) -> Outcome {
+        let normal = newell(&points[..outline]);
+        let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+        for p in &points[..outline] {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k] as f64);
+                hi[k] = hi[k].max(p[k] as f64);
+            }
+        }
+        let extent = len2(sub(hi, lo));
+        if is_negligible(len2(normal), extent * extent) {
+            return Outcome::Degenerate;
+        }
+        let n = {
+            let l = len2(normal).sqrt();
+            [normal[0] / l, normal[1] / l, normal[2] / l]
+        };
+        // A basis (u, v) of the face's plane with u × v = n, so 2-D counter-clockwise is
+        // counter-clockwise around n.
+        let helper = if n[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+        let u = {
+            let c = cross(helper, n);
+            let l = len2(c).sqrt();
+            [c[0] / l, c[1] / l, c[2] / l]
+        };
+        let v = cross(n, u);
+        let size = extent.sqrt().max(f64::MIN_POSITIVE);
+        self.flat.clear();
+        for p in points {
+            let d = sub(f64s(*p), lo);
+            self.flat.push([dot(d, u) / size, dot(d, v) / size]);
+        }
+        let before = out.len();
+        if self.cdt_into(rings, out).is_none() || out.len() == before {
+            out.truncate(before);
+            return self.fan(points, outline, out);
+        }
+        Outcome::Triangulated
+    }
+
+    fn cdt_into(&mut self, rings: &[usize], out: &mut Vec<[u32; 3]>) -> Option<()> {
+        self.cdt.clear();
+        self.corner_of_handle.clear();
+        self.handles.clear();
+        for (i, p) in self.flat.iter().enumerate() {
+            let h = self.cdt.insert(Point2::new(p[0], p[1])).ok()?;
+            // Repeated points come back as the handle already there; the first corner keeps it.
+            if h.index() == self.corner_of_handle.len() {
+                self.corner_of_handle.push(i as u32);
+            }
+            self.handles.push(h);
+        }
+        let mut start = 0;
+        for &len in rings {
+            let end = (start + len).min(self.handles.len());
+            for i in start..end {
+                let a = self.handles[i];
+                let b = self.handles[if i + 1 == end { start } else { i + 1 }];
+                if a != b && !self.cdt.exists_constraint(a, b) {
+                    // Self-crossing outlines would make add_constraint panic; try_ refuses.
+                    self.cdt.try_add_constraint(a, b);
+                }
+            }
+            start = end;
+        }
+        for face in self.cdt.inner_faces() {
+            let [a, b, c] = face.positions();
+            let centroid = [(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0];
+            if inside_even_odd(&self.flat, rings, centroid) {
+                let vs = face.vertices();
+                out.push([
+                    self.corner_of_handle[vs[0].fix().index()],
+                    self.corner_of_handle[vs[1].fix().index()],
+                    self.corner_of_handle[vs[2].fix().index()],
+                ]);
+            }
+        }
+        Some(())
+    }
+
+    fn fan(&mut self, points: &[[f32; 3]], outline: usize, out: &mut Vec<[u32; 3]>) -> Outcome {
+        let a = f64s(points[0]);
+        for i in 1..outline - 1 {
+            let (b, c) = (f64s(points[i]), f64s(points[i + 1]));
+            if len2(cross(sub(b, a), sub(c, a))) > 0.0 {
+                out.push([0, i as u32, i as u32 + 1]);
+            }
+        }
+        Outcome::Fallback
+    }
+}
+
+/// Even-odd point-in-polygon over all rings at once: inside the outline and outside every hole.
+fn inside_even_odd(flat: &[[f64; 2]], rings: &[usize], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    let mut start = 0;
+    for &len in rings {
+        let end = (start + len).min(flat.len());
+        for i in start..end {
+            let a = flat[i];
+            let b = flat[if i + 1 == end { start } else { i + 1 }];
+            if (a[1] > p[1]) != (b[1] > p[1]) {
+                let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+                if p[0] < x {
+                    inside = !inside;
+                }
+            }
+        }
+        start = end;
+    }
+    inside
+}
+
+/// Two triangles for a strictly convex quad, split along the Delaunay diagonal (the one whose
+/// opposite angles sum to at most π), or `None` when the quad is not strictly convex.
+fn convex_quad(points: &[[f32; 3]]) -> Option<[[u32; 3]; 2]> {
+    let p = [f64s(points[0]), f64s(points[1]), f64s(points[2]), f64s(points[3])];
+    let n = newell(points);
+    let extent = len2(sub(p[2], p[0])).max(len2(sub(p[3], p[1])));
+    for i in 0..4 {
+        let e0 = sub(p[(i + 1) % 4], p[i]);
+        let e1 = sub(p[(i + 2) % 4], p[(i + 1) % 4]);
+        let turn = dot(cross(e0, e1), n);
+        if !(turn > 0.0) || is_negligible(turn * turn / len2(n).max(f64::MIN_POSITIVE), extent * extent) {
+            return None;
+        }
+    }
+    // sin(angle at b + angle at d) ≥ 0 ⇔ the sum is ≤ π ⇔ diagonal a–c is Delaunay.
+    let corner = |at: usize| {
+        let x = sub(p[(at + 3) % 4], p[at]);
+        let y = sub(p[(at + 1) % 4], p[at]);
+        (len2(cross(x, y)).sqrt(), dot(x, y))
+    };
+    let (sb, cb) = corner(1);
+    let (sd, cd) = corner(3);
+    if sb * cd + cb * sd >= 0.0 {
+        Some([[0, 1, 2], [0, 2, 3]])
+    } else {
+        Some([[1, 2, 3], [1, 3, 0]])
+    }
+}
+
+#[cfg(test)]
+#[path = "triangulate_tests.rs"]
+mod tests;
