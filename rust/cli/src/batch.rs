@@ -11,7 +11,7 @@ use rayon::prelude::*;
 
 use crate::convert::{convert_bytes, same_file, Format};
 use crate::files::{texture_dir, write_file};
-use crate::report::{error_line, guarded, warning_line, Failure, Reporter};
+use crate::report::{error_line, guarded, to_stderr, warning_line, Failure, Reporter};
 
 /// One file to convert and where its result goes.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -149,11 +149,11 @@ pub fn run(inputs: &[String], out_dir: &Path, format: Format, reporter: Reporter
             Ok(warnings) => {
                 if !reporter.quiet && !warnings.is_empty() {
                     let lines: Vec<String> = warnings.iter().map(|w| warning_line(&name, w)).collect();
-                    bar.suspend(|| eprintln!("{}", lines.join("\n")));
+                    bar.suspend(|| to_stderr(&lines.join("\n")));
                 }
             }
             Err(failure) => {
-                bar.suspend(|| eprintln!("{}", error_line(&name, &failure)));
+                bar.suspend(|| to_stderr(&error_line(&name, &failure)));
                 if let Ok(mut failed) = failed.lock() {
                     failed.push((name, failure));
                 }
@@ -177,6 +177,6 @@ pub fn run(inputs: &[String], out_dir: &Path, format: Format, reporter: Reporter
         summary.push_str(name);
     }
     // Even a quiet batch owes its user the list of what failed.
-    eprintln!("{summary}");
+    to_stderr(&summary);
     false
 }

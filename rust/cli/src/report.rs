@@ -2,6 +2,7 @@
 //! on stdout, and what can go wrong with one file.
 
 use std::fmt;
+use std::io::Write;
 
 use cobweb_codec::{Error, Place, Warning};
 
@@ -54,9 +55,19 @@ pub struct Reporter {
     pub quiet: bool,
 }
 
+/// Writes a line to stderr. A closed or broken stderr is ignored: `eprintln!` would panic.
+pub fn to_stderr(text: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "{text}");
+}
+
+/// Writes a line to stdout, ignoring a closed pipe (`cobweb validate ... | head -1`).
+pub fn to_stdout(text: &str) {
+    let _ = writeln!(std::io::stdout().lock(), "{text}");
+}
+
 impl Reporter {
     pub fn error(&self, file: &str, what: &dyn fmt::Display) {
-        eprintln!("{}", error_line(file, what));
+        to_stderr(&error_line(file, what));
     }
 
     pub fn warnings(&self, file: &str, warnings: &[Warning]) {
@@ -64,21 +75,21 @@ impl Reporter {
             return;
         }
         for w in warnings {
-            eprintln!("{}", warning_line(file, w));
+            to_stderr(&warning_line(file, w));
         }
     }
 
     /// A result line on stdout (`FILE: ok`), left out with `--quiet`.
     pub fn result(&self, text: &str) {
         if !self.quiet {
-            println!("{text}");
+            to_stdout(text);
         }
     }
 
     /// A line for the user that is not a result (summaries, "ok").
     pub fn note(&self, text: &str) {
         if !self.quiet {
-            eprintln!("{text}");
+            to_stderr(text);
         }
     }
 }

@@ -70,3 +70,22 @@ fn a_big_endian_header_is_refused_clearly() {
     assert_eq!(run.code, 1);
     assert!(run.stderr.starts_with(&format!("error: {}: ", path.display())), "{}", run.stderr);
 }
+
+#[test]
+fn a_closed_stdout_is_not_a_panic() {
+    // `cobweb info dwarf.cob | head -1`: the reader goes away while we still print.
+    let dwarf = corpus_file("dwarf.cob");
+    for args in [vec!["info", dwarf.as_str()], vec!["validate", dwarf.as_str(), dwarf.as_str()]] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_cobweb"))
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_ne!(out.status.code(), Some(101), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}
