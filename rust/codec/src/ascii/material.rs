@@ -160,17 +160,42 @@ fn offset_repeats(c: &mut Cursor) -> Result<(Vec2, Vec2), Error> {
 /// the rest of the line.
 fn path(c: &mut Cursor) -> Result<Vec<u8>, Error> {
     c.skip_blanks();
-    let digits = c.bytes().iter().take_while(|b| b.is_ascii_digit()).count();
-    if digits == 0 {
-        return Ok(c.rest_of_line().to_vec());
+    match split_path(c.bytes()) {
+        Some((p, used)) => {
+            c.pos += used;
+            Ok(p.to_vec())
+        }
+        None if c.bytes().first().is_some_and(u8::is_ascii_digit) => {
+            Err(c.err(ErrorKind::BadBody, "the path's length does not match the text that follows it"))
+        }
+        None => Ok(c.rest_of_line().to_vec()),
     }
-    if digits > 9 {
-        return Err(c.err(ErrorKind::BadBody, "a path length this long cannot be right"));
+}
+
+/// A path may itself start with digits (`3348D:...` is 33 bytes of `48D:...`): the count is the
+/// shortest digit prefix after whose bytes the line ends.
+fn split_path(s: &[u8]) -> Option<(&[u8], usize)> {
+    let digits = s.iter().take_while(|b| b.is_ascii_digit()).count().min(9);
+    for k in 1..=digits {
+        let n: usize = std::str::from_utf8(&s[..k]).ok()?.parse().ok()?;
+        let Some(end) = k.checked_add(n).filter(|&e| e <= s.len()) else { break };
+        let after = &s[end..];
+        if after.is_empty() || after.starts_with(b"\n") || after.starts_with(b"\r\n") {
+            return Some((&s[k..end], end));
+        }
     }
-    let n: usize = std::str::from_utf8(&c.bytes()[..digits]).ok().and_then(|s| s.parse().ok()).unwrap_or(0);
-    c.pos += digits;
-    let p = c.take(n)?.to_vec();
-    Ok(p)
+    None
+}
+
+fn write_path(o: &mut Out, label: &str, p: &[u8]) -> Result<(), String> {
+    let mut t = (p.len()).to_string().into_bytes();
+    t.extend_from_slice(p);
+    t.push(b'\n');
+    if split_path(&t).map(|(q, _)| q) != Some(p) {
+        return Err(format!("the path {:?} cannot be written so that it reads back the same", String::from_utf8_lossy(p)));
+    }
+    o.s(label).b(&t[..t.len() - 1]).nl();
+    Ok(())
 }
 
 fn token<'a>(c: &mut Cursor<'a>) -> &'a [u8] {
@@ -242,7 +267,7 @@ fn facet_byte(b: u8) -> Facet {
     }
 }
 
-pub fn write(o: &mut Out, m: &Material) {
+pub fn write(o: &mut Out, m: &Material) -> Result<(), String> {
     o.s("mat# ").i(i64::from(m.number)).nl();
     o.s("shader: ");
     match m.shader {
@@ -269,11 +294,11 @@ pub fn write(o: &mut Out, m: &Material) {
     }
     o.nl();
     if let Some(e) = &m.environment {
-        o.s("environment: ").i(e.path.len() as i64).b(&e.path).nl();
+        write_path(o, "environment: ", &e.path)?;
         o.s("flags ").i(i64::from(e.flags)).nl();
     }
     if let Some(t) = &m.texture {
-        o.s("texture: ").i(t.path.len() as i64).b(&t.path).nl();
+        write_path(o, "texture: ", &t.path)?;
         o.s("offset ").fs(&t.offset, ",").s(" repeats ").fs(&t.repeat, ",").s(" flags ").i(i64::from(t.flags)).nl();
     }
     match &m.procedural {
@@ -304,10 +329,11 @@ pub fn write(o: &mut Out, m: &Material) {
         None => {}
     }
     if let Some(b) = &m.bump {
-        o.s("bump: ").i(b.map.path.len() as i64).b(&b.map.path).nl();
+        write_path(o, "bump: ", &b.map.path)?;
         o.s("offset ").fs(&b.map.offset, ",").s(" repeats ").fs(&b.map.repeat, ",");
         o.s(" amp ").f(b.amplitude).s(" flags ").i(i64::from(b.map.flags)).nl();
     }
+    Ok(())
 }
 
 fn write_reserved(o: &mut Out, r: u8) {

@@ -106,7 +106,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
 /// chunk (the file gets one `crlf` warning).
 fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool {
-    let crs = bytes[h.start..end].iter().filter(|&&c| c == b'\r').count() as i64;
+    let crs = bytes[h.newline..end].iter().filter(|&&c| c == b'\r').count() as i64;
     crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
 }
 
@@ -191,10 +191,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             Body::End => Ok(()),
             Body::Group(g) => node::write_node(&mut o, &g.node),
             Body::PolH(m) => polh::write(&mut o, m),
-            Body::Material(m) => {
-                material::write(&mut o, m);
-                Ok(())
-            }
+            Body::Material(m) => material::write(&mut o, m),
             Body::Unit(u) => {
                 small::write_unit(&mut o, u);
                 Ok(())
