@@ -1,0 +1,54 @@
+// Opening files: the sample on first visit, every corpus model dropped and picked, each giving
+// one tree row per chunk (END included) and a picture in the view.
+import { readFileSync } from 'node:fs';
+import { corpusFile, infoOf, MODELS, sampleInfo } from './support/codec';
+import { chunkRows, dropFiles, expect, fromCorpus, hideGrid, openViewer, settled, test, viewPixels } from './support/fixtures';
+
+test('the first visit shows the built-in sample with one row per chunk', async ({ page }) => {
+  await openViewer(page);
+  const info = sampleInfo();
+  expect(await chunkRows(page)).toBe(info.chunks.length);
+  await expect(page.locator('[data-testid=chunk]').last()).toHaveAttribute('data-type', /^END/);
+  await hideGrid(page);
+  expect((await viewPixels(page)).covered).toBeGreaterThan(0.01);
+  await expect(page.locator('[data-testid=stats]')).toContainText('triangles');
+});
+
+for (const name of MODELS) {
+  test(`dropping ${name} lists its chunks and draws it`, async ({ page }) => {
+    await openViewer(page);
+    const [file] = fromCorpus(name);
+    await dropFiles(page, [file!]);
+    await expect(page.locator('[data-testid=chunk-tree] [data-testid=chunk]')).toHaveCount(infoOf(file!.name, file!.bytes).chunks.length);
+    await settled(page);
+    await hideGrid(page);
+    expect((await viewPixels(page)).covered).toBeGreaterThan(0.005);
+  });
+}
+
+test('picking every corpus model with the file button lists each one with its chunks', async ({ page }) => {
+  await openViewer(page);
+  for (const name of MODELS) {
+    const bytes = new Uint8Array(readFileSync(corpusFile(name)));
+    const info = infoOf(name, bytes);
+    await page.setInputFiles('input[type=file]', corpusFile(name));
+    const rows = page.locator('[data-testid=chunk-tree] [data-testid=chunk]');
+    await expect(rows).toHaveCount(info.chunks.length);
+    await expect(rows.first()).toHaveAttribute('data-type', info.chunks[0]!.type);
+    await expect(rows.first()).toHaveAttribute('data-id', String(info.chunks[0]!.id));
+    await settled(page);
+  }
+});
+
+test('several models dropped together become a list to switch between', async ({ page }) => {
+  await openViewer(page);
+  await dropFiles(page, fromCorpus('molecule.cob', 'spider_6_6.cob'));
+  await settled(page);
+  const list = page.locator('#model-list');
+  await expect(list).toBeVisible();
+  await expect(list.locator('option')).toHaveCount(3);
+  const spider = fromCorpus('spider_6_6.cob')[0]!;
+  await list.selectOption({ label: 'spider_6_6.cob' });
+  await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider.name, spider.bytes).chunks.length);
+  await settled(page);
+});

@@ -1,0 +1,163 @@
+// The page's side of the codec worker: typed calls that resolve with the worker's reply. A job
+// that crashes the worker or runs past its deadline becomes an error, the worker is replaced,
+// and the next call works. `restart()` cancels whatever is running (a new drop does that).
+import type {
+  ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ModelSource,
+  OpenResult, Reply, Request,
+} from './protocol';
+
+export interface BridgeOptions {
+  /** Milliseconds without any sign of life from the worker before the job counts as hung. */
+  timeoutMs: number;
+  testHooks: boolean;
+  onProgress?: (stage: string, fraction: number) => void;
+}
+
+export class CodecFailure extends Error {
+  constructor(readonly error: CodecError) {
+    super(error.message);
+    this.name = 'CodecFailure';
+  }
+}
+
+interface Pending {
+  resolve: (reply: Reply) => void;
+  reject: (failure: CodecFailure) => void;
+  timer: ReturnType<typeof setTimeout> | null;
+}
+
+function bridgeError(code: string, message: string, file: string | null = null): CodecError {
+  return { code, message, file, chunk: null, offset: null, line: null, column: null };
+}
+
+export class CodecBridge {
+  private worker: Worker | null = null;
+  private readonly pending = new Map<number, Pending>();
+  /** Documents the current worker holds; a new worker holds none. */
+  private readonly held = new Set<string>();
+  private nextJob = 1;
+
+  constructor(private readonly options: BridgeOptions) {}
+
+  get busy(): boolean {
+    return this.pending.size > 0;
+  }
+
+  open(key: string, model: ModelSource, textures: FilePayload[]): Promise<OpenResult> {
+    const file = model.kind === 'file' ? model.file.name : 'sample.cob';
+    // The bytes are copied, not transferred: the page keeps them to reopen after a restart.
+    return this.call((job) => ({ kind: 'open', job, doc: { key, model, textures }, testHooks: this.options.testHooks }), file)
+      .then((reply) => {
+        if (reply.kind !== 'opened') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`, file));
+        this.held.add(key);
+        return reply.result;
+      });
+  }
+
+  export(doc: Required<DocumentRef>, format: ExportFormat): Promise<ExportResult> {
+    return this.call((job) => ({ kind: 'export', job, doc: this.ref(doc), format }), null).then((reply) => {
+      if (reply.kind !== 'exported') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
+      this.held.add(doc.key);
+      return reply.result;
+    });
+  }
+
+  chunk(doc: Required<DocumentRef>, index: number, maxBytes: number): Promise<ChunkResult> {
+    return this.call((job) => ({ kind: 'chunk', job, doc: this.ref(doc), index, maxBytes }), null).then((reply) => {
+      if (reply.kind !== 'chunk') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
+      this.held.add(doc.key);
+      return reply.result;
+    });
+  }
+
+  forget(key: string): void {
+    if (this.worker && this.held.delete(key)) this.send({ kind: 'forget', key });
+  }
+
+  /** Stops the running job (if any) and starts afresh; pending calls fail with `cancelled`. */
+  restart(): void {
+    this.fail(bridgeError('cancelled', 'cancelled by a newer request'));
+    this.stop();
+  }
+
+  private ref(doc: Required<DocumentRef>): DocumentRef {
+    return this.held.has(doc.key) ? { key: doc.key } : doc;
+  }
+
+  private spawn(): Worker {
+    const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'cobweb-codec' });
+    worker.addEventListener('message', (event: MessageEvent<Reply>) => this.receive(event.data));
+    worker.addEventListener('error', (event) => {
+      // Handled here: the banner reports it; it is not an unhandled page error.
+      event.preventDefault();
+      this.crash(bridgeError('worker-crash', `the codec worker crashed (${event.message || 'no message'}); try again`));
+    });
+    worker.addEventListener('messageerror', () => {
+      this.crash(bridgeError('worker-crash', 'the codec worker sent a message that could not be read'));
+    });
+    return worker;
+  }
+
+  private send(request: Request): void {
+    this.worker ??= this.spawn();
+    this.worker.postMessage(request);
+  }
+
+  private call(make: (job: number) => Request, file: string | null): Promise<Reply> {
+    const job = this.nextJob++;
+    return new Promise<Reply>((resolve, reject) => {
+      const pending: Pending = { resolve, reject, timer: null };
+      this.pending.set(job, pending);
+      this.arm(job, pending, file);
+      this.send(make(job));
+    });
+  }
+
+  /** (Re)starts the watchdog of a job; every message from the worker counts as a sign of life. */
+  private arm(job: number, pending: Pending, file: string | null = null): void {
+    if (pending.timer !== null) clearTimeout(pending.timer);
+    pending.timer = setTimeout(() => {
+      const seconds = Math.round(this.options.timeoutMs / 100) / 10;
+      this.crash(bridgeError('worker-timeout', `${file ?? 'the file'}: the codec did not answer within ${seconds} s and was stopped; try again`, file));
+    }, this.options.timeoutMs);
+  }
+
+  private receive(reply: Reply): void {
+    const pending = this.pending.get(reply.job);
+    if (!pending) return;
+    if (reply.kind === 'progress') {
+      this.arm(reply.job, pending);
+      this.options.onProgress?.(reply.stage, reply.fraction);
+      return;
+    }
+    if (pending.timer !== null) clearTimeout(pending.timer);
+    this.pending.delete(reply.job);
+    // Any finished job re-arms the others: the worker is alive and they were only queued.
+    for (const [job, other] of this.pending) this.arm(job, other);
+    if (reply.kind === 'failed') {
+      if (reply.poisoned) this.stop();
+      pending.reject(new CodecFailure(reply.error));
+      return;
+    }
+    pending.resolve(reply);
+  }
+
+  private crash(error: CodecError): void {
+    this.fail(error);
+    this.stop();
+  }
+
+  private fail(error: CodecError): void {
+    for (const pending of this.pending.values()) {
+      if (pending.timer !== null) clearTimeout(pending.timer);
+      pending.reject(new CodecFailure(error));
+    }
+    this.pending.clear();
+  }
+
+  private stop(): void {
+    this.worker?.terminate();
+    this.worker = null;
+    this.held.clear();
+  }
+}

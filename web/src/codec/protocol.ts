@@ -1,0 +1,173 @@
+// Messages between the page and the codec worker. Shared by both realms, so only plain data
+// types here: no DOM and no worker globals.
+
+/** A codec error as the WASM face throws it (its message is this JSON), or one of the bridge's own. */
+export interface CodecError {
+  /** Stable code: the codec's own, or `worker-crash`, `worker-timeout`, `worker-panic`, `cancelled`, `wasm-load`, `fetch`. */
+  code: string;
+  message: string;
+  file: string | null;
+  chunk: { type: string; id: number } | null;
+  offset: number | null;
+  line: number | null;
+  column: number | null;
+}
+
+export interface CodecWarning {
+  code: string;
+  message: string;
+  chunk: { type: string; id: number } | null;
+  offset: number | null;
+  line: number | null;
+  column: number | null;
+}
+
+/** One chunk as `cobweb info --json` lists it. */
+export interface ChunkInfo {
+  type: string;
+  version: string;
+  id: number;
+  parent: number;
+  offset: number;
+  size: number;
+  name?: string;
+}
+
+export interface FileInfo {
+  file: string;
+  flavour: 'ascii' | 'binary';
+  version: string;
+  chunks: ChunkInfo[];
+  warnings: CodecWarning[];
+}
+
+export interface ConversionStats {
+  nodes: number;
+  meshes: number;
+  vertices: number;
+  triangles: number;
+  materials: number;
+  textures: number;
+}
+
+export interface Thumbnail {
+  width: number;
+  height: number;
+  rgba: ArrayBuffer;
+}
+
+export interface FilePayload {
+  name: string;
+  bytes: ArrayBuffer;
+}
+
+export type ModelSource = { kind: 'file'; file: FilePayload } | { kind: 'sample' };
+
+export interface OpenResult {
+  name: string;
+  size: number;
+  info: FileInfo;
+  glb: ArrayBuffer | null;
+  /** Why there is no GLB when the file itself was read. */
+  glbError: CodecError | null;
+  stats: ConversionStats | null;
+  /** What the converter noticed (missing textures, dropped chunks). */
+  warnings: CodecWarning[];
+  thumbnail: Thumbnail | null;
+  parseMs: number;
+  convertMs: number;
+}
+
+export type ExportFormat = 'ascii' | 'binary' | 'gltf';
+
+export interface ExportResult {
+  bytes: ArrayBuffer;
+  warnings: CodecWarning[];
+}
+
+export interface ChunkResult {
+  /** The decoded fields (`chunk_json`), or null when the codec kept the chunk as raw bytes. */
+  details: unknown;
+  /** The chunk's bytes as they are in the file. */
+  source: ArrayBuffer;
+  sourceSize: number;
+}
+
+/** A document the worker may already hold (by key), and what it is made of if it does not. */
+export interface DocumentRef {
+  key: string;
+  model?: ModelSource;
+  textures?: FilePayload[];
+}
+
+export type Request =
+  | { kind: 'open'; job: number; doc: Required<DocumentRef>; testHooks: boolean }
+  | { kind: 'export'; job: number; doc: DocumentRef; format: ExportFormat }
+  | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
+  | { kind: 'forget'; key: string };
+
+export type Reply =
+  | { kind: 'progress'; job: number; stage: string; fraction: number }
+  | { kind: 'opened'; job: number; result: OpenResult }
+  | { kind: 'exported'; job: number; result: ExportResult }
+  | { kind: 'chunk'; job: number; result: ChunkResult }
+  | { kind: 'failed'; job: number; error: CodecError; /** the WASM instance is unusable (a panic) */ poisoned: boolean };
+
+/** File names that trigger the worker's test-only failure modes (only with `?testhooks`). */
+export const TEST_CRASH_NAME = '__cobweb_test_crash__.cob';
+export const TEST_HANG_NAME = '__cobweb_test_hang__.cob';
+
+/** Reads a thrown WASM error: its message is JSON; anything else is a panic or a bug. */
+export function toCodecError(thrown: unknown, file: string | null): { error: CodecError; poisoned: boolean } {
+  const text = thrown instanceof Error ? thrown.message : String(thrown);
+  try {
+    const parsed: unknown = JSON.parse(text);
+    if (parsed && typeof parsed === 'object' && 'code' in parsed && 'message' in parsed) {
+      const p = parsed as Partial<CodecError>;
+      return {
+        error: {
+          code: String(p.code),
+          message: String(p.message),
+          file: p.file ?? file,
+          chunk: p.chunk ?? null,
+          offset: p.offset ?? null,
+          line: p.line ?? null,
+          column: p.column ?? null,
+        },
+        poisoned: false,
+      };
+    }
+  } catch {
+    // Not JSON: fall through.
+  }
+  // A Rust panic surfaces as a RuntimeError (unreachable) and leaves the instance unusable.
+  const poisoned = thrown instanceof WebAssembly.RuntimeError || /unreachable|panicked/i.test(text);
+  return {
+    error: {
+      code: poisoned ? 'worker-panic' : 'internal',
+      message: `${file ?? 'codec'}: ${poisoned ? 'the codec crashed' : 'unexpected error'} (${text})`,
+      file,
+      chunk: null,
+      offset: null,
+      line: null,
+      column: null,
+    },
+    poisoned,
+  };
+}
+
+/** `info_json` warnings name their chunk as top-level `type`/`id`; the rest as `chunk`. One shape for the UI. */
+export function normalizeWarning(raw: unknown): CodecWarning {
+  const w = (raw ?? {}) as Record<string, unknown>;
+  const chunk = (w.chunk as CodecWarning['chunk'] | undefined)
+    ?? (typeof w.type === 'string' ? { type: w.type, id: Number(w.id ?? 0) } : null);
+  const number = (v: unknown): number | null => (typeof v === 'number' ? v : null);
+  return {
+    code: String(w.code ?? 'warning'),
+    message: String(w.message ?? ''),
+    chunk,
+    offset: number(w.offset),
+    line: number(w.line),
+    column: number(w.column),
+  };
+}

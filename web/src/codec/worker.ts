@@ -1,0 +1,183 @@
+// The codec worker: holds the WASM Documents and answers the page's requests. Results go back
+// as transferred ArrayBuffers, never copied. One job at a time (the WASM calls are synchronous).
+import init, { Document } from '../wasm/pkg/cobweb_wasm.js';
+import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
+import {
+  TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
+  type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
+  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type Thumbnail,
+} from './protocol';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+let ready: Promise<unknown> | null = null;
+function loadWasm(): Promise<unknown> {
+  const loading = ready ?? init({ module_or_path: wasmUrl }).catch((cause: unknown) => {
+    ready = null;
+    throw new Error(JSON.stringify({ code: 'wasm-load', message: `the codec could not be loaded (${String(cause)})` }));
+  });
+  ready = loading;
+  return loading;
+}
+
+/** Documents by key, most recently used last; a few are kept so switching models is instant. */
+const documents = new Map<string, Document>();
+const KEEP = 3;
+
+function post(reply: Reply, transfer: Transferable[] = []): void {
+  self.postMessage(reply, transfer);
+}
+
+function progress(job: number, stage: string, fraction: number): void {
+  post({ kind: 'progress', job, stage, fraction });
+}
+
+function remember(key: string, doc: Document): void {
+  documents.get(key)?.free();
+  documents.delete(key);
+  documents.set(key, doc);
+  while (documents.size > KEEP) {
+    const [oldest, old] = documents.entries().next().value as [string, Document];
+    documents.delete(oldest);
+    old.free();
+  }
+}
+
+function documentFor(ref: DocumentRef): Document {
+  const held = documents.get(ref.key);
+  if (held) {
+    documents.delete(ref.key);
+    documents.set(ref.key, held);
+    return held;
+  }
+  if (!ref.model) throw new Error(JSON.stringify({ code: 'internal', message: `document ${ref.key} is not open` }));
+  const doc = ref.model.kind === 'sample' ? Document.sample() : Document.open(ref.model.file.name, new Uint8Array(ref.model.file.bytes));
+  for (const texture of ref.textures ?? []) doc.add_texture(texture.name, new Uint8Array(texture.bytes));
+  remember(ref.key, doc);
+  return doc;
+}
+
+function owned(bytes: Uint8Array): ArrayBuffer {
+  // wasm-bindgen hands out a fresh copy; take its buffer when it is exactly the view.
+  if (bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer) return bytes.buffer;
+  return bytes.slice().buffer as ArrayBuffer;
+}
+
+function thumbnailOf(doc: Document): Thumbnail | null {
+  const raw = doc.thumbnail_rgba();
+  if (!raw || raw.length < 4) return null;
+  const width = raw[0]! | (raw[1]! << 8);
+  const height = raw[2]! | (raw[3]! << 8);
+  if (raw.length < 4 + width * height * 4) return null;
+  return { width, height, rgba: owned(raw.slice(4, 4 + width * height * 4)) };
+}
+
+function runTestHook(name: string): void {
+  if (name === TEST_HANG_NAME) {
+    for (;;) {
+      // Spins until the page's watchdog terminates the worker.
+    }
+  }
+  if (name === TEST_CRASH_NAME) {
+    // An exception nobody catches kills the job, like a crash inside the codec would.
+    setTimeout(() => { throw new Error('test hook: the worker crashed'); });
+    throw new Error('stop');
+  }
+}
+
+async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> {
+  const { job, doc: ref } = request;
+  const name = ref.model.kind === 'sample' ? 'sample.cob' : ref.model.file.name;
+  const size = ref.model.kind === 'sample' ? 0 : ref.model.file.bytes.byteLength;
+  if (request.testHooks) {
+    try {
+      runTestHook(name);
+    } catch {
+      return; // the crash is on its way
+    }
+  }
+  progress(job, 'loading codec', 0.05);
+  await loadWasm();
+  progress(job, 'reading chunks', 0.1);
+  documents.get(ref.key)?.free();
+  documents.delete(ref.key);
+  const t0 = performance.now();
+  const doc = documentFor(ref);
+  const info = JSON.parse(doc.info_json()) as FileInfo;
+  info.warnings = info.warnings.map(normalizeWarning);
+  const parseMs = performance.now() - t0;
+  progress(job, 'converting to glTF', 0.5);
+  const t1 = performance.now();
+  let glb: ArrayBuffer | null = null;
+  let glbError = null;
+  let stats: ConversionStats | null = null;
+  let warnings: CodecWarning[] = [];
+  try {
+    glb = owned(doc.glb());
+    stats = JSON.parse(doc.stats_json()) as ConversionStats;
+    warnings = (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning);
+  } catch (thrown) {
+    const { error, poisoned } = toCodecError(thrown, name);
+    if (poisoned) throw thrown;
+    glbError = error;
+  }
+  const convertMs = performance.now() - t1;
+  progress(job, 'sending', 0.9);
+  const thumbnail = thumbnailOf(doc);
+  const result: OpenResult = {
+    name: ref.model.kind === 'sample' ? doc.name() : name,
+    size: size || doc.source().length,
+    info, glb, glbError, stats, warnings, thumbnail, parseMs, convertMs,
+  };
+  const transfer: Transferable[] = [];
+  if (glb) transfer.push(glb);
+  if (thumbnail) transfer.push(thumbnail.rgba);
+  post({ kind: 'opened', job, result }, transfer);
+}
+
+async function exportAs(request: Extract<Request, { kind: 'export' }>): Promise<void> {
+  await loadWasm();
+  const doc = documentFor(request.doc);
+  const format: ExportFormat = request.format;
+  const bytes = owned(format === 'gltf' ? doc.gltf() : doc.export(format));
+  const result: ExportResult = { bytes, warnings: (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning) };
+  post({ kind: 'exported', job: request.job, result }, [bytes]);
+}
+
+async function chunk(request: Extract<Request, { kind: 'chunk' }>): Promise<void> {
+  await loadWasm();
+  const doc = documentFor(request.doc);
+  const details: unknown = JSON.parse(doc.chunk_json(request.index));
+  const all = doc.chunk_source(request.index);
+  const source = owned(all.length > request.maxBytes ? all.slice(0, request.maxBytes) : all);
+  const result: ChunkResult = { details, source, sourceSize: all.length };
+  post({ kind: 'chunk', job: request.job, result }, [source]);
+}
+
+async function handle(request: Request): Promise<void> {
+  switch (request.kind) {
+    case 'open': return open(request);
+    case 'export': return exportAs(request);
+    case 'chunk': return chunk(request);
+    case 'forget':
+      documents.get(request.key)?.free();
+      documents.delete(request.key);
+      return;
+  }
+}
+
+// Jobs run strictly one after another, in arrival order.
+let queue: Promise<void> = Promise.resolve();
+self.addEventListener('message', (event: MessageEvent<Request>) => {
+  const request = event.data;
+  queue = queue.then(async () => {
+    try {
+      await handle(request);
+    } catch (thrown) {
+      if (request.kind === 'forget') return;
+      const file = 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name : null;
+      const { error, poisoned } = toCodecError(thrown, file);
+      post({ kind: 'failed', job: request.job, error, poisoned });
+    }
+  });
+});

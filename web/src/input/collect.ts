@@ -1,0 +1,62 @@
+// Turns a drop or a file pick into files: folders are walked completely (Chromium hands out
+// directory entries in batches: read until an empty batch), with the plain file list as the
+// fallback when the browser gives no entries.
+
+const MODEL = /\.(cob|scn)$/i;
+const IMAGE = /\.(jpe?g|png|bmp|tga)$/i;
+
+export interface Collected {
+  models: File[];
+  images: File[];
+}
+
+export function classify(files: readonly File[]): Collected {
+  const models = files.filter((f) => MODEL.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
+  const images = files.filter((f) => IMAGE.test(f.name));
+  return { models, images };
+}
+
+/** Must be called synchronously in the drop handler: the items die with the event. */
+export function filesFromDrop(data: DataTransfer): Promise<File[]> {
+  const entries: FileSystemEntry[] = [];
+  for (const item of Array.from(data.items ?? [])) {
+    if (item.kind !== 'file') continue;
+    const entry = typeof item.webkitGetAsEntry === 'function' ? item.webkitGetAsEntry() : null;
+    if (entry) entries.push(entry);
+  }
+  if (entries.length === 0) return Promise.resolve(Array.from(data.files ?? []));
+  return Promise.all(entries.map(walk)).then((lists) => lists.flat());
+}
+
+async function walk(entry: FileSystemEntry): Promise<File[]> {
+  if (entry.isFile) {
+    return [await new Promise<File>((resolve, reject) => (entry as FileSystemFileEntry).file(resolve, reject))];
+  }
+  if (!entry.isDirectory) return [];
+  const reader = (entry as FileSystemDirectoryEntry).createReader();
+  const children: FileSystemEntry[] = [];
+  for (;;) {
+    const batch = await new Promise<FileSystemEntry[]>((resolve, reject) => reader.readEntries(resolve, reject));
+    if (batch.length === 0) break;
+    children.push(...batch);
+  }
+  const lists = await Promise.all(children.map(walk));
+  return lists.flat();
+}
+
+/** Reads a file, reporting progress as it goes (for big files). */
+export async function readFile(file: File, onProgress: (fraction: number) => void): Promise<ArrayBuffer> {
+  if (file.size < 4 * 1024 * 1024 || typeof file.stream !== 'function') return file.arrayBuffer();
+  const out = new Uint8Array(file.size);
+  const reader = file.stream().getReader();
+  let at = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    if (at + value.length > out.length) throw new Error(`${file.name} changed while it was being read`);
+    out.set(value, at);
+    at += value.length;
+    onProgress(at / file.size);
+  }
+  return at === out.length ? out.buffer : out.buffer.slice(0, at);
+}

@@ -1,0 +1,348 @@
+// Wiring: the app state, the codec worker, the 3D view, the sidebar and the downloads.
+import './styles.css';
+import { CodecBridge, CodecFailure } from './codec/bridge';
+import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
+import { Downloads } from './export/downloads';
+import { classify, filesFromDrop, readFile } from './input/collect';
+import { ChunkDetails } from './sidebar/details';
+import { showThumbnail } from './sidebar/thumbnail';
+import { ChunkTree } from './sidebar/tree';
+import { showWarnings } from './sidebar/warnings';
+import { initialState, Store, type Model } from './state/store';
+import { showError } from './ui/banner';
+import { showStats } from './ui/stats';
+import { BACKGROUNDS, Viewer } from './viewer/viewer';
+
+function element<T extends HTMLElement>(selector: string): T {
+  const found = document.querySelector<T>(selector);
+  if (!found) throw new Error(`the page has no ${selector}`);
+  return found;
+}
+
+const params = new URLSearchParams(location.search);
+const store = new Store(initialState);
+const progressBar = element<HTMLProgressElement>('#progress');
+const bridge = new CodecBridge({
+  timeoutMs: Number(params.get('timeout')) || 120_000,
+  testHooks: params.has('testhooks'),
+  onProgress: (stage, fraction) => store.update({ progress: { stage, fraction } }),
+});
+const viewer = new Viewer(element('#viewport'));
+const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
+const details = new ChunkDetails(element('#details'));
+const downloads = new Downloads({
+  cob: element('[data-testid=download-cob]'),
+  glb: element('[data-testid=download-glb]'),
+  gltf: element('[data-testid=download-gltf]'),
+});
+const autoplay = params.get('autoplay') !== '0';
+let nextKey = 1;
+
+// ---- state → page -------------------------------------------------------------------------
+
+store.subscribe((state, previous) => {
+  if (state.status !== previous.status) document.body.dataset.state = state.status;
+  if (state.error !== previous.error) showError(element('[data-testid=error]'), state.error);
+  if (state.progress !== previous.progress || state.status !== previous.status) {
+    progressBar.hidden = state.status !== 'loading';
+    if (state.progress) {
+      progressBar.value = state.progress.fraction;
+      progressBar.title = state.progress.stage;
+    } else progressBar.removeAttribute('value');
+  }
+  if (state.models !== previous.models || state.current !== previous.current) renderModelList();
+  const model = store.model;
+  if (state.current !== previous.current || state.models !== previous.models || state.flavour !== previous.flavour) {
+    downloads.show(model, state.flavour);
+    showStats(element('[data-testid=stats]'), model);
+    for (const radio of document.querySelectorAll<HTMLInputElement>('input[name=flavour]')) radio.checked = radio.value === state.flavour;
+  }
+  if (state.wireframe !== previous.wireframe) viewer.setWireframe(state.wireframe);
+  if (state.grid !== previous.grid) viewer.setGrid(state.grid);
+  if (state.background !== previous.background) viewer.setBackground(state.background);
+  if (state.playing !== previous.playing) viewer.setPlaying(state.playing);
+  pressed('#btn-wireframe', state.wireframe);
+  pressed('#btn-grid', state.grid);
+  pressed('#btn-play', state.playing);
+  const play = element<HTMLButtonElement>('#btn-play');
+  play.hidden = !viewer.hasAnimation;
+  play.textContent = state.playing ? 'Pause' : 'Play';
+  element('#btn-background').textContent = `Background: ${state.background}`;
+});
+
+function pressed(selector: string, on: boolean): void {
+  element(selector).setAttribute('aria-pressed', String(on));
+}
+
+function renderModelList(): void {
+  const list = element<HTMLSelectElement>('#model-list');
+  const opened = store.state.models;
+  list.hidden = opened.length < 2;
+  list.replaceChildren(...opened.map((model) => {
+    const option = document.createElement('option');
+    option.value = model.key;
+    option.textContent = model.name;
+    option.selected = model.key === store.state.current;
+    return option;
+  }));
+}
+
+// ---- opening ------------------------------------------------------------------------------
+
+function fail(error: CodecError): void {
+  if (error.code === 'cancelled') return;
+  store.update({ status: 'error', error, progress: null });
+}
+
+function failure(thrown: unknown, file: string | null): CodecError {
+  if (thrown instanceof CodecFailure) return thrown.error;
+  const message = thrown instanceof Error ? thrown.message : String(thrown);
+  return { code: 'internal', message: file ? `${file}: ${message}` : message, file, chunk: null, offset: null, line: null, column: null };
+}
+
+async function payload(file: File): Promise<FilePayload> {
+  return { name: file.name, bytes: await readFile(file, (f) => store.update({ progress: { stage: `reading ${file.name}`, fraction: f * 0.1 } })) };
+}
+
+/** Opens files the user dropped or picked: models go into the list, images are their textures. */
+async function openFiles(files: readonly File[]): Promise<void> {
+  const { models, images } = classify(files);
+  if (models.length === 0 && images.length === 0) {
+    fail({ code: 'no-model', message: 'Nothing to open: drop .cob or .scn files (and their textures).', file: null, chunk: null, offset: null, line: null, column: null });
+    return;
+  }
+  if (bridge.busy) bridge.restart();
+  store.update({ status: 'loading', error: null, progress: { stage: 'reading files', fraction: 0 } });
+  try {
+    const textures = await Promise.all(images.map(payload));
+    const current = store.model;
+    if (models.length === 0 && current) {
+      // Only images: they are the textures of the model on screen.
+      await open({ ...current, key: `m${nextKey++}`, textures: [...current.textures, ...textures] }, current.key);
+      return;
+    }
+    const added: Model[] = [];
+    for (const file of models) {
+      added.push(blankModel(file.name, { kind: 'file', file: await payload(file) }, textures));
+    }
+    const first = added[0];
+    if (!first) return;
+    await open(first, null, added.slice(1));
+  } catch (thrown) {
+    fail(failure(thrown, null));
+  }
+}
+
+function blankModel(name: string, source: ModelSource, textures: FilePayload[]): Model {
+  return { key: `m${nextKey++}`, name, source, textures, result: null, counts: null, exports: {} };
+}
+
+/** Opens `model`; on success it replaces `replacing` (or joins the list, with `others` after it). */
+async function open(model: Model, replacing: string | null, others: Model[] = []): Promise<void> {
+  store.update({ status: 'loading', error: null });
+  try {
+    const result = await bridge.open(model.key, model.source, model.textures);
+    const opened: Model = { ...model, name: result.name || model.name, result };
+    const kept = store.state.models.filter((m) => m.key !== replacing && m.name !== opened.name && !others.some((o) => o.name === m.name));
+    for (const old of store.state.models) if (!kept.includes(old)) bridge.forget(old.key);
+    store.update({ models: [...kept, opened, ...others], current: opened.key, selected: null });
+    await present(opened);
+  } catch (thrown) {
+    fail(failure(thrown, model.name));
+  }
+}
+
+/** Puts an opened model on screen: the tree, the 3D view, the thumbnail, warnings and links. */
+async function present(model: Model): Promise<void> {
+  const result = model.result;
+  if (!result) return;
+  details.clear();
+  showThumbnail(element('#thumbnail'), result.thumbnail);
+  showWarnings(element('#warnings'), [...result.info.warnings, ...result.warnings]);
+  element('#hint').hidden = true;
+  if (!result.glb) {
+    viewer.clear();
+    tree.show(result.info.chunks, new Set());
+    fail(result.glbError ?? failure(new Error('no glTF'), model.name));
+    return;
+  }
+  try {
+    const counts = await viewer.show(result.glb);
+    if (store.state.current !== model.key) return;
+    tree.show(result.info.chunks, viewer.taggedChunks());
+    store.updateModel(model.key, { counts });
+    store.update({ status: 'ready', progress: null, playing: autoplay && viewer.hasAnimation });
+  } catch (thrown) {
+    if (thrown instanceof Error && thrown.message === 'superseded') return;
+    tree.show(result.info.chunks, new Set());
+    fail(failure(thrown, model.name));
+    return;
+  }
+  void ensureExports(model.key);
+}
+
+/** Fetches the exports the download links need (in the background, after the first frame). */
+async function ensureExports(key: string): Promise<void> {
+  const model = store.state.models.find((m) => m.key === key);
+  if (!model?.result) return;
+  for (const format of Downloads.missing(model, store.state.flavour)) {
+    try {
+      const result = await bridge.export({ key, model: model.source, textures: model.textures }, format as ExportFormat);
+      const latest = store.state.models.find((m) => m.key === key);
+      if (latest) store.updateModel(key, { exports: { ...latest.exports, [format]: result } });
+    } catch (thrown) {
+      if (store.state.current === key) fail(failure(thrown, model.name));
+      return;
+    }
+  }
+}
+
+async function switchTo(key: string): Promise<void> {
+  const model = store.state.models.find((m) => m.key === key);
+  if (!model || key === store.state.current) return;
+  if (bridge.busy) bridge.restart();
+  if (!model.result) {
+    await open(model, key);
+    return;
+  }
+  store.update({ current: key, selected: null, status: 'loading', error: null });
+  await present(model);
+}
+
+async function openSample(): Promise<void> {
+  await open(blankModel('sample.cob', { kind: 'sample' }, []), null);
+}
+
+async function openUrl(url: string): Promise<void> {
+  if (bridge.busy) bridge.restart();
+  store.update({ status: 'loading', error: null, progress: { stage: `fetching ${url}`, fraction: 0 } });
+  const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'model.cob');
+  try {
+    const response = await fetch(url);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const bytes = await response.arrayBuffer();
+    await open(blankModel(name, { kind: 'file', file: { name, bytes } }, []), null);
+  } catch (thrown) {
+    fail({ code: 'fetch', message: `${name}: could not be fetched from ${url} (${thrown instanceof Error ? thrown.message : String(thrown)})`, file: name, chunk: null, offset: null, line: null, column: null });
+  }
+}
+
+function modelFromHash(): string | null {
+  const match = /^#model=(.+)$/.exec(location.hash);
+  return match?.[1] ? decodeURIComponent(match[1]) : null;
+}
+
+// ---- selection ----------------------------------------------------------------------------
+
+let detailsJob = 0;
+async function select(index: number | null): Promise<void> {
+  store.update({ selected: index });
+  tree.select(index);
+  viewer.select(index);
+  const model = store.model;
+  const chunk = index === null ? undefined : model?.result?.info.chunks[index];
+  if (!model || !chunk || index === null) {
+    details.clear();
+    return;
+  }
+  const job = ++detailsJob;
+  try {
+    const result = await bridge.chunk({ key: model.key, model: model.source, textures: model.textures }, index, 64 * 1024);
+    if (job === detailsJob) details.show(chunk, result);
+  } catch (thrown) {
+    if (job === detailsJob) details.clear(failure(thrown, model.name).message);
+  }
+}
+
+tree.onSelect = (index) => void select(index);
+viewer.onPick = (index) => void select(index);
+
+// ---- page → actions -----------------------------------------------------------------------
+
+element<HTMLInputElement>('#file-input').addEventListener('change', (event) => {
+  const input = event.target as HTMLInputElement;
+  const files = Array.from(input.files ?? []);
+  input.value = '';
+  void openFiles(files);
+});
+
+document.addEventListener('dragover', (event) => {
+  event.preventDefault();
+  if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
+  document.body.classList.add('dragging');
+});
+document.addEventListener('dragleave', (event) => {
+  if (event.relatedTarget === null) document.body.classList.remove('dragging');
+});
+document.addEventListener('drop', (event) => {
+  event.preventDefault();
+  document.body.classList.remove('dragging');
+  if (!event.dataTransfer) return;
+  filesFromDrop(event.dataTransfer).then(openFiles, (thrown: unknown) => fail(failure(thrown, null)));
+});
+
+element<HTMLSelectElement>('#model-list').addEventListener('change', (event) => {
+  void switchTo((event.target as HTMLSelectElement).value);
+});
+for (const radio of document.querySelectorAll<HTMLInputElement>('input[name=flavour]')) {
+  radio.addEventListener('change', () => {
+    if (!radio.checked) return;
+    store.update({ flavour: radio.value === 'ascii' ? 'ascii' : 'binary' });
+    const key = store.state.current;
+    if (key) void ensureExports(key);
+  });
+}
+
+const actions = {
+  frame: () => viewer.frame(),
+  wireframe: () => store.update({ wireframe: !store.state.wireframe }),
+  grid: () => store.update({ grid: !store.state.grid }),
+  background: () => {
+    const at = BACKGROUNDS.indexOf(store.state.background);
+    store.update({ background: BACKGROUNDS[(at + 1) % BACKGROUNDS.length] ?? 'theme' });
+  },
+  play: () => store.update({ playing: !store.state.playing }),
+  screenshot: async () => {
+    const blob = await viewer.screenshot();
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(blob);
+    link.download = `${(store.model?.name ?? 'cobweb').replace(/\.[^.]+$/, '')}.png`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+  },
+};
+element('#btn-frame').addEventListener('click', actions.frame);
+element('#btn-wireframe').addEventListener('click', actions.wireframe);
+element('#btn-grid').addEventListener('click', actions.grid);
+element('#btn-background').addEventListener('click', actions.background);
+element('#btn-play').addEventListener('click', actions.play);
+element('#btn-screenshot').addEventListener('click', () => void actions.screenshot());
+
+window.addEventListener('keydown', (event) => {
+  if (event.ctrlKey || event.metaKey || event.altKey) return;
+  const target = event.target as HTMLElement;
+  if (target.closest('input, select, textarea, [contenteditable]')) return;
+  const action = ({ f: actions.frame, w: actions.wireframe, g: actions.grid } as Record<string, () => void>)[event.key.toLowerCase()];
+  if (!action) return;
+  event.preventDefault();
+  action();
+});
+
+window.addEventListener('hashchange', () => {
+  const url = modelFromHash();
+  if (url) void openUrl(url);
+});
+
+// ---- start --------------------------------------------------------------------------------
+
+details.clear();
+const first = modelFromHash();
+void (first ? openUrl(first) : openSample());
+
+if ('serviceWorker' in navigator && import.meta.env.PROD && !params.has('nosw')) {
+  window.addEventListener('load', () => {
+    navigator.serviceWorker.register('./sw.js').catch(() => {
+      // Offline use is a bonus: the viewer works without it.
+    });
+  });
+}

@@ -1,0 +1,29 @@
+// The error banner: names the file and the place; the model on screen stays.
+import type { CodecError } from '../codec/protocol';
+import { describePlace } from './place';
+
+export function showError(banner: HTMLElement, error: CodecError | null): void {
+  banner.hidden = error === null;
+  if (!error) {
+    banner.replaceChildren();
+    return;
+  }
+  banner.dataset.code = error.code;
+  const message = document.createElement('span');
+  message.className = 'message';
+  // The codec's message starts with the file name already.
+  message.textContent = error.file && !error.message.startsWith(error.file) ? `${error.file}: ${error.message}` : error.message;
+  const place = describePlace(error);
+  const where = document.createElement('span');
+  where.className = 'place';
+  where.textContent = place ? ` — at ${place}` : '';
+  const close = document.createElement('button');
+  close.type = 'button';
+  close.className = 'close';
+  close.textContent = '×';
+  close.setAttribute('aria-label', 'Dismiss');
+  close.addEventListener('click', () => {
+    banner.hidden = true;
+  });
+  banner.replaceChildren(message, where, close);
+}

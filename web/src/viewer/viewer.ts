@@ -1,0 +1,272 @@
+// The 3D view: a three.js renderer over one model at a time, lit by a neutral room
+// environment, rendered on demand (every frame only while an animation plays).
+import * as THREE from 'three';
+import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
+import { disposeObject } from './dispose';
+import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
+import { pickTag, tagOf, watchClicks } from './picking';
+
+export const BACKGROUNDS = ['theme', 'light', 'dark', 'environment'] as const;
+export type Background = (typeof BACKGROUNDS)[number];
+
+export interface SceneCounts {
+  objects: number;
+  vertices: number;
+  triangles: number;
+  materials: number;
+  animations: number;
+}
+
+export class Viewer {
+  readonly canvas: HTMLCanvasElement;
+  private readonly renderer: THREE.WebGLRenderer;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.01, 1000);
+  private readonly controls: OrbitControls;
+  private readonly environment: THREE.Texture;
+  private readonly helpers = new THREE.Group();
+  private model: THREE.Object3D | null = null;
+  private bounds: Bounds = boundsOf(null);
+  private mixer: THREE.AnimationMixer | null = null;
+  private readonly timer = new THREE.Timer();
+  private highlight: THREE.BoxHelper | null = null;
+  private wireframe = false;
+  private background: Background = 'theme';
+  private playing = false;
+  private frameQueued = false;
+  private generation = 0;
+  /** Called with the chunk index of a clicked object, or null for a click on nothing. */
+  onPick: (chunk: number | null) => void = () => {};
+
+  constructor(private readonly container: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.toneMapping = THREE.NeutralToneMapping;
+    this.canvas = this.renderer.domElement;
+    this.canvas.setAttribute('aria-label', '3D view of the model');
+    container.prepend(this.canvas);
+
+    const pmrem = new THREE.PMREMGenerator(this.renderer);
+    this.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
+    pmrem.dispose();
+    this.scene.environment = this.environment;
+
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.scene.add(this.helpers);
+    this.camera.position.set(3, 2, 5);
+
+    watchClicks(this.canvas, (ndc) => {
+      if (!this.model) return;
+      this.onPick(pickTag(ndc, this.camera, this.model)?.chunk ?? null);
+    });
+    new ResizeObserver(() => this.resize()).observe(container);
+    window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => this.applyBackground());
+    this.resize();
+    this.rebuildHelpers();
+    this.applyBackground();
+  }
+
+  /** Replaces the model with the one in `glb`; the old one's GPU resources are freed. */
+  async show(glb: ArrayBuffer): Promise<SceneCounts> {
+    const generation = ++this.generation;
+    const gltf = await new Promise<GLTF>((resolve, reject) => {
+      new GLTFLoader().parse(glb, '', resolve, (error) => reject(error instanceof Error ? error : new Error(String(error))));
+    });
+    if (generation !== this.generation) {
+      disposeObject(gltf.scene);
+      throw new Error('superseded');
+    }
+    this.clear();
+    this.model = gltf.scene;
+    this.scene.add(gltf.scene);
+    this.applyWireframe();
+    if (gltf.animations.length > 0) {
+      this.mixer = new THREE.AnimationMixer(gltf.scene);
+      for (const clip of gltf.animations) this.mixer.clipAction(clip).play();
+    }
+    this.bounds = boundsOf(this.model);
+    this.rebuildHelpers();
+    this.frame();
+    return countsOf(gltf);
+  }
+
+  clear(): void {
+    this.select(null);
+    this.mixer?.stopAllAction();
+    this.mixer = null;
+    this.playing = false;
+    if (this.model) {
+      this.scene.remove(this.model);
+      disposeObject(this.model);
+      this.model = null;
+      this.renderer.renderLists.dispose();
+    }
+    this.requestRender();
+  }
+
+  get hasAnimation(): boolean {
+    return this.mixer !== null;
+  }
+
+  frame(): void {
+    frameCamera(this.camera, this.controls.target, this.bounds);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  setWireframe(on: boolean): void {
+    this.wireframe = on;
+    this.applyWireframe();
+    this.requestRender();
+  }
+
+  setGrid(on: boolean): void {
+    this.helpers.visible = on;
+    this.requestRender();
+  }
+
+  setBackground(background: Background): void {
+    this.background = background;
+    this.applyBackground();
+  }
+
+  setPlaying(on: boolean): void {
+    this.playing = on && this.mixer !== null;
+    this.timer.update();
+    this.requestRender();
+  }
+
+  /** Outlines the object made from chunk `chunk` (a PolH or Grou), if there is one. */
+  select(chunk: number | null): void {
+    if (this.highlight) {
+      this.scene.remove(this.highlight);
+      this.highlight.geometry.dispose();
+      (this.highlight.material as THREE.Material).dispose();
+      this.highlight = null;
+    }
+    if (chunk !== null && this.model) {
+      let target: THREE.Object3D | null = null;
+      this.model.traverse((object) => {
+        if (!target && (object.userData as { cobweb?: { chunk?: number } }).cobweb?.chunk === chunk) target = object;
+      });
+      if (target) {
+        this.highlight = new THREE.BoxHelper(target, 0xffb020);
+        (this.highlight.material as THREE.LineBasicMaterial).depthTest = false;
+        this.highlight.renderOrder = 10;
+        this.scene.add(this.highlight);
+      }
+    }
+    this.requestRender();
+  }
+
+  /** Chunk indices that have an object in the scene (for the tree to mark them). */
+  taggedChunks(): Set<number> {
+    const chunks = new Set<number>();
+    this.model?.traverse((object) => {
+      const found = tagOf(object);
+      if (found && found.object === object) chunks.add(found.tag.chunk);
+    });
+    return chunks;
+  }
+
+  /** A PNG of the current view. */
+  screenshot(): Promise<Blob> {
+    this.renderNow();
+    return new Promise((resolve, reject) => {
+      this.canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the view could not be captured'))), 'image/png');
+    });
+  }
+
+  requestRender(): void {
+    if (this.frameQueued) return;
+    this.frameQueued = true;
+    requestAnimationFrame(() => {
+      this.frameQueued = false;
+      if (this.playing && this.mixer) {
+        this.timer.update();
+        this.mixer.update(this.timer.getDelta());
+        this.requestRender();
+      }
+      this.renderNow();
+    });
+  }
+
+  private renderNow(): void {
+    this.highlight?.update();
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  private resize(): void {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(width, height, true);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  private applyWireframe(): void {
+    this.model?.traverse((object) => {
+      const material = (object as Partial<THREE.Mesh>).material;
+      for (const m of Array.isArray(material) ? material : material ? [material] : []) {
+        if ('wireframe' in m) (m as THREE.MeshStandardMaterial).wireframe = this.wireframe;
+      }
+    });
+  }
+
+  private applyBackground(): void {
+    const dark = window.matchMedia('(prefers-color-scheme: dark)').matches;
+    const colours: Record<Exclude<Background, 'environment'>, string> = {
+      theme: dark ? '#20242c' : '#e9ecf1',
+      light: '#ffffff',
+      dark: '#0b0d10',
+    };
+    if (this.background === 'environment') {
+      this.scene.background = this.environment;
+      this.scene.backgroundBlurriness = 0.5;
+    } else {
+      this.scene.background = new THREE.Color(colours[this.background]);
+    }
+    this.requestRender();
+  }
+
+  private rebuildHelpers(): void {
+    for (const child of [...this.helpers.children]) {
+      this.helpers.remove(child);
+      const line = child as THREE.LineSegments;
+      line.geometry.dispose();
+      (line.material as THREE.Material).dispose();
+    }
+    const { size, divisions } = gridFor(this.bounds);
+    const grid = new THREE.GridHelper(size, divisions, 0x7f8897, 0x7f8897);
+    const gridMaterial = grid.material as THREE.LineBasicMaterial;
+    gridMaterial.transparent = true;
+    gridMaterial.opacity = 0.35;
+    grid.position.set(this.bounds.center.x, this.bounds.min.y, this.bounds.center.z);
+    const axes = new THREE.AxesHelper(this.bounds.radius * 1.2);
+    axes.position.copy(grid.position);
+    this.helpers.add(grid, axes);
+    this.requestRender();
+  }
+}
+
+function countsOf(gltf: GLTF): SceneCounts {
+  let objects = 0;
+  let vertices = 0;
+  let triangles = 0;
+  const materials = new Set<THREE.Material>();
+  gltf.scene.traverse((object) => {
+    if (tagOf(object)?.object === object) objects++;
+    const mesh = object as THREE.Mesh;
+    if (!mesh.isMesh) return;
+    const position = mesh.geometry.getAttribute('position');
+    vertices += position?.count ?? 0;
+    triangles += Math.floor((mesh.geometry.index?.count ?? position?.count ?? 0) / 3);
+    const material = mesh.material;
+    for (const m of Array.isArray(material) ? material : [material]) materials.add(m);
+  });
+  return { objects, vertices, triangles, materials: materials.size, animations: gltf.animations.length };
+}
