@@ -52,3 +52,12 @@ test('several models dropped together become a list to switch between', async ({
   await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider.name, spider.bytes).chunks.length);
   await settled(page);
 });
+
+test('#model=<url> in the address opens that file instead of the sample', async ({ page }) => {
+  const spider = fromCorpus('spider_4_3.cob')[0]!;
+  await page.route('**/models/spider_4_3.cob', (route) => route.fulfill({ body: Buffer.from(spider.bytes), contentType: 'application/octet-stream' }));
+  await page.goto('./#model=models/spider_4_3.cob');
+  await settled(page);
+  expect(await chunkRows(page)).toBe(infoOf(spider.name, spider.bytes).chunks.length);
+  await expect(page.locator('[data-testid=download-glb]')).toHaveAttribute('download', 'spider_4_3.glb');
+});

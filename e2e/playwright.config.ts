@@ -40,7 +40,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort`,
+    command: `npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     cwd: repo,
     url: baseURL,
     reuseExistingServer: false,

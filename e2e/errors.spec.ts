@@ -1,0 +1,87 @@
+// Errors and safety: a damaged file gives a banner with the place and keeps the model on
+// screen; a name made of HTML stays text; a crashed or hung worker is replaced.
+import { DAMAGED, exportOf, infoOf, openError } from './support/codec';
+import { chunkRows, dropFiles, expect, fromCorpus, hideGrid, openViewer, settled, test, viewPixels } from './support/fixtures';
+import { readFileSync } from 'node:fs';
+import { corpusFile } from './support/codec';
+
+test('the damaged dwarf gives a banner with its byte offset and the previous model stays', async ({ page }) => {
+  await openViewer(page);
+  await hideGrid(page);
+  const molecule = fromCorpus('molecule.cob')[0]!;
+  await dropFiles(page, [molecule]);
+  await settled(page);
+  const rows = infoOf(molecule.name, molecule.bytes).chunks.length;
+  expect(await chunkRows(page)).toBe(rows);
+  const before = await viewPixels(page);
+
+  const damaged = fromCorpus(DAMAGED)[0]!;
+  const expected = openError(damaged.name, damaged.bytes);
+  expect(expected, 'the codec rejects the damaged file').not.toBeNull();
+  await dropFiles(page, [damaged]);
+  await settled(page, 'error');
+  const banner = page.locator('[data-testid=error]');
+  await expect(banner).toBeVisible();
+  await expect(banner).toContainText(damaged.name);
+  await expect(banner).toContainText(String(expected!.offset));
+  expect(await chunkRows(page)).toBe(rows);
+  const after = await viewPixels(page);
+  expect(after.covered).toBeGreaterThan(0.005);
+  expect(Math.abs(after.covered - before.covered)).toBeLessThan(0.01);
+  await expect(page.locator('[data-testid=download-glb]')).toHaveAttribute('download', 'molecule.glb');
+
+  // And the next good file opens.
+  await dropFiles(page, fromCorpus('spider_6_6.cob'));
+  await settled(page);
+  await expect(banner).toBeHidden();
+});
+
+test('an object named with HTML shows the name as text', async ({ page }) => {
+  const evil = '<img src=x onerror=alert(1)>';
+  // The molecule's group renamed by hand in the ASCII file, then written as binary by the codec.
+  const ascii = readFileSync(corpusFile('molecule_ascii.cob'), 'latin1').replace('Name Nitrogen', `Name ${evil}`);
+  const bytes = exportOf('evil_ascii.cob', new Uint8Array(Buffer.from(ascii, 'latin1')), 'binary');
+  const info = infoOf('evil.cob', bytes);
+  expect(info.chunks.some((c) => c.name === evil), 'the codec reads the name back').toBe(true);
+
+  await openViewer(page);
+  await dropFiles(page, [{ name: 'evil.cob', bytes }]);
+  await settled(page);
+  const row = page.locator('[data-testid=chunk] .name', { hasText: evil });
+  await expect(row.first()).toHaveText(evil);
+  expect(await page.locator('img').count()).toBe(0);
+  await row.first().click();
+  await expect(page.locator('#details')).toContainText(evil);
+  expect(await page.locator('img').count()).toBe(0);
+});
+
+test('a hung worker is stopped after its deadline and the next file works', async ({ page }) => {
+  await openViewer(page, '?testhooks&timeout=4000');
+  await dropFiles(page, [{ name: '__cobweb_test_hang__.cob', bytes: new Uint8Array(64) }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'worker-timeout');
+  await expect(page.locator('[data-testid=error]')).toContainText('__cobweb_test_hang__.cob');
+  const molecule = fromCorpus('molecule.cob')[0]!;
+  await dropFiles(page, [molecule]);
+  await settled(page);
+  expect(await chunkRows(page)).toBe(infoOf(molecule.name, molecule.bytes).chunks.length);
+});
+
+test('a crashed worker becomes an error message and the next file works', async ({ page }) => {
+  await openViewer(page, '?testhooks');
+  await dropFiles(page, [{ name: '__cobweb_test_crash__.cob', bytes: new Uint8Array(64) }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'worker-crash');
+  const spider = fromCorpus('spider_6_6.cob')[0]!;
+  await dropFiles(page, [spider]);
+  await settled(page);
+  expect(await chunkRows(page)).toBe(infoOf(spider.name, spider.bytes).chunks.length);
+});
+
+test('a file that is not a trueSpace file names itself in the banner', async ({ page }) => {
+  await openViewer(page);
+  await dropFiles(page, [{ name: 'notes.cob', bytes: new TextEncoder().encode('just some text, not Caligari at all\n') }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toContainText('notes.cob');
+  await expect(page.locator('[data-testid=chunk]').first()).toBeVisible();
+});

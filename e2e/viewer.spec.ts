@@ -1,0 +1,73 @@
+// Interaction: keyboard shortcuts, the tree's arrow keys, chunk details and hex, picking in the
+// view, and the content security policy.
+import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
+
+test('F, W and G frame the model, toggle wireframe and the grid', async ({ page }) => {
+  await openViewer(page);
+  await page.locator('canvas').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('w');
+  await expect(page.locator('#btn-wireframe')).toHaveAttribute('aria-pressed', 'true');
+  await page.keyboard.press('g');
+  await expect(page.locator('#btn-grid')).toHaveAttribute('aria-pressed', 'false');
+  await page.keyboard.press('g');
+  await expect(page.locator('#btn-grid')).toHaveAttribute('aria-pressed', 'true');
+  await page.keyboard.press('f');
+  await page.keyboard.press('w');
+  await expect(page.locator('#btn-wireframe')).toHaveAttribute('aria-pressed', 'false');
+});
+
+test('the chunk tree is an ARIA tree that the arrow keys walk', async ({ page }) => {
+  await openViewer(page);
+  const tree = page.locator('[role=tree][data-testid=chunk-tree]');
+  await expect(tree).toBeVisible();
+  const first = tree.locator('[role=treeitem]').first();
+  await expect(first).toHaveAttribute('aria-expanded', 'true');
+  await first.locator('.row').click();
+  await expect(first).toHaveAttribute('aria-selected', 'true');
+  await page.keyboard.press('ArrowDown');
+  const second = tree.locator('[role=treeitem]').nth(1);
+  await expect(second).toBeFocused();
+  await expect(second).toHaveAttribute('aria-selected', 'true');
+  await page.keyboard.press('ArrowLeft');
+  await expect(first).toBeFocused();
+  await page.keyboard.press('ArrowLeft');
+  await expect(first).toHaveAttribute('aria-expanded', 'false');
+  await expect(second).toBeHidden();
+  await page.keyboard.press('ArrowRight');
+  await expect(first).toHaveAttribute('aria-expanded', 'true');
+  await page.keyboard.press('End');
+  await expect(tree.locator('[role=treeitem]').last()).toBeFocused();
+});
+
+test('selecting a chunk shows its decoded fields and its bytes', async ({ page }) => {
+  await openViewer(page);
+  await dropFiles(page, fromCorpus('molecule.cob'));
+  await settled(page);
+  await page.locator('[data-testid=chunk][data-type=Mat1] .row').first().click();
+  const details = page.locator('#details');
+  await expect(details).toContainText('Mat1');
+  await details.locator('summary').click();
+  await expect(details.locator('pre')).toContainText('4d 61 74 31');
+  await expect(page.locator('#thumbnail')).toBeVisible();
+});
+
+test('clicking an object in the view selects its chunk, and selecting a chunk outlines it', async ({ page }) => {
+  await openViewer(page);
+  await page.locator('#btn-grid').click();
+  const box = (await page.locator('canvas').boundingBox())!;
+  // The sample's sphere sits in the middle of the framed view.
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  const selected = page.locator('[data-testid=chunk][aria-selected=true]');
+  await expect(selected).toHaveCount(1);
+  await expect(selected).toHaveAttribute('data-type', /PolH|Grou/);
+  await page.locator('[data-testid=chunk][data-type=PolH] .row').first().click();
+  await expect(page.locator('[data-testid=chunk][data-type=PolH]').first()).toHaveAttribute('aria-selected', 'true');
+});
+
+test('the page carries a content security policy without unsafe-eval', async ({ page }) => {
+  await openViewer(page);
+  const csp = await page.locator('meta[http-equiv=Content-Security-Policy]').getAttribute('content');
+  expect(csp).toContain("'wasm-unsafe-eval'");
+  expect(csp).not.toContain("'unsafe-eval'");
+  expect(csp).not.toContain("'unsafe-inline'");
+});
