@@ -3,7 +3,7 @@ import './styles.css';
 import { CodecBridge, CodecFailure } from './codec/bridge';
 import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
 import { Downloads } from './export/downloads';
-import { classify, filesFromDrop, readFile } from './input/collect';
+import { classify, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
 import { showThumbnail } from './sidebar/thumbnail';
 import { ChunkTree } from './sidebar/tree';
@@ -100,8 +100,9 @@ function failure(thrown: unknown, file: string | null): CodecError {
   return { code: 'internal', message: file ? `${file}: ${message}` : message, file, chunk: null, offset: null, line: null, column: null };
 }
 
-async function payload(file: File): Promise<FilePayload> {
-  return { name: file.name, bytes: await readFile(file, (f) => store.update({ progress: { stage: `reading ${file.name}`, fraction: f * 0.1 } })) };
+function payload(file: File): FilePayload {
+  // The File itself goes to the worker (a reference, no copy); the worker reads it.
+  return { name: file.name, blob: file };
 }
 
 /** Opens files the user dropped or picked: models go into the list, images are their textures. */
@@ -114,7 +115,7 @@ async function openFiles(files: readonly File[]): Promise<void> {
   if (bridge.busy) bridge.restart();
   store.update({ status: 'loading', error: null, progress: { stage: 'reading files', fraction: 0 } });
   try {
-    const textures = await Promise.all(images.map(payload));
+    const textures = images.map(payload);
     const current = store.model;
     if (models.length === 0 && current) {
       // Only images: they are the textures of the model on screen.
@@ -123,7 +124,7 @@ async function openFiles(files: readonly File[]): Promise<void> {
     }
     const added: Model[] = [];
     for (const file of models) {
-      added.push(blankModel(file.name, { kind: 'file', file: await payload(file) }, textures));
+      added.push(blankModel(file.name, { kind: 'file', file: payload(file) }, textures));
     }
     const first = added[0];
     if (!first) return;
@@ -220,8 +221,8 @@ async function openUrl(url: string): Promise<void> {
   try {
     const response = await fetch(url);
     if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    const bytes = await response.arrayBuffer();
-    await open(blankModel(name, { kind: 'file', file: { name, bytes } }, []), null);
+    const blob = await response.blob();
+    await open(blankModel(name, { kind: 'file', file: { name, blob } }, []), null);
   } catch (thrown) {
     fail({ code: 'fetch', message: `${name}: could not be fetched from ${url} (${thrown instanceof Error ? thrown.message : String(thrown)})`, file: name, chunk: null, offset: null, line: null, column: null });
   }

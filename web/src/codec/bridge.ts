@@ -45,7 +45,7 @@ export class CodecBridge {
 
   open(key: string, model: ModelSource, textures: FilePayload[]): Promise<OpenResult> {
     const file = model.kind === 'file' ? model.file.name : 'sample.cob';
-    // The bytes are copied, not transferred: the page keeps them to reopen after a restart.
+    // Files go as Blobs (references): the page keeps them to reopen after a restart.
     return this.call((job) => ({ kind: 'open', job, doc: { key, model, textures }, testHooks: this.options.testHooks }), file)
       .then((reply) => {
         if (reply.kind !== 'opened') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`, file));

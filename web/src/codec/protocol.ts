@@ -56,9 +56,10 @@ export interface Thumbnail {
   rgba: ArrayBuffer;
 }
 
+/** A file by reference: a Blob crosses to the worker without a copy, and the worker reads it. */
 export interface FilePayload {
   name: string;
-  bytes: ArrayBuffer;
+  blob: Blob;
 }
 
 export type ModelSource = { kind: 'file'; file: FilePayload } | { kind: 'sample' };

@@ -43,7 +43,11 @@ function remember(key: string, doc: Document): void {
   }
 }
 
-function documentFor(ref: DocumentRef): Document {
+async function bytesOf(blob: Blob): Promise<Uint8Array> {
+  return new Uint8Array(await blob.arrayBuffer());
+}
+
+async function documentFor(ref: DocumentRef): Promise<Document> {
   const held = documents.get(ref.key);
   if (held) {
     documents.delete(ref.key);
@@ -51,8 +55,8 @@ function documentFor(ref: DocumentRef): Document {
     return held;
   }
   if (!ref.model) throw new Error(JSON.stringify({ code: 'internal', message: `document ${ref.key} is not open` }));
-  const doc = ref.model.kind === 'sample' ? Document.sample() : Document.open(ref.model.file.name, new Uint8Array(ref.model.file.bytes));
-  for (const texture of ref.textures ?? []) doc.add_texture(texture.name, new Uint8Array(texture.bytes));
+  const doc = ref.model.kind === 'sample' ? Document.sample() : Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
+  for (const texture of ref.textures ?? []) doc.add_texture(texture.name, await bytesOf(texture.blob));
   remember(ref.key, doc);
   return doc;
 }
@@ -88,7 +92,7 @@ function runTestHook(name: string): void {
 async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> {
   const { job, doc: ref } = request;
   const name = ref.model.kind === 'sample' ? 'sample.cob' : ref.model.file.name;
-  const size = ref.model.kind === 'sample' ? 0 : ref.model.file.bytes.byteLength;
+  const size = ref.model.kind === 'sample' ? 0 : ref.model.file.blob.size;
   if (request.testHooks) {
     try {
       runTestHook(name);
@@ -102,7 +106,7 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
   documents.get(ref.key)?.free();
   documents.delete(ref.key);
   const t0 = performance.now();
-  const doc = documentFor(ref);
+  const doc = await documentFor(ref);
   const info = JSON.parse(doc.info_json()) as FileInfo;
   info.warnings = info.warnings.map(normalizeWarning);
   const parseMs = performance.now() - t0;
@@ -137,7 +141,7 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
 
 async function exportAs(request: Extract<Request, { kind: 'export' }>): Promise<void> {
   await loadWasm();
-  const doc = documentFor(request.doc);
+  const doc = await documentFor(request.doc);
   const format: ExportFormat = request.format;
   const bytes = owned(format === 'gltf' ? doc.gltf() : doc.export(format));
   const result: ExportResult = { bytes, warnings: (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning) };
@@ -146,7 +150,7 @@ async function exportAs(request: Extract<Request, { kind: 'export' }>): Promise<
 
 async function chunk(request: Extract<Request, { kind: 'chunk' }>): Promise<void> {
   await loadWasm();
-  const doc = documentFor(request.doc);
+  const doc = await documentFor(request.doc);
   const details: unknown = JSON.parse(doc.chunk_json(request.index));
   const all = doc.chunk_source(request.index);
   const source = owned(all.length > request.maxBytes ? all.slice(0, request.maxBytes) : all);

@@ -43,20 +43,3 @@ async function walk(entry: FileSystemEntry): Promise<File[]> {
   const lists = await Promise.all(children.map(walk));
   return lists.flat();
 }
-
-/** Reads a file, reporting progress as it goes (for big files). */
-export async function readFile(file: File, onProgress: (fraction: number) => void): Promise<ArrayBuffer> {
-  if (file.size < 4 * 1024 * 1024 || typeof file.stream !== 'function') return file.arrayBuffer();
-  const out = new Uint8Array(file.size);
-  const reader = file.stream().getReader();
-  let at = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    if (at + value.length > out.length) throw new Error(`${file.name} changed while it was being read`);
-    out.set(value, at);
-    at += value.length;
-    onProgress(at / file.size);
-  }
-  return at === out.length ? out.buffer : out.buffer.slice(0, at);
-}

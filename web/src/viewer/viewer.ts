@@ -36,6 +36,8 @@ export class Viewer {
   private background: Background = 'theme';
   private playing = false;
   private frameQueued = false;
+  /** Set by show(): the next render is the model's first frame (marked for the benchmark). */
+  private firstFrame = false;
   private generation = 0;
   /** Called with the chunk index of a clicked object, or null for a click on nothing. */
   onPick: (chunk: number | null) => void = () => {};
@@ -89,6 +91,7 @@ export class Viewer {
     }
     this.bounds = boundsOf(this.model);
     this.rebuildHelpers();
+    this.firstFrame = true;
     this.frame();
     return countsOf(gltf);
   }
@@ -197,6 +200,10 @@ export class Viewer {
   private renderNow(): void {
     this.highlight?.update();
     this.renderer.render(this.scene, this.camera);
+    if (this.firstFrame) {
+      this.firstFrame = false;
+      performance.mark('cobweb:first-frame');
+    }
   }
 
   private resize(): void {

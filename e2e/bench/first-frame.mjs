@@ -1,0 +1,78 @@
+// Benchmark (not a test): how long a file takes from the pick/drop to the first frame of it in
+// the viewer, and the longest main-thread task meanwhile (goal: <= 1.5 s and <= 100 ms for the
+// 67 MB ASCII sphere). Runs the built site (web/dist) in Debian's chromium.
+//
+//   node e2e/bench/first-frame.mjs <file.cob> [runs]
+//
+// Prints one JSON line: {"file", "bytes", "runs", "firstFrameMs": [...], "longestTaskMs": [...]}.
+import { spawn } from 'node:child_process';
+import { statSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const repo = resolve(here, '../..');
+const [file, runsArg] = process.argv.slice(2);
+if (!file) {
+  console.error('usage: node e2e/bench/first-frame.mjs <file.cob> [runs]');
+  process.exit(2);
+}
+const runs = Number(runsArg ?? 3);
+
+const port = await new Promise((ok) => {
+  const s = createServer();
+  s.listen(0, '127.0.0.1', () => {
+    const { port: p } = s.address();
+    s.close(() => ok(p));
+  });
+});
+const server = spawn(resolve(repo, 'node_modules/.bin/vite'), ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
+  '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: repo, stdio: 'ignore' });
+const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000`;
+for (let i = 0; i < 100; i++) {
+  if (await fetch(url).then((r) => r.ok, () => false)) break;
+  await new Promise((ok) => setTimeout(ok, 200));
+}
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+const result = { file, bytes: statSync(file).size, runs, firstFrameMs: [], longestTaskMs: [] };
+try {
+  for (let run = 0; run < runs; run++) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.addInitScript(() => {
+      window.__longTasks = [];
+      new PerformanceObserver((list) => {
+        for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
+      }).observe({ type: 'longtask', buffered: true });
+    });
+    await page.goto(url);
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
+    await page.evaluate(() => performance.clearMarks());
+    const start = await page.evaluate(() => performance.now());
+    await page.setInputFiles('input[type=file]', file);
+    await page.waitForFunction(() => performance.getEntriesByName('cobweb:first-frame').length > 0
+      || document.body.dataset.state === 'error', null, { timeout: 600_000 });
+    const measured = await page.evaluate((t0) => {
+      const frame = performance.getEntriesByName('cobweb:first-frame')[0];
+      const tasks = window.__longTasks.filter((t) => t.start + t.duration >= t0);
+      return {
+        error: document.body.dataset.state === 'error' ? document.querySelector('[data-testid=error]')?.textContent : null,
+        firstFrame: frame ? frame.startTime - t0 : null,
+        longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
+      };
+    }, start);
+    if (measured.error) throw new Error(measured.error);
+    result.firstFrameMs.push(Math.round(measured.firstFrame));
+    result.longestTaskMs.push(Math.round(measured.longest));
+    await page.close();
+  }
+} finally {
+  await browser.close();
+  server.kill();
+}
+console.log(JSON.stringify(result));
