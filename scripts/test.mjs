@@ -7,6 +7,12 @@ main(() => {
   setup({ browser: true });
   step('Rust tests (cargo test, whole workspace)');
   run('cargo', ['test', '--workspace', '--manifest-path', 'rust/Cargo.toml']);
+  step('WASM tests in headless Chromium (wasm-bindgen-test, rust/wasm/tests)');
+  run('cargo', ['test', '-p', 'cobweb-wasm', '--target', 'wasm32-unknown-unknown',
+    '--manifest-path', 'rust/Cargo.toml'], {
+    env: { ...process.env, CHROMEDRIVER: '/usr/bin/chromedriver',
+      CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner' },
+  });
   buildWasm();
   buildSite();
   step('Node tests over the real WASM build (tests/)');
