@@ -90,10 +90,11 @@ impl<'a> Cursor<'a> {
     }
 
     /// True (and consumed) when the next text is `word` (after whitespace).
+    #[inline]
     pub fn eat(&mut self, word: &[u8]) -> bool {
         let save = self.pos;
         self.skip_ws();
-        if self.bytes().starts_with(word) {
+        if starts_with(&self.file[self.pos..self.end], word) {
             self.pos += word.len();
             true
         } else {
@@ -154,32 +155,30 @@ impl<'a> Cursor<'a> {
     #[inline]
     pub fn int(&mut self) -> Result<i64, Error> {
         self.skip_ws();
-        let s = self.bytes();
-        let mut i = 0;
-        let neg = match s.first() {
-            Some(b'-') => {
-                i = 1;
-                true
-            }
-            Some(b'+') => {
-                i = 1;
-                false
-            }
-            _ => false,
-        };
-        let start = i;
+        let b = self.file;
+        let end = self.end;
+        let mut p = self.pos;
+        let neg = p < end && b[p] == b'-';
+        if neg || (p < end && b[p] == b'+') {
+            p += 1;
+        }
+        let start = p;
         let mut v: i64 = 0;
-        while i < s.len() && s[i].is_ascii_digit() {
-            if i - start >= 18 {
+        while p < end {
+            let d = b[p].wrapping_sub(b'0');
+            if d > 9 {
+                break;
+            }
+            v = v * 10 + i64::from(d);
+            p += 1;
+            if p - start > 18 {
                 return Err(self.err(ErrorKind::BadBody, "this integer is too long"));
             }
-            v = v * 10 + i64::from(s[i] - b'0');
-            i += 1;
         }
-        if i == start {
+        if p == start {
             return Err(self.expected("an integer"));
         }
-        if i < s.len() && matches!(s[i], b'.' | b'e' | b'E') {
+        if p < end && matches!(b[p], b'.' | b'e' | b'E') {
             let save = self.pos;
             let f = self.f32()?;
             if f.fract() == 0.0 && f.abs() < 1e15 {
@@ -188,8 +187,94 @@ impl<'a> Cursor<'a> {
             self.pos = save;
             return Err(self.expected("an integer"));
         }
-        self.pos += i;
+        self.pos = p;
         Ok(if neg { -v } else { v })
+    }
+
+    /// `Face verts N flags F mat M` exactly as trueSpace writes it, on the fast path; `None`
+    /// (cursor unmoved) otherwise, and the caller reads the line token by token.
+    #[inline]
+    pub fn face_line(&mut self) -> Option<(u16, u8, u16)> {
+        let save = self.pos;
+        self.skip_ws();
+        let b = &self.file[self.pos..self.end];
+        let mut p = 0;
+        let field = |lit: &[u8], p: &mut usize, max: u64| -> Option<u64> {
+            if !starts_with(&b[*p..], lit) {
+                return None;
+            }
+            *p += lit.len();
+            let start = *p;
+            let mut v: u64 = 0;
+            while *p < b.len() && *p - start < 6 {
+                let d = b[*p].wrapping_sub(b'0');
+                if d > 9 {
+                    break;
+                }
+                v = v * 10 + u64::from(d);
+                *p += 1;
+            }
+            (*p > start && v <= max).then_some(v)
+        };
+        let parsed = (|| {
+            let n = field(b"Face verts ", &mut p, u64::from(u16::MAX))?;
+            let f = field(b" flags ", &mut p, u64::from(u8::MAX))?;
+            let m = field(b" mat ", &mut p, u64::from(u16::MAX))?;
+            matches!(b.get(p), Some(b'\n' | b'\r' | b' ')).then_some((n as u16, f as u8, m as u16))
+        })();
+        match parsed {
+            Some(v) => {
+                self.pos += p;
+                Some(v)
+            }
+            None => {
+                self.pos = save;
+                None
+            }
+        }
+    }
+
+    /// A face corner `<12,34>` on the fast path; `None` (cursor unmoved) for anything unusual,
+    /// which the caller then reads token by token for a precise error.
+    #[inline]
+    pub fn corner(&mut self) -> Option<(i32, i32)> {
+        let save = self.pos;
+        self.skip_ws();
+        let b = self.file;
+        let end = self.end;
+        let mut p = self.pos;
+        if p >= end || b[p] != b'<' {
+            self.pos = save;
+            return None;
+        }
+        p += 1;
+        let mut out = [0i32; 2];
+        for (k, slot) in out.iter_mut().enumerate() {
+            let neg = p < end && b[p] == b'-';
+            if neg {
+                p += 1;
+            }
+            let start = p;
+            let mut v: i64 = 0;
+            while p < end && p - start < 11 {
+                let d = b[p].wrapping_sub(b'0');
+                if d > 9 {
+                    break;
+                }
+                v = v * 10 + i64::from(d);
+                p += 1;
+            }
+            let v = if neg { -v } else { v };
+            let want = if k == 0 { b',' } else { b'>' };
+            if p == start || p >= end || b[p] != want || i32::try_from(v).is_err() {
+                self.pos = save;
+                return None;
+            }
+            *slot = v as i32;
+            p += 1;
+        }
+        self.pos = p;
+        Some((out[0], out[1]))
     }
 
     pub fn int_in<T: TryFrom<i64>>(&mut self, what: &str) -> Result<T, Error> {
@@ -244,16 +329,6 @@ impl<'a> Cursor<'a> {
         line.strip_suffix(b"\r").unwrap_or(line)
     }
 
-    /// Exactly `n` bytes (may span lines), for length-prefixed paths.
-    pub fn take(&mut self, n: usize) -> Result<&'a [u8], Error> {
-        if n > self.remaining() {
-            return Err(self.err(ErrorKind::CountTooLarge, format!("a length of {n} bytes runs past the end of the chunk")));
-        }
-        let s = &self.file[self.pos..self.pos + n];
-        self.pos += n;
-        Ok(s)
-    }
-
     /// Checks that `count` items of at least `min_bytes` each can still fit in the chunk, before
     /// anything is allocated for them.
     pub fn check_count(&self, count: u64, min_bytes: u64, what: &str, at: usize) -> Result<usize, Error> {
@@ -289,6 +364,12 @@ impl<'a> Cursor<'a> {
         }
         Ok(out)
     }
+}
+
+/// A byte loop beats a `memcmp` call for the short labels compared here.
+#[inline]
+fn starts_with(hay: &[u8], word: &[u8]) -> bool {
+    hay.len() >= word.len() && hay.iter().zip(word).all(|(a, b)| a == b)
 }
 
 fn hex_val(c: u8) -> Option<u8> {

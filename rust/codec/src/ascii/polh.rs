@@ -38,6 +38,16 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
     let mut faces = Vec::with_capacity(n);
     let mut corners = Vec::with_capacity(n * 3);
     for _ in 0..n {
+        if let Some((count, flags, material)) = c.face_line() {
+            let at = c.pos;
+            c.check_count(u64::from(count), 5, "face corner", at)?;
+            let first_corner = corners.len() as u32;
+            for _ in 0..count {
+                corners.push(corner(c)?);
+            }
+            faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+            continue;
+        }
         let (flags, material) = if c.eat(b"Hole") {
             (None, 0)
         } else {
@@ -62,12 +72,7 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
         c.check_count(u64::from(count), 5, "face corner", at)?;
         let first_corner = corners.len() as u32;
         for _ in 0..count {
-            c.expect(b"<")?;
-            let vertex = c.i32("a vertex index")?;
-            c.expect(b",")?;
-            let uv = c.i32("a texture vertex index")?;
-            c.expect(b">")?;
-            corners.push(Corner { vertex, uv });
+            corners.push(corner(c)?);
         }
         faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
     }
@@ -75,6 +80,19 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
     let draw_flags = if c.eat(b"DrawFlags") { Some(c.u32("DrawFlags")?) } else { None };
     let radiosity_quality = if c.eat(b"Radiosity Quality:") { Some(c.i16("the radiosity quality")?) } else { None };
     Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
+}
+
+#[inline]
+fn corner(c: &mut Cursor) -> Result<Corner, Error> {
+    if let Some((vertex, uv)) = c.corner() {
+        return Ok(Corner { vertex, uv });
+    }
+    c.expect(b"<")?;
+    let vertex = c.i32("a vertex index")?;
+    c.expect(b",")?;
+    let uv = c.i32("a texture vertex index")?;
+    c.expect(b">")?;
+    Ok(Corner { vertex, uv })
 }
 
 pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
