@@ -57,7 +57,13 @@ fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner
         let len = count as usize * 8;
         let Some(c) = data.get(p..p + len) else { return Err(short(p)) };
         let first_corner = u32::try_from(corners.len()).map_err(|_| short(p))?;
-        corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) }));
+        // Triangles and quads are nearly every face: fixed-size copies the compiler unrolls.
+        let corner = |i: usize| Corner { vertex: i32_at(c, 8 * i), uv: i32_at(c, 8 * i + 4) };
+        match count {
+            4 => corners.extend_from_slice(&[corner(0), corner(1), corner(2), corner(3)]),
+            3 => corners.extend_from_slice(&[corner(0), corner(1), corner(2)]),
+            _ => corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) })),
+        }
         p += len;
         faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
     }
