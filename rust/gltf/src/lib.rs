@@ -1,18 +1,33 @@
 //! cobweb-gltf: turns a decoded trueSpace file into glTF 2.0 (GLB, or `.gltf` with the buffer
-//! embedded). (Being written; the API below is the contract the wasm face and the CLI use.)
+//! and images embedded as data URIs).
+//!
+//! Data flows one way: chunks → [`scene`] (node tree, matrices, names) → [`mesh`] (triangulated,
+//! indexed, with normals) and [`material`] (PBR parameters, textures through a
+//! [`TextureResolver`]) → one glTF document.
 
+use base64::Engine as _;
 use cobweb_codec::{Error, ErrorKind, File, Place, Warning};
+use gltf_json as json;
 
+mod animation;
+mod buffer;
+mod document;
+mod gltf_material;
+pub mod material;
 mod math;
-pub mod scene;
-pub mod triangulate;
 pub mod mesh;
+pub mod procedural;
+pub mod resolve;
+pub mod scene;
+pub mod texture;
+pub mod triangulate;
 
+pub use resolve::{DirectoryResolver, TextureSet};
 
 /// An image file the caller found for a texture path named in the model.
 #[derive(Clone, Debug)]
 pub struct Image {
-    /// The file name it was found under (for messages).
+    /// The file name it was found under (for messages, and to tell TGA by its extension).
     pub name: String,
     pub bytes: Vec<u8>,
 }
@@ -51,12 +66,107 @@ pub struct Converted {
     pub stats: Stats,
 }
 
+/// Choices for the conversion; `Options::default()` is what `to_glb` / `to_gltf` use.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Write NORMAL attributes (from each material's facet type). Default on.
+    pub normals: bool,
+    /// Bake PrTx granite / marble / wood into vertex colours. Default on.
+    pub bake_procedural: bool,
+    /// Convert Chan animation channels (when supported). Default on.
+    pub animations: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { normals: true, bake_procedural: true, animations: true }
+    }
+}
+
 /// Converts to a binary glTF (GLB).
-pub fn to_glb(_file: &File, _textures: &dyn TextureResolver) -> Result<Converted, Error> {
-    Err(Error::new(ErrorKind::Unsupported, Place::default(), "glTF conversion is not written yet"))
+pub fn to_glb(file: &File, textures: &dyn TextureResolver) -> Result<Converted, Error> {
+    to_glb_with(file, textures, &Options::default())
 }
 
 /// Converts to a `.gltf` JSON document with its buffer (and images) embedded as data URIs.
-pub fn to_gltf(_file: &File, _textures: &dyn TextureResolver) -> Result<Converted, Error> {
-    Err(Error::new(ErrorKind::Unsupported, Place::default(), "glTF conversion is not written yet"))
+pub fn to_gltf(file: &File, textures: &dyn TextureResolver) -> Result<Converted, Error> {
+    to_gltf_with(file, textures, &Options::default())
+}
+
+fn write_error(message: String) -> Error {
+    Error::new(ErrorKind::CannotWrite, Place::default(), message)
+}
+
+pub fn to_glb_with(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<Converted, Error> {
+    let document::Document { mut root, mut bin, images, warnings, stats } = document::build(file, textures, options);
+    // Images go after the geometry, each in its own 4-byte-aligned view.
+    for (i, image) in images.iter().enumerate() {
+        while bin.len() % 4 != 0 {
+            bin.push(0);
+        }
+        let offset = bin.len();
+        bin.extend_from_slice(&image.bytes);
+        let view = root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: json::validation::USize64(image.bytes.len() as u64),
+            byte_offset: Some(json::validation::USize64(offset as u64)),
+            byte_stride: None,
+            name: None,
+            target: None,
+            extensions: None,
+            extras: None,
+        });
+        root.images[i].buffer_view = Some(view);
+    }
+    while bin.len() % 4 != 0 {
+        bin.push(0);
+    }
+    if !bin.is_empty() {
+        root.buffers.push(json::Buffer { byte_length: json::validation::USize64(bin.len() as u64), name: None, uri: None, extensions: None, extras: None });
+    }
+    let json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    let length = 12 + 8 + json.len().div_ceil(4) * 4 + if bin.is_empty() { 0 } else { 8 + bin.len() };
+    let length = u32::try_from(length).map_err(|_| write_error(format!("the GLB would be {length} bytes, more than GLB's 4 GiB limit")))?;
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header { magic: *b"glTF", version: 2, length },
+        json: std::borrow::Cow::Owned(json),
+        bin: (!bin.is_empty()).then_some(std::borrow::Cow::Owned(bin)),
+    };
+    let bytes = glb.to_vec().map_err(|e| write_error(format!("GLB: {e}")))?;
+    Ok(Converted { bytes, warnings, stats })
+}
+
+pub fn to_gltf_with(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<Converted, Error> {
+    let document::Document { mut root, bin, images, warnings, stats } = document::build(file, textures, options);
+    let b64 = base64::engine::general_purpose::STANDARD;
+    for (i, image) in images.iter().enumerate() {
+        root.images[i].uri = Some(format!("data:{};base64,{}", image.mime, b64.encode(&image.bytes)));
+        root.images[i].mime_type = None;
+    }
+    if !bin.is_empty() {
+        root.buffers.push(json::Buffer {
+            byte_length: json::validation::USize64(bin.len() as u64),
+            name: None,
+            uri: Some(format!("data:application/octet-stream;base64,{}", b64.encode(&bin))),
+            extensions: None,
+            extras: None,
+        });
+    }
+    let bytes = json::serialize::to_vec_pretty(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    Ok(Converted { bytes, warnings, stats })
+}
+
+/// The file's BitM thumbnail as PNG bytes, when it has one (`Ok(None)` when it has none).
+pub fn thumbnail_png(file: &File) -> Result<Option<Vec<u8>>, Error> {
+    let Some(t) = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::Thumbnail(t) => Some(t),
+        _ => None,
+    }) else {
+        return Ok(None);
+    };
+    let rgb = cobweb_codec::thumbnail::decode(t)?;
+    let img = image::RgbImage::from_raw(rgb.width, rgb.height, rgb.pixels).ok_or_else(|| write_error("the thumbnail's pixel count does not match its size".into()))?;
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| write_error(format!("thumbnail PNG: {e}")))?;
+    Ok(Some(out.into_inner()))
 }

@@ -3,7 +3,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use cobweb_codec::{Body, ChunkType, File, Place, Warning};
+use cobweb_codec::{Body, File, Place, Warning};
 
 use crate::math::{self, Mat4};
 
@@ -42,44 +42,9 @@ pub struct Scene {
 /// Metres per trueSpace unit, by the `Unit` chunk's code (mm, cm, m, km, in, ft, yd, mi).
 const METRES_PER_UNIT: [f64; 8] = [0.001, 0.01, 1.0, 1000.0, 0.0254, 0.3048, 0.9144, 1609.344];
 
-fn can_own_children(kind: ChunkType) -> bool {
-    matches!(kind.0, [b'G', b'r', b'o', b'u'] | [b'P', b'o', b'l', b'H'] | [b'M', b'a', b't', b'1'] | [b'P', b'r', b'T', b'x'])
-        || matches!(kind.0, [b'L', b'g', b'h', b't'] | [b'C', b'a', b'm', b'e'] | [b'B', b'o', b'n', b'e'])
-}
-
 fn place(file: &File, chunk: usize) -> Place {
     let c = &file.chunks[chunk];
     Place { chunk: Some((c.header.kind, c.header.id)), offset: c.span.offset, line: c.span.line, column: 0 }
-}
-
-/// The owner of each chunk: its parent id names the nearest earlier chunk with that id that
-/// can own children (ids are reused by OLay, BitM and others, so "the chunk with that id" is
-/// ambiguous). (Private twin of `cobweb_codec::tree::parents`, which the codec is adding.)
-pub fn parents(file: &File) -> (Vec<Option<usize>>, Vec<Warning>) {
-    let mut owners: HashMap<u32, usize> = HashMap::new();
-    let mut out = Vec::with_capacity(file.chunks.len());
-    let mut warnings = Vec::new();
-    for (i, c) in file.chunks.iter().enumerate() {
-        let p = c.header.parent;
-        if p == 0 {
-            out.push(None);
-        } else if let Some(&owner) = owners.get(&p) {
-            out.push(Some(owner));
-        } else {
-            out.push(None);
-            if c.header.kind != ChunkType::END {
-                warnings.push(Warning {
-                    code: "orphan-parent",
-                    place: place(file, i),
-                    message: format!("parent id {p} names no earlier chunk that can own it; treated as top level"),
-                });
-            }
-        }
-        if can_own_children(c.header.kind) {
-            owners.insert(c.header.id, i);
-        }
-    }
-    (out, warnings)
 }
 
 fn node_of(body: &Body) -> Option<(NodeKind, &cobweb_codec::NodePrefix)> {
@@ -135,7 +100,7 @@ impl UniqueNames {
 
 /// Builds the node tree. A node whose owner is not a node (a PolH under a Mat1, say) is a root.
 pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
-    let (parents, w) = parents(file);
+    let (parents, w) = cobweb_codec::tree::parents(file);
     warnings.extend(w);
     let mut owned = vec![Vec::new(); file.chunks.len()];
     for (i, p) in parents.iter().enumerate() {

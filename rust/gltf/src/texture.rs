@@ -1,0 +1,118 @@
+//! Image bytes → what glTF can embed: PNG and JPEG as they are, anything else the image
+//! library reads (BMP and TGA, trueSpace's usual formats) re-encoded as PNG; and bump maps
+//! turned into tangent-space normal maps.
+
+use image::{DynamicImage, ImageFormat};
+
+/// An image ready to embed.
+#[derive(Clone, Debug)]
+pub struct Embedded {
+    pub mime: &'static str,
+    pub bytes: Vec<u8>,
+}
+
+fn format_of(name: &str, bytes: &[u8]) -> Option<ImageFormat> {
+    image::guess_format(bytes).ok().or_else(|| ImageFormat::from_path(name).ok())
+}
+
+fn decode(name: &str, bytes: &[u8]) -> Result<DynamicImage, String> {
+    let format = format_of(name, bytes).ok_or_else(|| format!("{name}: not an image format we can read"))?;
+    image::load_from_memory_with_format(bytes, format).map_err(|e| format!("{name}: {e}"))
+}
+
+fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
+    let mut out = std::io::Cursor::new(Vec::new());
+    // PNG holds 8-bit RGB(A) everywhere; other layouts (16-bit, luma+alpha) go through RGBA8.
+    let img = match img {
+        DynamicImage::ImageRgb8(_) | DynamicImage::ImageRgba8(_) | DynamicImage::ImageLuma8(_) => img.clone(),
+        other => DynamicImage::ImageRgba8(other.to_rgba8()),
+    };
+    img.write_to(&mut out, ImageFormat::Png).map_err(|e| e.to_string())?;
+    Ok(out.into_inner())
+}
+
+/// PNG/JPEG unchanged (after checking they decode: a broken file must warn, not reach the
+/// viewer); other formats converted to PNG.
+pub fn embed(name: &str, bytes: &[u8]) -> Result<Embedded, String> {
+    match format_of(name, bytes) {
+        Some(ImageFormat::Png) => {
+            image::load_from_memory_with_format(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
+            Ok(Embedded { mime: "image/png", bytes: bytes.to_vec() })
+        }
+        Some(ImageFormat::Jpeg) => {
+            image::load_from_memory_with_format(bytes, ImageFormat::Jpeg).map_err(|e| format!("{name}: {e}"))?;
+            Ok(Embedded { mime: "image/jpeg", bytes: bytes.to_vec() })
+        }
+        _ => Ok(Embedded { mime: "image/png", bytes: png(&decode(name, bytes)?)? }),
+    }
+}
+
+/// A bump (height) map → a normal map (OpenGL convention, +Y up the image, as glTF wants).
+/// `amplitude` is trueSpace's relative bump amplitude.
+pub fn normal_map(name: &str, bytes: &[u8], amplitude: f32) -> Result<Embedded, String> {
+    let height = decode(name, bytes)?.to_luma8();
+    let (w, h) = height.dimensions();
+    if w == 0 || h == 0 {
+        return Err(format!("{name}: empty image"));
+    }
+    let strength = if amplitude.is_finite() { amplitude.abs().clamp(0.05, 10.0) * 4.0 } else { 4.0 };
+    let at = |x: i64, y: i64| -> f32 { height.get_pixel(x.rem_euclid(w as i64) as u32, y.rem_euclid(h as i64) as u32)[0] as f32 / 255.0 };
+    let mut out = image::RgbImage::new(w, h);
+    for y in 0..h as i64 {
+        for x in 0..w as i64 {
+            let dx = (at(x + 1, y) - at(x - 1, y)) * 0.5 * strength;
+            let dy = (at(x, y - 1) - at(x, y + 1)) * 0.5 * strength;
+            let l = (dx * dx + dy * dy + 1.0).sqrt();
+            let n = [-dx / l, -dy / l, 1.0 / l];
+            out.put_pixel(x as u32, y as u32, image::Rgb(n.map(|c| ((c * 0.5 + 0.5) * 255.0).round() as u8)));
+        }
+    }
+    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))? })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(format: ImageFormat) -> Vec<u8> {
+        let img = image::RgbImage::from_fn(4, 2, |x, y| image::Rgb([x as u8 * 60, y as u8 * 120, 7]));
+        let mut out = std::io::Cursor::new(Vec::new());
+        DynamicImage::ImageRgb8(img).write_to(&mut out, format).expect("encode");
+        out.into_inner()
+    }
+
+    #[test]
+    fn bmp_and_tga_textures_become_png() {
+        for (format, name) in [(ImageFormat::Bmp, "wood.bmp"), (ImageFormat::Tga, "wood.tga")] {
+            let e = embed(name, &sample(format)).expect("converted");
+            assert_eq!(e.mime, "image/png");
+            let back = image::load_from_memory_with_format(&e.bytes, ImageFormat::Png).expect("png").to_rgb8();
+            assert_eq!(back.dimensions(), (4, 2));
+            assert_eq!(back.get_pixel(3, 1).0, [180, 120, 7], "{name} pixels survive");
+        }
+    }
+
+    #[test]
+    fn jpeg_and_png_are_embedded_unchanged() {
+        let png_bytes = sample(ImageFormat::Png);
+        assert_eq!(embed("a.png", &png_bytes).expect("png").bytes, png_bytes);
+        let jpg = sample(ImageFormat::Jpeg);
+        let e = embed("a.jpg", &jpg).expect("jpeg");
+        assert_eq!((e.mime, e.bytes), ("image/jpeg", jpg));
+    }
+
+    #[test]
+    fn a_broken_image_is_an_error_not_a_panic() {
+        assert!(embed("x.bmp", b"BM not really").is_err());
+        assert!(embed("x.tga", &[0u8; 3]).is_err());
+    }
+
+    #[test]
+    fn a_flat_bump_map_gives_straight_up_normals() {
+        let mut out = std::io::Cursor::new(Vec::new());
+        DynamicImage::ImageLuma8(image::GrayImage::from_pixel(8, 8, image::Luma([90]))).write_to(&mut out, ImageFormat::Png).expect("encode");
+        let n = normal_map("b.png", &out.into_inner(), 1.0).expect("normal map");
+        let img = image::load_from_memory(&n.bytes).expect("png").to_rgb8();
+        assert_eq!(img.get_pixel(3, 3).0, [128, 128, 255]);
+    }
+}
