@@ -49,10 +49,11 @@ test('an object named with HTML shows the name as text', async ({ page }) => {
   await settled(page);
   const row = page.locator('[data-testid=chunk] .name', { hasText: evil });
   await expect(row.first()).toHaveText(evil);
-  expect(await page.locator('img').count()).toBe(0);
+  // The only image on the page is the file's thumbnail: nothing came from the name.
+  expect(await page.locator('img:not(#thumbnail)').count()).toBe(0);
   await row.first().click();
   await expect(page.locator('#details')).toContainText(evil);
-  expect(await page.locator('img').count()).toBe(0);
+  expect(await page.locator('img:not(#thumbnail)').count()).toBe(0);
 });
 
 test('a hung worker is stopped after its deadline and the next file works', async ({ page }) => {

@@ -55,6 +55,15 @@ for (const name of ['molecule_ascii.cob', 'spider_4_3.cob']) {
 }
 
 test('the export links switch to the new model and revoke the old URLs', async ({ page }) => {
+  await page.addInitScript(() => {
+    const revoked: string[] = [];
+    (window as unknown as { revoked: string[] }).revoked = revoked;
+    const revoke = URL.revokeObjectURL.bind(URL);
+    URL.revokeObjectURL = (url: string) => {
+      revoked.push(url);
+      revoke(url);
+    };
+  });
   await openViewer(page);
   await dropFiles(page, fromCorpus('molecule.cob'));
   await settled(page);
@@ -65,6 +74,6 @@ test('the export links switch to the new model and revoke the old URLs', async (
   await settled(page);
   await expect(link).toHaveAttribute('download', 'spider_6_6.glb');
   await expect(link).not.toHaveAttribute('href', first!);
-  const stillThere = await page.evaluate(async (url) => fetch(url).then(() => true, () => false), first!);
-  expect(stillThere, 'the old object URL was revoked').toBe(false);
+  const revoked = await page.evaluate(() => (window as unknown as { revoked: string[] }).revoked);
+  expect(revoked, 'the old object URL was revoked').toContain(first);
 });

@@ -1,6 +1,6 @@
 // Interaction: keyboard shortcuts, the tree's arrow keys, chunk details and hex, picking in the
 // view, and the content security policy.
-import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
+import { dropFiles, expect, fromCorpus, openViewer, settled, test, viewPixels } from './support/fixtures';
 
 test('F, W and G frame the model, toggle wireframe and the grid', async ({ page }) => {
   await openViewer(page);
@@ -22,7 +22,7 @@ test('the chunk tree is an ARIA tree that the arrow keys walk', async ({ page })
   await expect(tree).toBeVisible();
   const first = tree.locator('[role=treeitem]').first();
   await expect(first).toHaveAttribute('aria-expanded', 'true');
-  await first.locator('.row').click();
+  await first.locator(':scope > .row').click();
   await expect(first).toHaveAttribute('aria-selected', 'true');
   await page.keyboard.press('ArrowDown');
   const second = tree.locator('[role=treeitem]').nth(1);
@@ -70,4 +70,17 @@ test('the page carries a content security policy without unsafe-eval', async ({ 
   expect(csp).toContain("'wasm-unsafe-eval'");
   expect(csp).not.toContain("'unsafe-eval'");
   expect(csp).not.toContain("'unsafe-inline'");
+});
+
+test('with the room environment (PMREM) the sample is lit and drawn', async ({ page }) => {
+  test.slow(); // prefiltering the environment takes seconds in a software renderer
+  await openViewer(page, '?lighting=room');
+  await expect(page.locator('canvas')).toHaveAttribute('data-lighting', 'room');
+  await page.locator('#btn-grid').click();
+  const { covered } = await viewPixels(page);
+  expect(covered).toBeGreaterThan(0.01);
+  await page.locator('#btn-background').click();
+  await page.locator('#btn-background').click();
+  await page.locator('#btn-background').click();
+  await expect(page.locator('#btn-background')).toHaveText('Background: environment');
 });

@@ -14,7 +14,7 @@ export const test = base.extend<{ problems: string[] }>({
   page: async ({ page, problems }, use) => {
     page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
     page.on('console', (message) => {
-      if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+      if (message.type() === 'error') problems.push(`console error: ${message.text()} (${message.location().url})`);
     });
     page.on('worker', (worker) => worker.on('console', (message) => {
       if (message.type() === 'error') problems.push(`worker console error: ${message.text()}`);

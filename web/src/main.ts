@@ -11,7 +11,7 @@ import { showWarnings } from './sidebar/warnings';
 import { initialState, Store, type Model } from './state/store';
 import { showError } from './ui/banner';
 import { showStats } from './ui/stats';
-import { BACKGROUNDS, Viewer } from './viewer/viewer';
+import { backgroundsFor, Viewer } from './viewer/viewer';
 
 function element<T extends HTMLElement>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -27,7 +27,7 @@ const bridge = new CodecBridge({
   testHooks: params.has('testhooks'),
   onProgress: (stage, fraction) => store.update({ progress: { stage, fraction } }),
 });
-const viewer = new Viewer(element('#viewport'));
+const viewer = new Viewer(element('#viewport'), params.get('lighting'));
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
 const details = new ChunkDetails(element('#details'));
 const downloads = new Downloads({
@@ -158,7 +158,7 @@ async function present(model: Model): Promise<void> {
   const result = model.result;
   if (!result) return;
   details.clear();
-  showThumbnail(element('#thumbnail'), result.thumbnail);
+  void showThumbnail(element('#thumbnail'), result.thumbnail);
   showWarnings(element('#warnings'), [...result.info.warnings, ...result.warnings]);
   element('#hint').hidden = true;
   if (!result.glb) {
@@ -299,8 +299,9 @@ const actions = {
   wireframe: () => store.update({ wireframe: !store.state.wireframe }),
   grid: () => store.update({ grid: !store.state.grid }),
   background: () => {
-    const at = BACKGROUNDS.indexOf(store.state.background);
-    store.update({ background: BACKGROUNDS[(at + 1) % BACKGROUNDS.length] ?? 'theme' });
+    const choices = backgroundsFor(viewer.lighting);
+    const at = choices.indexOf(store.state.background);
+    store.update({ background: choices[(at + 1) % choices.length] ?? 'theme' });
   },
   play: () => store.update({ playing: !store.state.playing }),
   screenshot: async () => {

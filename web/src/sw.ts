@@ -46,13 +46,13 @@ async function networkFirst(request: Request): Promise<Response> {
     }
     return response;
   } catch {
-    const cached = (await caches.match(request, { ignoreSearch: true })) ?? (await caches.match(new URL('./', self.location.href).href));
+    const cached = (await caches.match(request, { ignoreSearch: true, ignoreVary: true })) ?? (await caches.match(new URL('./', self.location.href).href));
     return cached ?? Response.error();
   }
 }
 
 async function cacheFirst(request: Request): Promise<Response> {
-  const cached = await caches.match(request, { ignoreSearch: true });
+  const cached = await caches.match(request, { ignoreSearch: true, ignoreVary: true });
   if (cached) return cached;
   return fetch(request);
 }

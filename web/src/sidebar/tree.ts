@@ -78,7 +78,7 @@ export class ChunkTree {
     const id = span('id', `#${chunk.id}`);
     const name = span('name', chunk.name ?? '');
     const size = span('size', formatSize(chunk.size));
-    row.append(twisty, type, version, id, name, size);
+    row.append(twisty, type, version, name, id, size);
     row.title = `${chunk.type} V${chunk.version} id ${chunk.id} parent ${chunk.parent}, ${chunk.size} bytes at offset ${chunk.offset}`;
     li.append(row);
 

@@ -3,12 +3,16 @@
 import * as THREE from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import { disposeObject } from './dispose';
+import { chooseLighting, roomEnvironment, simpleLights, type Lighting } from './lighting';
 import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
 import { pickTag, tagOf, watchClicks } from './picking';
 
 export const BACKGROUNDS = ['theme', 'light', 'dark', 'environment'] as const;
+/** `environment` only means something with the room lighting. */
+export function backgroundsFor(lighting: Lighting): readonly Background[] {
+  return lighting === 'room' ? BACKGROUNDS : BACKGROUNDS.filter((b) => b !== 'environment');
+}
 export type Background = (typeof BACKGROUNDS)[number];
 
 export interface SceneCounts {
@@ -25,7 +29,8 @@ export class Viewer {
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.01, 1000);
   private readonly controls: OrbitControls;
-  private readonly environment: THREE.Texture;
+  private readonly environment: THREE.Texture | null = null;
+  readonly lighting: Lighting;
   private readonly helpers = new THREE.Group();
   private model: THREE.Object3D | null = null;
   private bounds: Bounds = boundsOf(null);
@@ -42,7 +47,7 @@ export class Viewer {
   /** Called with the chunk index of a clicked object, or null for a click on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
-  constructor(private readonly container: HTMLElement) {
+  constructor(private readonly container: HTMLElement, lighting: string | null = null) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.NeutralToneMapping;
@@ -50,10 +55,16 @@ export class Viewer {
     this.canvas.setAttribute('aria-label', '3D view of the model');
     container.prepend(this.canvas);
 
-    const pmrem = new THREE.PMREMGenerator(this.renderer);
-    this.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
-    pmrem.dispose();
-    this.scene.environment = this.environment;
+    this.lighting = chooseLighting(this.renderer, lighting);
+    if (this.lighting === 'room') {
+      this.environment = roomEnvironment(this.renderer);
+      this.scene.environment = this.environment;
+    } else {
+      // The camera carries the lights; the camera must be in the scene for them to count.
+      this.camera.add(simpleLights());
+      this.scene.add(this.camera);
+    }
+    this.canvas.dataset.lighting = this.lighting;
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.addEventListener('change', () => this.requestRender());
@@ -231,11 +242,11 @@ export class Viewer {
       light: '#ffffff',
       dark: '#0b0d10',
     };
-    if (this.background === 'environment') {
+    if (this.background === 'environment' && this.environment) {
       this.scene.background = this.environment;
       this.scene.backgroundBlurriness = 0.5;
     } else {
-      this.scene.background = new THREE.Color(colours[this.background]);
+      this.scene.background = new THREE.Color(colours[this.background === 'environment' ? 'theme' : this.background]);
     }
     this.requestRender();
   }
