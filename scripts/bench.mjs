@@ -62,22 +62,28 @@ async function child(tool, input, output) {
     throw new Error(`unknown tool ${tool}`);
   }
   const ready = performance.now();
+  const cpu0 = process.cpuUsage();
   const bytes = new Uint8Array(readFileSync(input));
   const glb = convert('sphere.cob', bytes);
   writeFileSync(output, glb);
+  const cpu = process.cpuUsage(cpu0);
   const done = performance.now();
-  process.stdout.write(JSON.stringify({ init_s: (ready - started) / 1000, convert_s: (done - ready) / 1000 }));
+  process.stdout.write(JSON.stringify({
+    init_s: (ready - started) / 1000,
+    convert_s: (done - ready) / 1000,
+    cpu_s: (cpu.user + cpu.system) / 1e6,
+  }));
 }
 
 // ---------------------------------------------------------------------------------------------
 // Measuring.
 
-/** Runs argv under /usr/bin/time; returns wall seconds, peak MB and the child's stdout. */
+/** Runs argv under /usr/bin/time; returns wall and CPU seconds, peak MB and the child's stdout. */
 function measure(argv) {
   const timeFile = join(outDir, 'time.txt');
   rmSync(timeFile, { force: true });
   const t0 = process.hrtime.bigint();
-  const r = spawnSync('/usr/bin/time', ['-f', '%M', '-o', timeFile, ...argv], {
+  const r = spawnSync('/usr/bin/time', ['-f', '%M %U %S', '-o', timeFile, ...argv], {
     cwd: root,
     encoding: 'utf8',
     maxBuffer: 64 << 20,
@@ -85,8 +91,8 @@ function measure(argv) {
   });
   const wall = Number(process.hrtime.bigint() - t0) / 1e9;
   if (r.error) throw new Error(`${argv[0]}: ${r.error.message}`);
-  const peakKb = Number(readFileSync(timeFile, 'utf8').trim().split('\n').pop());
-  return { status: r.status, wall, peakMb: peakKb / 1024, stdout: r.stdout, stderr: r.stderr };
+  const [peakKb, user, sys] = readFileSync(timeFile, 'utf8').trim().split('\n').pop().split(' ').map(Number);
+  return { status: r.status, wall, cpu: user + sys, peakMb: peakKb / 1024, stdout: r.stdout, stderr: r.stderr };
 }
 
 function isGlb(path) {
@@ -111,7 +117,7 @@ function nodeTool(tool, input, output) {
   const m = measure([process.execPath, '--max-old-space-size=8192', join(root, 'scripts', 'bench.mjs'), '--child', tool, input, output]);
   if (m.status !== 0) return { ...m, seconds: null };
   const inner = JSON.parse(m.stdout);
-  return { ...m, seconds: inner.convert_s, init_s: inner.init_s };
+  return { ...m, seconds: inner.convert_s, cpu: inner.cpu_s, init_s: inner.init_s };
 }
 
 const median = (xs) => {
@@ -150,8 +156,9 @@ function ensureWasm() {
 
 function machine() {
   const cpus = os.cpus();
+  const dpkg = spawnSync('dpkg-query', ['-W', '-f', '${Version}', 'assimp-utils'], { encoding: 'utf8' });
   const assimp = spawnSync('assimp', ['version'], { encoding: 'utf8' });
-  const version = (assimp.stdout || '').match(/Version\s+([0-9.]+)/i);
+  const version = dpkg.status === 0 ? [null, `${dpkg.stdout.trim()} (Debian assimp-utils)`] : (assimp.stdout || '').match(/Version\s+([0-9.]+[0-9])/i);
   return {
     cpu: `${cpus[0]?.model ?? 'unknown CPU'} (${cpus.length} threads)`,
     memory: `${Math.round(os.totalmem() / 2 ** 30)} GiB`,
@@ -165,6 +172,7 @@ function machine() {
 // The run.
 
 async function bench() {
+  const loadAtStart = os.loadavg()[0].toFixed(1);
   const runs = option('runs', Number(process.env.BENCH_RUNS ?? 5));
   const segments = option('segments', 700);
   const rings = option('rings', 700);
@@ -216,9 +224,9 @@ async function bench() {
             console.log(`  ${job.padEnd(14)} ${tool.padEnd(12)} ${label}: FAILED ${failures[key]}`);
             continue;
           }
-          console.log(`  ${job.padEnd(14)} ${tool.padEnd(12)} ${label}: ${m.seconds.toFixed(3)} s, ${m.peakMb.toFixed(0)} MB`);
+          console.log(`  ${job.padEnd(14)} ${tool.padEnd(12)} ${label}: ${m.seconds.toFixed(3)} s (CPU ${m.cpu.toFixed(3)} s), ${m.peakMb.toFixed(0)} MB`);
           if (round > 0) {
-            (samples[key] ??= []).push({ seconds: m.seconds, peak_mb: m.peakMb, wall_s: m.wall, init_s: m.init_s });
+            (samples[key] ??= []).push({ seconds: m.seconds, cpu_s: m.cpu, peak_mb: m.peakMb, process_wall_s: m.wall, init_s: m.init_s });
           }
         }
       }
@@ -243,7 +251,9 @@ async function bench() {
   const info = machine();
   writeFileSync(join(outDir, 'bench-raw.json'), JSON.stringify({ machine: info, segments, rings, samples, failures }, null, 2) + '\n');
 
-  const table = markdown(results, info, failures, { segments, rings, sizes: Object.fromEntries(Object.entries(inputs).map(([j, p]) => [j, statSync(p).size])) });
+  const cpu = Object.fromEntries(Object.entries(samples).map(([k, v]) => [k, median(v.map((x) => x.cpu_s))]));
+  info.load = `load average ${loadAtStart} at the start, ${os.loadavg()[0].toFixed(1)} at the end`;
+  const table = markdown(results, cpu, info, failures, { segments, rings, sizes: Object.fromEntries(Object.entries(inputs).map(([j, p]) => [j, statSync(p).size])) });
   console.log('\n' + table);
   writeFileSync(join(outDir, 'bench-table.md'), table + '\n');
 }
@@ -251,39 +261,44 @@ async function bench() {
 const PEERS = { 'cobweb-cli': 'assimp', 'cobweb-wasm': 'assimpjs' };
 const TARGET = { 'cobweb-cli': { speed: 8, memory: 1 / 3 }, 'cobweb-wasm': { speed: 20 } };
 
-function markdown(results, info, failures, { segments, rings, sizes }) {
+function markdown(results, cpu, info, failures, { segments, rings, sizes }) {
   const find = (job, tool) => results.find((r) => r.job === job && r.tool === tool);
   const lines = [
-    `| job | tool | median time | peak memory | vs peer: speed | vs peer: memory | target |`,
-    `|---|---|---:|---:|---:|---:|---|`,
+    `| job | tool | median time | CPU time | peak memory | vs peer: speed | vs peer: CPU | vs peer: memory | target |`,
+    `|---|---|---:|---:|---:|---:|---:|---:|---|`,
   ];
   for (const r of results) {
     let speed = '';
+    let cpuRatio = '';
     let memory = '';
+    const own = cpu[`${r.job}|${r.tool}`];
     let target = '';
     const peer = PEERS[r.tool] && find(r.job, PEERS[r.tool]);
     if (peer) {
       const s = peer.median_s / r.median_s;
       const m = r.peak_mb / peer.peak_mb;
       speed = `${s.toFixed(1)}× faster`;
+      // /usr/bin/time counts CPU in 10 ms steps: too coarse for a ratio on tiny inputs.
+      cpuRatio = own >= 0.05 ? `${(cpu[`${peer.job}|${peer.tool}`] / own).toFixed(1)}×` : '–';
       memory = `${m.toFixed(2)}×`;
       const t = TARGET[r.tool];
       const met = s >= t.speed && (t.memory === undefined || m <= t.memory);
       target = `${met ? 'met' : 'missed'} (≥ ${t.speed}×${t.memory ? `, ≤ ${t.memory.toFixed(2)}× memory` : ''})`;
     }
-    lines.push(`| ${r.job} | ${r.tool} | ${r.median_s.toFixed(3)} s | ${r.peak_mb.toFixed(0)} MB | ${speed} | ${memory} | ${target} |`);
+    lines.push(`| ${r.job} | ${r.tool} | ${r.median_s.toFixed(3)} s | ${own.toFixed(3)} s | ${r.peak_mb.toFixed(0)} MB | ${speed} | ${cpuRatio} | ${memory} | ${target} |`);
   }
   for (const [key, why] of Object.entries(failures)) {
     const [job, tool] = key.split('|');
-    lines.push(`| ${job} | ${tool} | failed | | | | ${why.replaceAll('|', '/')} |`);
+    lines.push(`| ${job} | ${tool} | failed | | | | | | ${why.replaceAll('|', '/')} |`);
   }
   const mb = (j) => (sizes[j] / 1e6).toFixed(1);
   lines.push(
     '',
     `Input: the ${segments}×${rings} UV sphere written by cobweb (ASCII ${mb('ascii-to-glb')} MB, binary ${mb('binary-to-glb')} MB), ` +
       `converted to GLB. Median of ${results[0]?.runs ?? 0} runs after a warm-up, tools alternating; peak memory is the process's maximum RSS. ` +
-      `Node tools are timed inside the process from reading the file to writing the GLB (Node start and WASM instantiation excluded).`,
-    `Machine: ${info.cpu}, ${info.memory}, ${info.os}, Node ${info.node}, assimp ${info.assimp}.`,
+      `Node tools are timed inside the process from reading the file to writing the GLB (Node start and WASM instantiation excluded). ` +
+      `Speed and target compare wall time; CPU time (user + system) is less disturbed by other work on the machine.`,
+    `Machine: ${info.cpu}, ${info.memory}, ${info.os}, Node ${info.node}, assimp ${info.assimp}; ${info.load}.`,
   );
   return lines.join('\n');
 }
