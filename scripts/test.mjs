@@ -8,7 +8,7 @@ main(() => {
   step('Rust tests (cargo test, whole workspace)');
   run('cargo', ['test', '--workspace', '--manifest-path', 'rust/Cargo.toml']);
   step('WASM tests in headless Chromium (wasm-bindgen-test, rust/wasm/tests)');
-  run('cargo', ['test', '-p', 'cobweb-wasm', '--target', 'wasm32-unknown-unknown',
+  run('cargo', ['test', '-p', 'cobweb-wasm', '--test', 'browser', '--target', 'wasm32-unknown-unknown',
     '--manifest-path', 'rust/Cargo.toml'], {
     env: { ...process.env, CHROMEDRIVER: '/usr/bin/chromedriver',
       CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner' },
