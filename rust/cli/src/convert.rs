@@ -7,7 +7,6 @@ use cobweb_codec::{Flavour, Warning};
 use crate::args::{FlavourArg, Target};
 use crate::files::{display_name, read_input, texture_dir, write_output, STDIO};
 use crate::report::{guarded, Failure, Reporter};
-use crate::textures::BesideInput;
 
 /// What to write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,7 +63,7 @@ pub fn convert_bytes(bytes: Vec<u8>, format: Format, textures: Option<&Path>) ->
         }
         Format::Glb | Format::Gltf => {
             let resolver: Box<dyn cobweb_gltf::TextureResolver> = match textures {
-                Some(dir) => Box::new(BesideInput::new(dir)),
+                Some(dir) => Box::new(cobweb_gltf::DirectoryResolver::new(dir)),
                 None => Box::new(cobweb_gltf::NoTextures),
             };
             let converted = if format == Format::Glb {

@@ -9,7 +9,6 @@ mod convert;
 mod files;
 mod info;
 mod report;
-mod textures;
 mod validate;
 
 use clap::{CommandFactory, Parser};
