@@ -333,6 +333,10 @@ impl<'a> Cursor<'a> {
     /// anything is allocated for them.
     pub fn check_count(&self, count: u64, min_bytes: u64, what: &str, at: usize) -> Result<usize, Error> {
         let room = self.remaining() as u64;
+        let mut at = at;
+        while at < self.end && matches!(self.file[at], b' ' | b'\t' | b'\r' | b'\n') {
+            at += 1;
+        }
         if count.saturating_mul(min_bytes) > room {
             return Err(Error::new(
                 ErrorKind::CountTooLarge,

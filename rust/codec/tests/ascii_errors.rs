@@ -1,0 +1,87 @@
+//! Bad ASCII input: clear errors that name the chunk, line and column; warnings, not failures,
+//! for what can be kept; never a panic or an allocation the input does not justify.
+
+mod common;
+
+use cobweb_codec::*;
+use common::corpus_file;
+
+const HEAD: &str = "Caligari V00.01ALH             \n";
+
+fn doc(body: &str) -> Vec<u8> {
+    format!("{HEAD}{body}").into_bytes()
+}
+
+#[test]
+fn text_that_is_not_a_chunk_header_is_an_error_naming_its_line_and_column() {
+    let bytes = doc("Unit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0")
+        .into_iter()
+        .collect::<Vec<u8>>();
+    assert!(ascii::read(&bytes).is_ok());
+    let e = ascii::read(&doc("hello world\nUnit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\n")).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!((e.place.line, e.place.column), (2, 1));
+    assert!(e.to_string().contains("line 2 column 1"), "{e}");
+    assert!(e.message.contains("hello world"), "{e}");
+}
+
+#[test]
+fn headers_that_are_not_ascii_truespace_are_refused_clearly() {
+    assert_eq!(ascii::read(b"PK\x03\x04 not a cob").unwrap_err().kind, ErrorKind::NotCaligari);
+    assert_eq!(ascii::read(b"Caligari V00.01AHL             \n").unwrap_err().kind, ErrorKind::Unsupported);
+    assert_eq!(ascii::read(b"Caligari V00.01A").unwrap_err().kind, ErrorKind::Truncated);
+}
+
+#[test]
+fn a_vertex_count_the_text_cannot_hold_fails_at_once_naming_chunk_line_and_column() {
+    let text = "PolH V0.08 Id 7 Parent 0 Size 00000000\nName Big\ncenter 0 0 0\nx axis 1 0 0\ny axis 0 1 0\nz axis 0 0 1\n\
+Transform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\nWorld Vertices 2147483648\n0 0 0\nEND  V1.00 Id 0 Parent 0 Size        0";
+    let d = ascii::read(&doc(text)).unwrap();
+    let w = d.warnings.iter().find(|w| w.code == "bad-body").expect("a bad-body warning");
+    assert_eq!(w.place.chunk, Some((ChunkType::POLH, 7)));
+    assert_eq!((w.place.line, w.place.column), (13, 16));
+    assert!(w.message.contains("2147483648"), "{}", w.message);
+    // Nothing is lost: the text is kept and written back as it was.
+    assert!(matches!(&d.file.chunks[0].body, Body::Raw(r) if r.flavour == Flavour::Ascii));
+    let again = ascii::write(&d.file).unwrap().bytes;
+    assert_eq!(ascii::read(&again).unwrap().file.chunks, d.file.chunks);
+}
+
+#[test]
+fn a_bad_number_is_reported_at_its_token() {
+    let text = "Unit V0.01 Id 3 Parent 0 Size 00000009\nUnits two\nEND  V1.00 Id 0 Parent 0 Size        0";
+    let d = ascii::read(&doc(text)).unwrap();
+    let w = &d.warnings.iter().find(|w| w.code == "bad-body").unwrap();
+    assert_eq!(w.place.chunk, Some((ChunkType::UNIT, 3)));
+    assert_eq!((w.place.line, w.place.column), (3, 7));
+    assert!(w.message.contains("expected an integer, found `two`"), "{}", w.message);
+    assert!(w.to_string().starts_with("chunk Unit id 3 at line 3 column 7: "), "{w}");
+}
+
+#[test]
+fn a_file_without_end_is_read_with_a_warning() {
+    let d = ascii::read(&doc("Unit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\n")).unwrap();
+    assert_eq!(d.file.chunks.len(), 1);
+    assert!(d.warnings.iter().any(|w| w.code == "no-end"));
+}
+
+#[test]
+fn every_truncation_of_a_real_ascii_file_is_handled_without_panic() {
+    let bytes = corpus_file("assimp/molecule_ascii.cob");
+    let mut accepted = 0;
+    for cut in (0..bytes.len()).step_by(61) {
+        if let Ok(d) = ascii::read(&bytes[..cut]) {
+            accepted += 1;
+            let w = ascii::write(&d.file).unwrap();
+            let back = ascii::read(&w.bytes).unwrap();
+            assert_eq!(back.file.chunks, d.file.chunks, "cut at {cut}");
+        }
+    }
+    assert!(accepted > 1000);
+}
+
+#[test]
+fn the_damaged_binary_dwarf_is_refused_with_an_offset() {
+    let e = read(&corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob")).unwrap_err();
+    assert!(e.place.offset > 32, "{e}");
+}
