@@ -244,3 +244,38 @@ fn the_synthetic_sphere_has_the_benchmark_shape() {
     let kinds: Vec<_> = back.file.chunks.iter().map(|c| c.header.kind.display()).collect();
     assert_eq!(kinds, ["PolH", "Unit", "Mat1", "END "]);
 }
+
+#[test]
+fn a_scene_with_lights_cameras_and_unknown_scene_chunks_round_trips_and_keeps_its_tree() {
+    // What a .scn holds beyond an object: scene-level chunks we do not know (kept raw), lights
+    // and a camera, and a group owning a mesh with its material.
+    let light = Light {
+        node: node("Light", 1),
+        kind: LightKind::Local,
+        shadows: 1,
+        shadow_type: Some(2),
+        shadow_resolution: Some(1024),
+        shadow_sharpness: Some(5),
+        color: [1.0, 1.0, 0.9],
+        angle: 0.0,
+        hotspot: 0.0,
+        falloff: 1,
+    };
+    let f = file(vec![
+        chunk(b"ScnE", 0, 3, 1, 0, Body::Raw(Raw { flavour: Flavour::Binary, data: vec![0, 1, 2, 3, 4, 5, 6, 7] })),
+        chunk(b"Came", 0, 2, 2, 0, Body::Camera(Camera { node: node("Camera", 0), rest: vec![0x80; 24], rest_flavour: Flavour::Binary })),
+        chunk(b"Lght", 0, 5, 3, 0, Body::Light(light)),
+        chunk(b"Grou", 0, 1, 4, 0, Body::Group(Group { node: node("Scene objects", 0) })),
+        chunk(b"PolH", 0, 8, 5, 4, Body::PolH(square_with_hole(8))),
+        chunk(b"Mat1", 0, 8, 6, 5, Body::Material(material(1))),
+        chunk(b"Envi", 1, 0, 7, 3, Body::Raw(Raw { flavour: Flavour::Binary, data: b"fog".to_vec() })),
+        end(),
+    ]);
+    let bytes = write_binary(&f);
+    let back = binary::read(&bytes).unwrap();
+    assert_eq!(back.file, f);
+    assert_eq!(back.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["unknown-chunk", "unknown-chunk"]);
+    let (parents, orphans) = tree::parents(&back.file);
+    assert!(orphans.is_empty());
+    assert_eq!(parents, [None, None, None, None, Some(3), Some(4), Some(2), None]);
+}
