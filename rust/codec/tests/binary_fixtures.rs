@@ -279,3 +279,14 @@ fn a_scene_with_lights_cameras_and_unknown_scene_chunks_round_trips_and_keeps_it
     assert!(orphans.is_empty());
     assert_eq!(parents, [None, None, None, None, Some(3), Some(4), Some(2), None]);
 }
+
+#[test]
+fn a_fourth_transform_row_binary_cannot_store_is_reported_when_written() {
+    let mut n = node("Skewed", 0);
+    n.transform[3] = [0.0, 0.0, 0.5, 1.0];
+    let f = file(vec![chunk(b"Grou", 0, 1, 1, 0, Body::Group(Group { node: n })), end()]);
+    let w = binary::write(&f).unwrap();
+    assert_eq!(w.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["transform-row-dropped"]);
+    let Body::Group(g) = &binary::read(&w.bytes).unwrap().file.chunks[0].body else { panic!() };
+    assert_eq!(g.node.transform[3], [0.0, 0.0, 0.0, 1.0]);
+}

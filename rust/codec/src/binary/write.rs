@@ -30,6 +30,13 @@ pub fn write(file: &File) -> Result<Written, Error> {
             continue;
         }
         check_body_matches(h, &chunk.body).map_err(|m| Error::new(ErrorKind::CannotWrite, place(buf.len()), m))?;
+        if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
+            warnings.push(Warning {
+                code: "transform-row-dropped",
+                place: place(buf.len()),
+                message: format!("binary stores 3 rows of the transform; the 4th row {row:?} (not 0 0 0 1) was left out"),
+            });
+        }
         let start = buf.len();
         buf.extend_from_slice(&h.kind.0);
         buf.extend_from_slice(&h.major.to_le_bytes());
@@ -48,6 +55,17 @@ pub fn write(file: &File) -> Result<Written, Error> {
         buf[start + 16..start + 20].copy_from_slice(&size.to_le_bytes());
     }
     Ok(Written { bytes: buf, warnings })
+}
+
+fn node_of(body: &Body) -> Option<&NodePrefix> {
+    match body {
+        Body::Group(g) => Some(&g.node),
+        Body::PolH(m) => Some(&m.node),
+        Body::Light(l) => Some(&l.node),
+        Body::Camera(c) => Some(&c.node),
+        Body::Bone(b) => Some(&b.node),
+        _ => None,
+    }
 }
 
 /// A chunk read with size -1 is written with size -1 when reading it back finds the same end.
