@@ -238,43 +238,20 @@ impl<'a> Cursor<'a> {
     /// which the caller then reads token by token for a precise error.
     #[inline]
     pub fn corner(&mut self) -> Option<(i32, i32)> {
-        let save = self.pos;
-        self.skip_ws();
-        let b = self.file;
-        let end = self.end;
-        let mut p = self.pos;
-        if p >= end || b[p] != b'<' {
-            self.pos = save;
+        let s = &self.file[self.pos..self.end];
+        let mut i = 0;
+        while let Some(b' ' | b'\t' | b'\r' | b'\n') = s.get(i) {
+            i += 1;
+        }
+        if s.get(i) != Some(&b'<') {
             return None;
         }
-        p += 1;
-        let mut out = [0i32; 2];
-        for (k, slot) in out.iter_mut().enumerate() {
-            let neg = p < end && b[p] == b'-';
-            if neg {
-                p += 1;
-            }
-            let start = p;
-            let mut v: i64 = 0;
-            while p < end && p - start < 11 {
-                let d = b[p].wrapping_sub(b'0');
-                if d > 9 {
-                    break;
-                }
-                v = v * 10 + i64::from(d);
-                p += 1;
-            }
-            let v = if neg { -v } else { v };
-            let want = if k == 0 { b',' } else { b'>' };
-            if p == start || p >= end || b[p] != want || i32::try_from(v).is_err() {
-                self.pos = save;
-                return None;
-            }
-            *slot = v as i32;
-            p += 1;
-        }
-        self.pos = p;
-        Some((out[0], out[1]))
+        i += 1;
+        let (vertex, n) = small_int(&s[i..], b',')?;
+        i += n;
+        let (uv, n) = small_int(&s[i..], b'>')?;
+        self.pos += i + n;
+        Some((vertex, uv))
     }
 
     pub fn int_in<T: TryFrom<i64>>(&mut self, what: &str) -> Result<T, Error> {
@@ -368,6 +345,31 @@ impl<'a> Cursor<'a> {
         }
         Ok(out)
     }
+}
+
+/// An optionally negative decimal i32 ending in `stop`; returns it and the bytes used (`stop`
+/// included).
+#[inline]
+fn small_int(s: &[u8], stop: u8) -> Option<(i32, usize)> {
+    let neg = s.first() == Some(&b'-');
+    let mut i = usize::from(neg);
+    let mut v: i64 = 0;
+    while let Some(&c) = s.get(i) {
+        let d = c.wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        v = v * 10 + i64::from(d);
+        i += 1;
+        if i > 11 {
+            return None;
+        }
+    }
+    if i == usize::from(neg) || s.get(i) != Some(&stop) {
+        return None;
+    }
+    let v = i32::try_from(if neg { -v } else { v }).ok()?;
+    Some((v, i + 1))
 }
 
 /// A byte loop beats a `memcmp` call for the short labels compared here.

@@ -110,19 +110,24 @@ fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool 
     crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
 }
 
-/// Newlines in `b`, eight bytes at a time (this runs over the whole file).
+/// Newlines in `b`, sixteen bytes a step (this runs over the whole file).
 fn count_newlines(b: &[u8]) -> u32 {
     const LO7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
     const NL: u64 = 0x0a0a_0a0a_0a0a_0a0a;
-    let mut words = b.chunks_exact(8);
-    let mut n = 0u32;
-    for w in &mut words {
+    // High bit of each byte set exactly where that byte of the word is `\n`.
+    let hits = |w: &[u8]| {
         let x = u64::from_le_bytes([w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]]) ^ NL;
-        // High bit of each byte set exactly where that byte of x is zero.
-        let zero = !(((x & LO7) + LO7) | x | LO7);
-        n += zero.count_ones();
+        let marks = !(((x & LO7) + LO7) | x | LO7) >> 7;
+        // Sum the 0/1 bytes with one multiply (`count_ones` is a slow software loop on the
+        // baseline x86-64 target, which has no POPCNT).
+        (marks.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32
+    };
+    let mut blocks = b.chunks_exact(16);
+    let mut n = 0u32;
+    for w in &mut blocks {
+        n += hits(&w[..8]) + hits(&w[8..]);
     }
-    n + words.remainder().iter().filter(|&&c| c == b'\n').count() as u32
+    n + blocks.remainder().iter().filter(|&&c| c == b'\n').count() as u32
 }
 
 fn raw(bytes: &[u8], start: usize, end: usize) -> Body {
