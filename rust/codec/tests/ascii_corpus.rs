@@ -82,3 +82,14 @@ fn dwarf_channels_keep_their_kinds_and_key_counts() {
     assert_eq!(chans[0].keys.len(), 23);
     assert_eq!(chans[0].keys[0].value, [1.0, 0.0, 0.0, 0.0]);
 }
+
+#[test]
+fn every_ascii_corpus_file_converted_to_crlf_reads_to_the_same_model() {
+    for f in ASCII_FILES {
+        let lf = read(&load(f)).unwrap().file;
+        let crlf: Vec<u8> = load(f).iter().flat_map(|&b| if b == b'\n' { vec![b'\r', b'\n'] } else { vec![b] }).collect();
+        let d = read(&crlf).unwrap_or_else(|e| panic!("{f} as CRLF: {e}"));
+        assert!(d.warnings.iter().any(|w| w.code == "crlf"), "{f}");
+        assert_eq!(d.file, lf, "{f}");
+    }
+}

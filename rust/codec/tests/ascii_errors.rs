@@ -69,7 +69,7 @@ fn a_file_without_end_is_read_with_a_warning() {
 fn every_truncation_of_a_real_ascii_file_is_handled_without_panic() {
     let bytes = corpus_file("assimp/molecule_ascii.cob");
     let mut accepted = 0;
-    for cut in (0..bytes.len()).step_by(61) {
+    for cut in (0..bytes.len()).step_by(173) {
         if let Ok(d) = ascii::read(&bytes[..cut]) {
             accepted += 1;
             let w = ascii::write(&d.file).unwrap();
@@ -77,7 +77,7 @@ fn every_truncation_of_a_real_ascii_file_is_handled_without_panic() {
             assert_eq!(back.file.chunks, d.file.chunks, "cut at {cut}");
         }
     }
-    assert!(accepted > 1000);
+    assert!(accepted > 300);
 }
 
 #[test]

@@ -254,3 +254,68 @@ fn a_known_type_with_an_unknown_version_is_kept_as_text_with_a_warning() {
     assert_eq!(d.warnings[0].code, "unknown-version");
     assert_eq!(ascii::write(&d.file).unwrap().bytes, src.as_bytes());
 }
+
+fn shader_box(color: Vec3) -> ShaderBox {
+    ShaderBox {
+        records: vec![ShaderRecord {
+            class: 0,
+            name: b"plain".to_vec(),
+            long_name: None,
+            params: vec![ShaderParam { name: b"colour".to_vec(), value: ShaderValue::Color(color) }],
+            flags: Some(3),
+        }],
+    }
+}
+
+#[test]
+fn values_truespaces_ascii_would_lose_get_a_lossless_spelling_and_the_rest_its_usual_one() {
+    let mut plate = square_with_hole(8);
+    plate.node.name = Name { text: "Sphere,3".into(), dupecount: 0 };
+    plate.vertices[0] = [-0.0, 1.5, 0.1];
+    let mut literal = square_with_hole(8);
+    literal.node.name = Name { text: "NoName".into(), dupecount: 0 };
+    let mut empty = square_with_hole(8);
+    empty.node.name = Name { text: String::new(), dupecount: 1 };
+    let mut faceted = material(0);
+    faceted.facet = Facet::Faceted;
+    faceted.auto_angle = 30;
+    let f = file(vec![
+        chunk(b"PolH", 0, 8, 1, 0, Body::PolH(plate)),
+        chunk(b"PolH", 0, 8, 2, 0, Body::PolH(literal)),
+        chunk(b"PolH", 0, 8, 3, 0, Body::PolH(empty)),
+        chunk(b"Mat1", 0, 8, 4, 3, Body::Material(faceted)),
+        // 88/255 is what trueSpace reads for `88`: the usual integer form.
+        chunk(b"ShBx", 0, 4, 5, 4, Body::ShaderBox(shader_box([88.0 / 255.0, 1.0, 0.0]))),
+        // 0.8000001 is no k/255: floats with a decimal point, so they cannot pass for 0-255.
+        chunk(b"ShBx", 0, 4, 6, 4, Body::ShaderBox(shader_box([f32::from_bits(0x3f4c_ccce), 1.0, 0.0]))),
+        end(),
+    ]);
+    let (bytes, _) = ascii_round_trip(&f);
+    let t = text(&bytes);
+    assert!(t.contains("Name \"Sphere,3\",0\n"), "{t}");
+    assert!(t.contains("Name \"NoName\",0\n"), "{t}");
+    assert!(t.contains("Name NoName,1\n"), "{t}");
+    assert!(t.contains("World Vertices 8\n-0 1.5 0.1\n"), "{t}");
+    assert!(t.contains("shader: phong  facet: faceted,30\n"), "{t}");
+    assert!(t.contains("colour: color (88, 255, 0)\n"), "{t}");
+    assert!(t.contains("colour: color (0.8000001, 1.0, 0.0)\n"), "{t}");
+    binary_ascii_binary(&f);
+}
+
+#[test]
+fn a_size_of_minus_one_means_unknown_and_is_no_stale_size() {
+    let src = "Caligari V00.01ALH             \nUnit V0.01 Id 1 Parent 0 Size -1\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0";
+    let d = ascii::read(src.as_bytes()).unwrap();
+    assert!(d.warnings.is_empty(), "{:?}", d.warnings);
+    assert_eq!(d.file.chunks[0].span.declared_size, -1);
+    assert_eq!(d.file.chunks[0].body, Body::Unit(Unit { units: 2 }));
+}
+
+#[test]
+fn kept_text_that_would_read_as_a_chunk_header_is_refused_by_the_writer() {
+    let data = b"Fog 1\nPolH V0.08 Id 1 Parent 0 Size 00000010\n".to_vec();
+    let f = file(vec![chunk(b"Zzzz", 0, 1, 9, 0, Body::Raw(Raw { flavour: Flavour::Ascii, data })), end()]);
+    let e = ascii::write(&f).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::CannotWrite);
+    assert_eq!(e.place.chunk, Some((ChunkType(*b"Zzzz"), 9)));
+}

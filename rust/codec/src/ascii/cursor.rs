@@ -306,6 +306,18 @@ impl<'a> Cursor<'a> {
         line.strip_suffix(b"\r").unwrap_or(line)
     }
 
+    /// A count (`World Vertices 114`): not negative, and small enough that `count` items of at
+    /// least `min_bytes` each fit in what is left of the chunk.
+    pub fn count(&mut self, what: &str, min_bytes: u64) -> Result<usize, Error> {
+        self.skip_ws();
+        let at = self.pos;
+        let n = self.int()?;
+        if n < 0 {
+            return Err(Error::new(ErrorKind::BadBody, self.place_at(at), format!("a {what} count cannot be negative ({n})")));
+        }
+        self.check_count(n as u64, min_bytes, what, at)
+    }
+
     /// Checks that `count` items of at least `min_bytes` each can still fit in the chunk, before
     /// anything is allocated for them.
     pub fn check_count(&self, count: u64, min_bytes: u64, what: &str, at: usize) -> Result<usize, Error> {

@@ -75,7 +75,8 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         }
 
         let (end, trusted) = scan::body_end(bytes, &h);
-        if !trusted && !size_fits_without_cr(bytes, &h, end) {
+        // Size -1 means "unknown", which the document allows.
+        if !trusted && h.declared_size != -1 && !size_fits_without_cr(bytes, &h, end) {
             warnings.push(warn(
                 "stale-size",
                 header_place,
@@ -244,10 +245,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             Body::Light(l) => scene::write_light(&mut o, l),
             Body::Camera(cam) => scene::write_camera(&mut o, cam),
             Body::Bone(b) => scene::write_bone(&mut o, b),
-            Body::Raw(r) if r.flavour == Flavour::Ascii => {
-                o.b(&r.data);
-                Ok(())
-            }
+            Body::Raw(r) if r.flavour == Flavour::Ascii => verbatim(&mut o, &r.data),
             Body::Raw(_) => {
                 warnings.push(warn(
                     "dropped-chunk",
@@ -269,6 +267,20 @@ pub fn write(file: &File) -> Result<Written, Error> {
         bytes.extend_from_slice(&o.buf);
     }
     Ok(Written { bytes, warnings })
+}
+
+/// Text kept from an ASCII file goes back as it was, unless a line of it would be taken for a
+/// chunk header on reading (only a model built by hand can hold such text).
+fn verbatim(o: &mut Out, data: &[u8]) -> Result<(), String> {
+    let mut p = 0;
+    while p < data.len() {
+        if scan::header_line(data, p).is_some() {
+            return Err(format!("its text has a line that reads as a chunk header: {:?}", String::from_utf8_lossy(&data[p..data.len().min(p + 60)])));
+        }
+        p = data[p..].iter().position(|&c| c == b'\n').map_or(data.len(), |i| p + i + 1);
+    }
+    o.b(data);
+    Ok(())
 }
 
 /// `PolH V0.08 Id 1 Parent 0 Size ` (the size is added by the caller).

@@ -12,29 +12,23 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
     let node = read_node(c)?;
 
     c.expect(b"World Vertices")?;
-    let at = c.pos;
-    let n = c.int()?;
     // Shortest vertex line: `0 0 0\n`.
-    let n = c.check_count(n.max(0) as u64, 6, "vertex", at)?;
+    let n = c.count("vertex", 6)?;
     let mut vertices = Vec::with_capacity(n);
     for _ in 0..n {
         vertices.push([c.f32()?, c.f32()?, c.f32()?]);
     }
 
     c.expect(b"Texture Vertices")?;
-    let at = c.pos;
-    let n = c.int()?;
-    let n = c.check_count(n.max(0) as u64, 4, "texture vertex", at)?;
+    let n = c.count("texture vertex", 4)?;
     let mut uvs = Vec::with_capacity(n);
     for _ in 0..n {
         uvs.push([c.f32()?, c.f32()?]);
     }
 
     c.expect(b"Faces")?;
-    let at = c.pos;
-    let n = c.int()?;
     // Shortest face entry: `Hole verts 0\n`.
-    let n = c.check_count(n.max(0) as u64, 13, "face", at)?;
+    let n = c.count("face", 13)?;
     let mut faces = Vec::with_capacity(n);
     let mut corners = Vec::with_capacity(n * 3);
     for _ in 0..n {

@@ -88,9 +88,7 @@ fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour)
         Flavour::Binary => {
             o.s("BinaryData:").hex(rest).nl();
         }
-        Flavour::Ascii => {
-            o.b(rest);
-        }
+        Flavour::Ascii => super::verbatim(o, rest)?,
     }
     Ok(())
 }

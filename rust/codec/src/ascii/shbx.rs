@@ -43,9 +43,7 @@ pub fn read(c: &mut Cursor) -> Result<ShaderBox, Error> {
         let (long, name) = parse_names(line).ok_or_else(|| c_err(c, at, "expected `\"long name\" (short name)`".into()))?;
         let long_name = if long == default_long_name(&name) { None } else { Some(long) };
         c.expect(b"Number of parameters:")?;
-        let at = c.pos;
-        let n = c.int()?;
-        let n = c.check_count(n.max(0) as u64, 8, "shader parameter", at)?;
+        let n = c.count("shader parameter", 8)?;
         let mut params = Vec::with_capacity(n);
         for _ in 0..n {
             c.skip_ws();
