@@ -3,6 +3,27 @@
 //! Chunk boundaries are found by content (a line that parses as a chunk header), since sizes in
 //! hand-edited files are stale. Each body is decoded by its type's module; a body that does not
 //! decode, or a type or version we do not know, is kept verbatim as [`Raw`] text with a warning.
+//!
+//! The writer prints what trueSpace prints (`rgb 1,1,1`, `Name Sphere,1`, `color (204, 204, 204)`),
+//! with floats in their shortest round-trip form, so binary → ASCII → binary is byte-identical.
+//! Where trueSpace's spelling would not read back exactly, it uses a form the reader also accepts:
+//!
+//! | value                                  | written as                          |
+//! |----------------------------------------|-------------------------------------|
+//! | NaN with a payload                     | `nan:7fc00001` (the bits)           |
+//! | name `Sphere,3` / `NoName`, dupecount 0 | `Name "Sphere,3",0`, `Name "NoName",0` |
+//! | name with a line break, leading blank   | quoted with `\n`, `\xNN` escapes    |
+//! | ShBx colour that is not k/255          | `color (0.8000001, 1.0, 0.0)`       |
+//! | ShBx string with a line break          | `string hex:61 0a 62`               |
+//! | unknown ShBx parameter type            | `type17 hex:...`                    |
+//! | shader / facet byte trueSpace lacks    | `shader: 0x78`, `facet: 0x78,40`    |
+//! | angle stored with faceted / smooth     | `facet: faceted,30`                 |
+//! | hole flags other than 0x08             | `Hole verts 4 flags 24`             |
+//! | PrTx reserved byte not 0               | `granite: reserved 5`               |
+//! | Came / Bone bytes from a binary file   | `BinaryData:01 02 ...`              |
+//!
+//! Raw chunks from a binary file cannot be written as ASCII: they are dropped, each with a
+//! `dropped-chunk` warning.
 
 mod blob;
 mod chan;

@@ -111,7 +111,9 @@ mod tests {
         assert_eq!(text(1.0), "1");
         assert_eq!(text(-0.0), "-0");
         assert_eq!(text(0.1), "0.1");
-        assert_eq!(text(1.74853e-6), "1.74853e-6");
+        for v in [1.74853e-6f32, 3.4028235e38, 1e-45, 0.8000001] {
+            assert_eq!(text(v).parse::<f32>().unwrap().to_bits(), v.to_bits());
+        }
     }
 
     #[test]
