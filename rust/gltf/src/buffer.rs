@@ -20,6 +20,11 @@ impl Buffers {
         Buffers { bin: Vec::new() }
     }
 
+    /// Makes room for `bytes` more, so big meshes do not copy the buffer as it grows.
+    pub fn reserve(&mut self, bytes: usize) {
+        self.bin.reserve(bytes);
+    }
+
     /// Appends bytes as a new view (4-byte aligned, as every accessor type here needs).
     pub fn view(&mut self, root: &mut json::Root, bytes: &[u8], target: Option<json::buffer::Target>) -> json::Index<json::buffer::View> {
         pad4(&mut self.bin);

@@ -230,8 +230,18 @@ impl<'a> Builder<'a> {
             Some((_, s)) => FaceShading { mode: s.normals, class: if s.procedural.is_some() { n as u32 + 1 } else { 0 } },
             None => FaceShading { mode: fallback.normals, class: 0 },
         };
-        let want_uvs = mats.values().any(|(_, s)| s.texture.is_some() || s.bump.is_some());
-        let built = mesh::build(m, &shading, want_uvs, residual);
+        // UVs only when some texture of this object was really found (else they go unused).
+        let mut with_uvs = false;
+        for (k, s) in mats.values() {
+            let mat_place = chunk_place(self.file, *k);
+            if let Some(t) = &s.texture {
+                with_uvs |= self.images.texture(&mut self.root, self.resolver, &t.path, None, mat_place, &mut self.warnings).is_some();
+            }
+            if let Some((t, amp)) = &s.bump {
+                with_uvs |= self.images.texture(&mut self.root, self.resolver, &t.path, Some(*amp), mat_place, &mut self.warnings).is_some();
+            }
+        }
+        let built = mesh::build(m, &shading, with_uvs, residual);
         let counts = [
             (built.degenerate, "degenerate-face", "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
             (built.fallback, "triangulation-fallback", "faces the triangulator could not take were fanned instead"),
@@ -249,6 +259,8 @@ impl<'a> Builder<'a> {
             return None;
         }
         let vcount = built.positions.len();
+        let per_vertex = 12 + if self.options.normals { 12 } else { 0 } + if built.uvs.is_some() { 8 } else { 0 };
+        self.buffers.reserve(vcount * per_vertex + triangles * 12 + 64);
         let position = self.buffers.vec3(&mut self.root, &built.positions, true);
         let normal = self.options.normals.then(|| self.buffers.vec3(&mut self.root, &built.normals, false));
         let uv = built.uvs.as_ref().map(|uvs| self.buffers.vec2(&mut self.root, uvs));

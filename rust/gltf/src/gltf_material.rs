@@ -55,7 +55,7 @@ impl Images {
 
     /// The texture for a path (a bump map when `bump` is Some(amplitude)), or None with a
     /// warning when the resolver has no such file or it is not an image we can read.
-    fn texture(&mut self, root: &mut json::Root, resolver: &dyn TextureResolver, path: &[u8], bump: Option<f32>, place: Place, warnings: &mut Vec<Warning>) -> Option<json::Index<json::Texture>> {
+    pub fn texture(&mut self, root: &mut json::Root, resolver: &dyn TextureResolver, path: &[u8], bump: Option<f32>, place: Place, warnings: &mut Vec<Warning>) -> Option<json::Index<json::Texture>> {
         let key = (base_name(path), bump.is_some());
         if let Some(found) = self.by_key.get(&key) {
             return *found;

@@ -38,7 +38,7 @@ pub struct Group {
 pub struct Built {
     pub positions: Vec<[f32; 3]>,
     pub normals: Vec<[f32; 3]>,
-    /// Present when the mesh has UVs (or `want_uvs`).
+    /// Present when asked for.
     pub uvs: Option<Vec<[f32; 2]>>,
     /// Source vertex (index into `PolyMesh::vertices`) and class of every output vertex.
     pub source: Vec<u32>,
@@ -61,55 +61,167 @@ struct FaceRef {
     material: u16,
 }
 
-fn corners_of<'a>(mesh: &'a PolyMesh, f: &FaceRef) -> impl Iterator<Item = usize> + 'a {
-    let entries = &mesh.faces[f.first as usize..(f.first + f.count) as usize];
-    entries.iter().flat_map(|e| e.first_corner as usize..e.first_corner as usize + e.corner_count as usize)
+/// The corner slots of a face and its holes, without iterator adaptors in the hot loops.
+fn for_corners(mesh: &PolyMesh, f: &FaceRef, mut each: impl FnMut(usize)) {
+    for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
+        for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
+            each(c);
+        }
+    }
 }
 
-/// `shading(material)` tells each face's facet type; `residual` (when the node's matrix had a
-/// shear glTF cannot hold) is applied to positions and normals.
-pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, want_uvs: bool, residual: Option<&Mat4>) -> Built {
+/// Per material: normal mode, class, and the crease cosine, looked up once per run of faces.
+#[derive(Clone, Copy)]
+struct Shade {
+    mode: NormalMode,
+    class: u32,
+    min_cos: f32,
+    /// Cosine of half the crease angle (see `uniform` in `build`).
+    half_cos: f32,
+}
+
+fn shade_of(s: FaceShading) -> Shade {
+    let (min_cos, half_cos) = match s.mode {
+        NormalMode::Auto(deg) => {
+            let rad = (deg.clamp(0.0, 180.0) as f64).to_radians();
+            (rad.cos() as f32 - 1e-6, (rad / 2.0).cos() as f32 + 1e-6)
+        }
+        _ => (-2.0, -2.0),
+    };
+    Shade { mode: s.mode, class: s.class, min_cos, half_cos }
+}
+
+/// `shading(material)` tells each face's facet type; `with_uvs` asks for TEXCOORD_0 (only
+/// worth writing, and splitting vertices for, when a material is textured); `residual` (when
+/// the node's matrix had a shear glTF cannot hold) is applied to positions and normals.
+pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, residual: Option<&Mat4>) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
+    let nc = mesh.corners.len();
     // Faces with their holes; a face whose corners point outside the lists is dropped whole.
     let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
+    let mut broken = false;
     for (i, e) in mesh.faces.iter().enumerate() {
-        let in_range = (e.first_corner as usize + e.corner_count as usize) <= mesh.corners.len();
+        let in_range = e.first_corner as usize + e.corner_count as usize <= nc
+            && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)]
+                .iter()
+                .all(|c| (c.vertex as u32 as usize) < nv);
         if e.is_hole() {
             match faces.last_mut() {
-                Some(f) if f.first + f.count == i as u32 => f.count += 1,
+                Some(f) if f.first + f.count == i as u32 => {
+                    f.count += 1;
+                    broken |= !in_range;
+                }
                 _ => built.orphan_holes += 1,
             }
         } else {
+            if broken {
+                faces.pop();
+                built.bad_corners += 1;
+            }
+            broken = !in_range;
             faces.push(FaceRef { first: i as u32, count: 1, material: e.material });
         }
-        if !in_range {
-            // Marks the face for dropping below.
-            if let Some(f) = faces.last_mut() {
-                f.count = 0;
+    }
+    if broken {
+        faces.pop();
+        built.bad_corners += 1;
+    }
+
+    // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
+    // right-hand-rule normal points in) and shading.
+    let mut shades: Vec<Shade> = Vec::with_capacity(faces.len());
+    let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
+    let mut unit: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
+    let mut last: Option<(u16, Shade)> = None;
+    let mut points: Vec<[f32; 3]> = Vec::new();
+    for f in &faces {
+        let shade = match last {
+            Some((m, s)) if m == f.material => s,
+            _ => {
+                let s = shade_of(shading(f.material));
+                last = Some((f.material, s));
+                s
+            }
+        };
+        shades.push(shade);
+        let e = &mesh.faces[f.first as usize];
+        points.clear();
+        for c in &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize] {
+            points.push(mesh.vertices[c.vertex as usize]);
+        }
+        let n = newell(&points);
+        let n = [-n[0] as f32, -n[1] as f32, -n[2] as f32];
+        face_normal.push(n);
+        unit.push(normalized(n).unwrap_or([0.0, 0.0, 1.0]));
+    }
+
+    // Vertex → incident faces, as one flat list (no allocation per vertex). Degenerate faces
+    // have a zero normal, so they add nothing to the smoothing sums.
+    let mut start = vec![0u32; nv + 1];
+    for f in &faces {
+        for_corners(mesh, f, |c| start[mesh.corners[c].vertex as usize + 1] += 1);
+    }
+    for v in 0..nv {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut incident = vec![0u32; start[nv] as usize];
+    for (fi, f) in faces.iter().enumerate() {
+        for_corners(mesh, f, |c| {
+            let v = mesh.corners[c].vertex as usize;
+            incident[fill[v] as usize] = fi as u32;
+            fill[v] += 1;
+        });
+    }
+    drop(fill);
+
+    // Where every smoothed face around a vertex lies within half its crease angle of their
+    // mean, any two lie within the crease angle of each other: every corner there gets the
+    // same normal, computed once per vertex instead of once per corner.
+    let mut vertex_normal: Vec<Option<[f32; 3]>> = vec![None; nv];
+    for (v, slot) in vertex_normal.iter_mut().enumerate() {
+        let around = &incident[start[v] as usize..start[v + 1] as usize];
+        let mut sum = [0.0f32; 3];
+        let mut need = -2.0f32;
+        for &g in around {
+            let g = g as usize;
+            if shades[g].mode != NormalMode::Faceted {
+                let a = face_normal[g];
+                sum = [sum[0] + a[0], sum[1] + a[1], sum[2] + a[2]];
+                need = need.max(shades[g].half_cos);
             }
         }
+        let Some(mean) = normalized(sum) else { continue };
+        let all_close = around.iter().all(|&g| {
+            let g = g as usize;
+            let u = unit[g];
+            shades[g].mode == NormalMode::Faceted || face_normal[g] == [0.0; 3] || u[0] * mean[0] + u[1] * mean[1] + u[2] * mean[2] >= need
+        });
+        if all_close {
+            *slot = Some(mean);
+        }
     }
-    let valid = |f: &FaceRef| f.count > 0 && corners_of(mesh, f).all(|c| (mesh.corners[c].vertex as u32 as usize) < nv);
 
-    // Pass 1: triangulate (triangles as corner-slot indices) and face normals.
-    let mut tris: Vec<[u32; 3]> = Vec::with_capacity(mesh.faces.len() * 2);
-    let mut face_first_tri: Vec<u32> = Vec::with_capacity(faces.len() + 1);
-    let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
-    let mut face_ok: Vec<bool> = Vec::with_capacity(faces.len());
+    // Pass 2: triangulate each face, then make (or find) its corners' output vertices,
+    // shared through a chain per source vertex.
+    let has_uvs = with_uvs;
+    let mut head = vec![NONE; nv];
+    let mut next: Vec<u32> = Vec::with_capacity(nv + nv / 8);
+    let mut key_uv: Vec<i32> = Vec::with_capacity(nv + nv / 8);
+    built.positions.reserve(nv + nv / 8);
+    built.normals.reserve(nv + nv / 8);
+    built.source.reserve(nv + nv / 8);
+    built.class.reserve(nv + nv / 8);
+    let mut uvs_out: Vec<[f32; 2]> = Vec::with_capacity(if has_uvs { nv + nv / 8 } else { 0 });
+    let mut group_of: Vec<(u16, usize)> = Vec::new();
     let mut tri = Triangulator::new();
-    let mut points: Vec<[f32; 3]> = Vec::new();
     let mut slots: Vec<u32> = Vec::new();
     let mut rings: Vec<usize> = Vec::new();
     let mut local: Vec<[u32; 3]> = Vec::new();
-    for f in &faces {
-        face_first_tri.push(tris.len() as u32);
-        if !valid(f) {
-            built.bad_corners += 1;
-            face_normal.push([0.0; 3]);
-            face_ok.push(false);
-            continue;
-        }
+    let mut out_of_slot: Vec<u32> = Vec::new();
+    let mut last_group: Option<(u16, usize)> = None;
+    for (fi, f) in faces.iter().enumerate() {
         points.clear();
         slots.clear();
         rings.clear();
@@ -121,81 +233,31 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, want_uvs: bo
             }
         }
         local.clear();
-        let outcome = tri.face(&points, &rings, &mut local);
-        match outcome {
+        match tri.face(&points, &rings, &mut local) {
             Outcome::Degenerate => built.degenerate += 1,
             Outcome::Fallback => built.fallback += 1,
             Outcome::Triangulated => {}
         }
-        // Listed clockwise seen from outside, so the right-hand-rule normal points inwards.
-        let n = newell(&points[..rings[0]]);
-        face_normal.push([-n[0] as f32, -n[1] as f32, -n[2] as f32]);
-        face_ok.push(outcome != Outcome::Degenerate && !local.is_empty());
-        tris.extend(local.iter().map(|t| [slots[t[0] as usize], slots[t[1] as usize], slots[t[2] as usize]]));
-    }
-    face_first_tri.push(tris.len() as u32);
-
-    // Vertex → incident faces, as one flat list (no allocation per vertex).
-    let mut start = vec![0u32; nv + 1];
-    for (fi, f) in faces.iter().enumerate() {
-        if face_ok[fi] {
-            for c in corners_of(mesh, f) {
-                start[mesh.corners[c].vertex as usize + 1] += 1;
-            }
-        }
-    }
-    for v in 0..nv {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut incident = vec![0u32; start[nv] as usize];
-    for (fi, f) in faces.iter().enumerate() {
-        if face_ok[fi] {
-            for c in corners_of(mesh, f) {
-                let v = mesh.corners[c].vertex as usize;
-                incident[fill[v] as usize] = fi as u32;
-                fill[v] += 1;
-            }
-        }
-    }
-    drop(fill);
-    let unit: Vec<[f32; 3]> = face_normal.iter().map(|n| normalized(*n).unwrap_or([0.0, 0.0, 1.0])).collect();
-    let modes: Vec<FaceShading> = faces.iter().map(|f| shading(f.material)).collect();
-    let min_cos: Vec<f32> = modes
-        .iter()
-        .map(|m| match m.mode {
-            NormalMode::Auto(deg) => (deg.clamp(0.0, 180.0) as f64).to_radians().cos() as f32 - 1e-6,
-            _ => -2.0,
-        })
-        .collect();
-
-    // Pass 2: output vertices, shared through a chain per source vertex.
-    let inverse = residual.and_then(math::inverse);
-    let has_uvs = want_uvs || !mesh.uvs.is_empty();
-    let mut head = vec![NONE; nv];
-    let mut next: Vec<u32> = Vec::with_capacity(nv + nv / 4);
-    let mut key_uv: Vec<i32> = Vec::with_capacity(nv + nv / 4);
-    let mut corner_out = vec![NONE; mesh.corners.len()];
-    let mut uvs_out: Vec<[f32; 2]> = Vec::new();
-    let mut group_of: Vec<(u16, usize)> = Vec::new();
-    for (fi, f) in faces.iter().enumerate() {
-        if !face_ok[fi] {
+        if local.is_empty() {
             continue;
         }
-        let shade = modes[fi];
-        for c in corners_of(mesh, f) {
-            let corner = mesh.corners[c];
+        let shade = shades[fi];
+        out_of_slot.clear();
+        for &c in &slots {
+            let corner = mesh.corners[c as usize];
             let v = corner.vertex as usize;
+            let uv_key = if has_uvs { corner.uv } else { 0 };
             let normal = match shade.mode {
                 NormalMode::Faceted => unit[fi],
+                NormalMode::Smooth | NormalMode::Auto(_) if vertex_normal[v].is_some() => vertex_normal[v].unwrap_or(unit[fi]),
                 NormalMode::Smooth | NormalMode::Auto(_) => {
-                    smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &modes, unit[fi], min_cos[fi])
+                    smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, unit[fi], shade.min_cos)
                 }
             };
             let mut o = head[v];
             while o != NONE {
                 let i = o as usize;
-                if key_uv[i] == corner.uv && built.normals[i] == normal && built.class[i] == shade.class {
+                if key_uv[i] == uv_key && built.normals[i] == normal && built.class[i] == shade.class {
                     break;
                 }
                 o = next[i];
@@ -204,7 +266,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, want_uvs: bo
                 o = built.positions.len() as u32;
                 next.push(head[v]);
                 head[v] = o;
-                key_uv.push(corner.uv);
+                key_uv.push(uv_key);
                 built.positions.push(mesh.vertices[v]);
                 built.normals.push(normal);
                 built.source.push(v as u32);
@@ -220,31 +282,41 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, want_uvs: bo
                     uvs_out.push([uv[0], 1.0 - uv[1]]);
                 }
             }
-            corner_out[c] = o;
+            out_of_slot.push(o);
         }
-        let g = match group_of.iter().find(|(m, _)| *m == f.material) {
-            Some(&(_, g)) => g,
-            None => {
-                group_of.push((f.material, built.groups.len()));
-                built.groups.push(Group { material: f.material, indices: Vec::new() });
-                built.groups.len() - 1
+        let g = match last_group {
+            Some((m, g)) if m == f.material => g,
+            _ => {
+                let g = match group_of.iter().find(|(m, _)| *m == f.material) {
+                    Some(&(_, g)) => g,
+                    None => {
+                        group_of.push((f.material, built.groups.len()));
+                        let reserve = if built.groups.is_empty() { mesh.faces.len() * 6 } else { 0 };
+                        built.groups.push(Group { material: f.material, indices: Vec::with_capacity(reserve) });
+                        built.groups.len() - 1
+                    }
+                };
+                last_group = Some((f.material, g));
+                g
             }
         };
         let indices = &mut built.groups[g].indices;
-        for t in &tris[face_first_tri[fi] as usize..face_first_tri[fi + 1] as usize] {
-            indices.extend_from_slice(&[corner_out[t[0] as usize], corner_out[t[2] as usize], corner_out[t[1] as usize]]);
+        for t in &local {
+            indices.extend_from_slice(&[out_of_slot[t[0] as usize], out_of_slot[t[2] as usize], out_of_slot[t[1] as usize]]);
         }
     }
     built.groups.sort_by_key(|g| g.material);
     if has_uvs {
         built.uvs = Some(uvs_out);
     }
-    if let (Some(m), Some(inv)) = (residual, inverse) {
-        for p in &mut built.positions {
-            *p = math::apply_point(m, *p);
-        }
-        for n in &mut built.normals {
-            *n = math::apply_normal(&inv, *n);
+    if let Some(m) = residual {
+        if let Some(inv) = math::inverse(m) {
+            for p in &mut built.positions {
+                *p = math::apply_point(m, *p);
+            }
+            for n in &mut built.normals {
+                *n = math::apply_normal(&inv, *n);
+            }
         }
     }
     built
@@ -257,7 +329,7 @@ fn normalized(n: [f32; 3]) -> Option<[f32; 3]> {
 
 /// Area-weighted mean of the incident faces' normals that are not faceted and lie within the
 /// crease angle (cosine `min_cos`) of this face's own normal.
-fn smooth(incident: &[u32], area: &[[f32; 3]], unit: &[[f32; 3]], modes: &[FaceShading], own: [f32; 3], min_cos: f32) -> [f32; 3] {
+fn smooth(incident: &[u32], area: &[[f32; 3]], unit: &[[f32; 3]], modes: &[Shade], own: [f32; 3], min_cos: f32) -> [f32; 3] {
     let mut sum = [0.0f32; 3];
     for &g in incident {
         let g = g as usize;

@@ -94,7 +94,8 @@ fn uvs_split_vertices_and_v_is_flipped() {
     let mut m = cube();
     m.uvs = vec![[0.25, 0.25]; 8];
     m.uvs[0] = [0.5, 0.1];
-    let b = build(&m, &shading(NormalMode::Smooth), false, None);
+    let b = build(&m, &shading(NormalMode::Smooth), true, None);
+    assert_eq!(b.positions.len(), 8, "one UV per vertex: still shared");
     let uvs = b.uvs.expect("uvs");
     let at0 = b.positions.iter().position(|p| *p == [-1.0, -1.0, -1.0]).expect("vertex 0");
     assert!((uvs[at0][1] - 0.9).abs() < 1e-6, "V flipped");

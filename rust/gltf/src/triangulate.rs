@@ -52,10 +52,11 @@ fn f64s(p: [f32; 3]) -> V3 {
 /// ring's winding by the right-hand rule.
 pub fn newell(points: &[[f32; 3]]) -> V3 {
     let mut n = [0.0; 3];
-    let count = points.len();
-    for i in 0..count {
-        let a = f64s(points[i]);
-        let b = f64s(points[(i + 1) % count]);
+    let Some(&last) = points.last() else { return n };
+    let mut prev = f64s(last);
+    for p in points {
+        let (a, b) = (prev, f64s(*p));
+        prev = b;
         n[0] += (a[1] - b[1]) * (a[2] + b[2]);
         n[1] += (a[2] - b[2]) * (a[0] + b[0]);
         n[2] += (a[0] - b[0]) * (a[1] + b[1]);
@@ -213,27 +214,34 @@ fn inside_even_odd(flat: &[[f64; 2]], rings: &[usize], p: [f64; 2]) -> bool {
 }
 
 /// Two triangles for a strictly convex quad, split along the Delaunay diagonal (the one whose
-/// opposite angles sum to at most π), or `None` when the quad is not strictly convex.
+/// opposite angles sum to at most π), or `None` when the quad is not strictly convex. In f32:
+/// this runs once per quad of the benchmark sphere.
 fn convex_quad(points: &[[f32; 3]]) -> Option<[[u32; 3]; 2]> {
-    let p = [f64s(points[0]), f64s(points[1]), f64s(points[2]), f64s(points[3])];
-    let n = newell(points);
-    let extent = len2(sub(p[2], p[0])).max(len2(sub(p[3], p[1])));
+    let s = |a: [f32; 3], b: [f32; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let x = |a: [f32; 3], b: [f32; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let d = |a: [f32; 3], b: [f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let p = [points[0], points[1], points[2], points[3]];
+    // Twice the area, along the normal: the diagonals' cross product.
+    let (d02, d13) = (s(p[2], p[0]), s(p[3], p[1]));
+    let n = x(d02, d13);
+    let nn = d(n, n);
+    let extent = d(d02, d02).max(d(d13, d13));
+    if !(nn.is_finite() && nn > extent * extent * 1e-10) {
+        return None;
+    }
+    let e = [s(p[1], p[0]), s(p[2], p[1]), s(p[3], p[2]), s(p[0], p[3])];
+    // turn[i]: the turn at corner i + 1, positive when convex; it is also sin × |n| there.
+    let mut turn = [0.0f32; 4];
     for i in 0..4 {
-        let e0 = sub(p[(i + 1) % 4], p[i]);
-        let e1 = sub(p[(i + 2) % 4], p[(i + 1) % 4]);
-        let turn = dot(cross(e0, e1), n);
-        if !(turn > 0.0) || is_negligible(turn * turn / len2(n).max(f64::MIN_POSITIVE), extent * extent) {
+        turn[i] = d(x(e[i], e[(i + 1) % 4]), n);
+        if !(turn[i] > nn * 1e-6) {
             return None;
         }
     }
-    // sin(angle at b + angle at d) ≥ 0 ⇔ the sum is ≤ π ⇔ diagonal a–c is Delaunay.
-    let corner = |at: usize| {
-        let x = sub(p[(at + 3) % 4], p[at]);
-        let y = sub(p[(at + 1) % 4], p[at]);
-        (len2(cross(x, y)).sqrt(), dot(x, y))
-    };
-    let (sb, cb) = corner(1);
-    let (sd, cd) = corner(3);
+    // At b (= corner 1) and d (= corner 3): sin ∝ turn, cos = −(incoming · outgoing).
+    let (sb, cb) = (turn[0], -d(e[0], e[1]));
+    let (sd, cd) = (turn[2], -d(e[2], e[3]));
+    // sin(angle b + angle d) ≥ 0 ⇔ the sum is ≤ π ⇔ diagonal a–c is Delaunay.
     if sb * cd + cb * sd >= 0.0 {
         Some([[0, 1, 2], [0, 2, 3]])
     } else {
