@@ -364,24 +364,52 @@ impl<'a> Cursor<'a> {
 #[inline]
 fn small_int(s: &[u8], stop: u8) -> Option<(i32, usize)> {
     let neg = s.first() == Some(&b'-');
-    let mut i = usize::from(neg);
-    let mut v: i64 = 0;
-    while let Some(&c) = s.get(i) {
-        let d = c.wrapping_sub(b'0');
-        if d > 9 {
-            break;
+    let sign = usize::from(neg);
+    let (v, i) = match s.get(sign..sign + 8).and_then(digits8) {
+        Some((v, n)) if n < 8 => (i64::from(v), sign + n),
+        _ => {
+            let mut i = sign;
+            let mut v: i64 = 0;
+            while let Some(&c) = s.get(i) {
+                let d = c.wrapping_sub(b'0');
+                if d > 9 {
+                    break;
+                }
+                v = v * 10 + i64::from(d);
+                i += 1;
+                if i > 11 {
+                    return None;
+                }
+            }
+            (v, i)
         }
-        v = v * 10 + i64::from(d);
-        i += 1;
-        if i > 11 {
-            return None;
-        }
-    }
-    if i == usize::from(neg) || s.get(i) != Some(&stop) {
+    };
+    if i == sign || s.get(i) != Some(&stop) {
         return None;
     }
     let v = i32::try_from(if neg { -v } else { v }).ok()?;
     Some((v, i + 1))
+}
+
+/// The leading decimal digits of an 8-byte window, read without a branch per digit (SWAR):
+/// their value and count. `None` when the window does not start with a digit.
+#[inline]
+fn digits8(w: &[u8]) -> Option<(u32, usize)> {
+    const LO7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    let word = u64::from_le_bytes(w.try_into().ok()?);
+    let t = word ^ 0x3030_3030_3030_3030;
+    // High bit of a byte set when it is not '0'..='9' (no carry crosses bytes: at most 0x7f + 0x76).
+    let non_digit = (((t & LO7) + 0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
+    let n = (non_digit.trailing_zeros() / 8) as usize;
+    if n == 0 {
+        return None;
+    }
+    // Keep the n digit bytes, shifted up so that zero bytes pad in front, then fold pairwise.
+    let mut v = if n == 8 { t } else { t << (8 * (8 - n)) };
+    v = (v.wrapping_mul(10) + (v >> 8)) & 0x00ff_00ff_00ff_00ff;
+    v = (v.wrapping_mul(100) + (v >> 16)) & 0x0000_ffff_0000_ffff;
+    v = v.wrapping_mul(10000) + (v >> 32);
+    Some(((v & 0xffff_ffff) as u32, n))
 }
 
 /// A byte loop beats a `memcmp` call for the short labels compared here.
@@ -412,4 +440,23 @@ pub fn place_in(file: &[u8], anchor_pos: usize, anchor_line: u32, pos: usize, ch
 /// Bytes shown in a message: printable ASCII as is, the rest escaped.
 pub fn show(b: &[u8]) -> String {
     b.iter().flat_map(|c| std::ascii::escape_default(*c)).map(char::from).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn digits8_reads_every_length_like_the_byte_loop() {
+        for text in ["7,xxxxxx", "12>xxxxx", "1234567,", "0000001>", "98765432", "x1234567"] {
+            let want = {
+                let n = text.bytes().take_while(u8::is_ascii_digit).count();
+                (n > 0).then(|| (text[..n].parse::<u32>().unwrap(), n))
+            };
+            assert_eq!(digits8(text.as_bytes()), want, "{text}");
+        }
+        assert_eq!(small_int(b"-42,rest....", b','), Some((-42, 4)));
+        assert_eq!(small_int(b"3>", b'>'), Some((3, 2)));
+        assert_eq!(small_int(b"123456789012,", b','), None);
+    }
 }
