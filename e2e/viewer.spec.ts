@@ -1,5 +1,6 @@
 // Interaction: keyboard shortcuts, the tree's arrow keys, chunk details and hex, picking in the
-// view, and the content security policy.
+// view, lighting, screenshots, and the content security policy.
+import { readFileSync } from 'node:fs';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test, viewPixels } from './support/fixtures';
 
 test('F, W and G frame the model, toggle wireframe and the grid', async ({ page }) => {
@@ -83,4 +84,13 @@ test('with the room environment (PMREM) the sample is lit and drawn', async ({ p
   await page.locator('#btn-background').click();
   await page.locator('#btn-background').click();
   await expect(page.locator('#btn-background')).toHaveText('Background: environment');
+});
+
+test('the screenshot button downloads a PNG of the view', async ({ page }) => {
+  await openViewer(page);
+  const [file] = await Promise.all([page.waitForEvent('download'), page.locator('#btn-screenshot').click()]);
+  expect(file.suggestedFilename()).toBe('sample.png');
+  const bytes = readFileSync(await file.path());
+  expect(bytes.subarray(0, 8).toString('hex')).toBe('89504e470d0a1a0a');
+  expect(bytes.length).toBeGreaterThan(2000);
 });

@@ -64,11 +64,14 @@ try {
         error: document.body.dataset.state === 'error' ? document.querySelector('[data-testid=error]')?.textContent : null,
         firstFrame: frame ? frame.startTime - t0 : null,
         longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
+        tasks: tasks.map((t) => [Math.round(t.start - t0), Math.round(t.duration)]),
+        marks: performance.getEntriesByType('mark').map((m) => [m.name, Math.round(m.startTime - t0)]),
       };
     }, start);
     if (measured.error) throw new Error(measured.error);
     result.firstFrameMs.push(Math.round(measured.firstFrame));
     result.longestTaskMs.push(Math.round(measured.longest));
+    if (process.env.BENCH_DETAIL) console.error(JSON.stringify({ tasks: measured.tasks, marks: measured.marks }));
     await page.close();
   }
 } finally {

@@ -86,7 +86,15 @@ export interface ViewPixels {
 /** Looks at what the canvas shows on screen (a screenshot, so the GPU's own output). */
 export async function viewPixels(page: Page): Promise<ViewPixels> {
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-  const png = await page.locator('canvas').first().screenshot();
+  // Only the 3D view counts: the overlays over it (banner, stats, thumbnail, warnings) step aside.
+  const overlays = '.viewport > :not(canvas)';
+  await page.evaluate((selector) => {
+    for (const e of document.querySelectorAll<HTMLElement>(selector)) e.style.visibility = 'hidden';
+  }, overlays);
+  const png = await page.locator('canvas').screenshot();
+  await page.evaluate((selector) => {
+    for (const e of document.querySelectorAll<HTMLElement>(selector)) e.style.visibility = '';
+  }, overlays);
   return page.evaluate(async (data) => {
     const binary = atob(data);
     const bytes = new Uint8Array(binary.length);

@@ -143,6 +143,7 @@ async function open(model: Model, replacing: string | null, others: Model[] = []
   store.update({ status: 'loading', error: null });
   try {
     const result = await bridge.open(model.key, model.source, model.textures);
+    performance.mark('cobweb:opened');
     const opened: Model = { ...model, name: result.name || model.name, result };
     const kept = store.state.models.filter((m) => m.key !== replacing && m.name !== opened.name && !others.some((o) => o.name === m.name));
     for (const old of store.state.models) if (!kept.includes(old)) bridge.forget(old.key);
@@ -279,6 +280,8 @@ document.addEventListener('drop', (event) => {
   event.preventDefault();
   document.body.classList.remove('dragging');
   if (!event.dataTransfer) return;
+  // Loading starts now: walking a folder can take a while before any file is known.
+  store.update({ status: 'loading', error: null, progress: { stage: 'reading the drop', fraction: 0 } });
   filesFromDrop(event.dataTransfer).then(openFiles, (thrown: unknown) => fail(failure(thrown, null)));
 });
 

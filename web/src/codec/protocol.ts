@@ -69,6 +69,8 @@ export interface OpenResult {
   size: number;
   info: FileInfo;
   glb: ArrayBuffer | null;
+  /** The same bytes as a Blob, made in the worker (a 30 MB copy there is no stall here), for the download link. */
+  glbBlob: Blob | null;
   /** Why there is no GLB when the file itself was read. */
   glbError: CodecError | null;
   stats: ConversionStats | null;
@@ -82,7 +84,8 @@ export interface OpenResult {
 export type ExportFormat = 'ascii' | 'binary' | 'gltf';
 
 export interface ExportResult {
-  bytes: ArrayBuffer;
+  /** The codec's bytes, as a Blob made in the worker (for a download link). */
+  blob: Blob;
   warnings: CodecWarning[];
 }
 

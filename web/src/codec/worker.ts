@@ -131,7 +131,7 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
   const result: OpenResult = {
     name: ref.model.kind === 'sample' ? doc.name() : name,
     size: size || doc.source().length,
-    info, glb, glbError, stats, warnings, thumbnail, parseMs, convertMs,
+    info, glb, glbBlob: glb ? new Blob([glb], { type: 'model/gltf-binary' }) : null, glbError, stats, warnings, thumbnail, parseMs, convertMs,
   };
   const transfer: Transferable[] = [];
   if (glb) transfer.push(glb);
@@ -143,9 +143,11 @@ async function exportAs(request: Extract<Request, { kind: 'export' }>): Promise<
   await loadWasm();
   const doc = await documentFor(request.doc);
   const format: ExportFormat = request.format;
-  const bytes = owned(format === 'gltf' ? doc.gltf() : doc.export(format));
-  const result: ExportResult = { bytes, warnings: (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning) };
-  post({ kind: 'exported', job: request.job, result }, [bytes]);
+  const bytes = format === 'gltf' ? doc.gltf() : doc.export(format);
+  const type = format === 'gltf' ? 'model/gltf+json' : 'application/octet-stream';
+  const blob = new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
+  const result: ExportResult = { blob, warnings: (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning) };
+  post({ kind: 'exported', job: request.job, result });
 }
 
 async function chunk(request: Extract<Request, { kind: 'chunk' }>): Promise<void> {

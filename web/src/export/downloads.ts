@@ -16,16 +16,15 @@ export function baseName(name: string): { stem: string; extension: string } {
 }
 
 export class Downloads {
-  private readonly urls = new Map<HTMLAnchorElement, { bytes: ArrayBuffer; url: string }>();
+  private readonly urls = new Map<HTMLAnchorElement, { blob: Blob; url: string }>();
 
   constructor(private readonly links: Links) {}
 
   show(model: Model | null, flavour: Flavour): void {
     const { stem, extension } = baseName(model?.name ?? 'model.cob');
-    const glb = model?.result?.glb ?? null;
-    this.set(this.links.cob, model?.exports[flavour]?.bytes ?? null, `${stem}${extension}`, 'application/octet-stream');
-    this.set(this.links.glb, glb, `${stem}.glb`, 'model/gltf-binary');
-    this.set(this.links.gltf, model?.exports.gltf?.bytes ?? null, `${stem}.gltf`, 'model/gltf+json');
+    this.set(this.links.cob, model?.exports[flavour]?.blob ?? null, `${stem}${extension}`);
+    this.set(this.links.glb, model?.result?.glbBlob ?? null, `${stem}.glb`);
+    this.set(this.links.gltf, model?.exports.gltf?.blob ?? null, `${stem}.gltf`);
     this.links.cob.textContent = `${extension} (${flavour})`;
     this.links.cob.title = `${stem}${extension} written again as ${flavour === 'ascii' ? 'ASCII' : 'binary'}`;
   }
@@ -35,9 +34,9 @@ export class Downloads {
     return ([flavour, 'gltf'] as ExportFormat[]).filter((format) => !model.exports[format]);
   }
 
-  private set(link: HTMLAnchorElement, bytes: ArrayBuffer | null, fileName: string, type: string): void {
+  private set(link: HTMLAnchorElement, blob: Blob | null, fileName: string): void {
     const old = this.urls.get(link);
-    if (old && old.bytes === bytes) {
+    if (old && old.blob === blob) {
       link.download = fileName;
       return;
     }
@@ -46,13 +45,13 @@ export class Downloads {
       this.urls.delete(link);
     }
     link.download = fileName;
-    if (!bytes) {
+    if (!blob) {
       link.removeAttribute('href');
       link.setAttribute('aria-disabled', 'true');
       return;
     }
-    const url = URL.createObjectURL(new Blob([bytes], { type }));
-    this.urls.set(link, { bytes, url });
+    const url = URL.createObjectURL(blob);
+    this.urls.set(link, { blob, url });
     link.href = url;
     link.setAttribute('aria-disabled', 'false');
   }

@@ -1,6 +1,6 @@
 // The error banner: names the file and the place; the model on screen stays.
 import type { CodecError } from '../codec/protocol';
-import { describePlace } from './place';
+import { placeUnlessSaid } from './place';
 
 export function showError(banner: HTMLElement, error: CodecError | null): void {
   banner.hidden = error === null;
@@ -13,7 +13,7 @@ export function showError(banner: HTMLElement, error: CodecError | null): void {
   message.className = 'message';
   // The codec's message starts with the file name already.
   message.textContent = error.file && !error.message.startsWith(error.file) ? `${error.file}: ${error.message}` : error.message;
-  const place = describePlace(error);
+  const place = placeUnlessSaid(message.textContent, error);
   const where = document.createElement('span');
   where.className = 'place';
   where.textContent = place ? ` — at ${place}` : '';

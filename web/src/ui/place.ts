@@ -17,3 +17,10 @@ export function describePlace(place: Placed): string {
   if (place.offset !== null && place.offset !== undefined) parts.push(`byte offset ${place.offset} (0x${place.offset.toString(16)})`);
   return parts.join(', ');
 }
+
+/** The place, unless the message already says it (the codec's messages often do). */
+export function placeUnlessSaid(message: string, place: Placed): string {
+  if (place.offset !== null && place.offset !== undefined && new RegExp(`\\bbyte ${place.offset}\\b`).test(message)) return '';
+  if (place.line && new RegExp(`\\bline ${place.line}\\b`).test(message)) return '';
+  return describePlace(place);
+}

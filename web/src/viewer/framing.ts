@@ -9,7 +9,9 @@ export interface Bounds {
 
 export function boundsOf(object: THREE.Object3D | null): Bounds {
   const box = new THREE.Box3();
-  if (object) box.setFromObject(object, true);
+  // Not `precise`: glTF accessors carry min/max, so each geometry's box is known without a
+  // pass over the vertices (which costs a long main-thread task on big meshes).
+  if (object) box.setFromObject(object);
   if (box.isEmpty() || !Number.isFinite(box.min.x) || !Number.isFinite(box.max.x)) {
     return { center: new THREE.Vector3(), radius: 1, min: new THREE.Vector3(-1, 0, -1) };
   }

@@ -51,6 +51,8 @@ export class Viewer {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.NeutralToneMapping;
+    // Checking shader errors waits for each compile on the main thread; only worth it in dev.
+    this.renderer.debug.checkShaderErrors = import.meta.env.DEV;
     this.canvas = this.renderer.domElement;
     this.canvas.setAttribute('aria-label', '3D view of the model');
     container.prepend(this.canvas);
@@ -88,6 +90,9 @@ export class Viewer {
     const gltf = await new Promise<GLTF>((resolve, reject) => {
       new GLTFLoader().parse(glb, '', resolve, (error) => reject(error instanceof Error ? error : new Error(String(error))));
     });
+    performance.mark('cobweb:gltf-parsed');
+    // Compile the shaders without blocking (KHR_parallel_shader_compile) before the first frame.
+    await this.renderer.compileAsync(gltf.scene, this.camera, this.scene).catch(() => undefined);
     if (generation !== this.generation) {
       disposeObject(gltf.scene);
       throw new Error('superseded');
