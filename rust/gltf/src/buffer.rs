@@ -89,6 +89,10 @@ impl Buffers {
         self.accessor(root, as_bytes3(data), data.len(), json::accessor::ComponentType::F32, json::accessor::Type::Vec3, json::buffer::Target::ArrayBuffer, b)
     }
 
+    pub fn vec4(&mut self, root: &mut json::Root, data: &[[f32; 4]]) -> json::Index<json::Accessor> {
+        self.accessor(root, bytemuck::cast_slice(data), data.len(), json::accessor::ComponentType::F32, json::accessor::Type::Vec4, json::buffer::Target::ArrayBuffer, None)
+    }
+
     pub fn vec2(&mut self, root: &mut json::Root, data: &[[f32; 2]]) -> json::Index<json::Accessor> {
         self.accessor(root, as_bytes2(data), data.len(), json::accessor::ComponentType::F32, json::accessor::Type::Vec2, json::buffer::Target::ArrayBuffer, None)
     }

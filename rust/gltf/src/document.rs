@@ -278,6 +278,16 @@ impl<'a> Builder<'a> {
         } else {
             None
         };
+        // Tangents when a found bump map made a normal texture (and there are normals to go with).
+        let bumped = self.options.normals && built.uvs.is_some() && mats.values().any(|(_, s)| s.bump.is_some());
+        let tangent = match (&built.uvs, bumped) {
+            (Some(uvs), true) => {
+                let lists: Vec<&[u32]> = built.groups.iter().map(|g| g.indices.as_slice()).collect();
+                let t = crate::tangent::tangents(&built.positions, &built.normals, uvs, &lists);
+                Some(self.buffers.vec4(&mut self.root, &t))
+            }
+            _ => None,
+        };
         let mut primitives = Vec::new();
         for g in &built.groups {
             if g.indices.is_empty() {
@@ -309,6 +319,9 @@ impl<'a> Builder<'a> {
             }
             if let Some(c) = color {
                 attributes.insert(Valid(json::mesh::Semantic::Colors(0)), c);
+            }
+            if let Some(t) = tangent {
+                attributes.insert(Valid(json::mesh::Semantic::Tangents), t);
             }
             primitives.push(json::mesh::Primitive {
                 attributes,

@@ -122,7 +122,8 @@ impl Images {
                 offset: json::extensions::texture::TextureTransformOffset([offset[0], 1.0 - repeat[1] - offset[1]]),
                 rotation: json::extensions::texture::TextureTransformRotation(0.0),
                 scale: json::extensions::texture::TextureTransformScale(repeat),
-                tex_coord: None,
+                // Written out: gltf-json would otherwise serialise `null`, which is invalid.
+                tex_coord: Some(0),
                 extras: None,
             }),
             others: Default::default(),

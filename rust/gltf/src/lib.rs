@@ -19,6 +19,7 @@ pub mod mesh;
 pub mod procedural;
 pub mod resolve;
 pub mod scene;
+mod tangent;
 pub mod texture;
 pub mod triangulate;
 
