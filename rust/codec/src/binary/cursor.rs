@@ -96,11 +96,6 @@ impl<'a> Cursor<'a> {
         Ok(f32::from_le_bytes(self.array(what)?))
     }
 
-    pub fn vec2(&mut self, what: &str) -> Result<Vec2, Error> {
-        let b = self.take(8, what)?;
-        Ok([f32_at(b, 0), f32_at(b, 4)])
-    }
-
     pub fn vec3(&mut self, what: &str) -> Result<Vec3, Error> {
         let b = self.take(12, what)?;
         Ok([f32_at(b, 0), f32_at(b, 4), f32_at(b, 8)])

@@ -3,7 +3,7 @@
 //! [`write`] mirrors it, so that a file read and written back is byte-identical.
 
 mod chan;
-pub mod cursor;
+mod cursor;
 pub mod header;
 mod material;
 mod node;
