@@ -1,5 +1,6 @@
 // The viewer's build: a static site in web/dist that works from any static server at any
 // sub-path (relative URLs), with the codec worker as an ES module and the WASM as an asset.
+import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -13,6 +14,25 @@ function listFiles(dir: string): string[] {
     const path = join(dir, entry.name);
     return entry.isDirectory() ? listFiles(path) : [path];
   });
+}
+
+/** Type-checks both realms (page: DOM; codec worker and service worker: WebWorker) before a build. */
+function typecheck(): Plugin {
+  return {
+    name: 'cobweb-typecheck',
+    apply: 'build',
+    buildStart() {
+      const tsc = join(root, '..', 'node_modules', 'typescript', 'bin', 'tsc');
+      for (const project of ['tsconfig.json', 'tsconfig.worker.json']) {
+        try {
+          execFileSync(process.execPath, [tsc, '-p', join(root, project)], { stdio: 'pipe', encoding: 'utf8' });
+        } catch (error) {
+          const output = (error as { stdout?: string }).stdout ?? String(error);
+          throw new Error(`type errors in web/${project}:\n${output}`);
+        }
+      }
+    },
+  };
 }
 
 /** Fills the service worker's precache list with every file of the finished site. */
@@ -40,7 +60,7 @@ export default defineConfig({
   root,
   base: './',
   publicDir: 'public',
-  plugins: [precacheManifest()],
+  plugins: [typecheck(), precacheManifest()],
   worker: { format: 'es' },
   build: {
     outDir,
@@ -50,6 +70,8 @@ export default defineConfig({
     chunkSizeWarningLimit: 1500,
     rolldownOptions: {
       input: { main: join(root, 'index.html'), sw: join(root, 'src', 'sw.ts') },
+      // The type check runs in buildStart and is meant to take its time.
+      checks: { pluginTimings: false },
       output: {
         entryFileNames: (chunk) => (chunk.name === 'sw' ? 'sw.js' : 'assets/[name]-[hash].js'),
       },

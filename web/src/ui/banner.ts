@@ -26,4 +26,6 @@ export function showError(banner: HTMLElement, error: CodecError | null): void {
     banner.hidden = true;
   });
   banner.replaceChildren(message, where, close);
+  // The stats overlay moves down below the banner (styles.css).
+  banner.parentElement?.style.setProperty('--banner-height', `${banner.offsetHeight}px`);
 }

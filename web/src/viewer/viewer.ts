@@ -92,7 +92,9 @@ export class Viewer {
     });
     performance.mark('cobweb:gltf-parsed');
     // Compile the shaders without blocking (KHR_parallel_shader_compile) before the first frame.
-    await this.renderer.compileAsync(gltf.scene, this.camera, this.scene).catch(() => undefined);
+    if (this.renderer.extensions.has('KHR_parallel_shader_compile')) {
+      await this.renderer.compileAsync(gltf.scene, this.camera, this.scene).catch(() => undefined);
+    }
     if (generation !== this.generation) {
       disposeObject(gltf.scene);
       throw new Error('superseded');
