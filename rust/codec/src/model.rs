@@ -87,7 +87,8 @@ pub struct Span {
     /// 1-based line of the header (ASCII only; 0 for binary).
     pub line: u32,
     /// The size field as written in the file (binary: body bytes, may be -1; ASCII: as written,
-    /// possibly stale).
+    /// possibly stale). The binary writer writes -1 again for a chunk that has -1 here, when the
+    /// body's layout says where it ends; otherwise it writes the real size.
     pub declared_size: i64,
     /// Bytes the chunk occupies in the file, header included.
     pub len: u64,
