@@ -86,3 +86,14 @@ test('a file that is not a trueSpace file names itself in the banner', async ({ 
   await expect(page.locator('[data-testid=error]')).toContainText('notes.cob');
   await expect(page.locator('[data-testid=chunk]').first()).toBeVisible();
 });
+
+test('a new drop cancels the running job: the new file shows and no error is left', async ({ page }) => {
+  await openViewer(page, '?testhooks&timeout=60000');
+  await dropFiles(page, [{ name: '__cobweb_test_hang__.cob', bytes: new Uint8Array(64) }]);
+  await expect(page.locator('body')).toHaveAttribute('data-state', 'loading');
+  const molecule = fromCorpus('molecule.cob')[0]!;
+  await dropFiles(page, [molecule]);
+  await settled(page);
+  expect(await chunkRows(page)).toBe(infoOf(molecule.name, molecule.bytes).chunks.length);
+  await expect(page.locator('[data-testid=error]')).toBeHidden();
+});
