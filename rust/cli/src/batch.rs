@@ -10,7 +10,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::convert::{convert_bytes, same_file, Format};
-use crate::files::{texture_dir, write_file};
+use crate::files::{read_file, texture_dir, write_file};
 use crate::report::{error_line, guarded, to_stderr, warning_line, Failure, Reporter};
 
 /// One file to convert and where its result goes.
@@ -114,11 +114,7 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 }
 
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning>, Failure> {
-    let bytes = std::fs::read(&job.input).map_err(|error| Failure::Io {
-        action: "read",
-        path: job.input.display().to_string(),
-        error,
-    })?;
+    let bytes = read_file(&job.input)?;
     let textures = texture_dir(&job.input.to_string_lossy());
     let (out, warnings) = convert_bytes(bytes, format, textures.as_deref())?;
     write_file(&job.output, &out)?;

@@ -5,7 +5,7 @@ use std::path::Path;
 use cobweb_codec::{Flavour, Warning};
 
 use crate::args::{FlavourArg, Target};
-use crate::files::{display_name, read_input, texture_dir, write_output, STDIO};
+use crate::files::{display_name, read_input, texture_dir, write_output, Input, STDIO};
 use crate::report::{guarded, Failure, Reporter};
 
 /// What to write.
@@ -50,9 +50,11 @@ impl Format {
 
 /// Decodes `bytes` and produces `format`. The input bytes and the model are dropped as soon as
 /// the next step no longer needs them: on a 67 MB file that is most of the peak memory.
-pub fn convert_bytes(bytes: Vec<u8>, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning>), Failure> {
-    let decoded = cobweb_codec::read(&bytes).map_err(Failure::Read)?;
+pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning>), Failure> {
+    let mut clock = Phases::start();
+    let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
     drop(bytes);
+    clock.mark("decode");
     let mut warnings = decoded.warnings;
     let file = decoded.file;
     let out = match format {
@@ -76,7 +78,25 @@ pub fn convert_bytes(bytes: Vec<u8>, format: Format, textures: Option<&Path>) ->
             converted.bytes
         }
     };
+    clock.mark(if matches!(format, Format::Caligari(_)) { "encode" } else { "glTF" });
     Ok((out, warnings))
+}
+
+/// `COBWEB_TIMINGS=1` prints how long each step of a conversion took, on stderr: what the
+/// benchmark's profile section is built from.
+pub struct Phases(Option<std::time::Instant>);
+
+impl Phases {
+    pub fn start() -> Phases {
+        Phases(std::env::var_os("COBWEB_TIMINGS").map(|_| std::time::Instant::now()))
+    }
+
+    pub fn mark(&mut self, step: &str) {
+        if let Some(since) = self.0 {
+            crate::report::to_stderr(&format!("timing: {step} {:.3} s", since.elapsed().as_secs_f64()));
+            self.0 = Some(std::time::Instant::now());
+        }
+    }
 }
 
 /// `cobweb convert INPUT OUTPUT`; true on success.
@@ -86,10 +106,16 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         if input != STDIO && output != STDIO && same_file(Path::new(input), Path::new(output)) {
             return Err(Failure::Other(format!("the output {output} is the input itself")));
         }
+        let mut clock = Phases::start();
         let bytes = read_input(input)?;
+        clock.mark("read");
         let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref())?;
         reporter.warnings(&name, &warnings);
-        write_output(output, &out)
+        let mut clock = Phases::start();
+        write_output(output, &out)?;
+        drop(out);
+        clock.mark("write");
+        Ok(())
     });
     match result {
         Ok(()) => true,

@@ -16,7 +16,26 @@ pub fn display_name(path: &str) -> String {
     }
 }
 
-pub fn read_input(path: &str) -> Result<Vec<u8>, Failure> {
+/// An input file's bytes: mapped when large, read otherwise.
+pub enum Input {
+    Owned(Vec<u8>),
+    Mapped(memmap2::Mmap),
+}
+
+impl std::ops::Deref for Input {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            Input::Owned(bytes) => bytes,
+            Input::Mapped(map) => map,
+        }
+    }
+}
+
+/// Below this, reading is as quick as mapping and needs no care.
+const MAP_FROM: u64 = 1 << 20;
+
+pub fn read_input(path: &str) -> Result<Input, Failure> {
     if path == STDIO {
         let mut bytes = Vec::new();
         std::io::stdin().lock().read_to_end(&mut bytes).map_err(|error| Failure::Io {
@@ -24,10 +43,30 @@ pub fn read_input(path: &str) -> Result<Vec<u8>, Failure> {
             path: "standard input".to_string(),
             error,
         })?;
-        Ok(bytes)
-    } else {
-        std::fs::read(path).map_err(|error| Failure::Io { action: "read", path: path.to_string(), error })
+        return Ok(Input::Owned(bytes));
     }
+    read_file(Path::new(path))
+}
+
+/// Large files are mapped rather than read: reading a 70 MB file into a fresh buffer costs
+/// more (a page fault and a copy per 4 KiB) than the ASCII parser's whole first pass.
+pub fn read_file(path: &Path) -> Result<Input, Failure> {
+    let io = |error| Failure::Io { action: "read", path: path.display().to_string(), error };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let len = file.metadata().map_err(io)?.len();
+    if len >= MAP_FROM {
+        // SAFETY: the map is read-only and private to this process. Another process truncating
+        // the file while we read it would be a SIGBUS, as it is for every tool that maps its
+        // input (ripgrep, git); converting files that are being rewritten is not supported.
+        let map = unsafe { memmap2::MmapOptions::new().populate().map(&file) };
+        if let Ok(map) = map {
+            return Ok(Input::Mapped(map));
+        }
+    }
+    let mut bytes = Vec::with_capacity(len as usize);
+    let mut file = file;
+    file.read_to_end(&mut bytes).map_err(io)?;
+    Ok(Input::Owned(bytes))
 }
 
 pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), Failure> {

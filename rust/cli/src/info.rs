@@ -16,7 +16,7 @@ pub fn run(files: &[String], json: bool, reporter: Reporter) -> bool {
         let name = display_name(path);
         let result = guarded(|| {
             let bytes = read_input(path)?;
-            let decoded = cobweb_codec::read(&bytes).map_err(Failure::Read)?;
+            let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
             drop(bytes);
             let (parents, tree_warnings) = tree::parents(&decoded.file);
             let info = cobweb_codec::info::info(&name, &decoded);

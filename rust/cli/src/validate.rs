@@ -171,7 +171,7 @@ pub fn run(files: &[String], reporter: Reporter) -> bool {
         let name = display_name(path);
         let result = guarded(|| {
             let bytes = read_input(path)?;
-            let decoded = cobweb_codec::read(&bytes).map_err(Failure::Read)?;
+            let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
             drop(bytes);
             let problems = check(&decoded.file);
             Ok((decoded, problems))
