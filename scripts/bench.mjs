@@ -1,6 +1,7 @@
 // `npm run bench`: cobweb against assimp, side by side, on the same generated UV sphere.
 //
-//   node scripts/bench.mjs [--runs N] [--segments 700] [--rings 700] [--no-wasm] [--no-assimpjs]
+//   node scripts/bench.mjs [--runs N] [--segments 700] [--rings 700] [--build-wasm] [--no-wasm] [--no-assimpjs]
+//   (--build-wasm rebuilds web/src/wasm/pkg first; without it an existing build is used)
 //
 // Native: `cobweb convert x.cob x.glb` against `assimp export x.cob x.glb -fglb2`.
 // Node:   the WASM build (web/src/wasm/pkg, the code the browser runs) against assimpjs 0.0.10.
@@ -148,7 +149,7 @@ function ensureAssimpjs() {
 }
 
 function ensureWasm() {
-  if (existsSync(join(pkgDir, 'cobweb_wasm.js'))) return true;
+  if (existsSync(join(pkgDir, 'cobweb_wasm.js')) && !flag('build-wasm')) return true;
   step('Building the WASM package (npm run build:wasm)');
   const r = spawnSync('npm', ['run', 'build:wasm'], { cwd: root, stdio: 'inherit' });
   return r.status === 0 && existsSync(join(pkgDir, 'cobweb_wasm.js'));
