@@ -12,7 +12,7 @@
 // recorded apart), so that both sides of each pair are timed on the same work.
 // Results: bench-results.json at the top, a markdown table on stdout, raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import os from 'node:os';
 import { join } from 'node:path';
@@ -22,7 +22,9 @@ import { main, root, run, step } from './lib.mjs';
 const outDir = join(root, 'bench-out');
 const nodePrefix = join(outDir, 'node');
 const pkgDir = join(root, 'web', 'src', 'wasm', 'pkg');
-const cobweb = join(root, 'rust', 'target', 'release', 'cobweb');
+const built = join(root, 'rust', 'target', 'release', 'cobweb');
+// A private copy: the shared target dir may be rebuilt by someone else while we measure.
+const cobweb = join(outDir, 'cobweb');
 const ASSIMPJS = 'assimpjs@0.0.10';
 
 function option(name, fallback) {
@@ -181,6 +183,7 @@ async function bench() {
 
   step('Building cobweb (release)');
   run('cargo', ['build', '--release', '--manifest-path', 'rust/Cargo.toml', '-p', 'cobweb-cli']);
+  copyFileSync(built, cobweb);
 
   step(`Writing the ${segments}×${rings} UV sphere with cobweb's own writer`);
   const inputs = {};
