@@ -86,15 +86,11 @@ pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
     out.count(mesh.vertices.len(), "vertex count")?;
     out.buf.reserve(mesh.vertices.len() * 12 + mesh.uvs.len() * 8 + mesh.faces.len() * 5 + mesh.corners.len() * 8 + 16);
     for v in &mesh.vertices {
-        for x in v {
-            out.buf.extend_from_slice(&x.to_le_bytes());
-        }
+        out.buf.extend_from_slice(&pack::<12>(v));
     }
     out.count(mesh.uvs.len(), "UV count")?;
     for v in &mesh.uvs {
-        for x in v {
-            out.buf.extend_from_slice(&x.to_le_bytes());
-        }
+        out.buf.extend_from_slice(&pack::<8>(v));
     }
     out.count(mesh.faces.len(), "face count")?;
     for (i, f) in mesh.faces.iter().enumerate() {
@@ -106,14 +102,22 @@ pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
                 mesh.corners.len()
             )));
         };
-        out.buf.push(f.flags);
-        out.buf.extend_from_slice(&f.corner_count.to_le_bytes());
-        if !f.is_hole() {
-            out.buf.extend_from_slice(&f.material.to_le_bytes());
-        }
-        for c in corners {
-            out.buf.extend_from_slice(&c.vertex.to_le_bytes());
-            out.buf.extend_from_slice(&c.uv.to_le_bytes());
+        // One copy per face: flags, count, [material], corners, assembled on the stack.
+        let mut rec = [0u8; 5 + 8 * 4];
+        let [c0, c1] = f.corner_count.to_le_bytes();
+        let [m0, m1] = f.material.to_le_bytes();
+        let head = if f.is_hole() { 3 } else { 5 };
+        rec[..5].copy_from_slice(&[f.flags, c0, c1, m0, m1]);
+        if corners.len() <= 4 {
+            for (i, c) in corners.iter().enumerate() {
+                rec[head + 8 * i..head + 8 * i + 8].copy_from_slice(&corner_bytes(c));
+            }
+            out.buf.extend_from_slice(&rec[..head + 8 * corners.len()]);
+        } else {
+            out.buf.extend_from_slice(&rec[..head]);
+            for c in corners {
+                out.buf.extend_from_slice(&corner_bytes(c));
+            }
         }
     }
     if let Some(d) = mesh.draw_flags {
@@ -123,4 +127,21 @@ pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
         out.i16(r);
     }
     Ok(())
+}
+
+#[inline(always)]
+fn corner_bytes(c: &Corner) -> [u8; 8] {
+    let [a, b, c_, d] = c.vertex.to_le_bytes();
+    let [e, f, g, h] = c.uv.to_le_bytes();
+    [a, b, c_, d, e, f, g, h]
+}
+
+/// Floats as little-endian bytes, `N` = 4 x the number of floats.
+#[inline(always)]
+fn pack<const N: usize>(v: &[f32]) -> [u8; N] {
+    let mut out = [0u8; N];
+    for (o, x) in out.chunks_exact_mut(4).zip(v) {
+        o.copy_from_slice(&x.to_le_bytes());
+    }
+    out
 }
