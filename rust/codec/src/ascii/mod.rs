@@ -160,6 +160,8 @@ fn warn(code: &'static str, place: Place, message: impl Into<String>) -> Warning
     Warning { code, place, message: message.into() }
 }
 
+// One per chunk, moved once: boxing the body would only add an allocation.
+#[allow(clippy::large_enum_variant)]
 enum Decoded1 {
     Body(Body),
     Unknown(&'static str, String),

@@ -11,7 +11,7 @@ pub fn needs_quotes(text: &[u8]) -> bool {
         (None, _) => false,
         (Some(b'"' | b' ' | b'\t'), _) => true,
         (_, Some(b'\r')) => true,
-        _ => text.iter().any(|&c| c == b'\n'),
+        _ => text.contains(&b'\n'),
     }
 }
 
