@@ -173,7 +173,9 @@ async function present(model: Model): Promise<void> {
     if (store.state.current !== model.key) return;
     tree.show(result.info.chunks, viewer.taggedChunks());
     store.updateModel(model.key, { counts });
-    store.update({ status: 'ready', progress: null, playing: autoplay && viewer.hasAnimation });
+    const playing = autoplay && viewer.hasAnimation;
+    viewer.setPlaying(playing); // the new model's mixer, even if the state already says playing
+    store.update({ status: 'ready', progress: null, playing });
   } catch (thrown) {
     if (thrown instanceof Error && thrown.message === 'superseded') return;
     tree.show(result.info.chunks, new Set());
