@@ -40,7 +40,8 @@ pub struct Built {
     pub normals: Vec<[f32; 3]>,
     /// Present when asked for.
     pub uvs: Option<Vec<[f32; 2]>>,
-    /// Source vertex (index into `PolyMesh::vertices`) and class of every output vertex.
+    /// Source vertex (index into `PolyMesh::vertices`) and class of every output vertex; empty
+    /// when no material of the mesh is baked.
     pub source: Vec<u32>,
     pub class: Vec<u32>,
     pub groups: Vec<Group>,
@@ -130,78 +131,90 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
 
     // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
     // right-hand-rule normal points in) and shading.
-    let mut shades: Vec<Shade> = Vec::with_capacity(faces.len());
+    // One small table of shades and a u16 per face, instead of a 16-byte shade per face.
+    let mut table: Vec<(u16, Shade)> = Vec::new();
+    let mut shade_index: Vec<u16> = Vec::with_capacity(faces.len());
     let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut unit: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
-    let mut last: Option<(u16, Shade)> = None;
+    let mut last: Option<(u16, u16)> = None;
     let mut points: Vec<[f32; 3]> = Vec::new();
     for f in &faces {
-        let shade = match last {
-            Some((m, s)) if m == f.material => s,
+        let index = match last {
+            Some((m, i)) if m == f.material => i,
             _ => {
-                let s = shade_of(shading(f.material));
-                last = Some((f.material, s));
-                s
+                let i = match table.iter().position(|(m, _)| *m == f.material) {
+                    Some(i) => i,
+                    None => {
+                        table.push((f.material, shade_of(shading(f.material))));
+                        table.len() - 1
+                    }
+                };
+                let i = u16::try_from(i).unwrap_or(u16::MAX);
+                last = Some((f.material, i));
+                i
             }
         };
-        shades.push(shade);
+        shade_index.push(index);
         let e = &mesh.faces[f.first as usize];
-        points.clear();
-        for c in &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize] {
-            points.push(mesh.vertices[c.vertex as usize]);
-        }
-        let n = newell(&points);
-        let n = [-n[0] as f32, -n[1] as f32, -n[2] as f32];
+        let ring = &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize];
+        let p = |i: usize| mesh.vertices[ring[i].vertex as usize];
+        // Newell's normal; for triangles and quads it is the cross product of the diagonals
+        // (exactly, planar or not), which is cheaper. Negated: see above.
+        let n = match ring.len() {
+            3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),
+            4 => cross(sub(p(3), p(1)), sub(p(2), p(0))),
+            _ => {
+                points.clear();
+                points.extend(ring.iter().map(|c| mesh.vertices[c.vertex as usize]));
+                let n = newell(&points);
+                [-n[0] as f32, -n[1] as f32, -n[2] as f32]
+            }
+        };
         face_normal.push(n);
         unit.push(normalized(n).unwrap_or([0.0, 0.0, 1.0]));
     }
 
-    // Vertex → incident faces, as one flat list (no allocation per vertex). Degenerate faces
-    // have a zero normal, so they add nothing to the smoothing sums.
-    let mut start = vec![0u32; nv + 1];
-    for f in &faces {
-        for_corners(mesh, f, |c| start[mesh.corners[c].vertex as usize + 1] += 1);
-    }
-    for v in 0..nv {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut incident = vec![0u32; start[nv] as usize];
+    let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
+    // Baked colours need each output vertex's source and class; plain meshes skip them.
+    let track = shades.iter().any(|s| s.class != 0);
+    // Smooth normals per vertex, by scattering each smoothed face's area normal onto its
+    // corners. Where every smoothed face around a vertex lies within half its crease angle of
+    // their mean, any two lie within the crease angle of each other, so every corner there
+    // gets that mean. Only the other vertices (creases) need the per-corner search below.
+    let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
+    let mut vertex_normal = vec![[0.0f32; 3]; nv];
     for (fi, f) in faces.iter().enumerate() {
-        for_corners(mesh, f, |c| {
-            let v = mesh.corners[c].vertex as usize;
-            incident[fill[v] as usize] = fi as u32;
-            fill[v] += 1;
-        });
-    }
-    drop(fill);
-
-    // Where every smoothed face around a vertex lies within half its crease angle of their
-    // mean, any two lie within the crease angle of each other: every corner there gets the
-    // same normal, computed once per vertex instead of once per corner.
-    let mut vertex_normal: Vec<Option<[f32; 3]>> = vec![None; nv];
-    for (v, slot) in vertex_normal.iter_mut().enumerate() {
-        let around = &incident[start[v] as usize..start[v + 1] as usize];
-        let mut sum = [0.0f32; 3];
-        let mut need = -2.0f32;
-        for &g in around {
-            let g = g as usize;
-            if shades[g].mode != NormalMode::Faceted {
-                let a = face_normal[g];
-                sum = [sum[0] + a[0], sum[1] + a[1], sum[2] + a[2]];
-                need = need.max(shades[g].half_cos);
-            }
-        }
-        let Some(mean) = normalized(sum) else { continue };
-        let all_close = around.iter().all(|&g| {
-            let g = g as usize;
-            let u = unit[g];
-            shades[g].mode == NormalMode::Faceted || face_normal[g] == [0.0; 3] || u[0] * mean[0] + u[1] * mean[1] + u[2] * mean[2] >= need
-        });
-        if all_close {
-            *slot = Some(mean);
+        if smoothed(fi) {
+            let a = face_normal[fi];
+            for_corners(mesh, f, |c| {
+                let s = &mut vertex_normal[mesh.corners[c].vertex as usize];
+                *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
+            });
         }
     }
+    let mut uniform = vec![false; nv];
+    for (v, n) in vertex_normal.iter_mut().enumerate() {
+        if let Some(u) = normalized(*n) {
+            *n = u;
+            uniform[v] = true;
+        }
+    }
+    let mut creases = false;
+    for (fi, f) in faces.iter().enumerate() {
+        if smoothed(fi) && face_normal[fi] != [0.0; 3] {
+            let (u, need) = (unit[fi], shades[shade_index[fi] as usize].half_cos);
+            for_corners(mesh, f, |c| {
+                let v = mesh.corners[c].vertex as usize;
+                let m = vertex_normal[v];
+                if uniform[v] && u[0] * m[0] + u[1] * m[1] + u[2] * m[2] < need {
+                    uniform[v] = false;
+                    creases = true;
+                }
+            });
+        }
+    }
+    // Vertex → incident faces, as one flat list (no allocation per vertex), for creases only.
+    let (start, incident) = if creases { incidence(mesh, &faces, nv) } else { (Vec::new(), Vec::new()) };
 
     // Pass 2: triangulate each face, then make (or find) its corners' output vertices,
     // shared through a chain per source vertex.
@@ -211,8 +224,10 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     let mut key_uv: Vec<i32> = Vec::with_capacity(nv + nv / 8);
     built.positions.reserve(nv + nv / 8);
     built.normals.reserve(nv + nv / 8);
-    built.source.reserve(nv + nv / 8);
-    built.class.reserve(nv + nv / 8);
+    if track {
+        built.source.reserve(nv + nv / 8);
+        built.class.reserve(nv + nv / 8);
+    }
     let mut uvs_out: Vec<[f32; 2]> = Vec::with_capacity(if has_uvs { nv + nv / 8 } else { 0 });
     let mut group_of: Vec<(u16, usize)> = Vec::new();
     let mut tri = Triangulator::new();
@@ -241,7 +256,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
         if local.is_empty() {
             continue;
         }
-        let shade = shades[fi];
+        let shade = shades[shade_index[fi] as usize];
         out_of_slot.clear();
         for &c in &slots {
             let corner = mesh.corners[c as usize];
@@ -249,15 +264,15 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
             let uv_key = if has_uvs { corner.uv } else { 0 };
             let normal = match shade.mode {
                 NormalMode::Faceted => unit[fi],
-                NormalMode::Smooth | NormalMode::Auto(_) if vertex_normal[v].is_some() => vertex_normal[v].unwrap_or(unit[fi]),
+                NormalMode::Smooth | NormalMode::Auto(_) if uniform[v] || !creases => if uniform[v] { vertex_normal[v] } else { unit[fi] },
                 NormalMode::Smooth | NormalMode::Auto(_) => {
-                    smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, unit[fi], shade.min_cos)
+                    smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, &shade_index, unit[fi], shade.min_cos)
                 }
             };
             let mut o = head[v];
             while o != NONE {
                 let i = o as usize;
-                if key_uv[i] == uv_key && built.normals[i] == normal && built.class[i] == shade.class {
+                if key_uv[i] == uv_key && built.normals[i] == normal && (!track || built.class[i] == shade.class) {
                     break;
                 }
                 o = next[i];
@@ -269,8 +284,10 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
                 key_uv.push(uv_key);
                 built.positions.push(mesh.vertices[v]);
                 built.normals.push(normal);
-                built.source.push(v as u32);
-                built.class.push(shade.class);
+                if track {
+                    built.source.push(v as u32);
+                    built.class.push(shade.class);
+                }
                 if has_uvs {
                     let uv = match mesh.uvs.get(corner.uv as u32 as usize) {
                         Some(uv) if uv[0].is_finite() && uv[1].is_finite() => *uv,
@@ -322,6 +339,34 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     built
 }
 
+fn incidence(mesh: &PolyMesh, faces: &[FaceRef], nv: usize) -> (Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; nv + 1];
+    for f in faces {
+        for_corners(mesh, f, |c| start[mesh.corners[c].vertex as usize + 1] += 1);
+    }
+    for v in 0..nv {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut incident = vec![0u32; start[nv] as usize];
+    for (fi, f) in faces.iter().enumerate() {
+        for_corners(mesh, f, |c| {
+            let v = mesh.corners[c].vertex as usize;
+            incident[fill[v] as usize] = fi as u32;
+            fill[v] += 1;
+        });
+    }
+    (start, incident)
+}
+
+fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
 fn normalized(n: [f32; 3]) -> Option<[f32; 3]> {
     let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
     (l.is_finite() && l > 0.0).then(|| [n[0] / l, n[1] / l, n[2] / l])
@@ -329,11 +374,11 @@ fn normalized(n: [f32; 3]) -> Option<[f32; 3]> {
 
 /// Area-weighted mean of the incident faces' normals that are not faceted and lie within the
 /// crease angle (cosine `min_cos`) of this face's own normal.
-fn smooth(incident: &[u32], area: &[[f32; 3]], unit: &[[f32; 3]], modes: &[Shade], own: [f32; 3], min_cos: f32) -> [f32; 3] {
+fn smooth(incident: &[u32], area: &[[f32; 3]], unit: &[[f32; 3]], shades: &[Shade], index: &[u16], own: [f32; 3], min_cos: f32) -> [f32; 3] {
     let mut sum = [0.0f32; 3];
     for &g in incident {
         let g = g as usize;
-        if modes[g].mode == NormalMode::Faceted {
+        if shades[index[g] as usize].mode == NormalMode::Faceted {
             continue;
         }
         let u = unit[g];
