@@ -61,3 +61,25 @@ test('#model=<url> in the address opens that file instead of the sample', async 
   expect(await chunkRows(page)).toBe(infoOf(spider.name, spider.bytes).chunks.length);
   await expect(page.locator('[data-testid=download-glb]')).toHaveAttribute('download', 'spider_4_3.glb');
 });
+
+test('the built site works from a sub-path (relative asset URLs)', async ({ page }) => {
+  // Everything under /some/sub/path/ is the site; the root would 404 if anything asked for it.
+  await page.route('**/some/sub/path/**', async (route) => {
+    const response = await route.fetch({ url: route.request().url().replace('/some/sub/path/', '/') });
+    await route.fulfill({ response });
+  });
+  const outside: string[] = [];
+  const seen: string[] = [];
+  // The context sees the worker's requests (its script, the WASM) as well as the page's.
+  page.context().on('request', (request) => {
+    const { pathname } = new URL(request.url());
+    if (!request.url().startsWith('http')) return;
+    seen.push(pathname);
+    if (!pathname.startsWith('/some/sub/path/')) outside.push(pathname);
+  });
+  await page.goto('./some/sub/path/');
+  await settled(page);
+  expect(await chunkRows(page)).toBe(sampleInfo().chunks.length);
+  expect(outside, 'requests outside the sub-path').toEqual([]);
+  expect(seen.some((path) => path.endsWith('.wasm')), 'the WASM came from under the sub-path').toBe(true);
+});

@@ -166,6 +166,8 @@ async function present(model: Model): Promise<void> {
     viewer.clear();
     tree.show(result.info.chunks, new Set());
     fail(result.glbError ?? failure(new Error('no glTF'), model.name));
+    // The file itself was read: it can still be written again in either flavour.
+    void ensureExports(model.key, ['ascii', 'binary']);
     return;
   }
   try {
@@ -186,16 +188,18 @@ async function present(model: Model): Promise<void> {
 }
 
 /** Fetches the exports the download links need (in the background, after the first frame). */
-async function ensureExports(key: string): Promise<void> {
+async function ensureExports(key: string, only?: ExportFormat[]): Promise<void> {
   const model = store.state.models.find((m) => m.key === key);
   if (!model?.result) return;
-  for (const format of Downloads.missing(model, store.state.flavour)) {
+  const wanted = Downloads.missing(model, store.state.flavour).filter((f) => !only || only.includes(f));
+  for (const format of wanted) {
     try {
       const result = await bridge.export({ key, model: model.source, textures: model.textures }, format as ExportFormat);
       const latest = store.state.models.find((m) => m.key === key);
       if (latest) store.updateModel(key, { exports: { ...latest.exports, [format]: result } });
     } catch (thrown) {
-      if (store.state.current === key) fail(failure(thrown, model.name));
+      // An export that fails is named in the banner, unless the banner already says why.
+      if (store.state.current === key && !store.state.error) fail(failure(thrown, model.name));
       return;
     }
   }
