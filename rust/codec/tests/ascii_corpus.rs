@@ -93,3 +93,21 @@ fn every_ascii_corpus_file_converted_to_crlf_reads_to_the_same_model() {
         assert_eq!(d.file, lf, "{f}");
     }
 }
+
+#[test]
+fn truespaces_own_ascii_files_are_rewritten_byte_for_byte() {
+    // Numbers go out as trueSpace prints them (%g, %f for vertices) wherever that is exact.
+    for f in ["assimp/dwarf_ascii.cob", "assimp/spider_4_3_ascii.cob", "assimp/spider_6_6_ascii.cob", "assimp/history/molecule_ascii.pre-5819.cob"] {
+        let original = load(f);
+        let out = write(&read(&original).unwrap().file, Flavour::Ascii).unwrap().bytes;
+        assert!(out == original, "{f}: rewritten file differs");
+    }
+    // The hand-edited molecule differs only where a person typed `rgb 1.0,1.0,1.0`.
+    let original = load("assimp/molecule_ascii.cob");
+    let out = write(&read(&original).unwrap().file, Flavour::Ascii).unwrap().bytes;
+    let a: Vec<&[u8]> = original.split(|&c| c == b'\n').collect();
+    let b: Vec<&[u8]> = out.split(|&c| c == b'\n').collect();
+    assert_eq!(a.len(), b.len());
+    let differing: Vec<(&[u8], &[u8])> = a.iter().zip(&b).filter(|(x, y)| x != y).map(|(x, y)| (*x, *y)).collect();
+    assert_eq!(differing, vec![(&b"rgb 1.0,1.0,1.0"[..], &b"rgb 1,1,1"[..]); 3]);
+}

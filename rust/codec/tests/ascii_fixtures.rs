@@ -295,7 +295,7 @@ fn values_truespaces_ascii_would_lose_get_a_lossless_spelling_and_the_rest_its_u
     assert!(t.contains("Name \"Sphere,3\",0\n"), "{t}");
     assert!(t.contains("Name \"NoName\",0\n"), "{t}");
     assert!(t.contains("Name NoName,1\n"), "{t}");
-    assert!(t.contains("World Vertices 8\n-0 1.5 0.1\n"), "{t}");
+    assert!(t.contains("World Vertices 8\n-0.000000 1.500000 0.100000\n"), "{t}");
     assert!(t.contains("shader: phong  facet: faceted,30\n"), "{t}");
     assert!(t.contains("colour: color (88, 255, 0)\n"), "{t}");
     assert!(t.contains("colour: color (0.8000001, 1.0, 0.0)\n"), "{t}");

@@ -4,9 +4,11 @@
 //! hand-edited files are stale. Each body is decoded by its type's module; a body that does not
 //! decode, or a type or version we do not know, is kept verbatim as [`Raw`] text with a warning.
 //!
-//! The writer prints what trueSpace prints (`rgb 1,1,1`, `Name Sphere,1`, `color (204, 204, 204)`),
-//! with floats in their shortest round-trip form, so binary → ASCII → binary is byte-identical.
-//! Where trueSpace's spelling would not read back exactly, it uses a form the reader also accepts:
+//! The writer prints what trueSpace prints (`rgb 1,1,1`, `Name Sphere,1`, `color (204, 204, 204)`,
+//! `%g` numbers such as `6.90593e-005`, `%f` vertices), so trueSpace's own ASCII files are
+//! rewritten byte for byte. A number whose trueSpace form would not read back as the same f32 is
+//! printed in its shortest round-trip form (ryu) instead, so binary → ASCII → binary is
+//! byte-identical. Other values trueSpace's spelling would lose get a form the reader also accepts:
 //!
 //! | value                                  | written as                          |
 //! |----------------------------------------|-------------------------------------|

@@ -23,9 +23,9 @@ impl Out {
         self
     }
 
-    /// A float field in trueSpace style: integral values without `.0`, `-0` kept.
+    /// A float field in trueSpace's `%g` style where that is exact (`1`, `0.8`, `-0`).
     pub fn f(&mut self, v: f32) -> &mut Self {
-        push_f32(&mut self.buf, v, false);
+        push_f32_g(&mut self.buf, v);
         self
     }
 
@@ -77,17 +77,25 @@ pub fn push_int(buf: &mut Vec<u8>, v: i64) {
 
 /// NaN keeps its bit pattern (`nan:7fc00001`) unless it is the canonical quiet NaN, so that a
 /// binary → ASCII → binary trip is byte-identical even for odd payloads.
-pub fn push_f32(buf: &mut Vec<u8>, v: f32, dotted: bool) {
+fn push_special(buf: &mut Vec<u8>, v: f32) -> bool {
     if v.is_nan() {
         if v.to_bits() == f32::NAN.to_bits() {
             buf.extend_from_slice(b"nan");
         } else {
             buf.extend_from_slice(format!("nan:{:08x}", v.to_bits()).as_bytes());
         }
-        return;
+        return true;
     }
     if v.is_infinite() {
         buf.extend_from_slice(if v > 0.0 { b"inf" } else { b"-inf" });
+        return true;
+    }
+    false
+}
+
+/// The shortest text that reads back as `v` (ryu), without a trailing `.0` unless `dotted`.
+pub fn push_f32(buf: &mut Vec<u8>, v: f32, dotted: bool) {
+    if push_special(buf, v) {
         return;
     }
     let mut b = ryu::Buffer::new();
@@ -96,22 +104,159 @@ pub fn push_f32(buf: &mut Vec<u8>, v: f32, dotted: bool) {
     buf.extend_from_slice(s);
 }
 
+/// The sign, significant digits (no leading or trailing zeros) and decimal exponent of the
+/// shortest form of `v`: v = 0.d1d2d3... x 10^(exp + 1), i.e. d1 is at 10^exp.
+fn shortest_digits(v: f32) -> (bool, Vec<u8>, i32) {
+    let mut b = ryu::Buffer::new();
+    let s = b.format_finite(v).as_bytes();
+    let (neg, s) = match s.strip_prefix(b"-") {
+        Some(r) => (true, r),
+        None => (false, s),
+    };
+    let (mant, e10) = match s.iter().position(|&c| c == b'e') {
+        Some(i) => (&s[..i], std::str::from_utf8(&s[i + 1..]).ok().and_then(|t| t.parse::<i32>().ok()).unwrap_or(0)),
+        None => (s, 0),
+    };
+    let point = mant.iter().position(|&c| c == b'.').unwrap_or(mant.len()) as i32;
+    let all: Vec<u8> = mant.iter().copied().filter(|&c| c != b'.').collect();
+    let lead = all.iter().take_while(|&&c| c == b'0').count();
+    let mut digits = all[lead..].to_vec();
+    while digits.last() == Some(&b'0') {
+        digits.pop();
+    }
+    (neg, digits, point - 1 - lead as i32 + e10)
+}
+
+/// trueSpace's `%g` (6 significant digits, MSVC's 3-digit exponents: `6.90593e-005`) when that
+/// reads back as exactly `v`; else the shortest form, so nothing is lost.
+pub fn push_f32_g(buf: &mut Vec<u8>, v: f32) {
+    if push_special(buf, v) {
+        return;
+    }
+    let (neg, digits, exp) = shortest_digits(v);
+    if digits.len() > 6 {
+        return push_f32(buf, v, false);
+    }
+    if neg {
+        buf.push(b'-');
+    }
+    if digits.is_empty() {
+        buf.push(b'0');
+        return;
+    }
+    if !(-4..6).contains(&exp) {
+        buf.push(digits[0]);
+        if digits.len() > 1 {
+            buf.push(b'.');
+            buf.extend_from_slice(&digits[1..]);
+        }
+        buf.extend_from_slice(format!("e{}{:03}", if exp < 0 { '-' } else { '+' }, exp.unsigned_abs()).as_bytes());
+    } else if exp >= 0 {
+        let int_len = exp as usize + 1;
+        for i in 0..int_len {
+            buf.push(*digits.get(i).unwrap_or(&b'0'));
+        }
+        if digits.len() > int_len {
+            buf.push(b'.');
+            buf.extend_from_slice(&digits[int_len..]);
+        }
+    } else {
+        buf.extend_from_slice(b"0.");
+        buf.extend(std::iter::repeat_n(b'0', (-exp - 1) as usize));
+        buf.extend_from_slice(&digits);
+    }
+}
+
+/// trueSpace's `%f` for vertices (`0.451615`, `-0.000000`) when it reads back as exactly `v`;
+/// else the shortest form.
+pub fn push_f32_f(buf: &mut Vec<u8>, v: f32) {
+    if push_special(buf, v) {
+        return;
+    }
+    // Below 16 an f32 step is finer than 1e-6, so at most one 6-decimal text reads back as v,
+    // and the shortest form padded with zeros is it. Above, several may: print v exactly
+    // rounded to 6 decimals, as printf does, and keep it if it reads back.
+    if v.abs() >= 16.0 {
+        let s = format!("{v:.6}");
+        if s.parse::<f32>().is_ok_and(|r| r.to_bits() == v.to_bits()) {
+            buf.extend_from_slice(s.as_bytes());
+        } else {
+            push_f32(buf, v, false);
+        }
+        return;
+    }
+    let mut b = ryu::Buffer::new();
+    let s = b.format_finite(v).as_bytes();
+    if !s.contains(&b'e') {
+        if let Some(p) = s.iter().position(|&c| c == b'.') {
+            let decimals = s.len() - p - 1;
+            if decimals <= 6 {
+                buf.extend_from_slice(s);
+                buf.extend(std::iter::repeat_n(b'0', 6 - decimals));
+                return;
+            }
+        }
+    }
+    push_f32(buf, v, false)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn text(v: f32) -> String {
         let mut b = Vec::new();
-        push_f32(&mut b, v, false);
+        push_f32_g(&mut b, v);
+        String::from_utf8(b).unwrap()
+    }
+
+    fn fixed(v: f32) -> String {
+        let mut b = Vec::new();
+        push_f32_f(&mut b, v);
         String::from_utf8(b).unwrap()
     }
 
     #[test]
-    fn integers_print_without_a_fraction_and_negative_zero_keeps_its_sign() {
+    fn floats_print_as_truespaces_g_where_that_is_exact() {
         assert_eq!(text(1.0), "1");
         assert_eq!(text(-0.0), "-0");
         assert_eq!(text(0.1), "0.1");
-        for v in [1.74853e-6f32, 3.4028235e38, 1e-45, 0.8000001] {
+        assert_eq!(text(100.0), "100");
+        assert_eq!(text(2.70702), "2.70702");
+        assert_eq!(text(6.90593e-5), "6.90593e-005");
+        assert_eq!(text(4.37341e-27), "4.37341e-027");
+        assert_eq!(text(1e6), "1e+006");
+        assert_eq!(text(0.0001), "0.0001");
+        // Not exact in 6 digits: the shortest round-trip form instead.
+        assert_eq!(text(0.8000001), "0.8000001");
+    }
+
+    #[test]
+    fn vertices_print_as_truespaces_f_where_that_is_exact() {
+        assert_eq!(fixed(0.451615), "0.451615");
+        assert_eq!(fixed(-0.0), "-0.000000");
+        assert_eq!(fixed(53.50737), "53.507370");
+        // 50.24138 is shorter, but printf prints the value's own 6 decimals.
+        assert_eq!(fixed(50.241379), "50.241379");
+        assert_eq!(fixed(1.0), "1.000000");
+        assert_eq!(fixed(0.0038107545), "0.0038107545");
+        assert_eq!(fixed(1e-7), "1e-7");
+    }
+
+    #[test]
+    fn every_form_reads_back_to_the_same_bits() {
+        let mut x: u32 = 0x1234_5678;
+        for _ in 0..20000 {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let v = f32::from_bits(x);
+            if !v.is_finite() {
+                continue;
+            }
+            for t in [text(v), fixed(v)] {
+                assert_eq!(t.parse::<f32>().unwrap().to_bits(), v.to_bits(), "{t}");
+            }
+        }
+        for v in [1.74853e-6f32, 3.4028235e38, 1e-45, 0.8000001, 123456.0, 1234567.0, 0.00001] {
             assert_eq!(text(v).parse::<f32>().unwrap().to_bits(), v.to_bits());
         }
     }

@@ -4,7 +4,7 @@
 
 use super::cursor::Cursor;
 use super::node::{read_node, write_node};
-use super::out::{push_f32, push_int, Out};
+use super::out::{push_f32_f, push_int, Out};
 use crate::error::Error;
 use crate::model::{Corner, FaceEntry, PolyMesh};
 
@@ -94,18 +94,18 @@ pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
     o.s("World Vertices ").i(m.vertices.len() as i64).nl();
     o.buf.reserve(m.vertices.len() * 30 + m.uvs.len() * 20 + m.corners.len() * 12 + m.faces.len() * 30);
     for v in &m.vertices {
-        push_f32(&mut o.buf, v[0], false);
+        push_f32_f(&mut o.buf, v[0]);
         o.buf.push(b' ');
-        push_f32(&mut o.buf, v[1], false);
+        push_f32_f(&mut o.buf, v[1]);
         o.buf.push(b' ');
-        push_f32(&mut o.buf, v[2], false);
+        push_f32_f(&mut o.buf, v[2]);
         o.buf.push(b'\n');
     }
     o.s("Texture Vertices ").i(m.uvs.len() as i64).nl();
     for v in &m.uvs {
-        push_f32(&mut o.buf, v[0], false);
+        push_f32_f(&mut o.buf, v[0]);
         o.buf.push(b' ');
-        push_f32(&mut o.buf, v[1], false);
+        push_f32_f(&mut o.buf, v[1]);
         o.buf.push(b'\n');
     }
     o.s("Faces ").i(m.faces.len() as i64).nl();

@@ -6,7 +6,7 @@
 //! written as floats with a decimal point (`color (0.8000001, 1.0, 1.0)`), which tells the two apart.
 
 use super::cursor::Cursor;
-use super::out::{push_f32, Out};
+use super::out::{push_f32, push_f32_g, Out};
 use super::text::{parse_quoted, push_quoted};
 use crate::error::{Error, ErrorKind};
 use crate::model::{ShaderBox, ShaderParam, ShaderRecord, ShaderValue};
@@ -219,7 +219,7 @@ fn write_param(o: &mut Out, p: &ShaderParam) {
     match &p.value {
         ShaderValue::Float(v) => {
             line.extend_from_slice(b"float ");
-            push_f32(&mut line, *v, false);
+            push_f32_g(&mut line, *v);
         }
         ShaderValue::Bool(v) => line.extend_from_slice(format!("bool {v}").as_bytes()),
         ShaderValue::Color(c) => {
