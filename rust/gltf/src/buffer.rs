@@ -20,6 +20,10 @@ impl Buffers {
         Buffers { bin: Vec::new() }
     }
 
+    /// Room kept at the front for the GLB header and JSON, so that splicing them in front
+    /// moves the buffer within its allocation instead of copying it to a new one.
+    pub const HEADROOM: usize = 1 << 20;
+
     /// Makes room for `bytes` more, so big meshes do not copy the buffer as it grows.
     pub fn reserve(&mut self, bytes: usize) {
         self.bin.reserve(bytes);

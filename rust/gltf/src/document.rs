@@ -260,7 +260,7 @@ impl<'a> Builder<'a> {
         }
         let vcount = built.positions.len();
         let per_vertex = 12 + if self.options.normals { 12 } else { 0 } + if built.uvs.is_some() { 8 } else { 0 };
-        self.buffers.reserve(vcount * per_vertex + triangles * 12 + 64);
+        self.buffers.reserve(vcount * per_vertex + triangles * 12 + 64 + Buffers::HEADROOM);
         let position = self.buffers.vec3(&mut self.root, &built.positions, true);
         let normal = self.options.normals.then(|| self.buffers.vec3(&mut self.root, &built.normals, false));
         let uv = built.uvs.as_ref().map(|uvs| self.buffers.vec2(&mut self.root, uvs));

@@ -125,15 +125,28 @@ pub fn to_glb_with(file: &File, textures: &dyn TextureResolver, options: &Option
     if !bin.is_empty() {
         root.buffers.push(json::Buffer { byte_length: json::validation::USize64(bin.len() as u64), name: None, uri: None, extensions: None, extras: None });
     }
-    let json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
-    let length = 12 + 8 + json.len().div_ceil(4) * 4 + if bin.is_empty() { 0 } else { 8 + bin.len() };
+    let mut json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    while json.len() % 4 != 0 {
+        json.push(b' ');
+    }
+    let length = 12 + 8 + json.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
     let length = u32::try_from(length).map_err(|_| write_error(format!("the GLB would be {length} bytes, more than GLB's 4 GiB limit")))?;
-    let glb = gltf::binary::Glb {
-        header: gltf::binary::Header { magic: *b"glTF", version: 2, length },
-        json: std::borrow::Cow::Owned(json),
-        bin: (!bin.is_empty()).then_some(std::borrow::Cow::Owned(bin)),
-    };
-    let bytes = glb.to_vec().map_err(|e| write_error(format!("GLB: {e}")))?;
+    // The GLB container by hand (12-byte header, JSON chunk, BIN chunk): the gltf crate's
+    // writer copies the whole buffer once more, which is most of a big model's output time.
+    // Here the header and JSON are spliced in front of the buffer in its own allocation.
+    let mut prefix = Vec::with_capacity(28 + json.len());
+    prefix.extend_from_slice(b"glTF");
+    prefix.extend_from_slice(&2u32.to_le_bytes());
+    prefix.extend_from_slice(&length.to_le_bytes());
+    prefix.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    prefix.extend_from_slice(b"JSON");
+    prefix.extend_from_slice(&json);
+    if !bin.is_empty() {
+        prefix.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+        prefix.extend_from_slice(b"BIN\0");
+    }
+    let mut bytes = bin;
+    bytes.splice(0..0, prefix);
     Ok(Converted { bytes, warnings, stats })
 }
 
