@@ -62,6 +62,8 @@ struct Builder<'a> {
     stats: Stats,
     /// glTF node index of each scene node.
     gltf_node: Vec<u32>,
+    /// The world matrix each glTF node really gets (its TRS composed up the tree).
+    effective: Vec<Mat4>,
 }
 
 pub fn build(file: &File, resolver: &dyn TextureResolver, options: &Options) -> Document {
@@ -80,11 +82,12 @@ pub fn build(file: &File, resolver: &dyn TextureResolver, options: &Options) -> 
         warnings,
         stats: Stats::default(),
         gltf_node: Vec::new(),
+        effective: Vec::new(),
     };
     b.root.asset = json::Asset { copyright: None, extensions: None, extras: None, generator: Some("cobweb".into()), min_version: None, version: "2.0".into() };
     b.nodes();
     if b.options.animations {
-        crate::animation::add(&mut b.root, &mut b.buffers, b.file, &b.scene, &b.gltf_node, &mut b.warnings);
+        crate::animation::add(&mut b.root, &mut b.buffers, b.file, &b.scene, &b.gltf_node, &b.effective, &mut b.warnings);
     }
     b.finish()
 }
@@ -92,7 +95,6 @@ pub fn build(file: &File, resolver: &dyn TextureResolver, options: &Options) -> 
 impl<'a> Builder<'a> {
     fn nodes(&mut self) {
         let count = self.scene.nodes.len();
-        // The world matrix each glTF node really gets (its TRS composed up the tree).
         let mut effective: Vec<Mat4> = Vec::with_capacity(count);
         for n in 0..count {
             let sn = self.scene.nodes[n].clone();
@@ -158,6 +160,7 @@ impl<'a> Builder<'a> {
                 parent.children.get_or_insert_with(Vec::new).push(index);
             }
         }
+        self.effective = effective;
         let roots: Vec<json::Index<json::Node>> = self.scene.roots.iter().map(|&r| json::Index::new(self.gltf_node[r])).collect();
         if !roots.is_empty() {
             let s = self.root.push(json::Scene { extensions: None, extras: None, name: None, nodes: roots });

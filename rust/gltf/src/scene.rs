@@ -27,6 +27,8 @@ pub struct SceneNode {
     pub children: Vec<usize>,
     /// Object-to-world in glTF space (Y-up, metres).
     pub world: Mat4,
+    /// trueSpace world → glTF world (unit scale × Z-up → Y-up) for this node's tree.
+    pub conversion: Mat4,
 }
 
 #[derive(Clone, Debug)]
@@ -151,7 +153,7 @@ pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
         };
         let world = math::mul(&conv, &own_world);
         let index = nodes.len();
-        nodes.push(SceneNode { chunk: i, kind, name: names.take(readable_name(&prefix.name, kind)), parent, children: Vec::new(), world });
+        nodes.push(SceneNode { chunk: i, kind, name: names.take(readable_name(&prefix.name, kind)), parent, children: Vec::new(), world, conversion: conv });
         conversion.push(conv);
         if let Some(p) = parent {
             nodes[p].children.push(index);

@@ -136,3 +136,14 @@ fn corpus_meshes_face_outward() {
         }
     }
 }
+
+#[test]
+fn dwarf_node_animation_becomes_gltf_channels() {
+    let out = to_glb(&read("dwarf.cob"), &NoTextures).expect("converts");
+    let doc = json_of(&out.bytes);
+    let anims = doc["animations"].as_array().expect("animations");
+    assert_eq!(anims.len(), 1, "one animation set");
+    let paths: Vec<&str> = anims[0]["channels"].as_array().expect("channels").iter().map(|c| c["target"]["path"].as_str().expect("path")).collect();
+    assert!(paths.contains(&"translation") && paths.contains(&"rotation"), "{paths:?}");
+    assert!(out.warnings.iter().any(|w| w.code == "vertex-animation-skipped" && w.message.starts_with("1479 ")), "{:?}", out.warnings);
+}
