@@ -22,7 +22,7 @@ fn usable_keys(c: &Channel) -> Vec<(f32, [f32; 4])> {
     let mut out: Vec<(f32, [f32; 4])> = Vec::with_capacity(c.keys.len());
     for k in &c.keys {
         let t = k.time / FPS;
-        if t.is_finite() && t >= 0.0 && out.last().map_or(true, |(last, _)| t > *last) && k.value.iter().all(|v| v.is_finite()) {
+        if t.is_finite() && t >= 0.0 && !matches!(out.last(), Some((last, _)) if t <= *last) && k.value.iter().all(|v| v.is_finite()) {
             out.push((t, k.value));
         }
     }

@@ -46,6 +46,7 @@ impl Buffers {
         })
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn accessor(
         &mut self,
         root: &mut json::Root,

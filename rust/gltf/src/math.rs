@@ -63,6 +63,7 @@ pub fn inverse(m: &Mat4) -> Option<Mat4> {
     inv[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / d;
     inv[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / d;
     inv[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / d;
+    #[allow(clippy::needless_range_loop)]
     for r in 0..3 {
         inv[r][3] = -(0..3).map(|k| inv[r][k] * m[k][3]).sum::<f64>();
     }

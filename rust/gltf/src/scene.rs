@@ -79,6 +79,7 @@ fn readable_name(name: &cobweb_codec::Name, kind: NodeKind) -> String {
 }
 
 /// Gives every name a numbered suffix when it is already taken.
+#[derive(Default)]
 pub struct UniqueNames(HashSet<String>);
 
 impl UniqueNames {

@@ -3,6 +3,9 @@
 //! repeated points — goes through spade's constrained Delaunay triangulation in the face's own
 //! plane, with the outline and hole edges as constraints and an even-odd test dropping the
 //! triangles outside the outline or inside a hole.
+//!
+//! Comparisons are written `!(x > y)` on purpose: NaN must fail them.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 

@@ -283,7 +283,8 @@ fn sheared_groups_keep_world_positions() {
     let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
     let blob = gltf.blob.as_deref().expect("BIN");
     let scene = gltf.default_scene().expect("scene");
-    fn walk(n: gltf::Node, parent: [[f32; 4]; 4], out: &mut Vec<(String, [[f32; 4]; 4], Option<usize>)>) {
+    type Placed = (String, [[f32; 4]; 4], Option<usize>);
+    fn walk(n: gltf::Node, parent: [[f32; 4]; 4], out: &mut Vec<Placed>) {
         let m = mul(parent, n.transform().matrix());
         out.push((n.name().unwrap_or("").to_string(), m, n.mesh().map(|m| m.index())));
         for c in n.children() {
