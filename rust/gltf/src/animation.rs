@@ -2,7 +2,7 @@
 //! `Rotate` keys its world orientation (w x y z), as the corpus shows (the dwarf's Move keys
 //! rest at its Transform's translation); both become the node's local translation / rotation
 //! under its parent's (static) world matrix. Times are frames at trueSpace's 30 frames per
-//! second. Per-vertex channels (morph animation) are not converted: one warning says how many.
+//! second. Per-vertex channels become morph targets (see `morph`), stepped by a weights channel.
 
 use std::collections::BTreeMap;
 
@@ -15,7 +15,16 @@ use crate::buffer::Buffers;
 use crate::math::{self, Mat4};
 use crate::scene::{chunk_place, Scene};
 
-const FPS: f32 = 30.0;
+use crate::morph::FPS;
+
+/// A mesh node whose morph targets (one per key time) are to be stepped through.
+pub struct MorphAnimation {
+    pub node: u32,
+    pub times: Vec<f32>,
+    pub name: Vec<u8>,
+    /// The PolH chunk, whose vertex channels this covers.
+    pub chunk: usize,
+}
 
 /// Keys with strictly increasing, finite times (glTF requires it); later duplicates dropped.
 fn usable_keys(c: &Channel) -> Vec<(f32, [f32; 4])> {
@@ -34,7 +43,7 @@ fn quat_matrix(q: [f64; 4]) -> Mat4 {
 }
 
 #[allow(clippy::too_many_arguments)]
-pub fn add(root: &mut json::Root, buffers: &mut Buffers, file: &File, scene: &Scene, nodes: &[u32], effective: &[Mat4], warnings: &mut Vec<Warning>) {
+pub fn add(root: &mut json::Root, buffers: &mut Buffers, file: &File, scene: &Scene, nodes: &[u32], effective: &[Mat4], morphs: &[MorphAnimation], warnings: &mut Vec<Warning>) {
     let mut vertex_channels = 0usize;
     let mut first_vertex_channel = None;
     // One glTF animation per channel name ("AnimationSet0"), in first-seen order.
@@ -49,6 +58,9 @@ pub fn add(root: &mut json::Root, buffers: &mut Buffers, file: &File, scene: &Sc
                 Some(ChannelKind::Move) => json::animation::Property::Translation,
                 Some(ChannelKind::Rotate) => json::animation::Property::Rotation,
                 Some(ChannelKind::Vertex) => {
+                    if morphs.iter().any(|m| m.chunk == sn.chunk) {
+                        continue;
+                    }
                     vertex_channels += 1;
                     first_vertex_channel.get_or_insert(k);
                     continue;
@@ -104,6 +116,35 @@ pub fn add(root: &mut json::Root, buffers: &mut Buffers, file: &File, scene: &Sc
                 extras: None,
             });
         }
+    }
+    for m in morphs {
+        let k = m.times.len();
+        // Key i weighs target i fully: linear blending between keys is the vertices' motion.
+        let mut weights = vec![0.0f32; k * k];
+        for i in 0..k {
+            weights[i * k + i] = 1.0;
+        }
+        let input = buffers.floats(root, &m.times, json::accessor::Type::Scalar, k, true);
+        let output = buffers.floats(root, &weights, json::accessor::Type::Scalar, k * k, false);
+        let slot = match order.iter().position(|name| *name == m.name) {
+            Some(i) => i,
+            None => {
+                order.push(m.name.clone());
+                order.len() - 1
+            }
+        };
+        let (_, anim) = animations.entry(slot).or_insert_with(|| {
+            let name = String::from_utf8_lossy(&m.name).into_owned();
+            (name.clone(), json::Animation { extensions: None, extras: None, channels: Vec::new(), name: Some(name), samplers: Vec::new() })
+        });
+        let sampler = json::Index::new(anim.samplers.len() as u32);
+        anim.samplers.push(json::animation::Sampler { extensions: None, extras: None, input, interpolation: Valid(json::animation::Interpolation::Linear), output });
+        anim.channels.push(json::animation::Channel {
+            sampler,
+            target: json::animation::Target { extensions: None, extras: None, node: json::Index::new(m.node), path: Valid(json::animation::Property::MorphTargetWeights) },
+            extensions: None,
+            extras: None,
+        });
     }
     for (_, (_, a)) in animations {
         root.animations.push(a);

@@ -64,6 +64,8 @@ struct Builder<'a> {
     gltf_node: Vec<u32>,
     /// The world matrix each glTF node really gets (its TRS composed up the tree).
     effective: Vec<Mat4>,
+    /// Morph animations made: (mesh node, key times, channel name), and the PolH chunks.
+    morphs: Vec<crate::animation::MorphAnimation>,
 }
 
 pub fn build(file: &File, resolver: &dyn TextureResolver, options: &Options) -> Document {
@@ -83,11 +85,12 @@ pub fn build(file: &File, resolver: &dyn TextureResolver, options: &Options) -> 
         stats: Stats::default(),
         gltf_node: Vec::new(),
         effective: Vec::new(),
+        morphs: Vec::new(),
     };
     b.root.asset = json::Asset { copyright: None, extensions: None, extras: None, generator: Some("cobweb".into()), min_version: None, version: "2.0".into() };
     b.nodes();
     if b.options.animations {
-        crate::animation::add(&mut b.root, &mut b.buffers, b.file, &b.scene, &b.gltf_node, &b.effective, &mut b.warnings);
+        crate::animation::add(&mut b.root, &mut b.buffers, b.file, &b.scene, &b.gltf_node, &b.effective, &b.morphs, &mut b.warnings);
     }
     b.finish()
 }
@@ -125,10 +128,14 @@ impl<'a> Builder<'a> {
             let mut children = Vec::new();
             match (&chunk.body, sn.kind) {
                 (Body::PolH(m), NodeKind::Mesh) => {
-                    if let Some(mesh) = self.mesh(sn.chunk, &sn.name, m, residual.as_ref()) {
+                    if let Some((mesh, morph)) = self.mesh(sn.chunk, &sn.name, m, residual.as_ref()) {
                         let mut mn = node(format!("{} mesh", sn.name), sn.chunk, chunk.header.id);
                         mn.mesh = Some(mesh);
-                        children.push(self.root.push(mn));
+                        let index = self.root.push(mn);
+                        if let Some((times, name)) = morph {
+                            self.morphs.push(crate::animation::MorphAnimation { node: index.value() as u32, times, name, chunk: sn.chunk });
+                        }
+                        children.push(index);
                     }
                 }
                 (Body::Light(l), _) => {
@@ -225,7 +232,8 @@ impl<'a> Builder<'a> {
         out
     }
 
-    fn mesh(&mut self, chunk: usize, name: &str, m: &PolyMesh, residual: Option<&Mat4>) -> Option<json::Index<json::Mesh>> {
+    /// The mesh, and when it has morph targets their key times and animation name.
+    fn mesh(&mut self, chunk: usize, name: &str, m: &PolyMesh, residual: Option<&Mat4>) -> Option<(json::Index<json::Mesh>, Option<(Vec<f32>, Vec<u8>)>)> {
         let place = chunk_place(self.file, chunk);
         let mut mats = self.materials_of(chunk);
         let fallback = material::fallback();
@@ -244,7 +252,17 @@ impl<'a> Builder<'a> {
                 with_uvs |= self.images.texture(&mut self.root, self.resolver, &t.path, Some(*amp), mat_place, &mut self.warnings).is_some();
             }
         }
-        let built = mesh::build(m, &shading, with_uvs, residual);
+        let vertex_channels: Vec<&cobweb_codec::Channel> = self
+            .scene
+            .children_of(self.file, chunk, |b| match b {
+                Body::Channel(c) if c.kind == Some(cobweb_codec::ChannelKind::Vertex) => Some(c),
+                _ => None,
+            })
+            .into_iter()
+            .map(|(_, c)| c)
+            .collect();
+        let animate = self.options.animations && !vertex_channels.is_empty();
+        let built = mesh::build(m, &shading, with_uvs, animate, residual);
         let counts = [
             (built.degenerate, "degenerate-face", "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
             (built.fallback, "triangulation-fallback", "faces the triangulator could not take were fanned instead"),
@@ -291,6 +309,13 @@ impl<'a> Builder<'a> {
             }
             _ => None,
         };
+        let morph = if animate { crate::morph::build(&vertex_channels, &built.source, &m.vertices, residual) } else { None };
+        let targets: Option<Vec<json::mesh::MorphTarget>> = morph.as_ref().map(|mo| {
+            mo.targets
+                .iter()
+                .map(|t| json::mesh::MorphTarget { positions: Some(self.buffers.vec3(&mut self.root, t, true)), normals: None, tangents: None })
+                .collect()
+        });
         let mut primitives = Vec::new();
         for g in &built.groups {
             if g.indices.is_empty() {
@@ -333,13 +358,15 @@ impl<'a> Builder<'a> {
                 indices: Some(indices),
                 material: Some(material),
                 mode: Valid(json::mesh::Mode::Triangles),
-                targets: None,
+                targets: targets.clone(),
             });
         }
         self.stats.meshes += 1;
         self.stats.vertices += vcount;
         self.stats.triangles += triangles;
-        Some(self.root.push(json::Mesh { extensions: None, extras: None, name: Some(name.to_string()), primitives, weights: None }))
+        let weights = morph.as_ref().map(|mo| vec![0.0; mo.times.len()]);
+        let mesh = self.root.push(json::Mesh { extensions: None, extras: None, name: Some(name.to_string()), primitives, weights });
+        Some((mesh, morph.map(|mo| (mo.times, mo.name))))
     }
 
     fn finish(mut self) -> Document {

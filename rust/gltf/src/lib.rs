@@ -15,6 +15,7 @@ mod document;
 mod gltf_material;
 pub mod material;
 mod math;
+mod morph;
 pub mod mesh;
 pub mod procedural;
 pub mod resolve;

@@ -95,7 +95,8 @@ fn shade_of(s: FaceShading) -> Shade {
 /// `shading(material)` tells each face's facet type; `with_uvs` asks for TEXCOORD_0 (only
 /// worth writing, and splitting vertices for, when a material is textured); `residual` (when
 /// the node's matrix had a shear glTF cannot hold) is applied to positions and normals.
-pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, residual: Option<&Mat4>) -> Built {
+/// `keep_sources` fills `Built::source` even without baked colours (morph targets need it).
+pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
     let nc = mesh.corners.len();
@@ -176,7 +177,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
 
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
-    let track = shades.iter().any(|s| s.class != 0);
+    let track = keep_sources || shades.iter().any(|s| s.class != 0);
     // Smooth normals per vertex, by scattering each smoothed face's area normal onto its
     // corners. Where every smoothed face around a vertex lies within half its crease angle of
     // their mean, any two lie within the crease angle of each other, so every corner there

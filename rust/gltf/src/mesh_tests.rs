@@ -56,7 +56,7 @@ fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
 
 #[test]
 fn faceted_cube_faces_outward_with_flat_normals() {
-    let b = build(&cube(), &shading(NormalMode::Faceted), false, None);
+    let b = build(&cube(), &shading(NormalMode::Faceted), false, false, None);
     let indices = &b.groups[0].indices;
     assert_eq!(indices.len(), 36, "12 triangles");
     assert_eq!(b.positions.len(), 24, "each corner split per face");
@@ -73,7 +73,7 @@ fn faceted_cube_faces_outward_with_flat_normals() {
 
 #[test]
 fn smooth_cube_shares_corners_with_diagonal_normals() {
-    let b = build(&cube(), &shading(NormalMode::Smooth), false, None);
+    let b = build(&cube(), &shading(NormalMode::Smooth), false, false, None);
     assert_eq!(b.positions.len(), 8);
     for (p, n) in b.positions.iter().zip(&b.normals) {
         let s = 1.0 / 3.0f32.sqrt();
@@ -83,9 +83,9 @@ fn smooth_cube_shares_corners_with_diagonal_normals() {
 
 #[test]
 fn auto_facet_creases_edges_beyond_its_angle() {
-    let sharp = build(&cube(), &shading(NormalMode::Auto(40.0)), false, None);
+    let sharp = build(&cube(), &shading(NormalMode::Auto(40.0)), false, false, None);
     assert_eq!(sharp.positions.len(), 24, "90° edges are creases at auto40");
-    let soft = build(&cube(), &shading(NormalMode::Auto(100.0)), false, None);
+    let soft = build(&cube(), &shading(NormalMode::Auto(100.0)), false, false, None);
     assert_eq!(soft.positions.len(), 8, "90° edges are smooth at auto100");
 }
 
@@ -94,7 +94,7 @@ fn uvs_split_vertices_and_v_is_flipped() {
     let mut m = cube();
     m.uvs = vec![[0.25, 0.25]; 8];
     m.uvs[0] = [0.5, 0.1];
-    let b = build(&m, &shading(NormalMode::Smooth), true, None);
+    let b = build(&m, &shading(NormalMode::Smooth), true, false, None);
     assert_eq!(b.positions.len(), 8, "one UV per vertex: still shared");
     let uvs = b.uvs.expect("uvs");
     let at0 = b.positions.iter().position(|p| *p == [-1.0, -1.0, -1.0]).expect("vertex 0");
@@ -107,7 +107,7 @@ fn each_material_gets_its_own_triangle_list() {
     for (i, f) in m.faces.iter_mut().enumerate() {
         f.material = (i % 2) as u16 * 3;
     }
-    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let b = build(&m, &shading(NormalMode::Faceted), false, false, None);
     let mats: Vec<(u16, usize)> = b.groups.iter().map(|g| (g.material, g.indices.len())).collect();
     assert_eq!(mats, vec![(0, 18), (3, 18)]);
 }
@@ -117,7 +117,7 @@ fn faces_pointing_outside_the_lists_are_dropped_and_counted() {
     let mut m = cube();
     m.corners[0].vertex = 99;
     m.faces[5].corner_count = 60000;
-    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let b = build(&m, &shading(NormalMode::Faceted), false, false, None);
     assert_eq!(b.bad_corners, 2);
     assert_eq!(b.groups[0].indices.len(), 4 * 6);
 }
@@ -125,7 +125,7 @@ fn faces_pointing_outside_the_lists_are_dropped_and_counted() {
 #[test]
 fn degenerate_faces_are_counted_and_skipped() {
     let m = polh(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]], &[(false, 0, vec![0, 1, 2]), (false, 0, vec![0, 1, 3])]);
-    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let b = build(&m, &shading(NormalMode::Faceted), false, false, None);
     assert_eq!(b.degenerate, 1);
     assert_eq!(b.groups[0].indices.len(), 3);
 }
@@ -134,7 +134,7 @@ fn degenerate_faces_are_counted_and_skipped() {
 fn a_face_with_a_hole_keeps_the_hole_open() {
     let v = vec![[-2.0, -2.0, 0.0], [2.0, -2.0, 0.0], [2.0, 2.0, 0.0], [-2.0, 2.0, 0.0], [-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]];
     let m = polh(v, &[(false, 0, vec![0, 1, 2, 3]), (true, 0, vec![7, 6, 5, 4])]);
-    let b = build(&m, &shading(NormalMode::Faceted), false, None);
+    let b = build(&m, &shading(NormalMode::Faceted), false, false, None);
     let idx = &b.groups[0].indices;
     assert_eq!(idx.len(), 8 * 3);
     for t in idx.chunks(3) {

@@ -138,12 +138,17 @@ fn corpus_meshes_face_outward() {
 }
 
 #[test]
-fn dwarf_node_animation_becomes_gltf_channels() {
+fn dwarf_animation_becomes_node_channels_and_morph_targets() {
     let out = to_glb(&read("dwarf.cob"), &NoTextures).expect("converts");
     let doc = json_of(&out.bytes);
     let anims = doc["animations"].as_array().expect("animations");
     assert_eq!(anims.len(), 1, "one animation set");
     let paths: Vec<&str> = anims[0]["channels"].as_array().expect("channels").iter().map(|c| c["target"]["path"].as_str().expect("path")).collect();
-    assert!(paths.contains(&"translation") && paths.contains(&"rotation"), "{paths:?}");
-    assert!(out.warnings.iter().any(|w| w.code == "vertex-animation-skipped" && w.message.starts_with("1479 ")), "{:?}", out.warnings);
+    assert!(paths.contains(&"translation") && paths.contains(&"rotation") && paths.contains(&"weights"), "{paths:?}");
+    // The 1479 per-vertex channels are morph targets, one per key time.
+    let mesh = &doc["meshes"][0];
+    let targets = mesh["primitives"][0]["targets"].as_array().expect("morph targets").len();
+    assert!(targets >= 2, "{targets} targets");
+    assert_eq!(mesh["weights"].as_array().expect("weights").len(), targets);
+    assert!(!out.warnings.iter().any(|w| w.code == "vertex-animation-skipped"), "{:?}", out.warnings);
 }
