@@ -50,7 +50,10 @@ store.subscribe((state, previous) => {
       progressBar.title = state.progress.stage;
     } else progressBar.removeAttribute('value');
   }
-  if (state.models !== previous.models || state.current !== previous.current) renderModelList();
+  if (state.models !== previous.models || state.current !== previous.current) {
+    renderModelList();
+    document.title = store.model ? `${store.model.name} — cobweb` : 'cobweb — trueSpace viewer';
+  }
   const model = store.model;
   if (state.current !== previous.current || state.models !== previous.models || state.flavour !== previous.flavour) {
     downloads.show(model, state.flavour);
