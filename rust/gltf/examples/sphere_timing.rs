@@ -15,6 +15,10 @@ fn main() {
     let file = cobweb_codec::synth::uv_sphere(segments, rings);
     let binary = cobweb_codec::write(&file, cobweb_codec::Flavour::Binary).expect("write binary").bytes;
     let ascii = cobweb_codec::write(&file, cobweb_codec::Flavour::Ascii).expect("write ASCII").bytes;
+    if let Ok(path) = std::env::var("COBWEB_SAVE_GLB") {
+        let glb = cobweb_gltf::to_glb(&file, &cobweb_gltf::NoTextures).expect("convert");
+        std::fs::write(&path, &glb.bytes).expect("write");
+    }
     for (label, bytes) in [("binary", &binary), ("ascii", &ascii)] {
         let mut best = f64::MAX;
         let mut best_convert = f64::MAX;

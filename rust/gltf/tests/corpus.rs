@@ -152,3 +152,10 @@ fn dwarf_animation_becomes_node_channels_and_morph_targets() {
     assert_eq!(mesh["weights"].as_array().expect("weights").len(), targets);
     assert!(!out.warnings.iter().any(|w| w.code == "vertex-animation-skipped"), "{:?}", out.warnings);
 }
+
+#[test]
+fn the_thumbnail_comes_out_as_png() {
+    let png = cobweb_gltf::thumbnail_png(&read("molecule.cob")).expect("decodes").expect("the molecule has a BitM");
+    let img = image::load_from_memory_with_format(&png, image::ImageFormat::Png).expect("PNG");
+    assert_eq!((img.width(), img.height()), (94, 94));
+}
