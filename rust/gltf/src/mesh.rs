@@ -138,6 +138,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut unit: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut last: Option<(u16, u16)> = None;
+    let mut vertex_normal = vec![[0.0f32; 3]; nv];
     let mut points: Vec<[f32; 3]> = Vec::new();
     for f in &faces {
         let index = match last {
@@ -173,6 +174,13 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
         };
         face_normal.push(n);
         unit.push(normalized(n).unwrap_or([0.0, 0.0, 1.0]));
+        // Scattered here, while the face's corners are at hand (see below).
+        if table[index as usize].1.mode != NormalMode::Faceted {
+            for_corners(mesh, f, |c| {
+                let s = &mut vertex_normal[mesh.corners[c].vertex as usize];
+                *s = [s[0] + n[0], s[1] + n[1], s[2] + n[2]];
+            });
+        }
     }
 
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
@@ -183,16 +191,6 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     // their mean, any two lie within the crease angle of each other, so every corner there
     // gets that mean. Only the other vertices (creases) need the per-corner search below.
     let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
-    let mut vertex_normal = vec![[0.0f32; 3]; nv];
-    for (fi, f) in faces.iter().enumerate() {
-        if smoothed(fi) {
-            let a = face_normal[fi];
-            for_corners(mesh, f, |c| {
-                let s = &mut vertex_normal[mesh.corners[c].vertex as usize];
-                *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
-            });
-        }
-    }
     let mut uniform = vec![false; nv];
     for (v, n) in vertex_normal.iter_mut().enumerate() {
         if let Some(u) = normalized(*n) {
@@ -221,8 +219,10 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     // shared through a chain per source vertex.
     let has_uvs = with_uvs;
     let mut head = vec![NONE; nv];
-    let mut next: Vec<u32> = Vec::with_capacity(nv + nv / 8);
-    let mut key_uv: Vec<i32> = Vec::with_capacity(nv + nv / 8);
+    // Per output vertex: next in its source vertex's chain, UV index, and where its normal
+    // came from (the vertex's uniform smooth normal, or NONE for flat and crease normals,
+    // which are compared by value), so smooth lookups never load the normal.
+    let mut chain: Vec<(u32, i32, u32)> = Vec::with_capacity(nv + nv / 8);
     built.positions.reserve(nv + nv / 8);
     built.normals.reserve(nv + nv / 8);
     if track {
@@ -263,26 +263,28 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
             let corner = mesh.corners[c as usize];
             let v = corner.vertex as usize;
             let uv_key = if has_uvs { corner.uv } else { 0 };
-            let normal = match shade.mode {
-                NormalMode::Faceted => unit[fi],
-                NormalMode::Smooth | NormalMode::Auto(_) if uniform[v] || !creases => if uniform[v] { vertex_normal[v] } else { unit[fi] },
-                NormalMode::Smooth | NormalMode::Auto(_) => {
-                    smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, &shade_index, unit[fi], shade.min_cos)
+            let (normal_id, normal) = match shade.mode {
+                NormalMode::Smooth | NormalMode::Auto(_) if uniform[v] => (v as u32, None),
+                NormalMode::Smooth | NormalMode::Auto(_) if creases => {
+                    (NONE, Some(smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, &shade_index, unit[fi], shade.min_cos)))
                 }
+                // Flat normals compare by value: coplanar faceted faces still share corners.
+                _ => (NONE, Some(unit[fi])),
             };
             let mut o = head[v];
             while o != NONE {
                 let i = o as usize;
-                if key_uv[i] == uv_key && built.normals[i] == normal && (!track || built.class[i] == shade.class) {
+                let (next, uv, id) = chain[i];
+                if uv == uv_key && id == normal_id && (id != NONE || Some(built.normals[i]) == normal) && (!track || built.class[i] == shade.class) {
                     break;
                 }
-                o = next[i];
+                o = next;
             }
             if o == NONE {
                 o = built.positions.len() as u32;
-                next.push(head[v]);
+                chain.push((head[v], uv_key, normal_id));
                 head[v] = o;
-                key_uv.push(uv_key);
+                let normal = normal.unwrap_or(vertex_normal[v]);
                 built.positions.push(mesh.vertices[v]);
                 built.normals.push(normal);
                 if track {
