@@ -71,6 +71,13 @@ fn for_corners(mesh: &PolyMesh, f: &FaceRef, mut each: impl FnMut(usize)) {
     }
 }
 
+/// Faces triangulated in the first pass: 0 = not (the general path), else how.
+const SIMPLE_NO: u8 = 0;
+const SIMPLE_EMPTY: u8 = 1;
+const SIMPLE_TRI: u8 = 2;
+const SIMPLE_QUAD_02: u8 = 3;
+const SIMPLE_QUAD_13: u8 = 4;
+
 /// Per material: normal mode, class, and the crease cosine, looked up once per run of faces.
 #[derive(Clone, Copy)]
 struct Shade {
@@ -138,6 +145,9 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut unit: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut last: Option<(u16, u16)> = None;
+    let mut tri = Triangulator::new();
+    let mut simple: Vec<u8> = Vec::with_capacity(faces.len());
+    let mut simple_local: Vec<[u32; 3]> = Vec::with_capacity(2);
     let mut vertex_normal = vec![[0.0f32; 3]; nv];
     let mut points: Vec<[f32; 3]> = Vec::new();
     for f in &faces {
@@ -162,6 +172,22 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
         let p = |i: usize| mesh.vertices[ring[i].vertex as usize];
         // Newell's normal; for triangles and quads it is the cross product of the diagonals
         // (exactly, planar or not), which is cheaper. Negated: see above.
+        // Triangles and quads without holes are triangulated here, while their points are
+        // loaded, and remembered as one byte (see `Simple`).
+        if f.count == 1 && (ring.len() == 3 || ring.len() == 4) {
+            let pts = [p(0), p(1), p(2), p(ring.len() - 1)];
+            simple_local.clear();
+            let code = match tri.face(&pts[..ring.len()], &[ring.len()], &mut simple_local) {
+                Outcome::Degenerate => SIMPLE_EMPTY,
+                _ if simple_local.as_slice() == [[0, 1, 2]] => SIMPLE_TRI,
+                _ if simple_local.as_slice() == [[0, 1, 2], [0, 2, 3]] => SIMPLE_QUAD_02,
+                _ if simple_local.as_slice() == [[1, 2, 3], [1, 3, 0]] => SIMPLE_QUAD_13,
+                _ => SIMPLE_NO,
+            };
+            simple.push(code);
+        } else {
+            simple.push(SIMPLE_NO);
+        }
         let n = match ring.len() {
             3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),
             4 => cross(sub(p(3), p(1)), sub(p(2), p(0))),
@@ -231,28 +257,39 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     }
     let mut uvs_out: Vec<[f32; 2]> = Vec::with_capacity(if has_uvs { nv + nv / 8 } else { 0 });
     let mut group_of: Vec<(u16, usize)> = Vec::new();
-    let mut tri = Triangulator::new();
     let mut slots: Vec<u32> = Vec::new();
     let mut rings: Vec<usize> = Vec::new();
     let mut local: Vec<[u32; 3]> = Vec::new();
     let mut out_of_slot: Vec<u32> = Vec::new();
     let mut last_group: Option<(u16, usize)> = None;
     for (fi, f) in faces.iter().enumerate() {
-        points.clear();
         slots.clear();
-        rings.clear();
-        for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
-            rings.push(e.corner_count as usize);
-            for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
-                points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
-                slots.push(c as u32);
-            }
-        }
         local.clear();
-        match tri.face(&points, &rings, &mut local) {
-            Outcome::Degenerate => built.degenerate += 1,
-            Outcome::Fallback => built.fallback += 1,
-            Outcome::Triangulated => {}
+        let code = simple[fi];
+        if code != SIMPLE_NO {
+            let e = &mesh.faces[f.first as usize];
+            slots.extend(e.first_corner..e.first_corner + e.corner_count as u32);
+            match code {
+                SIMPLE_TRI => local.push([0, 1, 2]),
+                SIMPLE_QUAD_02 => local.extend_from_slice(&[[0, 1, 2], [0, 2, 3]]),
+                SIMPLE_QUAD_13 => local.extend_from_slice(&[[1, 2, 3], [1, 3, 0]]),
+                _ => built.degenerate += 1,
+            }
+        } else {
+            points.clear();
+            rings.clear();
+            for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
+                rings.push(e.corner_count as usize);
+                for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
+                    points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
+                    slots.push(c as u32);
+                }
+            }
+            match tri.face(&points, &rings, &mut local) {
+                Outcome::Degenerate => built.degenerate += 1,
+                Outcome::Fallback => built.fallback += 1,
+                Outcome::Triangulated => {}
+            }
         }
         if local.is_empty() {
             continue;
