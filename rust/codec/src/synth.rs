@@ -13,7 +13,7 @@ const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0
 
 /// A unit sphere around the origin, Z up: `segments` around, `rings` from pole to pole
 /// (`segments * rings` faces: quads, and a fan of triangles at each pole). Faces wind
-/// counter-clockwise seen from outside (normals by the right-hand rule, as the document says).
+/// clockwise seen from outside, as every real trueSpace file in the corpus does.
 pub fn uv_sphere(segments: u32, rings: u32) -> File {
     let segments = segments.max(3);
     let rings = rings.max(2);
@@ -54,11 +54,11 @@ pub fn uv_sphere(segments: u32, rings: u32) -> File {
     for k in 0..rings {
         for s in 0..segments {
             if k == 0 {
-                face(&mut corners, &[c(0, s), c(1, s), c(1, s + 1)]);
+                face(&mut corners, &[c(0, s), c(1, s + 1), c(1, s)]);
             } else if k == rings - 1 {
-                face(&mut corners, &[c(k, s), c(rings, s), c(k, s + 1)]);
+                face(&mut corners, &[c(k, s), c(k, s + 1), c(rings, s)]);
             } else {
-                face(&mut corners, &[c(k, s), c(k + 1, s), c(k + 1, s + 1), c(k, s + 1)]);
+                face(&mut corners, &[c(k, s), c(k, s + 1), c(k + 1, s + 1), c(k + 1, s)]);
             }
         }
     }
