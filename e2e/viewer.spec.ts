@@ -94,3 +94,31 @@ test('the screenshot button downloads a PNG of the view', async ({ page }) => {
   expect(bytes.subarray(0, 8).toString('hex')).toBe('89504e470d0a1a0a');
   expect(bytes.length).toBeGreaterThan(2000);
 });
+
+test('a model with animations plays them, and the button pauses them', async ({ page }) => {
+  await openViewer(page);
+  await dropFiles(page, fromCorpus('dwarf.cob'));
+  await settled(page);
+  const play = page.locator('#btn-play');
+  await expect(play).toBeVisible();
+  await expect(play).toHaveAttribute('aria-pressed', 'true');
+  const canvas = page.locator('canvas');
+  const shot = async () => canvas.screenshot({ animations: 'allow' });
+  const a = await shot();
+  await page.waitForTimeout(700);
+  const b = await shot();
+  expect(a.equals(b), 'the view changes while the animation plays').toBe(false);
+  await play.click();
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await expect(play).toHaveText('Play');
+  await page.waitForTimeout(200);
+  const c = await shot();
+  await page.waitForTimeout(700);
+  const d = await shot();
+  expect(c.equals(d), 'the view holds still when paused').toBe(true);
+});
+
+test('a model without animations has no play button', async ({ page }) => {
+  await openViewer(page);
+  await expect(page.locator('#btn-play')).toBeHidden();
+});

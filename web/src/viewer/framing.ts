@@ -9,9 +9,9 @@ export interface Bounds {
 
 export function boundsOf(object: THREE.Object3D | null): Bounds {
   const box = new THREE.Box3();
-  // Not `precise`: glTF accessors carry min/max, so each geometry's box is known without a
-  // pass over the vertices (which costs a long main-thread task on big meshes).
-  if (object) box.setFromObject(object);
+  // Small models get the exact box (morph targets widen the geometry's own box); big ones use
+  // the boxes glTF accessors carry, as a pass over every vertex is a long main-thread task.
+  if (object) box.setFromObject(object, vertexCount(object) < 200_000);
   if (box.isEmpty() || !Number.isFinite(box.min.x) || !Number.isFinite(box.max.x)) {
     return { center: new THREE.Vector3(), radius: 1, min: new THREE.Vector3(-1, 0, -1) };
   }
@@ -39,4 +39,13 @@ export function gridFor(bounds: Bounds): { size: number; divisions: number } {
   const power = 10 ** Math.floor(Math.log10(span));
   const size = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= span) ?? span;
   return { size, divisions: 20 };
+}
+
+function vertexCount(object: THREE.Object3D): number {
+  let count = 0;
+  object.traverse((o) => {
+    const mesh = o as Partial<THREE.Mesh>;
+    count += mesh.geometry?.getAttribute('position')?.count ?? 0;
+  });
+  return count;
 }
