@@ -13,7 +13,7 @@ for (const path of corpusFiles()) {
     assert.ok(info.chunks.length > 1);
     assert.equal(info.chunks.at(-1).type, 'END ');
     for (const c of info.chunks) {
-      for (const key of ['type', 'version', 'id', 'parent', 'offset', 'size']) assert.ok(key in c, key);
+      for (const key of ['type', 'version', 'id', 'parent', 'parent_index', 'offset', 'size']) assert.ok(key in c, key);
     }
     doc.free();
   });

@@ -26,6 +26,8 @@ pub struct ChunkInfo {
     pub version: String,
     pub id: u32,
     pub parent: u32,
+    /// Index in `chunks` of the chunk that owns this one (`tree::parents`), null at top level.
+    pub parent_index: Option<usize>,
     pub offset: u64,
     /// The size field as written (binary -1 = unknown; ASCII sizes may be stale).
     pub size: i64,
@@ -85,7 +87,7 @@ pub fn chunk_name(chunk: &Chunk) -> Option<String> {
 /// One entry per chunk in file order (END included), plus the reader's warnings and those of
 /// parent resolution (`orphan-parent`).
 pub fn info(file_name: &str, decoded: &Decoded) -> Info {
-    let (_, tree_warnings) = crate::tree::parents(&decoded.file);
+    let (parents, tree_warnings) = crate::tree::parents(&decoded.file);
     Info {
         file: file_name.to_string(),
         flavour: decoded.file.flavour,
@@ -94,11 +96,13 @@ pub fn info(file_name: &str, decoded: &Decoded) -> Info {
             .file
             .chunks
             .iter()
-            .map(|c| ChunkInfo {
+            .zip(parents)
+            .map(|(c, parent_index)| ChunkInfo {
                 kind: c.header.kind.display(),
                 version: format!("{}.{:02}", c.header.major, c.header.minor),
                 id: c.header.id,
                 parent: c.header.parent,
+                parent_index,
                 offset: c.span.offset,
                 size: c.span.declared_size,
                 name: chunk_name(c),

@@ -62,8 +62,10 @@ fn info_lists_every_chunk_in_file_order_with_names_and_versions() {
     let chunks = json["chunks"].as_array().unwrap();
     assert_eq!(chunks.len(), d.file.chunks.len());
     assert_eq!(chunks.last().unwrap()["type"], "END ");
-    assert_eq!(chunks[0], serde_json::json!({"type": "BitM", "version": "0.01", "id": 0, "parent": 0, "offset": 32, "size": 5116}));
+    assert_eq!(chunks[0], serde_json::json!({"type": "BitM", "version": "0.01", "id": 0, "parent": 0, "parent_index": null, "offset": 32, "size": 5116}));
     assert_eq!(chunks[1]["name"], "Nitrogen");
+    assert_eq!(chunks[2]["type"], "Unit");
+    assert_eq!(chunks[2]["parent_index"], 1, "the group's Unit is owned by the group");
     let names: Vec<&str> = chunks.iter().filter(|c| c["type"] == "PolH").map(|c| c["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["Sphere", "Sphere,1", "Sphere,3", "Sphere,2"]);
     assert_eq!(json["warnings"], serde_json::json!([]));

@@ -140,8 +140,9 @@ fn place_json(place: &cobweb_codec::Place) -> Value {
     json!({
         "chunk": place.chunk.map(|(kind, id)| json!({ "type": kind.display(), "id": id })),
         "offset": place.offset,
-        "line": place.line,
-        "column": place.column,
+        // Binary input has no lines.
+        "line": (place.line > 0).then_some(place.line),
+        "column": (place.line > 0).then_some(place.column),
     })
 }
 

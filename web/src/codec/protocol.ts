@@ -28,6 +28,8 @@ export interface ChunkInfo {
   version: string;
   id: number;
   parent: number;
+  /** Index of the owning chunk in `chunks`, resolved by the codec; null at top level. */
+  parent_index: number | null;
   offset: number;
   size: number;
   name?: string;

@@ -1,10 +1,7 @@
-// Nests the flat chunk list by parent id. Ids are not unique (OLay reuses its object's id,
-// BitM/RSOb/END use 0): a parent id means the nearest earlier chunk with that id that can own
-// children (FORMAT-NOTES.md).
+// Nests the flat chunk list by the owner the codec resolved for each chunk (`parent_index`):
+// ids are not unique, so the rule for which chunk a parent id means lives in one place, the
+// codec's tree module.
 import type { ChunkInfo } from '../codec/protocol';
-
-/** Chunk types that never own children. */
-const LEAVES = new Set(['OLay', 'END ', 'END', 'BitM', 'RSOb', 'Unit', 'ObRQ', 'Axes', 'Chan', 'PhAn', 'ShBx']);
 
 export interface TreeNode {
   index: number;
@@ -15,15 +12,14 @@ export interface TreeNode {
 
 export function nest(chunks: readonly ChunkInfo[]): TreeNode[] {
   const roots: TreeNode[] = [];
-  /** Latest owner-capable node by id, as the walk goes on. */
-  const owners = new Map<number, TreeNode>();
+  const nodes: TreeNode[] = [];
   chunks.forEach((chunk, index) => {
-    // Parent 0 is the top level (the file itself).
-    const parent = chunk.parent !== 0 ? owners.get(chunk.parent) : undefined;
+    // An owner always comes earlier in the file, so it is already in `nodes`.
+    const parent = chunk.parent_index !== null ? nodes[chunk.parent_index] : undefined;
     const node: TreeNode = { index, chunk, children: [], depth: parent ? parent.depth + 1 : 0 };
     if (parent) parent.children.push(node);
     else roots.push(node);
-    if (!LEAVES.has(chunk.type)) owners.set(chunk.id, node);
+    nodes.push(node);
   });
   return roots;
 }
