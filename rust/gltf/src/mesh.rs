@@ -139,17 +139,11 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
 
     // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
     // right-hand-rule normal points in) and shading.
-    // One small table of shades and a u16 per face, instead of a 16-byte shade per face.
+    // One small table of shades and a u16 per face, instead of a 16-byte shade per face;
+    // `shading` is asked in the order faces first use a material.
     let mut table: Vec<(u16, Shade)> = Vec::new();
     let mut shade_index: Vec<u16> = Vec::with_capacity(faces.len());
-    let mut face_normal: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
-    let mut unit: Vec<[f32; 3]> = Vec::with_capacity(faces.len());
     let mut last: Option<(u16, u16)> = None;
-    let mut tri = Triangulator::new();
-    let mut simple: Vec<u8> = Vec::with_capacity(faces.len());
-    let mut simple_local: Vec<[u32; 3]> = Vec::with_capacity(2);
-    let mut vertex_normal = vec![[0.0f32; 3]; nv];
-    let mut points: Vec<[f32; 3]> = Vec::new();
     for f in &faces {
         let index = match last {
             Some((m, i)) if m == f.material => i,
@@ -167,47 +161,21 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
             }
         };
         shade_index.push(index);
-        let e = &mesh.faces[f.first as usize];
-        let ring = &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize];
-        let p = |i: usize| mesh.vertices[ring[i].vertex as usize];
-        // Newell's normal; for triangles and quads it is the cross product of the diagonals
-        // (exactly, planar or not), which is cheaper. Negated: see above.
-        // Triangles and quads without holes are triangulated here, while their points are
-        // loaded, and remembered as one byte (see `Simple`).
-        if f.count == 1 && (ring.len() == 3 || ring.len() == 4) {
-            let pts = [p(0), p(1), p(2), p(ring.len() - 1)];
-            simple_local.clear();
-            let code = match tri.face(&pts[..ring.len()], &[ring.len()], &mut simple_local) {
-                Outcome::Degenerate => SIMPLE_EMPTY,
-                _ if simple_local.as_slice() == [[0, 1, 2]] => SIMPLE_TRI,
-                _ if simple_local.as_slice() == [[0, 1, 2], [0, 2, 3]] => SIMPLE_QUAD_02,
-                _ if simple_local.as_slice() == [[1, 2, 3], [1, 3, 0]] => SIMPLE_QUAD_13,
-                _ => SIMPLE_NO,
-            };
-            simple.push(code);
-        } else {
-            simple.push(SIMPLE_NO);
-        }
-        let n = match ring.len() {
-            3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),
-            4 => cross(sub(p(3), p(1)), sub(p(2), p(0))),
-            _ => {
-                points.clear();
-                points.extend(ring.iter().map(|c| mesh.vertices[c.vertex as usize]));
-                let n = newell(&points);
-                [-n[0] as f32, -n[1] as f32, -n[2] as f32]
-            }
-        };
-        face_normal.push(n);
-        unit.push(normalized(n).unwrap_or([0.0, 0.0, 1.0]));
-        // Scattered here, while the face's corners are at hand (see below).
-        if table[index as usize].1.mode != NormalMode::Faceted {
+    }
+    let mut tri = Triangulator::new();
+    let geo = face_geometry(mesh, &faces, &mut tri);
+    // Smooth faces' area normals summed onto their vertices, in face order.
+    let mut vertex_normal = vec![[0.0f32; 3]; nv];
+    for (fi, f) in faces.iter().enumerate() {
+        if table[shade_index[fi] as usize].1.mode != NormalMode::Faceted {
+            let n = geo[fi].normal;
             for_corners(mesh, f, |c| {
                 let s = &mut vertex_normal[mesh.corners[c].vertex as usize];
                 *s = [s[0] + n[0], s[1] + n[1], s[2] + n[2]];
             });
         }
     }
+    let mut points: Vec<[f32; 3]> = Vec::new();
 
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
@@ -226,8 +194,8 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     }
     let mut creases = false;
     for (fi, f) in faces.iter().enumerate() {
-        if smoothed(fi) && face_normal[fi] != [0.0; 3] {
-            let (u, need) = (unit[fi], shades[shade_index[fi] as usize].half_cos);
+        if smoothed(fi) && geo[fi].normal != [0.0; 3] {
+            let (u, need) = (geo[fi].unit, shades[shade_index[fi] as usize].half_cos);
             for_corners(mesh, f, |c| {
                 let v = mesh.corners[c].vertex as usize;
                 let m = vertex_normal[v];
@@ -265,7 +233,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     for (fi, f) in faces.iter().enumerate() {
         slots.clear();
         local.clear();
-        let code = simple[fi];
+        let code = geo[fi].simple;
         if code != SIMPLE_NO {
             let e = &mesh.faces[f.first as usize];
             slots.extend(e.first_corner..e.first_corner + e.corner_count as u32);
@@ -303,10 +271,10 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
             let (normal_id, normal) = match shade.mode {
                 NormalMode::Smooth | NormalMode::Auto(_) if uniform[v] => (v as u32, None),
                 NormalMode::Smooth | NormalMode::Auto(_) if creases => {
-                    (NONE, Some(smooth(&incident[start[v] as usize..start[v + 1] as usize], &face_normal, &unit, &shades, &shade_index, unit[fi], shade.min_cos)))
+                    (NONE, Some(smooth(&incident[start[v] as usize..start[v + 1] as usize], &geo, &shades, &shade_index, geo[fi].unit, shade.min_cos)))
                 }
                 // Flat normals compare by value: coplanar faceted faces still share corners.
-                _ => (NONE, Some(unit[fi])),
+                _ => (NONE, Some(geo[fi].unit)),
             };
             let mut o = head[v];
             while o != NONE {
@@ -379,6 +347,63 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     built
 }
 
+/// What pass 1 learns of a face from its points alone.
+#[derive(Clone, Copy)]
+struct FaceGeo {
+    /// Area normal (outwards), and its unit vector.
+    normal: [f32; 3],
+    unit: [f32; 3],
+    /// How a plain triangle or quad was triangulated (`SIMPLE_*`).
+    simple: u8,
+}
+
+/// `FaceGeo` of every face; each depends on its own face only, so with the `parallel`
+/// feature big meshes are done on several threads (same results, same order).
+fn face_geometry(mesh: &PolyMesh, faces: &[FaceRef], tri: &mut Triangulator) -> Vec<FaceGeo> {
+    #[cfg(feature = "parallel")]
+    if faces.len() >= 1 << 14 && rayon::current_num_threads() > 1 {
+        use rayon::prelude::*;
+        let _ = tri;
+        return faces.par_iter().with_min_len(1 << 12).map_init(|| (Triangulator::new(), Vec::new(), Vec::new()), |(t, l, p), f| face_geo(mesh, f, t, l, p)).collect();
+    }
+    let (mut local, mut points) = (Vec::with_capacity(2), Vec::new());
+    faces.iter().map(|f| face_geo(mesh, f, tri, &mut local, &mut points)).collect()
+}
+
+fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: &mut Vec<[u32; 3]>, points: &mut Vec<[f32; 3]>) -> FaceGeo {
+    let e = &mesh.faces[f.first as usize];
+    let ring = &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize];
+    let p = |i: usize| mesh.vertices[ring[i].vertex as usize];
+    // Newell's normal; for triangles and quads it is the cross product of the diagonals
+    // (exactly, planar or not), which is cheaper. Negated: see above.
+    // Triangles and quads without holes are triangulated here, while their points are
+    // loaded, and remembered as one byte (see `Simple`).
+    let simple = if f.count == 1 && (ring.len() == 3 || ring.len() == 4) {
+        let pts = [p(0), p(1), p(2), p(ring.len() - 1)];
+        simple_local.clear();
+        match tri.face(&pts[..ring.len()], &[ring.len()], simple_local) {
+            Outcome::Degenerate => SIMPLE_EMPTY,
+            _ if simple_local.as_slice() == [[0, 1, 2]] => SIMPLE_TRI,
+            _ if simple_local.as_slice() == [[0, 1, 2], [0, 2, 3]] => SIMPLE_QUAD_02,
+            _ if simple_local.as_slice() == [[1, 2, 3], [1, 3, 0]] => SIMPLE_QUAD_13,
+            _ => SIMPLE_NO,
+        }
+    } else {
+        SIMPLE_NO
+    };
+    let normal = match ring.len() {
+        3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),
+        4 => cross(sub(p(3), p(1)), sub(p(2), p(0))),
+        _ => {
+            points.clear();
+            points.extend(ring.iter().map(|c| mesh.vertices[c.vertex as usize]));
+            let n = newell(points);
+            [-n[0] as f32, -n[1] as f32, -n[2] as f32]
+        }
+    };
+    FaceGeo { normal, unit: normalized(normal).unwrap_or([0.0, 0.0, 1.0]), simple }
+}
+
 fn incidence(mesh: &PolyMesh, faces: &[FaceRef], nv: usize) -> (Vec<u32>, Vec<u32>) {
     let mut start = vec![0u32; nv + 1];
     for f in faces {
@@ -414,16 +439,16 @@ fn normalized(n: [f32; 3]) -> Option<[f32; 3]> {
 
 /// Area-weighted mean of the incident faces' normals that are not faceted and lie within the
 /// crease angle (cosine `min_cos`) of this face's own normal.
-fn smooth(incident: &[u32], area: &[[f32; 3]], unit: &[[f32; 3]], shades: &[Shade], index: &[u16], own: [f32; 3], min_cos: f32) -> [f32; 3] {
+fn smooth(incident: &[u32], geo: &[FaceGeo], shades: &[Shade], index: &[u16], own: [f32; 3], min_cos: f32) -> [f32; 3] {
     let mut sum = [0.0f32; 3];
     for &g in incident {
         let g = g as usize;
         if shades[index[g] as usize].mode == NormalMode::Faceted {
             continue;
         }
-        let u = unit[g];
+        let u = geo[g].unit;
         if u[0] * own[0] + u[1] * own[1] + u[2] * own[2] >= min_cos {
-            let a = area[g];
+            let a = geo[g].normal;
             sum = [sum[0] + a[0], sum[1] + a[1], sum[2] + a[2]];
         }
     }

@@ -24,6 +24,18 @@ impl<'a> Cursor<'a> {
         Cursor { file, pos: start, end, anchor_pos: start, anchor_line: line, chunk }
     }
 
+    /// A cursor over the same chunk at `pos`, for reading part of a list on another thread.
+    #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+    pub fn at(&self, pos: usize) -> Cursor<'a> {
+        Cursor { pos, ..*self }
+    }
+
+    /// The whole file (offsets into it are file-wide).
+    #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+    pub fn file(&self) -> &'a [u8] {
+        self.file
+    }
+
     /// The place of byte `pos`, for messages.
     pub fn place_at(&self, pos: usize) -> Place {
         place_in(self.file, self.anchor_pos, self.anchor_line, pos, self.chunk)

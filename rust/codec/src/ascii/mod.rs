@@ -34,6 +34,7 @@ mod material;
 mod node;
 mod out;
 mod polh;
+mod polh_par;
 mod scan;
 mod scene;
 mod shbx;
@@ -134,8 +135,20 @@ fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool 
     crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
 }
 
-/// Newlines in `b`, sixteen bytes a step (this runs over the whole file).
+/// Newlines in `b` (this runs over the whole file); big bodies are counted in halves on two
+/// threads with the `parallel` feature.
 fn count_newlines(b: &[u8]) -> u32 {
+    #[cfg(feature = "parallel")]
+    if b.len() >= 1 << 20 && rayon::current_num_threads() > 1 {
+        let (x, y) = b.split_at(b.len() / 2);
+        let (m, n) = rayon::join(|| count_newlines(x), || count_newlines(y));
+        return m.wrapping_add(n);
+    }
+    count_newlines_serial(b)
+}
+
+/// Newlines in `b`, sixteen bytes a step.
+fn count_newlines_serial(b: &[u8]) -> u32 {
     const LO7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
     const NL: u64 = 0x0a0a_0a0a_0a0a_0a0a;
     // High bit of each byte set exactly where that byte of the word is `\n`.

@@ -3,6 +3,7 @@
 //! `Radiosity Quality:` (V0.06/V0.07).
 
 use super::cursor::Cursor;
+use super::polh_par::{par_faces, par_floats};
 use super::node::{read_node, write_node};
 use super::out::{push_f32_f, push_int, Out};
 use crate::error::Error;
@@ -14,66 +15,92 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
     c.expect(b"World Vertices")?;
     // Shortest vertex line: `0 0 0\n`.
     let n = c.count("vertex", 6)?;
-    let mut vertices = Vec::with_capacity(n);
-    for _ in 0..n {
-        vertices.push([c.f32()?, c.f32()?, c.f32()?]);
-    }
+    let vertices = match par_floats::<3>(c, n, b"Texture Vertices") {
+        Some(v) => v,
+        None => floats::<3>(c, n)?,
+    };
 
     c.expect(b"Texture Vertices")?;
     let n = c.count("texture vertex", 4)?;
-    let mut uvs = Vec::with_capacity(n);
-    for _ in 0..n {
-        uvs.push([c.f32()?, c.f32()?]);
-    }
+    let uvs = match par_floats::<2>(c, n, b"Faces") {
+        Some(v) => v,
+        None => floats::<2>(c, n)?,
+    };
 
     c.expect(b"Faces")?;
     // Shortest face entry: `Hole verts 0\n`.
     let n = c.count("face", 13)?;
-    let mut faces = Vec::with_capacity(n);
-    let mut corners = Vec::with_capacity(n * 3);
-    for _ in 0..n {
-        if let Some((count, flags, material)) = c.face_line() {
-            let at = c.pos;
-            c.check_count(u64::from(count), 5, "face corner", at)?;
-            let first_corner = corners.len() as u32;
-            for _ in 0..count {
-                corners.push(corner(c)?);
+    let (faces, corners) = match par_faces(c, n) {
+        Some(f) => f,
+        None => {
+            let mut faces = Vec::with_capacity(n);
+            let mut corners = Vec::with_capacity(n * 3);
+            for _ in 0..n {
+                face_entry(c, &mut faces, &mut corners)?;
             }
-            faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
-            continue;
+            (faces, corners)
         }
-        let (flags, material) = if c.eat(b"Hole") {
-            (None, 0)
-        } else {
-            c.expect(b"Face")?;
-            (Some(0), 0)
-        };
-        c.expect(b"verts")?;
+    };
+
+    let draw_flags = if c.eat(b"DrawFlags") { Some(c.u32("DrawFlags")?) } else { None };
+    let radiosity_quality = if c.eat(b"Radiosity Quality:") { Some(c.i16("the radiosity quality")?) } else { None };
+    Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
+}
+
+/// `n` items of `K` numbers each, token by token (the reference reading of these lists).
+pub(super) fn floats<const K: usize>(c: &mut Cursor, n: usize) -> Result<Vec<[f32; K]>, Error> {
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        let mut item = [0.0; K];
+        for v in &mut item {
+            *v = c.f32()?;
+        }
+        out.push(item);
+    }
+    Ok(out)
+}
+
+/// One `Face` or `Hole` entry with its corners.
+#[inline]
+pub(super) fn face_entry(c: &mut Cursor, faces: &mut Vec<FaceEntry>, corners: &mut Vec<Corner>) -> Result<(), Error> {
+    if let Some((count, flags, material)) = c.face_line() {
         let at = c.pos;
-        let count: u16 = c.u16("the vertex count of a face")?;
-        let (flags, material) = match flags {
-            None => {
-                let f = if c.eat(b"flags") { c.u8("face flags")? | FaceEntry::HOLE } else { FaceEntry::HOLE };
-                (f, material)
-            }
-            Some(_) => {
-                c.expect(b"flags")?;
-                let f = c.u8("face flags")?;
-                c.expect(b"mat")?;
-                (f, c.u16("a material index")?)
-            }
-        };
         c.check_count(u64::from(count), 5, "face corner", at)?;
         let first_corner = corners.len() as u32;
         for _ in 0..count {
             corners.push(corner(c)?);
         }
         faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+        return Ok(());
     }
-
-    let draw_flags = if c.eat(b"DrawFlags") { Some(c.u32("DrawFlags")?) } else { None };
-    let radiosity_quality = if c.eat(b"Radiosity Quality:") { Some(c.i16("the radiosity quality")?) } else { None };
-    Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
+    let (flags, material) = if c.eat(b"Hole") {
+        (None, 0)
+    } else {
+        c.expect(b"Face")?;
+        (Some(0), 0)
+    };
+    c.expect(b"verts")?;
+    let at = c.pos;
+    let count: u16 = c.u16("the vertex count of a face")?;
+    let (flags, material) = match flags {
+        None => {
+            let f = if c.eat(b"flags") { c.u8("face flags")? | FaceEntry::HOLE } else { FaceEntry::HOLE };
+            (f, material)
+        }
+        Some(_) => {
+            c.expect(b"flags")?;
+            let f = c.u8("face flags")?;
+            c.expect(b"mat")?;
+            (f, c.u16("a material index")?)
+        }
+    };
+    c.check_count(u64::from(count), 5, "face corner", at)?;
+    let first_corner = corners.len() as u32;
+    for _ in 0..count {
+        corners.push(corner(c)?);
+    }
+    faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+    Ok(())
 }
 
 #[inline]
