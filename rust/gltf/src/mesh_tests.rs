@@ -143,3 +143,15 @@ fn a_face_with_a_hole_keeps_the_hole_open() {
         assert!(geometric(&b, t)[2] > 0.0, "faces +Z as listed counter-clockwise from +Z");
     }
 }
+
+/// Per-face work split over threads must give the one-thread GLB byte for byte.
+#[cfg(feature = "parallel")]
+#[test]
+fn threaded_face_pass_gives_the_serial_glb() {
+    let file = cobweb_codec::synth::uv_sphere(200, 120);
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool").install(|| crate::to_glb(&file, &crate::NoTextures).expect("convert").bytes)
+    };
+    let serial = on(1);
+    assert!(serial == on(2), "two threads changed the GLB");
+}
