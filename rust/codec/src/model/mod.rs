@@ -4,6 +4,9 @@
 //! byte-identical and binary → ASCII → binary loses nothing. Chunks we cannot interpret are kept
 //! as [`Raw`] bodies in the flavour they came in.
 
+mod material;
+pub use material::*;
+
 /// The two encodings of the same container.
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[serde(rename_all = "lowercase")]
@@ -238,118 +241,6 @@ impl PolyMesh {
     }
 }
 
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Shader {
-    Flat,
-    Phong,
-    Metal,
-    /// Any other byte, kept for writing back.
-    Other(u8),
-}
-
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Facet {
-    Faceted,
-    /// Smooth across edges whose angle is below the autofacet angle (degrees).
-    Auto,
-    Smooth,
-    Other(u8),
-}
-
-/// `e:` environment map.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct EnvironmentMap {
-    pub flags: u8,
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub path: Vec<u8>,
-}
-
-/// `t:` texture map (and the image part of `b:`).
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct TextureMap {
-    pub flags: u8,
-    /// Path bytes as stored (often a Windows path in the writer's code page).
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub path: Vec<u8>,
-    pub offset: Vec2,
-    pub repeat: Vec2,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct BumpMap {
-    pub map: TextureMap,
-    pub amplitude: f32,
-}
-
-pub type Rgba = [f32; 4];
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Granite {
-    pub reserved: u8,
-    pub colors: [Rgba; 4],
-    pub amounts: [f32; 4],
-    pub sharpness: f32,
-    pub scale: Vec3,
-    pub seed: i16,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Marble {
-    pub reserved: u8,
-    pub stone: Rgba,
-    pub vein: Rgba,
-    pub sharpness: f32,
-    pub scale: Vec3,
-    pub turbulence: i16,
-    pub grain: i16,
-    pub seed: i16,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Wood {
-    pub reserved: u8,
-    pub spring: Rgba,
-    pub summer: Rgba,
-    pub ratio: f32,
-    pub ring_density: f32,
-    pub ring_width_variation: f32,
-    pub ring_shape_variation: f32,
-    pub center: Vec3,
-    pub scale: Vec3,
-    pub grain: i16,
-    pub seed: i16,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub enum Procedural {
-    Granite(Granite),
-    Marble(Marble),
-    Wood(Wood),
-}
-
-/// `Mat1` (V0.05–V0.08) or `PrTx`: a material of the parent PolH, selected by `number`.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Material {
-    /// True for a `PrTx` chunk.
-    pub is_procedural_chunk: bool,
-    pub number: u16,
-    pub shader: Shader,
-    pub facet: Facet,
-    pub auto_angle: u8,
-    pub color: Vec3,
-    pub alpha: f32,
-    pub ka: f32,
-    pub ks: f32,
-    pub exp: f32,
-    pub ior: f32,
-    /// trueSpace 7's extra diffuse factor (the longer of the two V0.08 layouts).
-    pub kd: Option<f32>,
-    pub environment: Option<EnvironmentMap>,
-    pub texture: Option<TextureMap>,
-    pub procedural: Option<Procedural>,
-    pub bump: Option<BumpMap>,
-}
-
 /// `Unit` V0.01: the unit the file's coordinates are in.
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Unit {
@@ -371,53 +262,6 @@ pub struct RadiosityQuality {
     pub max_area: i16,
     pub min_area: i16,
     pub mesh_accuracy: i16,
-}
-
-/// A parameter value inside a shader box.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub enum ShaderValue {
-    /// Type 3.
-    Float(f32),
-    /// Type 6, stored as i32.
-    Bool(i32),
-    /// Type 7: components 0..1.
-    Color(Vec3),
-    /// Type 10.
-    String(#[serde(serialize_with = "serde_text::lossy")] Vec<u8>),
-    /// Any other type code with the bytes we could not interpret (binary only).
-    Other {
-        type_code: u32,
-        #[serde(serialize_with = "serde_text::byte_count")]
-        data: Vec<u8>,
-    },
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct ShaderParam {
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub name: Vec<u8>,
-    pub value: ShaderValue,
-}
-
-/// One of the four shader records of a `ShBx` (colour, transparency, reflectance, displacement).
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct ShaderRecord {
-    pub class: u8,
-    /// The short name (binary); e.g. `caligari texture`.
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub name: Vec<u8>,
-    /// The long name ASCII writes before it (`"texture map"`), when known.
-    #[serde(serialize_with = "serde_text::lossy_opt")]
-    pub long_name: Option<Vec<u8>>,
-    pub params: Vec<ShaderParam>,
-    /// V0.03 and later.
-    pub flags: Option<u16>,
-}
-
-/// `ShBx` V0.02–V0.04: trueSpace's shader box, child of a Mat1.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct ShaderBox {
-    pub records: Vec<ShaderRecord>,
 }
 
 /// `BitM` V0.01: the file's thumbnail (a zlib-compressed BITMAPINFOHEADER image).
