@@ -6,12 +6,9 @@
 //! so the UI branches on `code` and shows `message` with the place.
 
 use cobweb_codec::{Decoded, Error, Flavour, Warning};
-use cobweb_gltf::{Image, Stats};
+use cobweb_gltf::{Image, Stats, TextureSet};
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
-
-mod resolver;
-use resolver::DroppedImages;
 
 #[wasm_bindgen]
 pub struct Document {
@@ -94,9 +91,14 @@ impl Document {
         self.images.push(Image { name: name.to_string(), bytes });
     }
 
+    /// The dropped images, matched to the model's texture paths by base name.
+    fn textures(&self) -> TextureSet {
+        TextureSet::new(self.images.clone())
+    }
+
     /// Binary glTF of the model.
     pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
-        let converted = cobweb_gltf::to_glb(&self.decoded.file, &DroppedImages(&self.images))
+        let converted = cobweb_gltf::to_glb(&self.decoded.file, &self.textures())
             .map_err(|e| error(&self.name, &e))?;
         self.last_warnings = converted.warnings;
         self.last_stats = converted.stats;
@@ -105,7 +107,7 @@ impl Document {
 
     /// `.gltf` JSON with its buffer and images embedded.
     pub fn gltf(&mut self) -> Result<Vec<u8>, JsError> {
-        let converted = cobweb_gltf::to_gltf(&self.decoded.file, &DroppedImages(&self.images))
+        let converted = cobweb_gltf::to_gltf(&self.decoded.file, &self.textures())
             .map_err(|e| error(&self.name, &e))?;
         self.last_warnings = converted.warnings;
         Ok(converted.bytes)
