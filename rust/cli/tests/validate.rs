@@ -78,6 +78,7 @@ fn broken_model() -> File {
     };
     File {
         flavour: Flavour::Binary,
+        extras: Default::default(),
         chunks: vec![
             chunk(ChunkType::POLH, 8, 1, 0, Body::PolH(mesh)),
             chunk(ChunkType::MAT1, 8, 2, 1, Body::Material(material)),

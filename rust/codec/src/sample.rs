@@ -35,7 +35,7 @@ pub fn scene() -> File {
     push_object(&mut chunks, 400, group_id, plate, gold);
 
     chunks.push(chunk(ChunkType::END, 1, 0, 0, 0, Body::End));
-    File { flavour: Flavour::Binary, chunks }
+    File { flavour: Flavour::Binary, chunks, extras: FileExtras::default() }
 }
 
 fn chunk(kind: ChunkType, major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {

@@ -95,6 +95,7 @@ pub fn uv_sphere(segments: u32, rings: u32) -> File {
     };
     File {
         flavour: Flavour::Binary,
+        extras: Default::default(),
         chunks: vec![
             chunk(ChunkType::POLH, 0, 8, POLH_ID, 0, Body::PolH(mesh)),
             chunk(ChunkType::UNIT, 0, 1, POLH_ID + 1, POLH_ID, Body::Unit(Unit { units: 2 })),

@@ -83,10 +83,8 @@ fn check_mutants_of(name: &str, original: &[u8], count: usize, seed: u64) -> (us
         };
         accepted += 1;
         let written = binary::write(&decoded.file).unwrap_or_else(|e| panic!("{name}: mutant {i}: accepted but not writable: {e}"));
-        let lossy = decoded.warnings.iter().any(|w| matches!(w.code, "trailing-bytes" | "odd-header"));
-        if !lossy {
-            assert!(written.bytes == mutant, "{name}: mutant {i} (seed {seed}) does not write back byte-identical");
-        }
+        // Bytes after END and odd header padding are kept too, so every accepted mutant is exact.
+        assert!(written.bytes == mutant, "{name}: mutant {i} (seed {seed}) does not write back byte-identical");
         let again = binary::read(&written.bytes).unwrap_or_else(|e| panic!("{name}: mutant {i}: its rewrite does not read: {e}"));
         let rewritten = binary::write(&again.file).unwrap_or_else(|e| panic!("{name}: mutant {i}: {e}"));
         assert!(rewritten.bytes == written.bytes, "{name}: mutant {i} (seed {seed}) does not round-trip");

@@ -241,7 +241,7 @@ fn model() -> BoxedStrategy<File> {
             })
             .collect();
         chunks.push(common::end());
-        File { flavour: Flavour::Binary, chunks }
+        File { flavour: Flavour::Binary, chunks, extras: Default::default() }
     }).boxed()
 }
 

@@ -260,7 +260,7 @@ fn model() -> BoxedStrategy<File> {
             })
             .collect();
         chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End });
-        File { flavour: Flavour::Ascii, chunks }
+        File { flavour: Flavour::Ascii, chunks, extras: Default::default() }
     })
     .boxed()
 }
@@ -292,7 +292,7 @@ proptest! {
         };
         m.node.transform[3][3] = f32::from_bits(bits);
         let chunk = Chunk { header: ChunkHeader { kind: ChunkType::POLH, major: 0, minor: 8, id: 1, parent: 0 }, span: Span::default(), body: Body::PolH(m) };
-        let file = File { flavour: Flavour::Ascii, chunks: vec![chunk] };
+        let file = File { flavour: Flavour::Ascii, chunks: vec![chunk], extras: Default::default() };
         let back = ascii::read(&ascii::write(&file).unwrap().bytes).unwrap();
         let Body::PolH(m) = &back.file.chunks[0].body else { panic!() };
         prop_assert_eq!(m.vertices[0][0].to_bits(), bits);

@@ -176,7 +176,7 @@ fn everything() -> File {
     }
     chunks.push(chunk(ChunkType::CAME, 60, 0, Body::Camera(Camera { node: prefix("Camera", 0, IDENTITY), rest: vec![], rest_flavour: Flavour::Binary })));
     chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End });
-    File { flavour: Flavour::Binary, chunks }
+    File { flavour: Flavour::Binary, chunks, extras: Default::default() }
 }
 
 fn images() -> TextureSet {
@@ -265,6 +265,7 @@ fn an_ngon_gives_n_minus_2_triangles_and_degenerate_faces_warn() {
     let m = polh("Flat", IDENTITY, v, &[(false, 0, (0..8).collect()), (false, 0, vec![0, 8, 9])]);
     let file = File {
         flavour: Flavour::Binary,
+        extras: Default::default(),
         chunks: vec![chunk(ChunkType::POLH, 1, 0, Body::PolH(m)), chunk(ChunkType::MAT1, 2, 1, Body::Material(material(0, Shader::Phong, Facet::Faceted)))],
     };
     let out = to_glb(&file, &NoTextures).expect("converts");

@@ -1,5 +1,5 @@
 //! Any bytes behind a binary header: the reader returns, never panics; what it accepts writes
-//! back to the same bytes unless it warned that it dropped some.
+//! back to the same bytes (bytes after END included).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -9,8 +9,6 @@ fuzz_target!(|data: &[u8]| {
     bytes.extend_from_slice(data);
     if let Ok(decoded) = cobweb_codec::binary::read(&bytes) {
         let written = cobweb_codec::binary::write(&decoded.file).expect("an accepted file must be writable");
-        if !decoded.warnings.iter().any(|w| w.code == "trailing-bytes") {
-            assert!(written.bytes == bytes, "accepted input does not write back byte-identical");
-        }
+        assert!(written.bytes == bytes, "accepted input does not write back byte-identical");
     }
 });

@@ -55,6 +55,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
     let mut pos = scan::file_header(bytes)?;
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
+    let mut after_end = Vec::new();
     let mut line: u32 = 2;
     let crlf = bytes.windows(2).take(4096).any(|w| w == b"\r\n");
     if crlf {
@@ -89,10 +90,15 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         let header_place = Place { chunk: who, offset: h.start as u64, line, column: 1 };
 
         if h.header.kind == ChunkType::END {
-            let rest = &bytes[h.body_start.min(bytes.len())..];
+            // From the last digit of `Size        0`: END has no newline of its own, and a `\r`
+            // before the next newline belongs to what follows, not to the header.
+            let header_text = &bytes[h.start..h.newline.min(bytes.len())];
+            let size_end = h.start + header_text.iter().rposition(u8::is_ascii_digit).map_or(header_text.len(), |i| i + 1);
+            let rest = &bytes[size_end..];
             if !rest.iter().all(u8::is_ascii_whitespace) {
-                warnings.push(warn("trailing-data", header_place, format!("{} bytes after the `END ` chunk are ignored", rest.len())));
+                warnings.push(warn("trailing-data", header_place, format!("{} bytes follow the `END ` chunk; they are kept and written back", rest.len())));
             }
+            after_end = rest.to_vec();
             let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (h.newline - h.start) as u64 };
             chunks.push(Chunk { header: h.header, span, body: Body::End });
             break;
@@ -125,7 +131,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
     }
-    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks }, warnings })
+    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end } }, warnings })
 }
 
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
@@ -304,6 +310,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
         bytes.extend_from_slice(format!("{:08}\n", o.buf.len() + 1).as_bytes());
         bytes.extend_from_slice(&o.buf);
     }
+    bytes.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes, warnings })
 }
 

@@ -90,7 +90,7 @@ pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
         warnings.push(Warning {
             code: "odd-header",
             place: at(18),
-            message: "the header's padding is not 13 spaces and a newline; it is written back standard".into(),
+            message: "the header's padding is not 13 spaces and a newline; it is kept as it is".into(),
         });
     }
     Ok((flavour, warnings))

@@ -78,13 +78,17 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
                 warnings.push(Warning {
                     code: "trailing-bytes",
                     place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
-                    message: format!("{} bytes after the END chunk are ignored", bytes.len() - pos),
+                    message: format!("{} bytes follow the END chunk; they are kept and written back", bytes.len() - pos),
                 });
             }
             break;
         }
     }
-    Ok(Decoded { file: File { flavour: Flavour::Binary, chunks }, warnings })
+    let extras = FileExtras {
+        header_padding: (bytes[18..header::LEN] != header::bytes(Flavour::Binary)[18..]).then(|| bytes[18..header::LEN].to_vec()),
+        after_end: bytes.get(pos..).unwrap_or(&[]).to_vec(),
+    };
+    Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings })
 }
 
 /// The error for a header whose type is not four printable characters. The usual cause is that

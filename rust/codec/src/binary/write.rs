@@ -9,6 +9,9 @@ use crate::{Error, ErrorKind, Place, Warning, Written};
 pub fn write(file: &File) -> Result<Written, Error> {
     let mut buf = Vec::with_capacity(estimate(file));
     buf.extend_from_slice(&header::bytes(Flavour::Binary));
+    if let Some(padding) = file.extras.header_padding.as_deref().filter(|p| p.len() == header::LEN - 18) {
+        buf[18..header::LEN].copy_from_slice(padding);
+    }
     let mut warnings = Vec::new();
     for chunk in &file.chunks {
         let h = &chunk.header;
@@ -54,6 +57,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
         let size = if chunk.span.declared_size == -1 && unsized_ok(&chunk.body) { UNKNOWN_SIZE } else { size };
         buf[start + 16..start + 20].copy_from_slice(&size.to_le_bytes());
     }
+    buf.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes: buf, warnings })
 }
 

@@ -22,6 +22,21 @@ pub struct File {
     pub flavour: Flavour,
     /// Chunks in file order; the last one is normally `END `.
     pub chunks: Vec<Chunk>,
+    /// What the file holds outside its chunks, written back as it was.
+    pub extras: FileExtras,
+}
+
+/// Bytes a file holds outside header fields and chunks. trueSpace writes none; a damaged or
+/// hand-edited file may, and nothing the user gave is dropped.
+#[derive(serde::Serialize, Clone, Debug, PartialEq, Eq, Default)]
+pub struct FileExtras {
+    /// Bytes 18..32 of a binary header when they are not trueSpace's 13 spaces and newline.
+    #[serde(serialize_with = "serde_text::byte_count_opt")]
+    pub header_padding: Option<Vec<u8>>,
+    /// Everything after the `END ` chunk: binary bytes after its 20-byte header, or the ASCII
+    /// text after `Size        0` (a final newline an editor added, say).
+    #[serde(serialize_with = "serde_text::byte_count")]
+    pub after_end: Vec<u8>,
 }
 
 /// A four-character chunk type such as `PolH`.
@@ -434,6 +449,11 @@ pub mod serde_text {
     /// Opaque data (zlib streams, raw bodies) would swamp a JSON view: give its size instead.
     pub fn byte_count<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {
         s.serialize_u64(bytes.len() as u64)
+    }
+
+    #[allow(clippy::ref_option)]
+    pub fn byte_count_opt<S: Serializer>(bytes: &Option<Vec<u8>>, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_u64(bytes.as_ref().map_or(0, |b| b.len()) as u64)
     }
 
     pub fn hex<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {

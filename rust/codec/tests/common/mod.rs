@@ -40,7 +40,7 @@ pub fn end() -> Chunk {
 }
 
 pub fn file(chunks: Vec<Chunk>) -> File {
-    File { flavour: Flavour::Binary, chunks }
+    File { flavour: Flavour::Binary, chunks, extras: Default::default() }
 }
 
 pub const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
