@@ -62,24 +62,7 @@ fn node(name: &str, dupecount: i16, at: Vec3) -> NodePrefix {
 }
 
 fn material(number: u16, shader: Shader, facet: Facet, color: Vec3) -> Material {
-    Material {
-        is_procedural_chunk: false,
-        number,
-        shader,
-        facet,
-        auto_angle: 30,
-        color,
-        alpha: 1.0,
-        ka: 0.1,
-        ks: 0.4,
-        exp: 0.2,
-        ior: 1.0,
-        kd: None,
-        environment: None,
-        texture: None,
-        procedural: None,
-        bump: None,
-    }
+    Material::plain(number, shader, facet, color)
 }
 
 /// Builds a mesh from polygons given counter-clockwise seen from outside (UV index = vertex

@@ -75,24 +75,7 @@ pub fn uv_sphere(segments: u32, rings: u32) -> File {
         draw_flags: Some(0),
         radiosity_quality: None,
     };
-    let material = Material {
-        is_procedural_chunk: false,
-        number: 0,
-        shader: Shader::Phong,
-        facet: Facet::Auto,
-        auto_angle: 30,
-        color: [0.8, 0.8, 0.8],
-        alpha: 1.0,
-        ka: 0.1,
-        ks: 0.5,
-        exp: 0.3,
-        ior: 1.0,
-        kd: None,
-        environment: None,
-        texture: None,
-        procedural: None,
-        bump: None,
-    };
+    let material = Material { ks: 0.5, exp: 0.3, ..Material::plain(0, Shader::Phong, Facet::Auto, [0.8, 0.8, 0.8]) };
     File {
         flavour: Flavour::Binary,
         extras: Default::default(),

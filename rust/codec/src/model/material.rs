@@ -161,3 +161,28 @@ pub struct ShaderRecord {
 pub struct ShaderBox {
     pub records: Vec<ShaderRecord>,
 }
+
+impl Material {
+    /// A `Mat1` with no maps: opaque, autofacet 30°, trueSpace-like ka/ks/exp, ior 1. For models
+    /// the project makes itself (the sample scene, the benchmark sphere).
+    pub fn plain(number: u16, shader: Shader, facet: Facet, color: Vec3) -> Material {
+        Material {
+            is_procedural_chunk: false,
+            number,
+            shader,
+            facet,
+            auto_angle: 30,
+            color,
+            alpha: 1.0,
+            ka: 0.1,
+            ks: 0.4,
+            exp: 0.2,
+            ior: 1.0,
+            kd: None,
+            environment: None,
+            texture: None,
+            procedural: None,
+            bump: None,
+        }
+    }
+}
