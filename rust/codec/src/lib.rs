@@ -17,6 +17,7 @@
 
 pub mod error;
 pub mod model;
+mod progress;
 pub mod sample;
 
 pub use error::{Error, ErrorKind, Place, Warning};
@@ -54,10 +55,19 @@ pub fn flavour_of(bytes: &[u8]) -> Result<Flavour, Error> {
 
 /// Reads a file of either flavour, told apart by its header.
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
-    match flavour_of(bytes)? {
-        Flavour::Ascii => ascii::read(bytes),
-        Flavour::Binary => binary::read(bytes),
-    }
+    read_with_progress(bytes, &mut |_, _| {})
+}
+
+/// [`read`], calling `progress(bytes done, bytes total)` now and then: after each chunk and, inside
+/// a big mesh, every few thousand faces. The last call has `done == total`.
+pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
+    let mut ticker = progress::Ticker::new(progress, bytes.len());
+    let decoded = match flavour_of(bytes)? {
+        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker),
+        Flavour::Binary => binary::read_ticked(bytes, &mut ticker),
+    }?;
+    ticker.at(bytes.len());
+    Ok(decoded)
 }
 
 /// Writes a model in the flavour asked for. Raw chunks of the other flavour cannot be

@@ -28,6 +28,17 @@ impl Document {
         Ok(Document::new(name.to_string(), bytes, decoded))
     }
 
+    /// [`Document::open`], calling `progress(done, total)` (bytes read so far, file length) now
+    /// and then, so the worker can post a moving progress bar during a long parse.
+    pub fn open_with_progress(name: &str, bytes: Vec<u8>, progress: &js_sys::Function) -> Result<Document, JsError> {
+        let mut report = |done: u64, total: u64| {
+            // A throwing callback must not stop the read: progress is only a courtesy.
+            let _ = progress.call2(&JsValue::NULL, &JsValue::from_f64(done as f64), &JsValue::from_f64(total as f64));
+        };
+        let decoded = cobweb_codec::read_with_progress(&bytes, &mut report).map_err(|e| error(name, &e))?;
+        Ok(Document::new(name.to_string(), bytes, decoded))
+    }
+
     /// The built-in sample scene, made by the codec itself (shown on first visit).
     pub fn sample() -> Result<Document, JsError> {
         let file = cobweb_codec::sample::scene();

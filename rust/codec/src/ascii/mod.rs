@@ -43,6 +43,7 @@ mod text;
 
 use crate::error::{Error, ErrorKind, Place, Warning};
 use crate::model::*;
+use crate::progress::Ticker;
 use crate::{Decoded, Written};
 use cursor::{place_in, Cursor};
 use out::Out;
@@ -52,6 +53,10 @@ pub use shbx::default_long_name;
 const FILE_HEADER: &[u8; 32] = b"Caligari V00.01ALH             \n";
 
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
+    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()))
+}
+
+pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, Error> {
     let mut pos = scan::file_header(bytes)?;
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
@@ -115,7 +120,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         }
         let body_line = line + 1;
         let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
-        let body = match decode(&h.header, &mut c) {
+        let body = match decode(&h.header, &mut c, ticker) {
             Decoded1::Body(b) => b,
             Decoded1::Unknown(code, why) => {
                 warnings.push(warn(code, header_place, why));
@@ -130,6 +135,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
         chunks.push(Chunk { header: h.header, span, body });
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
+        ticker.at(pos);
     }
     Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end } }, warnings })
 }
@@ -189,12 +195,12 @@ enum Decoded1 {
     Failed(Error),
 }
 
-fn decode(h: &ChunkHeader, c: &mut Cursor) -> Decoded1 {
+fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
     let v = (h.major, h.minor);
     let known = |b: bool| b;
     let result: Option<Result<Body, Error>> = match &h.kind.0 {
         b"Grou" if known(v == (0, 1)) => Some(node::read_node(c).map(|node| Body::Group(Group { node }))),
-        b"PolH" if known(h.major == 0 && (2..=8).contains(&h.minor)) => Some(polh::read(c).map(Body::PolH)),
+        b"PolH" if known(h.major == 0 && (2..=8).contains(&h.minor)) => Some(polh::read(c, ticker).map(Body::PolH)),
         b"Mat1" if known(h.major == 0 && (5..=8).contains(&h.minor)) => Some(material::read(c, false).map(Body::Material)),
         b"PrTx" if known(h.major == 0 && (1..=8).contains(&h.minor)) => Some(material::read(c, true).map(Body::Material)),
         b"Unit" if v == (0, 1) => Some(small::read_unit(c).map(Body::Unit)),

@@ -7,9 +7,10 @@ use super::polh_par::{par_faces, par_floats};
 use super::node::{read_node, write_node};
 use super::out::{push_f32_f, push_int, Out};
 use crate::error::Error;
+use crate::progress::Ticker;
 use crate::model::{Corner, FaceEntry, PolyMesh};
 
-pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
+pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
     let node = read_node(c)?;
 
     c.expect(b"World Vertices")?;
@@ -20,6 +21,7 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
         None => floats::<3>(c, n)?,
     };
 
+    ticker.at(c.pos);
     c.expect(b"Texture Vertices")?;
     let n = c.count("texture vertex", 4)?;
     let uvs = match par_floats::<2>(c, n, b"Faces") {
@@ -27,6 +29,7 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
         None => floats::<2>(c, n)?,
     };
 
+    ticker.at(c.pos);
     c.expect(b"Faces")?;
     // Shortest face entry: `Hole verts 0\n`.
     let n = c.count("face", 13)?;
@@ -35,7 +38,10 @@ pub fn read(c: &mut Cursor) -> Result<PolyMesh, Error> {
         None => {
             let mut faces = Vec::with_capacity(n);
             let mut corners = Vec::with_capacity(n * 3);
-            for _ in 0..n {
+            for i in 0..n {
+                if i % Ticker::EVERY == 0 {
+                    ticker.at(c.pos);
+                }
                 face_entry(c, &mut faces, &mut corners)?;
             }
             (faces, corners)

@@ -17,6 +17,7 @@ mod write;
 use crate::model::ChunkType;
 
 pub use read::read;
+pub(crate) use read::read_ticked;
 pub use write::write;
 
 /// Bytes of a binary chunk header.

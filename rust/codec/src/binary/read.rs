@@ -4,9 +4,14 @@ use super::cursor::Cursor;
 use super::{chan, header, material, node, polh, shbx, small};
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
+use crate::progress::Ticker;
 use crate::{Decoded, Error, ErrorKind, Place, Warning};
 
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
+    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()))
+}
+
+pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, Error> {
     let (flavour, mut warnings) = header::check(bytes)?;
     if flavour != Flavour::Binary {
         return Err(Error::new(
@@ -73,6 +78,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
             body,
         });
         pos = body_end;
+        ticker.at(pos);
         if head.kind == ChunkType::END {
             if pos < bytes.len() {
                 warnings.push(Warning {
