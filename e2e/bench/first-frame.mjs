@@ -66,12 +66,13 @@ try {
         longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
         tasks: tasks.map((t) => [Math.round(t.start - t0), Math.round(t.duration)]),
         marks: performance.getEntriesByType('mark').map((m) => [m.name, Math.round(m.startTime - t0)]),
+        parse: document.querySelector('[data-stat="parse time"]')?.textContent ?? null,
       };
     }, start);
     if (measured.error) throw new Error(measured.error);
     result.firstFrameMs.push(Math.round(measured.firstFrame));
     result.longestTaskMs.push(Math.round(measured.longest));
-    if (process.env.BENCH_DETAIL) console.error(JSON.stringify({ tasks: measured.tasks, marks: measured.marks }));
+    if (process.env.BENCH_DETAIL) console.error(JSON.stringify({ tasks: measured.tasks, marks: measured.marks, parse: measured.parse }));
     await page.close();
   }
 } finally {

@@ -10,6 +10,7 @@ import { ChunkTree } from './sidebar/tree';
 import { showWarnings } from './sidebar/warnings';
 import { initialState, Store, type Model } from './state/store';
 import { showError } from './ui/banner';
+import { progressAt } from './ui/progress';
 import { showStats } from './ui/stats';
 import { backgroundsFor, Viewer } from './viewer/viewer';
 
@@ -25,7 +26,7 @@ const progressBar = element<HTMLProgressElement>('#progress');
 const bridge = new CodecBridge({
   timeoutMs: Number(params.get('timeout')) || 120_000,
   testHooks: params.has('testhooks'),
-  onProgress: (stage, fraction) => store.update({ progress: { stage, fraction } }),
+  onProgress: (stage, fraction) => store.update({ progress: progressAt(stage, fraction) }),
 });
 const viewer = new Viewer(element('#viewport'), params.get('lighting'));
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
@@ -46,9 +47,13 @@ store.subscribe((state, previous) => {
   if (state.progress !== previous.progress || state.status !== previous.status) {
     progressBar.hidden = state.status !== 'loading';
     if (state.progress) {
-      progressBar.value = state.progress.fraction;
+      progressBar.value = state.progress.value;
       progressBar.title = state.progress.stage;
-    } else progressBar.removeAttribute('value');
+      progressBar.dataset.stage = state.progress.stage;
+    } else {
+      progressBar.removeAttribute('value');
+      delete progressBar.dataset.stage;
+    }
   }
   if (state.models !== previous.models || state.current !== previous.current) {
     renderModelList();
@@ -116,7 +121,7 @@ async function openFiles(files: readonly File[]): Promise<void> {
     return;
   }
   if (bridge.busy) bridge.restart();
-  store.update({ status: 'loading', error: null, progress: { stage: 'reading files', fraction: 0 } });
+  store.update({ status: 'loading', error: null, progress: progressAt('reading the drop') });
   try {
     const textures = images.map(payload);
     const current = store.model;
@@ -147,6 +152,7 @@ async function open(model: Model, replacing: string | null, others: Model[] = []
   try {
     const result = await bridge.open(model.key, model.source, model.textures);
     performance.mark('cobweb:opened');
+    store.update({ progress: progressAt('showing') });
     const opened: Model = { ...model, name: result.name || model.name, result };
     const kept = store.state.models.filter((m) => m.key !== replacing && m.name !== opened.name && !others.some((o) => o.name === m.name));
     for (const old of store.state.models) if (!kept.includes(old)) bridge.forget(old.key);
@@ -226,7 +232,7 @@ async function openSample(): Promise<void> {
 
 async function openUrl(url: string): Promise<void> {
   if (bridge.busy) bridge.restart();
-  store.update({ status: 'loading', error: null, progress: { stage: `fetching ${url}`, fraction: 0 } });
+  store.update({ status: 'loading', error: null, progress: progressAt('fetching') });
   const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'model.cob');
   try {
     const response = await fetch(url);
@@ -290,7 +296,7 @@ document.addEventListener('drop', (event) => {
   document.body.classList.remove('dragging');
   if (!event.dataTransfer) return;
   // Loading starts now: walking a folder can take a while before any file is known.
-  store.update({ status: 'loading', error: null, progress: { stage: 'reading the drop', fraction: 0 } });
+  store.update({ status: 'loading', error: null, progress: progressAt('reading the drop') });
   filesFromDrop(event.dataTransfer).then(openFiles, (thrown: unknown) => fail(failure(thrown, null)));
 });
 

@@ -3,14 +3,14 @@
 // and the next call works. `restart()` cancels whatever is running (a new drop does that).
 import type {
   ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ModelSource,
-  OpenResult, Reply, Request,
+  OpenResult, Reply, Request, WorkerStage,
 } from './protocol';
 
 export interface BridgeOptions {
   /** Milliseconds without any sign of life from the worker before the job counts as hung. */
   timeoutMs: number;
   testHooks: boolean;
-  onProgress?: (stage: string, fraction: number) => void;
+  onProgress?: (stage: WorkerStage, fraction: number) => void;
 }
 
 export class CodecFailure extends Error {

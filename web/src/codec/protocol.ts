@@ -112,8 +112,13 @@ export type Request =
   | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
   | { kind: 'forget'; key: string };
 
+/** The worker's steps in opening a file, in order; the page gives each a share of its progress bar. */
+export const WORKER_STAGES = ['loading codec', 'reading file', 'parsing', 'converting', 'sending'] as const;
+export type WorkerStage = (typeof WORKER_STAGES)[number];
+
 export type Reply =
-  | { kind: 'progress'; job: number; stage: string; fraction: number }
+  /** `fraction` is how far the worker is within `stage` (0..1); parsing reports it as it goes. */
+  | { kind: 'progress'; job: number; stage: WorkerStage; fraction: number }
   | { kind: 'opened'; job: number; result: OpenResult }
   | { kind: 'exported'; job: number; result: ExportResult }
   | { kind: 'chunk'; job: number; result: ChunkResult }

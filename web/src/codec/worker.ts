@@ -5,7 +5,7 @@ import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
 import {
   TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
-  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type Thumbnail,
+  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type Thumbnail, type WorkerStage,
 } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -28,8 +28,23 @@ function post(reply: Reply, transfer: Transferable[] = []): void {
   self.postMessage(reply, transfer);
 }
 
-function progress(job: number, stage: string, fraction: number): void {
+function progress(job: number, stage: WorkerStage, fraction = 0): void {
   post({ kind: 'progress', job, stage, fraction });
+}
+
+/** Feeds the codec's `(done, total)` calls to the page, at most every 1 % or 50 ms (a message
+ *  per call would cost more than the parse between two calls). */
+function parseProgress(job: number): (done: number, total: number) => void {
+  let posted = 0;
+  let postedAt = performance.now();
+  return (done, total) => {
+    if (total <= 0 || done <= posted) return;
+    const now = performance.now();
+    if (done < total && done - posted < total / 100 && now - postedAt < 50) return;
+    posted = done;
+    postedAt = now;
+    progress(job, 'parsing', done / total);
+  };
 }
 
 function remember(key: string, doc: Document): void {
@@ -47,7 +62,8 @@ async function bytesOf(blob: Blob): Promise<Uint8Array> {
   return new Uint8Array(await blob.arrayBuffer());
 }
 
-async function documentFor(ref: DocumentRef): Promise<Document> {
+/** The document `ref` names: held, or opened now (reporting progress to `job` if given). */
+async function documentFor(ref: DocumentRef, job?: number): Promise<Document> {
   const held = documents.get(ref.key);
   if (held) {
     documents.delete(ref.key);
@@ -55,7 +71,15 @@ async function documentFor(ref: DocumentRef): Promise<Document> {
     return held;
   }
   if (!ref.model) throw new Error(JSON.stringify({ code: 'internal', message: `document ${ref.key} is not open` }));
-  const doc = ref.model.kind === 'sample' ? Document.sample() : Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
+  let doc: Document;
+  if (ref.model.kind === 'sample') doc = Document.sample();
+  else if (job === undefined) doc = Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
+  else {
+    progress(job, 'reading file');
+    const bytes = await bytesOf(ref.model.file.blob);
+    progress(job, 'parsing');
+    doc = Document.open_with_progress(ref.model.file.name, bytes, parseProgress(job));
+  }
   for (const texture of ref.textures ?? []) doc.add_texture(texture.name, await bytesOf(texture.blob));
   remember(ref.key, doc);
   return doc;
@@ -100,17 +124,16 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
       return; // the crash is on its way
     }
   }
-  progress(job, 'loading codec', 0.05);
+  progress(job, 'loading codec');
   await loadWasm();
-  progress(job, 'reading chunks', 0.1);
   documents.get(ref.key)?.free();
   documents.delete(ref.key);
   const t0 = performance.now();
-  const doc = await documentFor(ref);
+  const doc = await documentFor(ref, job);
   const info = JSON.parse(doc.info_json()) as FileInfo;
   info.warnings = info.warnings.map(normalizeWarning);
   const parseMs = performance.now() - t0;
-  progress(job, 'converting to glTF', 0.5);
+  progress(job, 'converting');
   const t1 = performance.now();
   let glb: ArrayBuffer | null = null;
   let glbError = null;
@@ -126,7 +149,7 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
     glbError = error;
   }
   const convertMs = performance.now() - t1;
-  progress(job, 'sending', 0.9);
+  progress(job, 'sending');
   const thumbnail = thumbnailOf(doc);
   const result: OpenResult = {
     name: ref.model.kind === 'sample' ? doc.name() : name,

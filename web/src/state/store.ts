@@ -2,6 +2,7 @@
 // after every update with the previous state so they can skip work that is already done.
 import type { CodecError, ExportFormat, ExportResult, FilePayload, ModelSource, OpenResult } from '../codec/protocol';
 import type { Background, SceneCounts } from '../viewer/viewer';
+import type { Progress } from '../ui/progress';
 
 export type Status = 'empty' | 'loading' | 'ready' | 'error';
 export type Flavour = 'ascii' | 'binary';
@@ -25,7 +26,7 @@ export interface AppState {
   selected: number | null;
   flavour: Flavour;
   error: CodecError | null;
-  progress: { stage: string; fraction: number } | null;
+  progress: Progress | null;
   wireframe: boolean;
   grid: boolean;
   background: Background;
