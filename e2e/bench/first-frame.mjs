@@ -4,7 +4,9 @@
 //
 //   node e2e/bench/first-frame.mjs <file.cob> [runs]
 //
-// Prints one JSON line: {"file", "bytes", "runs", "firstFrameMs": [...], "longestTaskMs": [...]}.
+// Prints one JSON line: {"file", "bytes", "runs", "firstFrameMs": [...], "gpuDoneMs": [...],
+// "longestTaskMs": [...]}: first frame = its draw calls issued (the `cobweb:first-frame` mark),
+// GPU done = the GPU has finished drawing it (a fence after it signalled), both from the pick.
 import { spawn } from 'node:child_process';
 import { statSync } from 'node:fs';
 import { createServer } from 'node:net';
@@ -30,7 +32,8 @@ const port = await new Promise((ok) => {
 });
 const server = spawn(resolve(repo, 'node_modules/.bin/vite'), ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
   '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: repo, stdio: 'ignore' });
-const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000`;
+// BENCH_QUERY adds to the page's query, e.g. `&upload=plain` (three.js's own one-call upload).
+const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000${process.env.BENCH_QUERY ?? ''}`;
 for (let i = 0; i < 100; i++) {
   if (await fetch(url).then((r) => r.ok, () => false)) break;
   await new Promise((ok) => setTimeout(ok, 200));
@@ -40,7 +43,7 @@ const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
   args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
-const result = { file, bytes: statSync(file).size, runs, firstFrameMs: [], longestTaskMs: [] };
+const result = { file, bytes: statSync(file).size, runs, firstFrameMs: [], gpuDoneMs: [], longestTaskMs: [] };
 try {
   for (let run = 0; run < runs; run++) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
@@ -49,20 +52,44 @@ try {
       new PerformanceObserver((list) => {
         for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
       }).observe({ type: 'longtask', buffered: true });
+      // When the GPU has finished the first frame's commands (the mark itself is when the main
+      // thread has issued them): a fence after the frame, polled without blocking.
+      const mark = performance.mark.bind(performance);
+      performance.mark = (name, options) => {
+        const entry = mark(name, options);
+        const gl = name === 'cobweb:first-frame' && window.__measuring ? document.querySelector('canvas')?.getContext('webgl2') : null;
+        if (gl) {
+          const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+          gl.flush();
+          const poll = () => {
+            if (gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED) {
+              gl.deleteSync(fence);
+              mark('cobweb:gpu-done');
+            } else setTimeout(poll, 1);
+          };
+          setTimeout(poll, 1);
+        }
+        return entry;
+      };
     });
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
-    await page.evaluate(() => performance.clearMarks());
+    await page.evaluate(() => {
+      performance.clearMarks();
+      window.__measuring = true;
+    });
     const start = await page.evaluate(() => performance.now());
     await page.setInputFiles('input[type=file]', file);
-    await page.waitForFunction(() => performance.getEntriesByName('cobweb:first-frame').length > 0
+    await page.waitForFunction(() => performance.getEntriesByName('cobweb:gpu-done').length > 0
       || document.body.dataset.state === 'error', null, { timeout: 600_000 });
     const measured = await page.evaluate((t0) => {
       const frame = performance.getEntriesByName('cobweb:first-frame')[0];
+      const drawn = performance.getEntriesByName('cobweb:gpu-done')[0];
       const tasks = window.__longTasks.filter((t) => t.start + t.duration >= t0);
       return {
         error: document.body.dataset.state === 'error' ? document.querySelector('[data-testid=error]')?.textContent : null,
         firstFrame: frame ? frame.startTime - t0 : null,
+        gpuDone: drawn ? drawn.startTime - t0 : null,
         longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
         tasks: tasks.map((t) => [Math.round(t.start - t0), Math.round(t.duration)]),
         marks: performance.getEntriesByType('mark').map((m) => [m.name, Math.round(m.startTime - t0)]),
@@ -71,6 +98,7 @@ try {
     }, start);
     if (measured.error) throw new Error(measured.error);
     result.firstFrameMs.push(Math.round(measured.firstFrame));
+    result.gpuDoneMs.push(Math.round(measured.gpuDone));
     result.longestTaskMs.push(Math.round(measured.longest));
     if (process.env.BENCH_DETAIL) console.error(JSON.stringify({ tasks: measured.tasks, marks: measured.marks, parse: measured.parse }));
     await page.close();

@@ -1,9 +1,11 @@
 // The 3D view: a three.js renderer over one model at a time, lit by a neutral room
 // environment, rendered on demand (every frame only while an animation plays).
 import * as THREE from 'three';
-import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
+import type { GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { disposeObject } from './dispose';
+import { parseGlb } from './glb';
+import { StagedUploads } from './upload';
 import { chooseLighting, roomEnvironment, simpleLights, type Lighting } from './lighting';
 import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
 import { pickTag, tagOf, watchClicks } from './picking';
@@ -44,16 +46,22 @@ export class Viewer {
   /** Set by show(): the next render is the model's first frame (marked for the benchmark). */
   private firstFrame = false;
   private generation = 0;
+  /** Replaced objects, freed after the next frame: by then their successors hold the shader
+   *  programs they share (freeing first would drop a program only to link it again). */
+  private retired: THREE.Object3D[] = [];
+  /** Null with `?upload=plain`: three.js uploads everything in the first frame (for comparison). */
+  private readonly uploads: StagedUploads | null;
   /** Called with the chunk index of a clicked object, or null for a click on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
-  constructor(private readonly container: HTMLElement, lighting: string | null = null) {
+  constructor(private readonly container: HTMLElement, lighting: string | null = null, staged = true) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.NeutralToneMapping;
     // Checking shader errors waits for each compile on the main thread; only worth it in dev.
     this.renderer.debug.checkShaderErrors = import.meta.env.DEV;
     this.canvas = this.renderer.domElement;
+    this.uploads = staged ? new StagedUploads(this.renderer.getContext() as WebGL2RenderingContext) : null;
     this.canvas.setAttribute('aria-label', '3D view of the model');
     container.prepend(this.canvas);
 
@@ -87,19 +95,21 @@ export class Viewer {
   /** Replaces the model with the one in `glb`; the old one's GPU resources are freed. */
   async show(glb: ArrayBuffer): Promise<SceneCounts> {
     const generation = ++this.generation;
-    const gltf = await new Promise<GLTF>((resolve, reject) => {
-      new GLTFLoader().parse(glb, '', resolve, (error) => reject(error instanceof Error ? error : new Error(String(error))));
-    });
+    const gltf: GLTF = await parseGlb(glb);
     performance.mark('cobweb:gltf-parsed');
     // Compile the shaders without blocking (KHR_parallel_shader_compile) before the first frame.
     if (this.renderer.extensions.has('KHR_parallel_shader_compile')) {
       await this.renderer.compileAsync(gltf.scene, this.camera, this.scene).catch(() => undefined);
     }
+    // The geometry goes to the GPU in short tasks now, not in one long one inside the first frame.
+    await this.uploads?.stage(gltf.scene, () => generation === this.generation);
+    performance.mark('cobweb:staged');
     if (generation !== this.generation) {
+      this.uploads?.release(gltf.scene);
       disposeObject(gltf.scene);
       throw new Error('superseded');
     }
-    this.clear();
+    this.clear(true);
     this.model = gltf.scene;
     this.scene.add(gltf.scene);
     this.applyWireframe();
@@ -114,18 +124,25 @@ export class Viewer {
     return countsOf(gltf);
   }
 
-  clear(): void {
+  /** Takes the model off screen and frees it (`replacing`: after the next model's first frame). */
+  clear(replacing = false): void {
     this.select(null);
     this.mixer?.stopAllAction();
     this.mixer = null;
     this.playing = false;
     if (this.model) {
       this.scene.remove(this.model);
-      disposeObject(this.model);
+      this.retired.push(this.model);
       this.model = null;
-      this.renderer.renderLists.dispose();
+      if (!replacing) this.freeRetired();
     }
     this.requestRender();
+  }
+
+  private freeRetired(batch = this.retired.splice(0)): void {
+    if (batch.length === 0) return;
+    for (const object of batch) disposeObject(object);
+    this.renderer.renderLists.dispose();
   }
 
   get hasAnimation(): boolean {
@@ -221,6 +238,11 @@ export class Viewer {
     if (this.firstFrame) {
       this.firstFrame = false;
       performance.mark('cobweb:first-frame');
+      if (this.model) this.uploads?.release(this.model);
+    }
+    if (this.retired.length > 0) {
+      const batch = this.retired.splice(0);
+      setTimeout(() => this.freeRetired(batch));
     }
   }
 
@@ -261,9 +283,7 @@ export class Viewer {
   private rebuildHelpers(): void {
     for (const child of [...this.helpers.children]) {
       this.helpers.remove(child);
-      const line = child as THREE.LineSegments;
-      line.geometry.dispose();
-      (line.material as THREE.Material).dispose();
+      this.retired.push(child);
     }
     const { size, divisions } = gridFor(this.bounds);
     const grid = new THREE.GridHelper(size, divisions, 0x7f8897, 0x7f8897);
