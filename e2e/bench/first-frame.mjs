@@ -5,8 +5,10 @@
 //   node e2e/bench/first-frame.mjs <file.cob> [runs]
 //
 // Prints one JSON line: {"file", "bytes", "runs", "firstFrameMs": [...], "gpuDoneMs": [...],
-// "longestTaskMs": [...]}: first frame = its draw calls issued (the `cobweb:first-frame` mark),
-// GPU done = the GPU has finished drawing it (a fence after it signalled), both from the pick.
+// "longestTaskMs": [...], "fromChangeEvent": {"firstFrameMs", "gpuDoneMs"}}: first frame = its
+// draw calls issued (the `cobweb:first-frame` mark), GPU done = the GPU has finished drawing it
+// (a fence after it signalled); from the `setInputFiles` call, and from the input's change event
+// (when the page has the file, as with a drop). Longest task: from the call to the first frame.
 import { spawn } from 'node:child_process';
 import { statSync } from 'node:fs';
 import { createServer } from 'node:net';
@@ -43,12 +45,19 @@ const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
   args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
-const result = { file, bytes: statSync(file).size, runs, firstFrameMs: [], gpuDoneMs: [], longestTaskMs: [] };
+const result = {
+  file, bytes: statSync(file).size, runs, firstFrameMs: [], gpuDoneMs: [], longestTaskMs: [], fromChangeEvent: { firstFrameMs: [], gpuDoneMs: [] },
+};
 try {
   for (let run = 0; run < runs; run++) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.addInitScript(() => {
       window.__longTasks = [];
+      // The page's own view of the pick: the input's change event (Playwright needs 100+ ms to
+      // hand a 67 MB file over before the page sees it).
+      document.addEventListener('change', (event) => {
+        if (window.__measuring && event.target instanceof HTMLInputElement && event.target.type === 'file') window.__picked = event.timeStamp;
+      }, true);
       new PerformanceObserver((list) => {
         for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
       }).observe({ type: 'longtask', buffered: true });
@@ -90,6 +99,7 @@ try {
         error: document.body.dataset.state === 'error' ? document.querySelector('[data-testid=error]')?.textContent : null,
         firstFrame: frame ? frame.startTime - t0 : null,
         gpuDone: drawn ? drawn.startTime - t0 : null,
+        picked: window.__picked - t0,
         longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0),
         tasks: tasks.map((t) => [Math.round(t.start - t0), Math.round(t.duration)]),
         marks: performance.getEntriesByType('mark').map((m) => [m.name, Math.round(m.startTime - t0)]),
@@ -99,6 +109,8 @@ try {
     if (measured.error) throw new Error(measured.error);
     result.firstFrameMs.push(Math.round(measured.firstFrame));
     result.gpuDoneMs.push(Math.round(measured.gpuDone));
+    result.fromChangeEvent.firstFrameMs.push(Math.round(measured.firstFrame - measured.picked));
+    result.fromChangeEvent.gpuDoneMs.push(Math.round(measured.gpuDone - measured.picked));
     result.longestTaskMs.push(Math.round(measured.longest));
     if (process.env.BENCH_DETAIL) console.error(JSON.stringify({ tasks: measured.tasks, marks: measured.marks, parse: measured.parse }));
     await page.close();
