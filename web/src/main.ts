@@ -25,6 +25,7 @@ const store = new Store(initialState);
 const progressBar = element<HTMLProgressElement>('#progress');
 const bridge = new CodecBridge({
   timeoutMs: Number(params.get('timeout')) || 120_000,
+  idleMs: Number(params.get('idle')) || 60_000,
   testHooks: params.has('testhooks'),
   onProgress: (stage, fraction) => store.update({ progress: progressAt(stage, fraction) }),
 });

@@ -1,6 +1,8 @@
 // The page's side of the codec worker: typed calls that resolve with the worker's reply. A job
 // that crashes the worker or runs past its deadline becomes an error, the worker is replaced,
-// and the next call works. `restart()` cancels whatever is running (a new drop does that).
+// and the next call works. `restart()` cancels whatever is running (a new drop does that). A
+// worker idle for `idleMs` is stopped (its documents hold the parsed files, hundreds of MB for
+// big ones); the next call starts a new one, which reopens documents from the page's Blobs.
 import type {
   ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ModelSource,
   OpenResult, Reply, Request, WorkerStage,
@@ -9,6 +11,8 @@ import type {
 export interface BridgeOptions {
   /** Milliseconds without any sign of life from the worker before the job counts as hung. */
   timeoutMs: number;
+  /** Milliseconds without any job after which the worker is stopped. */
+  idleMs: number;
   testHooks: boolean;
   onProgress?: (stage: WorkerStage, fraction: number) => void;
 }
@@ -36,6 +40,7 @@ export class CodecBridge {
   /** Documents the current worker holds; a new worker holds none. */
   private readonly held = new Set<string>();
   private nextJob = 1;
+  private idleTimer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly options: BridgeOptions) {}
 
@@ -101,6 +106,18 @@ export class CodecBridge {
   private send(request: Request): void {
     this.worker ??= this.spawn();
     this.worker.postMessage(request);
+    this.idleAgain();
+  }
+
+  /** (Re)starts the idle countdown, which only runs while no job is pending. */
+  private idleAgain(): void {
+    if (this.idleTimer !== null) clearTimeout(this.idleTimer);
+    this.idleTimer = null;
+    if (this.pending.size > 0 || !this.worker) return;
+    this.idleTimer = setTimeout(() => {
+      this.idleTimer = null;
+      if (this.pending.size === 0) this.stop();
+    }, this.options.idleMs);
   }
 
   private call(make: (job: number) => Request, file: string | null): Promise<Reply> {
@@ -134,6 +151,7 @@ export class CodecBridge {
     this.pending.delete(reply.job);
     // Any finished job re-arms the others: the worker is alive and they were only queued.
     for (const [job, other] of this.pending) this.arm(job, other);
+    this.idleAgain();
     if (reply.kind === 'failed') {
       if (reply.poisoned) this.stop();
       pending.reject(new CodecFailure(reply.error));
@@ -156,6 +174,8 @@ export class CodecBridge {
   }
 
   private stop(): void {
+    if (this.idleTimer !== null) clearTimeout(this.idleTimer);
+    this.idleTimer = null;
     this.worker?.terminate();
     this.worker = null;
     this.held.clear();
