@@ -3,6 +3,7 @@
 //! Exit codes: 0 when every input was good, 1 when some input was bad (each named on stderr as
 //! `error: FILE: chunk TYPE id N at byte OFFSET: WHAT`), 2 for usage errors (clap's own code).
 
+mod alloc;
 mod args;
 mod batch;
 mod convert;
@@ -70,6 +71,7 @@ fn run_synth(args: &SynthArgs, reporter: Reporter) -> bool {
 }
 
 fn main() {
+    alloc::tune();
     let cli = Cli::parse();
     let reporter = Reporter { quiet: cli.quiet };
     let ok = match &cli.command {

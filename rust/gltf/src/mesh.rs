@@ -9,6 +9,9 @@ use cobweb_codec::PolyMesh;
 use crate::math::{self, Mat4};
 use crate::triangulate::{newell, Outcome, Triangulator};
 
+#[path = "mesh_emit.rs"]
+mod emit;
+
 /// How normals are made for the faces of one material.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum NormalMode {
@@ -104,6 +107,12 @@ fn shade_of(s: FaceShading) -> Shade {
 /// the node's matrix had a shear glTF cannot hold) is applied to positions and normals.
 /// `keep_sources` fills `Built::source` even without baked colours (morph targets need it).
 pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>) -> Built {
+    build_split(mesh, shading, with_uvs, keep_sources, residual, None)
+}
+
+/// [`build`], with pass 2 done in two halves (`Some(true)`), in one (`Some(false)`), or as
+/// the mesh's size and the threads at hand say (`None`). The result is the same either way.
+pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>, split: Option<bool>) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
     let nc = mesh.corners.len();
@@ -175,8 +184,6 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
             });
         }
     }
-    let mut points: Vec<[f32; 3]> = Vec::new();
-
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
     let track = keep_sources || shades.iter().any(|s| s.class != 0);
@@ -209,131 +216,36 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
     // Vertex → incident faces, as one flat list (no allocation per vertex), for creases only.
     let (start, incident) = if creases { incidence(mesh, &faces, nv) } else { (Vec::new(), Vec::new()) };
 
-    // Pass 2: triangulate each face, then make (or find) its corners' output vertices,
-    // shared through a chain per source vertex.
-    let has_uvs = with_uvs;
-    let mut head = vec![NONE; nv];
-    // Per output vertex: next in its source vertex's chain, UV index, and where its normal
-    // came from (the vertex's uniform smooth normal, or NONE for flat and crease normals,
-    // which are compared by value), so smooth lookups never load the normal.
-    let mut chain: Vec<(u32, i32, u32)> = Vec::with_capacity(nv + nv / 8);
-    built.positions.reserve(nv + nv / 8);
-    built.normals.reserve(nv + nv / 8);
+    // Pass 2: triangulate each face, and make (or find) its corners' output vertices.
+    let shared = emit::Shared {
+        mesh,
+        faces: &faces,
+        geo: &geo,
+        shades: &shades,
+        shade_index: &shade_index,
+        vertex_normal: &vertex_normal,
+        uniform: &uniform,
+        creases,
+        start: &start,
+        incident: &incident,
+        has_uvs: with_uvs,
+        track,
+    };
+    let part = emit::emit_all(&shared, split.unwrap_or_else(|| emit::worth_splitting(faces.len())));
+    built.positions = part.positions;
+    built.normals = part.normals;
     if track {
-        built.source.reserve(nv + nv / 8);
-        built.class.reserve(nv + nv / 8);
+        built.source = part.source;
+        built.class = part.class;
     }
-    let mut uvs_out: Vec<[f32; 2]> = Vec::with_capacity(if has_uvs { nv + nv / 8 } else { 0 });
-    let mut group_of: Vec<(u16, usize)> = Vec::new();
-    let mut slots: Vec<u32> = Vec::new();
-    let mut rings: Vec<usize> = Vec::new();
-    let mut local: Vec<[u32; 3]> = Vec::new();
-    let mut out_of_slot: Vec<u32> = Vec::new();
-    let mut last_group: Option<(u16, usize)> = None;
-    for (fi, f) in faces.iter().enumerate() {
-        slots.clear();
-        local.clear();
-        let code = geo[fi].simple;
-        if code != SIMPLE_NO {
-            let e = &mesh.faces[f.first as usize];
-            slots.extend(e.first_corner..e.first_corner + e.corner_count as u32);
-            match code {
-                SIMPLE_TRI => local.push([0, 1, 2]),
-                SIMPLE_QUAD_02 => local.extend_from_slice(&[[0, 1, 2], [0, 2, 3]]),
-                SIMPLE_QUAD_13 => local.extend_from_slice(&[[1, 2, 3], [1, 3, 0]]),
-                _ => built.degenerate += 1,
-            }
-        } else {
-            points.clear();
-            rings.clear();
-            for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
-                rings.push(e.corner_count as usize);
-                for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
-                    points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
-                    slots.push(c as u32);
-                }
-            }
-            match tri.face(&points, &rings, &mut local) {
-                Outcome::Degenerate => built.degenerate += 1,
-                Outcome::Fallback => built.fallback += 1,
-                Outcome::Triangulated => {}
-            }
-        }
-        if local.is_empty() {
-            continue;
-        }
-        let shade = shades[shade_index[fi] as usize];
-        out_of_slot.clear();
-        for &c in &slots {
-            let corner = mesh.corners[c as usize];
-            let v = corner.vertex as usize;
-            let uv_key = if has_uvs { corner.uv } else { 0 };
-            let (normal_id, normal) = match shade.mode {
-                NormalMode::Smooth | NormalMode::Auto(_) if uniform[v] => (v as u32, None),
-                NormalMode::Smooth | NormalMode::Auto(_) if creases => {
-                    (NONE, Some(smooth(&incident[start[v] as usize..start[v + 1] as usize], &geo, &shades, &shade_index, geo[fi].unit, shade.min_cos)))
-                }
-                // Flat normals compare by value: coplanar faceted faces still share corners.
-                _ => (NONE, Some(geo[fi].unit)),
-            };
-            let mut o = head[v];
-            while o != NONE {
-                let i = o as usize;
-                let (next, uv, id) = chain[i];
-                if uv == uv_key && id == normal_id && (id != NONE || Some(built.normals[i]) == normal) && (!track || built.class[i] == shade.class) {
-                    break;
-                }
-                o = next;
-            }
-            if o == NONE {
-                o = built.positions.len() as u32;
-                chain.push((head[v], uv_key, normal_id));
-                head[v] = o;
-                let normal = normal.unwrap_or(vertex_normal[v]);
-                built.positions.push(mesh.vertices[v]);
-                built.normals.push(normal);
-                if track {
-                    built.source.push(v as u32);
-                    built.class.push(shade.class);
-                }
-                if has_uvs {
-                    let uv = match mesh.uvs.get(corner.uv as u32 as usize) {
-                        Some(uv) if uv[0].is_finite() && uv[1].is_finite() => *uv,
-                        _ => {
-                            built.bad_uvs += 1;
-                            [0.0, 0.0]
-                        }
-                    };
-                    uvs_out.push([uv[0], 1.0 - uv[1]]);
-                }
-            }
-            out_of_slot.push(o);
-        }
-        let g = match last_group {
-            Some((m, g)) if m == f.material => g,
-            _ => {
-                let g = match group_of.iter().find(|(m, _)| *m == f.material) {
-                    Some(&(_, g)) => g,
-                    None => {
-                        group_of.push((f.material, built.groups.len()));
-                        let reserve = if built.groups.is_empty() { mesh.faces.len() * 6 } else { 0 };
-                        built.groups.push(Group { material: f.material, indices: Vec::with_capacity(reserve) });
-                        built.groups.len() - 1
-                    }
-                };
-                last_group = Some((f.material, g));
-                g
-            }
-        };
-        let indices = &mut built.groups[g].indices;
-        for t in &local {
-            indices.extend_from_slice(&[out_of_slot[t[0] as usize], out_of_slot[t[2] as usize], out_of_slot[t[1] as usize]]);
-        }
+    if with_uvs {
+        built.uvs = Some(part.uvs);
     }
+    built.groups = part.groups;
+    built.degenerate += part.degenerate;
+    built.fallback += part.fallback;
+    built.bad_uvs += part.bad_uvs;
     built.groups.sort_by_key(|g| g.material);
-    if has_uvs {
-        built.uvs = Some(uvs_out);
-    }
     if let Some(m) = residual {
         if let Some(inv) = math::inverse(m) {
             for p in &mut built.positions {

@@ -155,3 +155,46 @@ fn threaded_face_pass_gives_the_serial_glb() {
     let serial = on(1);
     assert!(serial == on(2), "two threads changed the GLB");
 }
+
+/// Pass 2 in two halves, merged, must give exactly the one-pass result (the CLI splits, the
+/// viewer's WASM does not, and their GLBs are compared byte for byte). Here on a sphere whose
+/// faces mix three materials: smooth, faceted, and auto-facet with a baked class (so classes
+/// are tracked), with UVs, plus faces with holes, n-gons and a degenerate face, so that every
+/// kind of key crosses the split.
+#[test]
+fn pass_two_in_halves_gives_the_one_pass_mesh() {
+    let file = cobweb_codec::synth::uv_sphere(40, 30);
+    let mut m = file
+        .chunks
+        .iter()
+        .find_map(|c| match &c.body {
+            cobweb_codec::Body::PolH(p) => Some(p.clone()),
+            _ => None,
+        })
+        .expect("the sphere has a PolH");
+    for (i, f) in m.faces.iter_mut().enumerate() {
+        f.material = (i % 7 % 3) as u16;
+    }
+    // A square with a hole, a concave hexagon and a zero-area triangle, after the sphere.
+    let base = m.vertices.len() as i32;
+    let extra = polh(
+        vec![[3.0, -2.0, 0.0], [7.0, -2.0, 0.0], [7.0, 2.0, 0.0], [3.0, 2.0, 0.0], [4.0, -1.0, 0.0], [6.0, -1.0, 0.0], [6.0, 1.0, 0.0], [4.0, 1.0, 0.0], [5.0, 0.0, 3.0]],
+        &[(false, 1, vec![0, 1, 2, 3]), (true, 1, vec![7, 6, 5, 4]), (false, 0, vec![0, 1, 8, 2, 3, 4]), (false, 2, vec![0, 0, 1])],
+    );
+    let first_corner = m.corners.len() as u32;
+    m.vertices.extend(extra.vertices);
+    m.uvs.extend(extra.uvs);
+    m.corners.extend(extra.corners.iter().map(|c| cobweb_codec::Corner { vertex: c.vertex + base, uv: c.uv + base }));
+    m.faces.extend(extra.faces.iter().map(|f| FaceEntry { first_corner: f.first_corner + first_corner, ..*f }));
+    let shading = |n: u16| match n {
+        0 => FaceShading { mode: NormalMode::Smooth, class: 0 },
+        1 => FaceShading { mode: NormalMode::Faceted, class: 0 },
+        _ => FaceShading { mode: NormalMode::Auto(30.0), class: 3 },
+    };
+    for with_uvs in [false, true] {
+        let one = build_split(&m, &shading, with_uvs, false, None, Some(false));
+        let halves = build_split(&m, &shading, with_uvs, false, None, Some(true));
+        assert!(one.degenerate > 0 && !one.source.is_empty(), "the fixture exercises degenerate faces and tracked classes");
+        assert_eq!(format!("{one:?}"), format!("{halves:?}"), "with_uvs = {with_uvs}");
+    }
+}

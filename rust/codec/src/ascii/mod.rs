@@ -143,7 +143,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
 /// chunk (the file gets one `crlf` warning).
 fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool {
-    let crs = bytes[h.newline..end].iter().filter(|&&c| c == b'\r').count() as i64;
+    let crs = bytecount::count(&bytes[h.newline..end], b'\r') as i64;
     crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
 }
 
@@ -159,24 +159,9 @@ fn count_newlines(b: &[u8]) -> u32 {
     count_newlines_serial(b)
 }
 
-/// Newlines in `b`, sixteen bytes a step.
 fn count_newlines_serial(b: &[u8]) -> u32 {
-    const LO7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
-    const NL: u64 = 0x0a0a_0a0a_0a0a_0a0a;
-    // High bit of each byte set exactly where that byte of the word is `\n`.
-    let hits = |w: &[u8]| {
-        let x = u64::from_le_bytes([w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]]) ^ NL;
-        let marks = !(((x & LO7) + LO7) | x | LO7) >> 7;
-        // Sum the 0/1 bytes with one multiply (`count_ones` is a slow software loop on the
-        // baseline x86-64 target, which has no POPCNT).
-        (marks.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32
-    };
-    let mut blocks = b.chunks_exact(16);
-    let mut n = 0u32;
-    for w in &mut blocks {
-        n += hits(&w[..8]) + hits(&w[8..]);
-    }
-    n + blocks.remainder().iter().filter(|&&c| c == b'\n').count() as u32
+    // Wrapping like the line counter it feeds: a file of 4 G lines is absurd, not an error.
+    bytecount::count(b, b'\n') as u32
 }
 
 fn raw(bytes: &[u8], start: usize, end: usize) -> Body {

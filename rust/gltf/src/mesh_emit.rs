@@ -1,0 +1,269 @@
+//! Pass 2 of the mesh builder: each face triangulated, and its corners turned into output
+//! vertices, shared through a chain per source vertex wherever UV, normal and class agree.
+//!
+//! Big meshes are done in two halves on two threads and merged so that the result is exactly
+//! what one pass in face order gives (same vertices in the same order, same indices): the CLI
+//! runs this with threads and the viewer's WASM without, and their GLBs must be the same bytes.
+//! That holds because a key (source vertex, UV, normal, class) makes at most one output vertex:
+//! the second half's vertices, taken in their order, either exist in the first half (and map
+//! to it) or are new there and are appended in the order one pass would have made them.
+
+use std::ops::Range;
+
+use cobweb_codec::PolyMesh;
+
+use super::{smooth, FaceGeo, FaceRef, Group, NormalMode, Shade, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
+use crate::triangulate::{Outcome, Triangulator};
+
+/// What pass 1 worked out, read by both halves.
+pub(super) struct Shared<'m> {
+    pub mesh: &'m PolyMesh,
+    pub faces: &'m [FaceRef],
+    pub geo: &'m [FaceGeo],
+    pub shades: &'m [Shade],
+    pub shade_index: &'m [u16],
+    /// Unit smooth normal per source vertex, valid where `uniform`.
+    pub vertex_normal: &'m [[f32; 3]],
+    pub uniform: &'m [bool],
+    /// Some vertex is not uniform: its corners search `incident` (CSR by `start`).
+    pub creases: bool,
+    pub start: &'m [u32],
+    pub incident: &'m [u32],
+    pub has_uvs: bool,
+    pub track: bool,
+}
+
+/// The output of some faces: vertex arrays, one index list per material, and counts.
+#[derive(Default)]
+pub(super) struct Part {
+    /// Newest output vertex of each source vertex (`NONE` if none yet).
+    head: Vec<u32>,
+    /// Per output vertex: next in its source vertex's chain, UV index, and where its normal came
+    /// from (the source vertex's uniform smooth normal, or `NONE` for flat and crease normals,
+    /// which are compared by value), so smooth lookups never load the normal.
+    chain: Vec<(u32, i32, u32)>,
+    pub positions: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    pub uvs: Vec<[f32; 2]>,
+    /// Source vertex of each output vertex: kept when tracked, and always by a second half
+    /// (the merge looks its vertices up by it).
+    pub source: Vec<u32>,
+    keep_source: bool,
+    /// Class of each output vertex, when tracked.
+    pub class: Vec<u32>,
+    /// In order of first use.
+    pub groups: Vec<Group>,
+    pub degenerate: usize,
+    pub fallback: usize,
+    pub bad_uvs: usize,
+}
+
+/// Faces below this many are done in one pass.
+pub(super) const SPLIT_AT: usize = 1 << 15;
+
+/// Pass 2 over every face; in two halves on two threads when `split` (same result).
+pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
+    let n = s.faces.len();
+    if !split || n < 2 {
+        return emit(s, 0..n, n, s.track);
+    }
+    let mid = n / 2;
+    #[cfg(feature = "parallel")]
+    let (mut a, b) = rayon::join(|| emit(s, 0..mid, n, s.track), || emit(s, mid..n, n - mid, true));
+    #[cfg(not(feature = "parallel"))]
+    let (mut a, b) = (emit(s, 0..mid, n, s.track), emit(s, mid..n, n - mid, true));
+    merge(s, &mut a, b);
+    a
+}
+
+/// True when splitting pays: a big mesh and a second thread to run the other half.
+pub(super) fn worth_splitting(faces: usize) -> bool {
+    #[cfg(feature = "parallel")]
+    {
+        faces >= SPLIT_AT && rayon::current_num_threads() > 1
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        let _ = faces;
+        false
+    }
+}
+
+/// Pass 2 over the faces in `range`, with room for what `reserve_faces` faces make (the first
+/// half reserves for both, since the merge appends the second's output to it).
+fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool) -> Part {
+    let mesh = s.mesh;
+    let nv = mesh.vertices.len();
+    let share = (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16;
+    let mut p = Part { head: vec![NONE; nv], keep_source, ..Part::default() };
+    p.chain.reserve(share);
+    p.positions.reserve(share);
+    p.normals.reserve(share);
+    if keep_source {
+        p.source.reserve(share);
+    }
+    if s.track {
+        p.class.reserve(share);
+    }
+    if s.has_uvs {
+        p.uvs.reserve(share);
+    }
+    let mut tri = Triangulator::new();
+    let mut points: Vec<[f32; 3]> = Vec::new();
+    let mut slots: Vec<u32> = Vec::new();
+    let mut rings: Vec<usize> = Vec::new();
+    let mut local: Vec<[u32; 3]> = Vec::new();
+    let mut out_of_slot: Vec<u32> = Vec::new();
+    let mut last_group: Option<(u16, usize)> = None;
+    for fi in range {
+        let f = &s.faces[fi];
+        slots.clear();
+        local.clear();
+        let code = s.geo[fi].simple;
+        if code != SIMPLE_NO {
+            let e = &mesh.faces[f.first as usize];
+            slots.extend(e.first_corner..e.first_corner + e.corner_count as u32);
+            match code {
+                SIMPLE_TRI => local.push([0, 1, 2]),
+                SIMPLE_QUAD_02 => local.extend_from_slice(&[[0, 1, 2], [0, 2, 3]]),
+                SIMPLE_QUAD_13 => local.extend_from_slice(&[[1, 2, 3], [1, 3, 0]]),
+                _ => p.degenerate += 1,
+            }
+        } else {
+            points.clear();
+            rings.clear();
+            for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
+                rings.push(e.corner_count as usize);
+                for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
+                    points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
+                    slots.push(c as u32);
+                }
+            }
+            match tri.face(&points, &rings, &mut local) {
+                Outcome::Degenerate => p.degenerate += 1,
+                Outcome::Fallback => p.fallback += 1,
+                Outcome::Triangulated => {}
+            }
+        }
+        if local.is_empty() {
+            continue;
+        }
+        let shade = s.shades[s.shade_index[fi] as usize];
+        out_of_slot.clear();
+        for &c in &slots {
+            let corner = mesh.corners[c as usize];
+            let v = corner.vertex as usize;
+            let uv_key = if s.has_uvs { corner.uv } else { 0 };
+            let (normal_id, normal) = match shade.mode {
+                NormalMode::Smooth | NormalMode::Auto(_) if s.uniform[v] => (v as u32, None),
+                NormalMode::Smooth | NormalMode::Auto(_) if s.creases => (
+                    NONE,
+                    Some(smooth(&s.incident[s.start[v] as usize..s.start[v + 1] as usize], s.geo, s.shades, s.shade_index, s.geo[fi].unit, shade.min_cos)),
+                ),
+                // Flat normals compare by value: coplanar faceted faces still share corners.
+                _ => (NONE, Some(s.geo[fi].unit)),
+            };
+            let normal = normal.unwrap_or(s.vertex_normal[v]);
+            let o = match p.find(v, uv_key, normal_id, normal, shade.class, s.track) {
+                Some(o) => o,
+                None => {
+                    let uv = s.has_uvs.then(|| match mesh.uvs.get(corner.uv as u32 as usize) {
+                        Some(uv) if uv[0].is_finite() && uv[1].is_finite() => [uv[0], 1.0 - uv[1]],
+                        _ => {
+                            p.bad_uvs += 1;
+                            [0.0, 1.0]
+                        }
+                    });
+                    p.push(v as u32, uv_key, normal_id, mesh.vertices[v], normal, shade.class, uv, s.track)
+                }
+            };
+            out_of_slot.push(o);
+        }
+        let g = match last_group {
+            Some((m, g)) if m == f.material => g,
+            _ => {
+                let g = match p.groups.iter().position(|g| g.material == f.material) {
+                    Some(g) => g,
+                    None => {
+                        let reserve = if p.groups.is_empty() { reserve_faces * 6 } else { 0 };
+                        p.groups.push(Group { material: f.material, indices: Vec::with_capacity(reserve) });
+                        p.groups.len() - 1
+                    }
+                };
+                last_group = Some((f.material, g));
+                g
+            }
+        };
+        let indices = &mut p.groups[g].indices;
+        for t in &local {
+            indices.extend_from_slice(&[out_of_slot[t[0] as usize], out_of_slot[t[2] as usize], out_of_slot[t[1] as usize]]);
+        }
+    }
+    p
+}
+
+impl Part {
+    /// The output vertex with this key, if this part has made it.
+    #[inline]
+    fn find(&self, v: usize, uv: i32, normal_id: u32, normal: [f32; 3], class: u32, track: bool) -> Option<u32> {
+        let mut o = self.head[v];
+        while o != NONE {
+            let i = o as usize;
+            let (next, u, id) = self.chain[i];
+            if u == uv && id == normal_id && (id != NONE || self.normals[i] == normal) && (!track || self.class[i] == class) {
+                return Some(o);
+            }
+            o = next;
+        }
+        None
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn push(&mut self, v: u32, uv_key: i32, normal_id: u32, position: [f32; 3], normal: [f32; 3], class: u32, uv: Option<[f32; 2]>, track: bool) -> u32 {
+        let o = self.positions.len() as u32;
+        self.chain.push((self.head[v as usize], uv_key, normal_id));
+        self.head[v as usize] = o;
+        self.positions.push(position);
+        self.normals.push(normal);
+        if self.keep_source {
+            self.source.push(v);
+        }
+        if track {
+            self.class.push(class);
+        }
+        if let Some(uv) = uv {
+            self.uvs.push(uv);
+        }
+        o
+    }
+}
+
+/// Appends `b` (the faces after `a`'s) to `a` as if one pass had made both.
+fn merge(s: &Shared, a: &mut Part, b: Part) {
+    let mut map = Vec::with_capacity(b.positions.len());
+    for j in 0..b.positions.len() {
+        let v = b.source[j] as usize;
+        let (_, uv_key, normal_id) = b.chain[j];
+        let class = if s.track { b.class[j] } else { 0 };
+        let o = match a.find(v, uv_key, normal_id, b.normals[j], class, s.track) {
+            Some(o) => o,
+            None => a.push(v as u32, uv_key, normal_id, b.positions[j], b.normals[j], class, s.has_uvs.then(|| b.uvs[j]), s.track),
+        };
+        map.push(o);
+    }
+    for g in b.groups {
+        let target = match a.groups.iter().position(|h| h.material == g.material) {
+            Some(i) => i,
+            None => {
+                a.groups.push(Group { material: g.material, indices: Vec::with_capacity(g.indices.len()) });
+                a.groups.len() - 1
+            }
+        };
+        a.groups[target].indices.reserve(g.indices.len());
+        a.groups[target].indices.extend(g.indices.iter().map(|&i| map[i as usize]));
+    }
+    a.degenerate += b.degenerate;
+    a.fallback += b.fallback;
+    a.bad_uvs += b.bad_uvs;
+}
