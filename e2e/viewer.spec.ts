@@ -1,7 +1,7 @@
 // Interaction: keyboard shortcuts, the tree's arrow keys, chunk details and hex, picking in the
 // view, lighting, screenshots, and the content security policy.
 import { readFileSync } from 'node:fs';
-import { dropFiles, expect, fromCorpus, openViewer, settled, test, viewPixels } from './support/fixtures';
+import { dropFiles, expect, fromCorpus, hideGrid, openViewer, settled, test, viewPixels } from './support/fixtures';
 
 test('F, W and G frame the model, toggle wireframe and the grid', async ({ page }) => {
   await openViewer(page);
@@ -84,6 +84,20 @@ test('with the room environment (PMREM) the sample is lit and drawn', async ({ p
   await page.locator('#btn-background').click();
   await page.locator('#btn-background').click();
   await expect(page.locator('#btn-background')).toHaveText('Background: environment');
+});
+
+test('a software renderer draws without multisampling unless ?aa=1 asks for it', async ({ page }) => {
+  // The suite runs on SwiftShader: the default is the software choice.
+  await openViewer(page);
+  await expect(page.locator('canvas')).toHaveAttribute('data-antialias', 'false');
+  await hideGrid(page);
+  const plain = await viewPixels(page);
+  expect(plain.covered).toBeGreaterThan(0.01);
+  await openViewer(page, '?aa=1');
+  await expect(page.locator('canvas')).toHaveAttribute('data-antialias', 'true');
+  await hideGrid(page);
+  const smooth = await viewPixels(page);
+  expect(Math.abs(smooth.covered - plain.covered), 'the same model in the same place').toBeLessThan(0.02);
 });
 
 test('the screenshot button downloads a PNG of the view', async ({ page }) => {

@@ -29,7 +29,11 @@ const bridge = new CodecBridge({
   testHooks: params.has('testhooks'),
   onProgress: (stage, fraction) => store.update({ progress: progressAt(stage, fraction) }),
 });
-const viewer = new Viewer(element('#viewport'), params.get('lighting'), params.get('upload') !== 'plain');
+const viewer = new Viewer(element('#viewport'), {
+  lighting: params.get('lighting'),
+  antialias: params.has('aa') ? params.get('aa') !== '0' : null,
+  stagedUploads: params.get('upload') !== 'plain',
+});
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
 const details = new ChunkDetails(element('#details'));
 const downloads = new Downloads({

@@ -7,16 +7,28 @@ import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 
 export type Lighting = 'room' | 'simple';
 
-export function isSoftwareRenderer(renderer: THREE.WebGLRenderer): boolean {
-  const gl = renderer.getContext();
+function isSoftware(gl: WebGLRenderingContext | WebGL2RenderingContext): boolean {
   const info = gl.getExtension('WEBGL_debug_renderer_info');
   const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
   return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
-export function chooseLighting(renderer: THREE.WebGLRenderer, requested: string | null): Lighting {
+/**
+ * Whether WebGL renders in software, asked of a throwaway context: the answer decides how the
+ * real one is made (multisampling doubles every frame's time there: the 67 MB sphere's first
+ * frame takes SwiftShader ~3 s with it, ~1.5 s without).
+ */
+export function softwareRendering(): boolean {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const software = isSoftware(gl);
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return software;
+}
+
+export function chooseLighting(software: boolean, requested: string | null): Lighting {
   if (requested === 'room' || requested === 'simple') return requested;
-  return isSoftwareRenderer(renderer) ? 'simple' : 'room';
+  return software ? 'simple' : 'room';
 }
 
 /** The room environment as a prefiltered texture (for `scene.environment` and backgrounds). */

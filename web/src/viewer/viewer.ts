@@ -6,7 +6,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { disposeObject } from './dispose';
 import { parseGlb } from './glb';
 import { StagedUploads } from './upload';
-import { chooseLighting, roomEnvironment, simpleLights, type Lighting } from './lighting';
+import { chooseLighting, roomEnvironment, simpleLights, softwareRendering, type Lighting } from './lighting';
 import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
 import { pickTag, tagOf, watchClicks } from './picking';
 
@@ -16,6 +16,15 @@ export function backgroundsFor(lighting: Lighting): readonly Background[] {
   return lighting === 'room' ? BACKGROUNDS : BACKGROUNDS.filter((b) => b !== 'environment');
 }
 export type Background = (typeof BACKGROUNDS)[number];
+
+export interface ViewerOptions {
+  /** `room` or `simple`; null: room with a GPU, simple with a software renderer. */
+  lighting?: string | null;
+  /** Multisampling; null: on with a GPU, off with a software renderer. */
+  antialias?: boolean | null;
+  /** false: three.js uploads geometry in the first frame, as it does by itself (for comparison). */
+  stagedUploads?: boolean;
+}
 
 export interface SceneCounts {
   objects: number;
@@ -54,18 +63,19 @@ export class Viewer {
   /** Called with the chunk index of a clicked object, or null for a click on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
-  constructor(private readonly container: HTMLElement, lighting: string | null = null, staged = true) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
+  constructor(private readonly container: HTMLElement, options: ViewerOptions = {}) {
+    const software = softwareRendering();
+    this.renderer = new THREE.WebGLRenderer({ antialias: options.antialias ?? !software, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.NeutralToneMapping;
     // Checking shader errors waits for each compile on the main thread; only worth it in dev.
     this.renderer.debug.checkShaderErrors = import.meta.env.DEV;
     this.canvas = this.renderer.domElement;
-    this.uploads = staged ? new StagedUploads(this.renderer.getContext() as WebGL2RenderingContext) : null;
+    this.uploads = options.stagedUploads !== false ? new StagedUploads(this.renderer.getContext() as WebGL2RenderingContext) : null;
     this.canvas.setAttribute('aria-label', '3D view of the model');
     container.prepend(this.canvas);
 
-    this.lighting = chooseLighting(this.renderer, lighting);
+    this.lighting = chooseLighting(software, options.lighting ?? null);
     if (this.lighting === 'room') {
       this.environment = roomEnvironment(this.renderer);
       this.scene.environment = this.environment;
@@ -75,6 +85,7 @@ export class Viewer {
       this.scene.add(this.camera);
     }
     this.canvas.dataset.lighting = this.lighting;
+    this.canvas.dataset.antialias = String(this.renderer.getContext().getContextAttributes()?.antialias ?? false);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.addEventListener('change', () => this.requestRender());
