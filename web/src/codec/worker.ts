@@ -62,8 +62,15 @@ async function bytesOf(blob: Blob): Promise<Uint8Array> {
   return new Uint8Array(await blob.arrayBuffer());
 }
 
-/** The document `ref` names: held, or opened now (reporting progress to `job` if given). */
-async function documentFor(ref: DocumentRef, job?: number): Promise<Document> {
+/** How to open a document that is not held: reporting progress to `job`, from bytes already
+ *  being read. */
+interface Opening {
+  job: number;
+  reading: Promise<Uint8Array> | null;
+}
+
+/** The document `ref` names: held, or opened now. */
+async function documentFor(ref: DocumentRef, opening?: Opening): Promise<Document> {
   const held = documents.get(ref.key);
   if (held) {
     documents.delete(ref.key);
@@ -73,12 +80,12 @@ async function documentFor(ref: DocumentRef, job?: number): Promise<Document> {
   if (!ref.model) throw new Error(JSON.stringify({ code: 'internal', message: `document ${ref.key} is not open` }));
   let doc: Document;
   if (ref.model.kind === 'sample') doc = Document.sample();
-  else if (job === undefined) doc = Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
+  else if (!opening) doc = Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
   else {
-    progress(job, 'reading file');
-    const bytes = await bytesOf(ref.model.file.blob);
-    progress(job, 'parsing');
-    doc = Document.open_with_progress(ref.model.file.name, bytes, parseProgress(job));
+    progress(opening.job, 'reading file');
+    const bytes = await (opening.reading ?? bytesOf(ref.model.file.blob));
+    progress(opening.job, 'parsing');
+    doc = Document.open_with_progress(ref.model.file.name, bytes, parseProgress(opening.job));
   }
   for (const texture of ref.textures ?? []) doc.add_texture(texture.name, await bytesOf(texture.blob));
   remember(ref.key, doc);
@@ -125,11 +132,14 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
     }
   }
   progress(job, 'loading codec');
+  // The file is read while the codec loads (a new worker compiles it first).
+  const reading = ref.model.kind === 'file' ? bytesOf(ref.model.file.blob) : null;
+  reading?.catch(() => undefined); // awaited below; this only keeps a failed read from counting as unhandled
   await loadWasm();
   documents.get(ref.key)?.free();
   documents.delete(ref.key);
   const t0 = performance.now();
-  const doc = await documentFor(ref, job);
+  const doc = await documentFor(ref, { job, reading });
   const info = JSON.parse(doc.info_json()) as FileInfo;
   info.warnings = info.warnings.map(normalizeWarning);
   const parseMs = performance.now() - t0;
