@@ -41,7 +41,7 @@ fn a_final_newline_after_an_ascii_end_chunk_is_kept() {
 }
 
 #[test]
-fn files_as_trueSpace_writes_them_have_no_extras() {
+fn files_as_truespace_writes_them_have_no_extras() {
     for name in ["dwarf.cob", "molecule_ascii.cob", "spider_4_3.cob"] {
         let decoded = read(&corpus(name)).unwrap();
         assert_eq!(decoded.file.extras, Default::default(), "{name}");

@@ -6,7 +6,7 @@ use super::cursor::Cursor;
 use super::polh_par::{par_faces, par_floats};
 use super::node::{read_node, write_node};
 use super::out::{push_f32_f, push_int, Out};
-use crate::error::Error;
+use crate::error::{Error, ErrorKind};
 use crate::progress::Ticker;
 use crate::model::{Corner, FaceEntry, PolyMesh};
 
@@ -36,15 +36,14 @@ pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
     let (faces, corners) = match par_faces(c, n) {
         Some(f) => f,
         None => {
-            let mut faces = Vec::with_capacity(n);
-            let mut corners = Vec::with_capacity(n * 3);
+            let mut lists = (Vec::with_capacity(n), Vec::with_capacity(n * 3));
             for i in 0..n {
                 if i % Ticker::EVERY == 0 {
                     ticker.at(c.pos);
                 }
-                face_entry(c, &mut faces, &mut corners)?;
+                face_entry(c, &mut lists)?;
             }
-            (faces, corners)
+            lists
         }
     };
 
@@ -66,46 +65,69 @@ pub(super) fn floats<const K: usize>(c: &mut Cursor, n: usize) -> Result<Vec<[f3
     Ok(out)
 }
 
+/// Where face entries and corners go: growing lists (the serial reader), or a piece's own
+/// part of lists made ready beforehand (the threaded one), which refuses more than its room.
+pub(super) trait FaceSink {
+    /// Index the next corner will have in the whole corner list.
+    fn next_corner(&self) -> usize;
+    fn corner(&mut self, corner: Corner) -> bool;
+    fn face(&mut self, face: FaceEntry) -> bool;
+}
+
+impl FaceSink for (Vec<FaceEntry>, Vec<Corner>) {
+    #[inline]
+    fn next_corner(&self) -> usize {
+        self.1.len()
+    }
+    #[inline]
+    fn corner(&mut self, corner: Corner) -> bool {
+        self.1.push(corner);
+        true
+    }
+    #[inline]
+    fn face(&mut self, face: FaceEntry) -> bool {
+        self.0.push(face);
+        true
+    }
+}
+
 /// One `Face` or `Hole` entry with its corners.
 #[inline]
-pub(super) fn face_entry(c: &mut Cursor, faces: &mut Vec<FaceEntry>, corners: &mut Vec<Corner>) -> Result<(), Error> {
-    if let Some((count, flags, material)) = c.face_line() {
-        let at = c.pos;
-        c.check_count(u64::from(count), 5, "face corner", at)?;
-        let first_corner = corners.len() as u32;
-        for _ in 0..count {
-            corners.push(corner(c)?);
-        }
-        faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
-        return Ok(());
-    }
-    let (flags, material) = if c.eat(b"Hole") {
-        (None, 0)
-    } else {
-        c.expect(b"Face")?;
-        (Some(0), 0)
-    };
-    c.expect(b"verts")?;
-    let at = c.pos;
-    let count: u16 = c.u16("the vertex count of a face")?;
-    let (flags, material) = match flags {
+pub(super) fn face_entry(c: &mut Cursor, sink: &mut impl FaceSink) -> Result<(), Error> {
+    let (count, flags, material, at) = match c.face_line() {
+        Some((count, flags, material)) => (count, flags, material, c.pos),
         None => {
-            let f = if c.eat(b"flags") { c.u8("face flags")? | FaceEntry::HOLE } else { FaceEntry::HOLE };
-            (f, material)
-        }
-        Some(_) => {
-            c.expect(b"flags")?;
-            let f = c.u8("face flags")?;
-            c.expect(b"mat")?;
-            (f, c.u16("a material index")?)
+            let hole = if c.eat(b"Hole") {
+                true
+            } else {
+                c.expect(b"Face")?;
+                false
+            };
+            c.expect(b"verts")?;
+            let at = c.pos;
+            let count: u16 = c.u16("the vertex count of a face")?;
+            let (flags, material) = if hole {
+                (if c.eat(b"flags") { c.u8("face flags")? | FaceEntry::HOLE } else { FaceEntry::HOLE }, 0)
+            } else {
+                c.expect(b"flags")?;
+                let f = c.u8("face flags")?;
+                c.expect(b"mat")?;
+                (f, c.u16("a material index")?)
+            };
+            (count, flags, material, at)
         }
     };
     c.check_count(u64::from(count), 5, "face corner", at)?;
-    let first_corner = corners.len() as u32;
+    let first_corner = sink.next_corner() as u32;
     for _ in 0..count {
-        corners.push(corner(c)?);
+        let k = corner(c)?;
+        if !sink.corner(k) {
+            return Err(c.err(ErrorKind::BadBody, "more corners than this part of the list has room for"));
+        }
     }
-    faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+    if !sink.face(FaceEntry { flags, material, first_corner, corner_count: count }) {
+        return Err(c.err(ErrorKind::BadBody, "more faces than this part of the list has room for"));
+    }
     Ok(())
 }
 

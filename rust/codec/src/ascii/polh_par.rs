@@ -16,7 +16,7 @@ use crate::model::{Corner, FaceEntry};
 #[cfg(feature = "parallel")]
 mod imp {
     use super::super::cursor::Cursor;
-    use super::super::polh::face_entry;
+    use super::super::polh::{face_entry, FaceSink};
     use crate::model::{Corner, FaceEntry};
     use rayon::prelude::*;
 
@@ -48,59 +48,89 @@ mod imp {
         memchr::memchr(b'\n', &file[from..end]).map(|i| from + i + 1)
     }
 
+    /// Pieces are read straight into their place in one list: a piece's first item is known
+    /// from the line breaks before it (one item per line, as written), and each piece must then
+    /// hold exactly as many items as lines, or the list is read serially.
     pub fn floats<const K: usize>(c: &mut Cursor, n: usize, next: &[u8]) -> Option<Vec<[f32; K]>> {
         let file = c.file();
-        let start = c.pos;
-        if rayon::current_num_threads() < 2 || c.end.saturating_sub(start) < MIN_PARALLEL_BYTES {
+        if rayon::current_num_threads() < 2 || c.end.saturating_sub(c.pos) < MIN_PARALLEL_BYTES {
             return None;
         }
+        // From the first item, so that each piece's line breaks are its items' ends.
+        let mut w = c.at(c.pos);
+        w.skip_ws();
+        let start = w.pos;
         // The list ends where the next label starts: no number contains it.
         let stop = start + memchr::memmem::find(&file[start..c.end], next)?;
         let ranges = cuts(start, stop, |t| next_line(file, t, stop));
-        let base = &*c;
-        let parts: Vec<Option<Vec<[f32; K]>>> = ranges
-            .par_iter()
-            .map(|&(a, b)| {
-                let mut w = base.at(a);
-                let mut out = Vec::with_capacity((b - a) / (K * 6) + 1);
-                loop {
-                    w.skip_ws();
-                    if w.pos >= b {
-                        break;
-                    }
-                    let mut item = [0.0; K];
-                    for v in &mut item {
-                        *v = w.f32().ok()?;
-                        // A piece must end on a whole item (one vertex per line, as written).
-                        if w.pos > b {
-                            return None;
-                        }
-                    }
-                    out.push(item);
-                }
-                Some(out)
-            })
-            .collect();
-        let parts: Vec<Vec<[f32; K]>> = parts.into_iter().collect::<Option<_>>()?;
-        if parts.iter().map(Vec::len).sum::<usize>() != n {
+        let counts: Vec<usize> = ranges.par_iter().map(|&(a, b)| bytecount::count(&file[a..b], b'\n')).collect();
+        if counts.iter().sum::<usize>() != n {
             return None;
         }
-        let mut parts = parts.into_iter();
-        let mut out = parts.next().unwrap_or_default();
-        out.reserve_exact(n - out.len());
-        for p in parts {
-            out.extend_from_slice(&p);
+        let mut out = vec![[0.0f32; K]; n];
+        let mut places = Vec::with_capacity(ranges.len());
+        let mut rest = out.as_mut_slice();
+        for &k in &counts {
+            let (here, after) = rest.split_at_mut(k);
+            places.push(here);
+            rest = after;
+        }
+        let base = &*c;
+        let clean = ranges.par_iter().zip(places.into_par_iter()).all(|(&(a, b), place)| {
+            let mut w = base.at(a);
+            for item in place.iter_mut() {
+                for v in item.iter_mut() {
+                    match w.f32() {
+                        Ok(x) if w.pos <= b => *v = x,
+                        _ => return false,
+                    }
+                }
+            }
+            w.skip_ws();
+            w.pos >= b
+        });
+        if !clean {
+            return None;
         }
         c.pos = stop;
         Some(out)
     }
 
-    struct Piece {
-        faces: Vec<FaceEntry>,
-        corners: Vec<Corner>,
-        end: usize,
+    /// A piece's own part of the face and corner lists; `base` is the index of its first
+    /// corner in the whole list.
+    struct Place<'s> {
+        faces: &'s mut [FaceEntry],
+        corners: &'s mut [Corner],
+        nf: usize,
+        nc: usize,
+        base: usize,
     }
 
+    impl FaceSink for Place<'_> {
+        #[inline]
+        fn next_corner(&self) -> usize {
+            self.base + self.nc
+        }
+        #[inline]
+        fn corner(&mut self, corner: Corner) -> bool {
+            let Some(slot) = self.corners.get_mut(self.nc) else { return false };
+            *slot = corner;
+            self.nc += 1;
+            true
+        }
+        #[inline]
+        fn face(&mut self, face: FaceEntry) -> bool {
+            let Some(slot) = self.faces.get_mut(self.nf) else { return false };
+            *slot = face;
+            self.nf += 1;
+            true
+        }
+    }
+
+    /// Like `floats`, pieces are read into their place in lists made once: each entry's line
+    /// has one `v` (of `verts`) and each corner one `<`, so counting those tells where each
+    /// piece's faces and corners go. A piece that does not fill its room exactly sends the
+    /// list to the serial reader.
     pub fn faces(c: &mut Cursor, n: usize) -> Option<(Vec<FaceEntry>, Vec<Corner>)> {
         let file = c.file();
         let start = c.pos;
@@ -110,15 +140,30 @@ mod imp {
         }
         let finder = memchr::memmem::Finder::new(b"\nFace verts ");
         let ranges = cuts(start, end, |t| finder.find(&file[t..end]).map(|i| t + i + 1));
+        let counts: Vec<(usize, usize)> = ranges.par_iter().map(|&(a, b)| (bytecount::count(&file[a..b], b'v'), bytecount::count(&file[a..b], b'<'))).collect();
+        if counts.iter().map(|k| k.0).sum::<usize>() != n {
+            return None;
+        }
+        let corner_total: usize = counts.iter().map(|k| k.1).sum();
+        let blank_face = FaceEntry { flags: 0, material: 0, first_corner: 0, corner_count: 0 };
+        let mut faces = vec![blank_face; n];
+        let mut corners = vec![Corner { vertex: 0, uv: 0 }; corner_total];
+        let mut places = Vec::with_capacity(ranges.len());
+        let (mut face_rest, mut corner_rest, mut base) = (faces.as_mut_slice(), corners.as_mut_slice(), 0);
+        for &(nf, nc) in &counts {
+            let (f, f_after) = face_rest.split_at_mut(nf);
+            let (k, k_after) = corner_rest.split_at_mut(nc);
+            places.push(Place { faces: f, corners: k, nf: 0, nc: 0, base });
+            (face_rest, corner_rest, base) = (f_after, k_after, base + nc);
+        }
         let last = ranges.len() - 1;
-        let base = &*c;
-        let parts: Vec<Option<Piece>> = ranges
+        let base_cursor = &*c;
+        let ends: Vec<Option<usize>> = ranges
             .par_iter()
+            .zip(places.into_par_iter())
             .enumerate()
-            .map(|(k, &(a, b))| {
-                let mut w = base.at(a);
-                let mut faces = Vec::with_capacity((b - a) / 40 + 1);
-                let mut corners = Vec::with_capacity((b - a) / 10 + 1);
+            .map(|(k, (&(a, b), mut place))| {
+                let mut w = base_cursor.at(a);
                 loop {
                     let before = w.pos;
                     w.skip_ws();
@@ -131,30 +176,16 @@ mod imp {
                         w.pos = before;
                         break;
                     }
-                    face_entry(&mut w, &mut faces, &mut corners).ok()?;
+                    face_entry(&mut w, &mut place).ok()?;
                     if w.pos > b {
                         return None;
                     }
                 }
-                Some(Piece { faces, corners, end: w.pos })
+                (place.nf == place.faces.len() && place.nc == place.corners.len()).then_some(w.pos)
             })
             .collect();
-        let parts: Vec<Piece> = parts.into_iter().collect::<Option<_>>()?;
-        if parts.iter().map(|p| p.faces.len()).sum::<usize>() != n {
-            return None;
-        }
-        let mut parts = parts.into_iter();
-        let first = parts.next()?;
-        let (mut faces, mut corners, mut at) = (first.faces, first.corners, first.end);
-        faces.reserve_exact(n - faces.len());
-        for p in parts {
-            // The serial reader numbers corners as `corners.len() as u32`; so do we.
-            let offset = corners.len();
-            faces.extend(p.faces.iter().map(|f| FaceEntry { first_corner: (offset + f.first_corner as usize) as u32, ..*f }));
-            corners.extend_from_slice(&p.corners);
-            at = p.end;
-        }
-        c.pos = at;
+        let ends: Vec<usize> = ends.into_iter().collect::<Option<_>>()?;
+        c.pos = *ends.last()?;
         Some((faces, corners))
     }
 }
