@@ -34,6 +34,8 @@ const port = await new Promise((ok) => {
 });
 const server = spawn(resolve(repo, 'node_modules/.bin/vite'), ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
   '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: repo, stdio: 'ignore' });
+// However this script ends (a closed pipe included), the server goes with it.
+process.on('exit', () => server.kill());
 // BENCH_QUERY adds to the page's query, e.g. `&upload=plain` (three.js's own one-call upload).
 const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000${process.env.BENCH_QUERY ?? ''}`;
 for (let i = 0; i < 100; i++) {
