@@ -11,6 +11,8 @@ use crate::triangulate::{newell, Outcome, Triangulator};
 
 #[path = "mesh_emit.rs"]
 mod emit;
+#[path = "mesh_normals.rs"]
+mod normals;
 
 /// How normals are made for the faces of one material.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -173,46 +175,10 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
     }
     let mut tri = Triangulator::new();
     let geo = face_geometry(mesh, &faces, &mut tri);
-    // Smooth faces' area normals summed onto their vertices, in face order.
-    let mut vertex_normal = vec![[0.0f32; 3]; nv];
-    for (fi, f) in faces.iter().enumerate() {
-        if table[shade_index[fi] as usize].1.mode != NormalMode::Faceted {
-            let n = geo[fi].normal;
-            for_corners(mesh, f, |c| {
-                let s = &mut vertex_normal[mesh.corners[c].vertex as usize];
-                *s = [s[0] + n[0], s[1] + n[1], s[2] + n[2]];
-            });
-        }
-    }
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
     let track = keep_sources || shades.iter().any(|s| s.class != 0);
-    // Smooth normals per vertex, by scattering each smoothed face's area normal onto its
-    // corners. Where every smoothed face around a vertex lies within half its crease angle of
-    // their mean, any two lie within the crease angle of each other, so every corner there
-    // gets that mean. Only the other vertices (creases) need the per-corner search below.
-    let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
-    let mut uniform = vec![false; nv];
-    for (v, n) in vertex_normal.iter_mut().enumerate() {
-        if let Some(u) = normalized(*n) {
-            *n = u;
-            uniform[v] = true;
-        }
-    }
-    let mut creases = false;
-    for (fi, f) in faces.iter().enumerate() {
-        if smoothed(fi) && geo[fi].normal != [0.0; 3] {
-            let (u, need) = (geo[fi].unit, shades[shade_index[fi] as usize].half_cos);
-            for_corners(mesh, f, |c| {
-                let v = mesh.corners[c].vertex as usize;
-                let m = vertex_normal[v];
-                if uniform[v] && u[0] * m[0] + u[1] * m[1] + u[2] * m[2] < need {
-                    uniform[v] = false;
-                    creases = true;
-                }
-            });
-        }
-    }
+    let normals::VertexNormals { normal: vertex_normal, uniform, creases } = normals::vertex_normals(mesh, &faces, &geo, &shades, &shade_index);
     // Vertex → incident faces, as one flat list (no allocation per vertex), for creases only.
     let (start, incident) = if creases { incidence(mesh, &faces, nv) } else { (Vec::new(), Vec::new()) };
 

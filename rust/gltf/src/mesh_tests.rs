@@ -144,11 +144,13 @@ fn a_face_with_a_hole_keeps_the_hole_open() {
     }
 }
 
-/// Per-face work split over threads must give the one-thread GLB byte for byte.
+/// Per-face work split over threads must give the one-thread GLB byte for byte (the sphere
+/// is big enough for the normal sums' halves and pass 2's split).
 #[cfg(feature = "parallel")]
 #[test]
 fn threaded_face_pass_gives_the_serial_glb() {
-    let file = cobweb_codec::synth::uv_sphere(200, 120);
+    let file = cobweb_codec::synth::uv_sphere(256, 160);
+    assert!(256 * 160 >= normals::HALVES_AT && 256 * 160 >= emit::SPLIT_AT);
     let on = |threads: usize| {
         rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool").install(|| crate::to_glb(&file, &crate::NoTextures).expect("convert").bytes)
     };
