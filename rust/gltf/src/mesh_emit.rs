@@ -59,6 +59,7 @@ pub(super) struct Part {
 }
 
 /// Faces below this many are done in one pass.
+#[cfg_attr(not(feature = "parallel"), allow(dead_code))]
 pub(super) const SPLIT_AT: usize = 1 << 15;
 
 /// Pass 2 over every face; in two halves on two threads when `split` (same result).
