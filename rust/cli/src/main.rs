@@ -3,6 +3,7 @@
 //! Exit codes: 0 when every input was good, 1 when some input was bad (each named on stderr as
 //! `error: FILE: chunk TYPE id N at byte OFFSET: WHAT`), 2 for usage errors (clap's own code).
 
+mod alloc;
 mod args;
 mod batch;
 mod convert;
@@ -69,16 +70,8 @@ fn run_synth(args: &SynthArgs, reporter: Reporter) -> bool {
     }
 }
 
-/// mimalloc instead of glibc's malloc. A conversion makes and drops tens of big buffers in turn
-/// (model lists, mesh scratch, vertex arrays, the GLB buffer). glibc maps each one afresh and
-/// unmaps it when it is freed, so every one faults in new zeroed 4 KiB pages. mimalloc keeps its
-/// memory and backs it with transparent huge pages. On the benchmark sphere that saves 30,000
-/// page faults and 10–20% of the CPU time; page faults are costly on the virtual machines this
-/// runs on.
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 fn main() {
+    alloc::tune();
     let cli = Cli::parse();
     let reporter = Reporter { quiet: cli.quiet };
     let ok = match &cli.command {

@@ -6,10 +6,6 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
 
-// The allocator of the cobweb CLI, so the figures are those of the tool people run.
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 fn sphere_size() -> u32 {
     std::env::var("COBWEB_BENCH_SIZE").ok().and_then(|s| s.parse().ok()).unwrap_or(700)
 }

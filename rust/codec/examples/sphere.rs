@@ -6,10 +6,6 @@
 //! /usr/bin/time -v target/release/examples/sphere parse /tmp/sphere.cob
 //! ```
 
-// The allocator of the cobweb CLI, so the figures are those of the tool people run.
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
