@@ -6,11 +6,23 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
 
+/// glibc's allocator tuned as the cobweb CLI tunes it (cli/src/alloc.rs): big freed buffers stay
+/// in the heap for the next parse instead of being unmapped and faulted in afresh.
+fn tune_allocator() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator parameters; both values are in range.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 512 << 20);
+    }
+}
+
 fn sphere_size() -> u32 {
     std::env::var("COBWEB_BENCH_SIZE").ok().and_then(|s| s.parse().ok()).unwrap_or(700)
 }
 
 fn parse(c: &mut Criterion) {
+    tune_allocator();
     let n = sphere_size();
     let model = cobweb_codec::synth::uv_sphere(n, n);
     let mut group = c.benchmark_group(format!("parse sphere {n}x{n}"));

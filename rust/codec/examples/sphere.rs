@@ -6,7 +6,19 @@
 //! /usr/bin/time -v target/release/examples/sphere parse /tmp/sphere.cob
 //! ```
 
+/// glibc's allocator tuned as the cobweb CLI tunes it (cli/src/alloc.rs): big freed buffers stay
+/// in the heap for the next parse instead of being unmapped and faulted in afresh.
+fn tune_allocator() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator parameters; both values are in range.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 512 << 20);
+    }
+}
+
 fn main() {
+    tune_allocator();
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
         ["write", path, flavour, ..] => {
