@@ -58,24 +58,7 @@ fn broken_model() -> File {
         draw_flags: Some(0),
         radiosity_quality: None,
     };
-    let material = Material {
-        is_procedural_chunk: false,
-        number: 0,
-        shader: Shader::Phong,
-        facet: Facet::Faceted,
-        auto_angle: 32,
-        color: [1.0, 0.5, 0.25],
-        alpha: 1.0,
-        ka: 0.1,
-        ks: 0.5,
-        exp: 0.3,
-        ior: 1.0,
-        kd: None,
-        environment: None,
-        texture: None,
-        procedural: None,
-        bump: None,
-    };
+    let material = Material { auto_angle: 32, ks: 0.5, exp: 0.3, ..Material::plain(0, Shader::Phong, Facet::Faceted, [1.0, 0.5, 0.25]) };
     File {
         flavour: Flavour::Binary,
         extras: Default::default(),

@@ -31,24 +31,7 @@ fn polh(name: &str, transform: Transform, vertices: Vec<Vec3>, polys: &[(bool, u
 }
 
 fn material(number: u16, shader: Shader, facet: Facet) -> Material {
-    Material {
-        is_procedural_chunk: false,
-        number,
-        shader,
-        facet,
-        auto_angle: 30,
-        color: [0.6, 0.4, 0.2],
-        alpha: 1.0,
-        ka: 0.1,
-        ks: 0.4,
-        exp: 0.2,
-        ior: 1.0,
-        kd: None,
-        environment: None,
-        texture: None,
-        procedural: None,
-        bump: None,
-    }
+    Material::plain(number, shader, facet, [0.6, 0.4, 0.2])
 }
 
 fn cube(name: &str, transform: Transform, mats: [u16; 6]) -> PolyMesh {
