@@ -8,7 +8,7 @@ import { ChunkDetails } from './sidebar/details';
 import { showThumbnail } from './sidebar/thumbnail';
 import { ChunkTree } from './sidebar/tree';
 import { showWarnings } from './sidebar/warnings';
-import { initialState, Store, type Model } from './state/store';
+import { initialState, Store, type Flavour, type Model } from './state/store';
 import { showError } from './ui/banner';
 import { progressAt } from './ui/progress';
 import { showStats } from './ui/stats';
@@ -68,7 +68,7 @@ store.subscribe((state, previous) => {
   if (state.current !== previous.current || state.models !== previous.models || state.flavour !== previous.flavour) {
     downloads.show(model, state.flavour);
     showStats(element('[data-testid=stats]'), model);
-    for (const radio of document.querySelectorAll<HTMLInputElement>('input[name=flavour]')) radio.checked = radio.value === state.flavour;
+    showFlavours(model, state.flavour);
   }
   if (state.wireframe !== previous.wireframe) viewer.setWireframe(state.wireframe);
   if (state.grid !== previous.grid) viewer.setGrid(state.grid);
@@ -85,6 +85,25 @@ store.subscribe((state, previous) => {
 
 function pressed(selector: string, on: boolean): void {
   element(selector).setAttribute('aria-pressed', String(on));
+}
+
+/** The export flavours: the other flavour is offered only when the codec says it can hold the
+ * file (info.flavour_bound is its reason when not), so a download never fails. */
+function showFlavours(model: Model | null, flavour: Flavour): void {
+  const info = model?.result?.info;
+  const bound = info?.flavour_bound;
+  if (bound && info && flavour !== info.flavour) {
+    store.update({ flavour: info.flavour });
+    return;
+  }
+  for (const radio of document.querySelectorAll<HTMLInputElement>('input[name=flavour]')) {
+    const off = Boolean(bound) && radio.value !== info?.flavour;
+    radio.disabled = off;
+    radio.checked = radio.value === flavour;
+    const label = radio.closest('label');
+    if (label) label.title = off ? `Cannot write ${radio.value === 'ascii' ? 'ASCII' : 'binary'}: ${bound}` : '';
+    if (off) radio.dataset.reason = bound; else delete radio.dataset.reason;
+  }
 }
 
 function renderModelList(): void {

@@ -113,7 +113,7 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
     (jobs, failures)
 }
 
-fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning>, Failure> {
+fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'static str>>, Failure> {
     let bytes = read_file(&job.input)?;
     let textures = texture_dir(&job.input.to_string_lossy());
     let (out, warnings) = convert_bytes(bytes, format, textures.as_deref())?;

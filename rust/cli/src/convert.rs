@@ -50,17 +50,17 @@ impl Format {
 
 /// Decodes `bytes` and produces `format`. The input bytes and the model are dropped as soon as
 /// the next step no longer needs them: on a 67 MB file that is most of the peak memory.
-pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning>), Failure> {
+pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning<&'static str>>), Failure> {
     let mut clock = Phases::start();
     let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
     drop(bytes);
     clock.mark("decode");
-    let mut warnings = decoded.warnings;
+    let mut warnings: Vec<_> = decoded.warnings.into_iter().map(Warning::erased).collect();
     let file = decoded.file;
     let out = match format {
         Format::Caligari(flavour) => {
             let written = cobweb_codec::write(&file, flavour.unwrap_or(file.flavour)).map_err(Failure::Convert)?;
-            warnings.extend(written.warnings);
+            warnings.extend(written.warnings.into_iter().map(Warning::erased));
             written.bytes
         }
         Format::Glb | Format::Gltf => {
@@ -74,7 +74,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> R
                 cobweb_gltf::to_gltf(&file, resolver.as_ref())
             }
             .map_err(Failure::Convert)?;
-            warnings.extend(converted.warnings);
+            warnings.extend(converted.warnings.into_iter().map(Warning::erased));
             converted.bytes
         }
     };

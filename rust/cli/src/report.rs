@@ -70,7 +70,7 @@ impl Reporter {
         to_stderr(&error_line(file, what));
     }
 
-    pub fn warnings(&self, file: &str, warnings: &[Warning]) {
+    pub fn warnings<C>(&self, file: &str, warnings: &[Warning<C>]) {
         if self.quiet {
             return;
         }
@@ -98,7 +98,7 @@ pub fn error_line(file: &str, what: &dyn fmt::Display) -> String {
     format!("error: {file}: {what}")
 }
 
-pub fn warning_line(file: &str, w: &Warning) -> String {
+pub fn warning_line<C>(file: &str, w: &Warning<C>) -> String {
     format!("warning: {file}: {w}")
 }
 

@@ -84,17 +84,142 @@ impl std::fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// Something recoverable: the data is kept, but the user should know.
+/// Something recoverable: the data is kept, but the user should know. `C` is the code's type:
+/// the codec's [`WarningCode`]; the glTF converter has codes of its own.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Warning {
-    /// Stable short code, e.g. `stale-size`, `unknown-chunk`, `orphan-parent`, `dropped-chunk`.
-    pub code: &'static str,
+pub struct Warning<C = WarningCode> {
+    pub code: C,
     pub place: Place,
     pub message: String,
 }
 
-impl std::fmt::Display for Warning {
+/// A warning code with a stable text form, for JSON and the wasm face.
+pub trait Code: Copy + std::fmt::Debug + Eq {
+    fn as_str(&self) -> &'static str;
+}
+
+/// The text form itself, for lists that hold warnings of several crates.
+impl Code for &'static str {
+    fn as_str(&self) -> &'static str {
+        self
+    }
+}
+
+impl<C: Code> Warning<C> {
+    pub fn new(code: C, place: Place, message: impl Into<String>) -> Warning<C> {
+        Warning { code, place, message: message.into() }
+    }
+
+    /// The same warning with its code as text, to sit in one list with other crates' warnings.
+    pub fn erased(self) -> Warning<&'static str> {
+        Warning { code: self.code.as_str(), place: self.place, message: self.message }
+    }
+}
+
+impl<C> std::fmt::Display for Warning<C> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}: {}", self.place, self.message)
+    }
+}
+
+/// What a warning is about, the same for both flavours. Its text form (`stale-size`) is stable:
+/// JSON, the wasm face and the UI use it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum WarningCode {
+    /// The binary header's padding is not trueSpace's 13 spaces and a newline (kept).
+    OddHeader,
+    /// The file went through a CR LF conversion (ASCII; read anyway).
+    Crlf,
+    /// An ASCII Size field does not point at the next chunk header (hand-edited file).
+    StaleSize,
+    /// A chunk type we do not know; kept verbatim.
+    UnknownChunk,
+    /// A known chunk type in a version we do not know; kept verbatim.
+    UnknownVersion,
+    /// A known chunk whose body does not match its layout; kept verbatim.
+    UndecodedChunk,
+    /// The file ends without an `END ` chunk.
+    MissingEnd,
+    /// Bytes after the `END ` chunk (kept and written back).
+    TrailingData,
+    /// A parent id that names no earlier chunk that can own children.
+    OrphanParent,
+    /// A chunk the other flavour cannot hold: writing that flavour drops it or fails.
+    FlavourBound,
+    /// A chunk left out of the output because the flavour written cannot hold it.
+    DroppedChunk,
+    /// A binary Transform's 4th row that is not `0 0 0 1` (binary stores 3 rows).
+    TransformRowDropped,
+}
+
+impl Code for WarningCode {
+    fn as_str(&self) -> &'static str {
+        WarningCode::as_str(self)
+    }
+}
+
+impl WarningCode {
+    pub const ALL: [WarningCode; 12] = [
+        WarningCode::OddHeader,
+        WarningCode::Crlf,
+        WarningCode::StaleSize,
+        WarningCode::UnknownChunk,
+        WarningCode::UnknownVersion,
+        WarningCode::UndecodedChunk,
+        WarningCode::MissingEnd,
+        WarningCode::TrailingData,
+        WarningCode::OrphanParent,
+        WarningCode::FlavourBound,
+        WarningCode::DroppedChunk,
+        WarningCode::TransformRowDropped,
+    ];
+
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            WarningCode::OddHeader => "odd-header",
+            WarningCode::Crlf => "crlf",
+            WarningCode::StaleSize => "stale-size",
+            WarningCode::UnknownChunk => "unknown-chunk",
+            WarningCode::UnknownVersion => "unknown-version",
+            WarningCode::UndecodedChunk => "undecoded-chunk",
+            WarningCode::MissingEnd => "missing-end",
+            WarningCode::TrailingData => "trailing-data",
+            WarningCode::OrphanParent => "orphan-parent",
+            WarningCode::FlavourBound => "flavour-bound",
+            WarningCode::DroppedChunk => "dropped-chunk",
+            WarningCode::TransformRowDropped => "transform-row-dropped",
+        }
+    }
+}
+
+impl std::fmt::Display for WarningCode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl serde::Serialize for WarningCode {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+/// Tests and callers may compare with the stable text form.
+impl PartialEq<&str> for WarningCode {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_str() == *other
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::WarningCode;
+
+    #[test]
+    fn every_warning_code_has_its_own_text() {
+        let mut texts: Vec<_> = WarningCode::ALL.iter().map(WarningCode::as_str).collect();
+        texts.sort_unstable();
+        texts.dedup();
+        assert_eq!(texts.len(), WarningCode::ALL.len());
     }
 }

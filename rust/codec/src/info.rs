@@ -16,6 +16,10 @@ pub struct Info {
     pub version: String,
     pub chunks: Vec<ChunkInfo>,
     pub warnings: Vec<WarningInfo>,
+    /// Why the other flavour cannot hold this file as it is (its export would drop or refuse
+    /// chunks); absent when it can.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flavour_bound: Option<String>,
 }
 
 #[derive(Serialize, Clone, Debug, PartialEq)]
@@ -48,10 +52,10 @@ pub struct WarningInfo {
     pub line: Option<u32>,
 }
 
-impl From<&Warning> for WarningInfo {
-    fn from(w: &Warning) -> WarningInfo {
+impl<C: crate::Code> From<&Warning<C>> for WarningInfo {
+    fn from(w: &Warning<C>) -> WarningInfo {
         WarningInfo {
-            code: w.code,
+            code: w.code.as_str(),
             message: w.message.clone(),
             kind: w.place.chunk.map(|(kind, _)| kind.display()),
             id: w.place.chunk.map(|(_, id)| id),
@@ -109,7 +113,17 @@ pub fn info(file_name: &str, decoded: &Decoded) -> Info {
             })
             .collect(),
         warnings: decoded.warnings.iter().chain(&tree_warnings).map(WarningInfo::from).collect(),
+        flavour_bound: flavour_bound(decoded),
     }
+}
+
+/// `3 chunks cannot be written as binary; the first: ...`, from the readers' `flavour-bound`
+/// warnings.
+fn flavour_bound(decoded: &Decoded) -> Option<String> {
+    let mut bound = decoded.warnings.iter().filter(|w| w.code == crate::WarningCode::FlavourBound);
+    let first = bound.next()?;
+    let more = bound.count();
+    Some(if more == 0 { first.message.clone() } else { format!("{} chunks cannot be written in the other flavour; the first: {}", more + 1, first.message) })
 }
 
 fn node_json(n: &NodePrefix) -> Value {

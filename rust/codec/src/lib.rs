@@ -20,7 +20,7 @@ pub mod model;
 mod progress;
 pub mod sample;
 
-pub use error::{Error, ErrorKind, Place, Warning};
+pub use error::{Code, Error, ErrorKind, Place, Warning, WarningCode};
 pub use model::*;
 
 /// A file read from bytes, with what the reader noticed on the way.
@@ -39,7 +39,9 @@ pub struct Written {
 
 pub mod ascii;
 pub mod binary;
+pub mod crossing;
 pub mod info;
+pub mod registry;
 pub mod synth;
 pub mod thumbnail;
 pub mod tree;
@@ -62,10 +64,13 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
 /// a big mesh, every few thousand faces. The last call has `done == total`.
 pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
     let mut ticker = progress::Ticker::new(progress, bytes.len());
-    let decoded = match flavour_of(bytes)? {
+    let mut decoded = match flavour_of(bytes)? {
         Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker),
         Flavour::Binary => binary::read_ticked(bytes, &mut ticker),
     }?;
+    // Said at open time, so that the other flavour's export can be offered or refused up front.
+    let bound = crossing::bound_chunks(&decoded.file, crossing::other(decoded.file.flavour));
+    decoded.warnings.extend(bound);
     ticker.at(bytes.len());
     Ok(decoded)
 }

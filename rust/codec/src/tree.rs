@@ -3,17 +3,10 @@
 
 use std::collections::HashMap;
 
-use crate::model::{ChunkType, File};
-use crate::{Place, Warning};
+use crate::model::File;
+use crate::{Place, Warning, WarningCode};
 
-/// Chunk types that never own other chunks: they describe the chunk they follow or the file.
-/// Anything else (including types we do not know, as `.scn` files have) may be a parent.
-pub fn can_own_children(kind: ChunkType) -> bool {
-    !matches!(
-        &kind.0,
-        b"END " | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM" | b"Chan" | b"PhAn" | b"RSOb"
-    )
-}
+pub use crate::registry::can_own_children;
 
 /// For each chunk, the index of its parent chunk (`None` for parent 0 = the root, and for a
 /// parent id that matches no earlier owner, which also gives an `orphan-parent` warning).
@@ -29,7 +22,7 @@ pub fn parents(file: &File) -> (Vec<Option<usize>>, Vec<Warning>) {
                 Some(&owner) => Some(owner),
                 None => {
                     warnings.push(Warning {
-                        code: "orphan-parent",
+                        code: WarningCode::OrphanParent,
                         place: Place {
                             chunk: Some((h.kind, h.id)),
                             offset: chunk.span.offset,

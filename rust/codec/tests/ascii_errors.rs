@@ -37,7 +37,7 @@ fn a_vertex_count_the_text_cannot_hold_fails_at_once_naming_chunk_line_and_colum
     let text = "PolH V0.08 Id 7 Parent 0 Size 00000000\nName Big\ncenter 0 0 0\nx axis 1 0 0\ny axis 0 1 0\nz axis 0 0 1\n\
 Transform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\nWorld Vertices 2147483648\n0 0 0\nEND  V1.00 Id 0 Parent 0 Size        0";
     let d = ascii::read(&doc(text)).unwrap();
-    let w = d.warnings.iter().find(|w| w.code == "bad-body").expect("a bad-body warning");
+    let w = d.warnings.iter().find(|w| w.code == WarningCode::UndecodedChunk).expect("a bad-body warning");
     assert_eq!(w.place.chunk, Some((ChunkType::POLH, 7)));
     assert_eq!((w.place.line, w.place.column), (13, 16));
     assert!(w.message.contains("2147483648"), "{}", w.message);
@@ -51,7 +51,7 @@ Transform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\nWorld Vertices 2147483648\n0 0 0\
 fn a_bad_number_is_reported_at_its_token() {
     let text = "Unit V0.01 Id 3 Parent 0 Size 00000009\nUnits two\nEND  V1.00 Id 0 Parent 0 Size        0";
     let d = ascii::read(&doc(text)).unwrap();
-    let w = &d.warnings.iter().find(|w| w.code == "bad-body").unwrap();
+    let w = &d.warnings.iter().find(|w| w.code == WarningCode::UndecodedChunk).unwrap();
     assert_eq!(w.place.chunk, Some((ChunkType::UNIT, 3)));
     assert_eq!((w.place.line, w.place.column), (3, 7));
     assert!(w.message.contains("expected an integer, found `two`"), "{}", w.message);
@@ -62,7 +62,7 @@ fn a_bad_number_is_reported_at_its_token() {
 fn a_file_without_end_is_read_with_a_warning() {
     let d = ascii::read(&doc("Unit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\n")).unwrap();
     assert_eq!(d.file.chunks.len(), 1);
-    assert!(d.warnings.iter().any(|w| w.code == "no-end"));
+    assert!(d.warnings.iter().any(|w| w.code == WarningCode::MissingEnd));
 }
 
 #[test]

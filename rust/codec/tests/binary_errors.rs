@@ -118,7 +118,8 @@ fn an_unknown_chunk_is_kept_raw_with_a_warning_and_written_back() {
     f.extend(raw_chunk(b"Scen", 3, 9, 5, b"hello"));
     f.extend_from_slice(END);
     let d = read(&f).unwrap();
-    assert_eq!(d.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["unknown-chunk"]);
+    // Bytes we do not understand cannot become ASCII: said at open time.
+    assert_eq!(d.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["unknown-chunk", "flavour-bound"]);
     assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Binary, data: b"hello".to_vec() }));
     assert_eq!(binary::write(&d.file).unwrap().bytes, f);
 }

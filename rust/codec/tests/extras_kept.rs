@@ -1,7 +1,7 @@
 //! Bytes outside the chunks (after `END `, odd binary header padding) are not trueSpace's, but
 //! they are the user's: every reader keeps them and every writer puts them back.
 
-use cobweb_codec::{read, write, Flavour};
+use cobweb_codec::{read, write, Flavour, WarningCode};
 
 fn corpus(name: &str) -> Vec<u8> {
     let dir = std::env::var("COBWEB_CORPUS").unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus").into());
@@ -13,7 +13,7 @@ fn bytes_after_a_binary_end_chunk_are_written_back_in_both_flavours() {
     let mut bytes = corpus("molecule.cob");
     bytes.extend_from_slice(b"\r\n\x00appended by an archiver");
     let decoded = read(&bytes).unwrap();
-    assert!(decoded.warnings.iter().any(|w| w.code == "trailing-bytes"), "the user is told");
+    assert!(decoded.warnings.iter().any(|w| w.code == WarningCode::TrailingData), "the user is told");
     assert_eq!(write(&decoded.file, Flavour::Binary).unwrap().bytes, bytes);
     let ascii = write(&decoded.file, Flavour::Ascii).unwrap().bytes;
     let again = read(&ascii).unwrap();

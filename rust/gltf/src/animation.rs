@@ -9,7 +9,8 @@ use std::collections::BTreeMap;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 
-use cobweb_codec::{Body, Channel, ChannelKind, File, Warning};
+use crate::warning::{Warning, WarningCode};
+use cobweb_codec::{Body, Channel, ChannelKind, File};
 
 use crate::buffer::Buffers;
 use crate::math::{self, Mat4};
@@ -151,7 +152,7 @@ pub fn add(root: &mut json::Root, buffers: &mut Buffers, file: &File, scene: &Sc
     }
     if let Some(k) = first_vertex_channel {
         warnings.push(Warning {
-            code: "vertex-animation-skipped",
+            code: WarningCode::VertexAnimationSkipped,
             place: chunk_place(file, k),
             message: format!("{vertex_channels} per-vertex animation channels are not converted (no morph targets yet); the mesh is shown at rest"),
         });

@@ -5,7 +5,8 @@ use std::collections::BTreeMap;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 
-use cobweb_codec::{Body, File, LightKind, Material, PolyMesh, ShaderBox, Warning};
+use crate::warning::{Warning, WarningCode};
+use cobweb_codec::{Body, File, LightKind, Material, PolyMesh, ShaderBox};
 
 use crate::buffer::Buffers;
 use crate::gltf_material::{self, linear3, Images, Used};
@@ -107,7 +108,7 @@ impl<'a> Builder<'a> {
                 Some(inv) => math::mul(&inv, &sn.world),
                 None => {
                     self.warnings.push(Warning {
-                        code: "singular-parent",
+                        code: WarningCode::SingularParent,
                         place: chunk_place(self.file, sn.chunk),
                         message: "the parent's matrix has a zero scale; this object is placed as if it had none".into(),
                     });
@@ -217,7 +218,7 @@ impl<'a> Builder<'a> {
             let m: &Material = m;
             if out.contains_key(&m.number) {
                 self.warnings.push(Warning {
-                    code: "duplicate-material",
+                    code: WarningCode::DuplicateMaterial,
                     place: chunk_place(self.file, k),
                     message: format!("a second material numbered {} for the same object is ignored", m.number),
                 });
@@ -264,11 +265,11 @@ impl<'a> Builder<'a> {
         let animate = self.options.animations && !vertex_channels.is_empty();
         let built = mesh::build(m, &shading, with_uvs, animate, residual);
         let counts = [
-            (built.degenerate, "degenerate-face", "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
-            (built.fallback, "triangulation-fallback", "faces the triangulator could not take were fanned instead"),
-            (built.bad_corners, "bad-face", "faces naming vertices outside the vertex list skipped"),
-            (built.bad_uvs, "bad-uv", "corners naming UVs outside the UV list given UV (0, 0)"),
-            (built.orphan_holes, "orphan-hole", "holes with no face before them ignored"),
+            (built.degenerate, WarningCode::DegenerateFace, "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
+            (built.fallback, WarningCode::TriangulationFallback, "faces the triangulator could not take were fanned instead"),
+            (built.bad_corners, WarningCode::BadFace, "faces naming vertices outside the vertex list skipped"),
+            (built.bad_uvs, WarningCode::BadUv, "corners naming UVs outside the UV list given UV (0, 0)"),
+            (built.orphan_holes, WarningCode::OrphanHole, "holes with no face before them ignored"),
         ];
         for (n, code, what) in counts {
             if n > 0 {
@@ -325,7 +326,7 @@ impl<'a> Builder<'a> {
                 Some(found) => found,
                 None => {
                     self.warnings.push(Warning {
-                        code: "missing-material",
+                        code: WarningCode::MissingMaterial,
                         place,
                         message: format!("{name}: faces use material {} which the object does not have; shown grey", g.material),
                     });

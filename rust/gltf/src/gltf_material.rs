@@ -5,7 +5,8 @@ use std::collections::HashMap;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 
-use cobweb_codec::{Place, Warning};
+use crate::warning::{Warning, WarningCode};
+use cobweb_codec::Place;
 
 use crate::material::{Spec, TextureRef};
 use crate::resolve::base_name;
@@ -64,7 +65,7 @@ impl Images {
         let made = match resolver.find(path) {
             None => {
                 warnings.push(Warning {
-                    code: "missing-texture",
+                    code: WarningCode::MissingTexture,
                     place,
                     message: format!("texture \"{shown}\" was not found (looked for \"{}\"); the material keeps its colour", key.0),
                 });
@@ -77,7 +78,7 @@ impl Images {
                 };
                 match converted {
                     Err(e) => {
-                        warnings.push(Warning { code: "bad-texture", place, message: format!("texture \"{shown}\" could not be used: {e}") });
+                        warnings.push(Warning { code: WarningCode::BadTexture, place, message: format!("texture \"{shown}\" could not be used: {e}") });
                         None
                     }
                     Ok(embedded) => {

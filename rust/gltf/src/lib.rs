@@ -6,7 +6,7 @@
 //! [`TextureResolver`]) → one glTF document.
 
 use base64::Engine as _;
-use cobweb_codec::{Error, ErrorKind, File, Place, Warning};
+use cobweb_codec::{Error, ErrorKind, File, Place};
 use gltf_json as json;
 
 mod animation;
@@ -23,8 +23,10 @@ pub mod scene;
 mod tangent;
 pub mod texture;
 pub mod triangulate;
+pub mod warning;
 
 pub use resolve::{DirectoryResolver, TextureSet};
+pub use warning::{Warning, WarningCode};
 
 /// An image file the caller found for a texture path named in the model.
 #[derive(Clone, Debug)]

@@ -3,7 +3,8 @@
 
 use std::collections::{HashMap, HashSet};
 
-use cobweb_codec::{Body, File, Place, Warning};
+use crate::warning::{Warning, WarningCode};
+use cobweb_codec::{Body, File, Place};
 
 use crate::math::{self, Mat4};
 
@@ -104,7 +105,7 @@ impl UniqueNames {
 /// Builds the node tree. A node whose owner is not a node (a PolH under a Mat1, say) is a root.
 pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
     let (parents, w) = cobweb_codec::tree::parents(file);
-    warnings.extend(w);
+    warnings.extend(w.into_iter().map(|w| Warning::new(WarningCode::Structure(w.code), w.place, w.message)));
     let mut owned = vec![Vec::new(); file.chunks.len()];
     for (i, p) in parents.iter().enumerate() {
         if let Some(p) = *p {
@@ -141,7 +142,7 @@ pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
                         Some(m) if u >= 0 => *m,
                         _ => {
                             warnings.push(Warning {
-                                code: "unknown-unit",
+                                code: WarningCode::UnknownUnit,
                                 place: place(file, i),
                                 message: format!("unit code {u} is not one trueSpace knows; coordinates taken as metres"),
                             });

@@ -16,7 +16,7 @@ pub struct Document {
     source: Vec<u8>,
     decoded: Decoded,
     images: Vec<Image>,
-    last_warnings: Vec<Warning>,
+    last_warnings: Vec<Warning<&'static str>>,
     last_stats: Stats,
 }
 
@@ -111,7 +111,7 @@ impl Document {
     pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_glb(&self.decoded.file, &self.textures())
             .map_err(|e| error(&self.name, &e))?;
-        self.last_warnings = converted.warnings;
+        self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         self.last_stats = converted.stats;
         Ok(converted.bytes)
     }
@@ -120,7 +120,7 @@ impl Document {
     pub fn gltf(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_gltf(&self.decoded.file, &self.textures())
             .map_err(|e| error(&self.name, &e))?;
-        self.last_warnings = converted.warnings;
+        self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         Ok(converted.bytes)
     }
 
@@ -132,7 +132,7 @@ impl Document {
             other => return Err(JsError::new(&json!({ "code": "usage", "message": format!("unknown flavour {other:?}") }).to_string())),
         };
         let written = cobweb_codec::write(&self.decoded.file, flavour).map_err(|e| error(&self.name, &e))?;
-        self.last_warnings = written.warnings;
+        self.last_warnings = written.warnings.into_iter().map(Warning::erased).collect();
         Ok(written.bytes)
     }
 
@@ -167,9 +167,9 @@ fn error(file: &str, e: &Error) -> JsError {
     JsError::new(&v.to_string())
 }
 
-fn warning(file: &str, w: &Warning) -> Value {
+fn warning<C: cobweb_codec::Code>(file: &str, w: &Warning<C>) -> Value {
     let mut v = place_json(&w.place);
-    v["code"] = json!(w.code);
+    v["code"] = json!(w.code.as_str());
     v["message"] = json!(format!("{file}: {w}"));
     v
 }

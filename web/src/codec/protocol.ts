@@ -41,6 +41,8 @@ export interface FileInfo {
   version: string;
   chunks: ChunkInfo[];
   warnings: CodecWarning[];
+  /** Why the other flavour cannot hold this file as it is; absent when it can. */
+  flavour_bound?: string;
 }
 
 export interface ConversionStats {

@@ -181,11 +181,12 @@ impl<'a> Cursor<'a> {
             if d > 9 {
                 break;
             }
-            v = v * 10 + i64::from(d);
-            p += 1;
-            if p - start > 18 {
+            // Checked before the digit is taken: 19 nines overflow an i64.
+            if p - start >= 18 {
                 return Err(self.err(ErrorKind::BadBody, "this integer is too long"));
             }
+            v = v * 10 + i64::from(d);
+            p += 1;
         }
         if p == start {
             return Err(self.expected("an integer"));

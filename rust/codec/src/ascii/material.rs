@@ -342,3 +342,8 @@ fn write_reserved(o: &mut Out, r: u8) {
     }
     o.nl();
 }
+
+#[doc(hidden)]
+pub fn path_fuzz(c: &mut Cursor) -> Result<Vec<u8>, Error> {
+    path(c)
+}

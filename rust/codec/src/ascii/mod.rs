@@ -41,7 +41,7 @@ mod shbx;
 mod small;
 mod text;
 
-use crate::error::{Error, ErrorKind, Place, Warning};
+use crate::error::{Error, ErrorKind, Place, Warning, WarningCode};
 use crate::model::*;
 use crate::progress::Ticker;
 use crate::{Decoded, Written};
@@ -64,7 +64,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
     let mut line: u32 = 2;
     let crlf = bytes.windows(2).take(4096).any(|w| w == b"\r\n");
     if crlf {
-        warnings.push(warn("crlf", Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
+        warnings.push(warn(WarningCode::Crlf, Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
     }
     loop {
         // Blank lines between chunks carry nothing.
@@ -76,7 +76,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         }
         if pos >= bytes.len() {
             let place = Place { chunk: chunks.last().map(|c: &Chunk| (c.header.kind, c.header.id)), offset: pos as u64, line, column: 1 };
-            warnings.push(warn("no-end", place, "the file ends without an `END ` chunk; it may be truncated"));
+            warnings.push(warn(WarningCode::MissingEnd, place, "the file ends without an `END ` chunk; it may be truncated"));
             break;
         }
         let Some(h) = scan::header_line(bytes, pos) else {
@@ -101,7 +101,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             let size_end = h.start + header_text.iter().rposition(u8::is_ascii_digit).map_or(header_text.len(), |i| i + 1);
             let rest = &bytes[size_end..];
             if !rest.iter().all(u8::is_ascii_whitespace) {
-                warnings.push(warn("trailing-data", header_place, format!("{} bytes follow the `END ` chunk; they are kept and written back", rest.len())));
+                warnings.push(warn(WarningCode::TrailingData, header_place, format!("{} bytes follow the `END ` chunk; they are kept and written back", rest.len())));
             }
             after_end = rest.to_vec();
             let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (h.newline - h.start) as u64 };
@@ -113,7 +113,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         // Size -1 means "unknown", which the document allows.
         if !trusted && h.declared_size != -1 && !size_fits_without_cr(bytes, &h, end) {
             warnings.push(warn(
-                "stale-size",
+                WarningCode::StaleSize,
                 header_place,
                 format!("Size says {} but the body runs to the next chunk header ({} bytes); the file was probably edited by hand", h.declared_size, end - h.newline),
             ));
@@ -127,7 +127,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 raw(bytes, h.body_start, end)
             }
             Decoded1::Failed(e) => {
-                warnings.push(Warning { code: "bad-body", place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
+                warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
                 raw(bytes, h.body_start, end)
             }
         };
@@ -168,7 +168,7 @@ fn raw(bytes: &[u8], start: usize, end: usize) -> Body {
     Body::Raw(Raw { flavour: Flavour::Ascii, data: bytes[start.min(end)..end].to_vec() })
 }
 
-fn warn(code: &'static str, place: Place, message: impl Into<String>) -> Warning {
+fn warn(code: WarningCode, place: Place, message: impl Into<String>) -> Warning {
     Warning { code, place, message: message.into() }
 }
 
@@ -176,44 +176,43 @@ fn warn(code: &'static str, place: Place, message: impl Into<String>) -> Warning
 #[allow(clippy::large_enum_variant)]
 enum Decoded1 {
     Body(Body),
-    Unknown(&'static str, String),
+    Unknown(WarningCode, String),
     Failed(Error),
 }
 
 fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
-    let v = (h.major, h.minor);
-    let known = |b: bool| b;
-    let result: Option<Result<Body, Error>> = match &h.kind.0 {
-        b"Grou" if known(v == (0, 1)) => Some(node::read_node(c).map(|node| Body::Group(Group { node }))),
-        b"PolH" if known(h.major == 0 && (2..=8).contains(&h.minor)) => Some(polh::read(c, ticker).map(Body::PolH)),
-        b"Mat1" if known(h.major == 0 && (5..=8).contains(&h.minor)) => Some(material::read(c, false).map(Body::Material)),
-        b"PrTx" if known(h.major == 0 && (1..=8).contains(&h.minor)) => Some(material::read(c, true).map(Body::Material)),
-        b"Unit" if v == (0, 1) => Some(small::read_unit(c).map(Body::Unit)),
-        b"OLay" if v == (0, 1) => Some(small::read_layer(c).map(Body::Layer)),
-        b"ObRQ" if v == (0, 1) => Some(small::read_radiosity(c).map(Body::RadiosityQuality)),
-        b"Axes" if v == (0, 1) => Some(small::read_axes_chunk(c).map(Body::Axes)),
-        b"ShBx" if h.major == 0 && (2..=4).contains(&h.minor) => Some(shbx::read(c).map(Body::ShaderBox)),
-        b"BitM" if v == (0, 1) => Some(blob::read_thumbnail(c).map(Body::Thumbnail)),
-        b"Chan" if h.major == 0 && (11..=12).contains(&h.minor) => Some(chan::read(c).map(Body::Channel)),
-        b"PhAn" if v == (0, 7) => Some(small::read_physics(c).map(Body::Physics)),
-        b"RSOb" if v == (0, 1) => Some(blob::read_stream(c).map(Body::Stream)),
-        b"Lght" if h.major == 0 => Some(scene::read_light(c).map(Body::Light)),
-        b"Came" if h.major == 0 => Some(scene::read_camera(c).map(Body::Camera)),
-        b"Bone" if h.major == 0 => Some(scene::read_bone(c).map(Body::Bone)),
-        _ => None,
+    let Some(kind) = crate::registry::lookup(h.kind) else {
+        return Decoded1::Unknown(WarningCode::UnknownChunk, format!("chunk type `{}` is not known; the chunk is kept as text", h.kind.display()));
     };
-    let known_type = matches!(
-        &h.kind.0,
-        b"Grou" | b"PolH" | b"Mat1" | b"PrTx" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM" | b"Chan" | b"PhAn" | b"RSOb" | b"Lght" | b"Came" | b"Bone"
-    );
-    match result {
-        None if known_type => Decoded1::Unknown(
-            "unknown-version",
+    if !kind.knows_version(h.major, h.minor) {
+        return Decoded1::Unknown(
+            WarningCode::UnknownVersion,
             format!("{} V{}.{:02} is a version this reader does not know; the chunk is kept as text", h.kind.display().trim_end(), h.major, h.minor),
-        ),
-        None => Decoded1::Unknown("unknown-chunk", format!("chunk type `{}` is not known; the chunk is kept as text", h.kind.display())),
-        Some(Err(e)) => Decoded1::Failed(e),
-        Some(Ok(body)) => {
+        );
+    }
+    let result: Result<Body, Error> = match &h.kind.0 {
+        b"Grou" => node::read_node(c).map(|node| Body::Group(Group { node })),
+        b"PolH" => polh::read(c, ticker).map(Body::PolH),
+        b"Mat1" => material::read(c, false).map(Body::Material),
+        b"PrTx" => material::read(c, true).map(Body::Material),
+        b"Unit" => small::read_unit(c).map(Body::Unit),
+        b"OLay" => small::read_layer(c).map(Body::Layer),
+        b"ObRQ" => small::read_radiosity(c).map(Body::RadiosityQuality),
+        b"Axes" => small::read_axes_chunk(c).map(Body::Axes),
+        b"ShBx" => shbx::read(c).map(Body::ShaderBox),
+        b"BitM" => blob::read_thumbnail(c).map(Body::Thumbnail),
+        b"Chan" => chan::read(c).map(Body::Channel),
+        b"PhAn" => small::read_physics(c).map(Body::Physics),
+        b"RSOb" => blob::read_stream(c).map(Body::Stream),
+        b"Lght" => scene::read_light(c).map(Body::Light),
+        b"Came" => scene::read_camera(c).map(Body::Camera),
+        b"Bone" => scene::read_bone(c).map(Body::Bone),
+        // `END ` is handled by the walk; a registry entry without an ASCII layout is kept.
+        _ => return Decoded1::Unknown(WarningCode::UnknownVersion, format!("{} has no ASCII layout here; the chunk is kept as text", h.kind.display().trim_end())),
+    };
+    match result {
+        Err(e) => Decoded1::Failed(e),
+        Ok(body) => {
             if c.at_end() {
                 Decoded1::Body(body)
             } else {
@@ -238,58 +237,18 @@ pub fn write(file: &File) -> Result<Written, Error> {
             }
             continue;
         }
-        let mut o = Out::default();
-        let res: Result<(), String> = match &chunk.body {
-            Body::End => Ok(()),
-            Body::Group(g) => node::write_node(&mut o, &g.node),
-            Body::PolH(m) => polh::write(&mut o, m),
-            Body::Material(m) => material::write(&mut o, m),
-            Body::Unit(u) => {
-                small::write_unit(&mut o, u);
-                Ok(())
-            }
-            Body::Layer(l) => {
-                small::write_layer(&mut o, l);
-                Ok(())
-            }
-            Body::RadiosityQuality(r) => {
-                small::write_radiosity(&mut o, r);
-                Ok(())
-            }
-            Body::Axes(a) => {
-                small::write_axes_chunk(&mut o, a);
-                Ok(())
-            }
-            Body::ShaderBox(s) => {
-                shbx::write(&mut o, s);
-                Ok(())
-            }
-            Body::Thumbnail(t) => {
-                blob::write_thumbnail(&mut o, t);
-                Ok(())
-            }
-            Body::Channel(ch) => chan::write(&mut o, ch),
-            Body::Physics(p) => {
-                small::write_physics(&mut o, p);
-                Ok(())
-            }
-            Body::Stream(s) => {
-                blob::write_stream(&mut o, s);
-                Ok(())
-            }
-            Body::Light(l) => scene::write_light(&mut o, l),
-            Body::Camera(cam) => scene::write_camera(&mut o, cam),
-            Body::Bone(b) => scene::write_bone(&mut o, b),
-            Body::Raw(r) if r.flavour == Flavour::Ascii => verbatim(&mut o, &r.data),
-            Body::Raw(_) => {
+        if let Body::Raw(r) = &chunk.body {
+            if r.flavour != Flavour::Ascii {
                 warnings.push(warn(
-                    "dropped-chunk",
+                    WarningCode::DroppedChunk,
                     place,
                     format!("chunk {} id {} came from a binary file and is not understood, so it cannot be written as ASCII; it was left out", h.kind.display().trim_end(), h.id),
                 ));
                 continue;
             }
-        };
+        }
+        let mut o = Out::default();
+        let res = body(&mut o, &chunk.body);
         if let Err(why) = res {
             return Err(Error::new(ErrorKind::CannotWrite, place, why));
         }
@@ -303,6 +262,41 @@ pub fn write(file: &File) -> Result<Written, Error> {
     }
     bytes.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes, warnings })
+}
+
+/// One chunk's body as text. Raw binary bodies are the caller's business.
+fn body(o: &mut Out, body: &Body) -> Result<(), String> {
+    match body {
+        Body::End => {}
+        Body::Group(g) => node::write_node(o, &g.node)?,
+        Body::PolH(m) => polh::write(o, m)?,
+        Body::Material(m) => material::write(o, m)?,
+        Body::Unit(u) => small::write_unit(o, u),
+        Body::Layer(l) => small::write_layer(o, l),
+        Body::RadiosityQuality(r) => small::write_radiosity(o, r),
+        Body::Axes(a) => small::write_axes_chunk(o, a),
+        Body::ShaderBox(s) => shbx::write(o, s),
+        Body::Thumbnail(t) => blob::write_thumbnail(o, t),
+        Body::Channel(ch) => chan::write(o, ch)?,
+        Body::Physics(p) => small::write_physics(o, p),
+        Body::Stream(s) => blob::write_stream(o, s),
+        Body::Light(l) => scene::write_light(o, l)?,
+        Body::Camera(cam) => scene::write_camera(o, cam)?,
+        Body::Bone(b) => scene::write_bone(o, b)?,
+        Body::Raw(r) => verbatim(o, &r.data)?,
+    }
+    Ok(())
+}
+
+/// Whether [`write`] writes this chunk as it is: `Err` says what it would drop or refuse. A
+/// mesh's lists are not printed for the check; only its name and axes can fail.
+pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
+    let mut o = Out::default();
+    match &chunk.body {
+        Body::Raw(r) if r.flavour != Flavour::Ascii => Err("it holds binary data we do not interpret, which ASCII cannot hold".into()),
+        Body::PolH(m) => node::write_node(&mut o, &m.node),
+        b => body(&mut o, b),
+    }
 }
 
 /// Text kept from an ASCII file goes back as it was, unless a line of it would be taken for a
@@ -323,4 +317,38 @@ fn verbatim(o: &mut Out, data: &[u8]) -> Result<(), String> {
 fn push_header(bytes: &mut Vec<u8>, h: &ChunkHeader) {
     bytes.extend_from_slice(&h.kind.0);
     bytes.extend_from_slice(format!(" V{}.{:02} Id {} Parent {} Size ", h.major, h.minor, h.id, h.parent).as_bytes());
+}
+
+/// For the `ascii_fields` fuzz target and its regression tests: runs every field reader (numbers,
+/// comma lists, counts, names, quoted text, hex lines, counted paths, corners, face lines) over
+/// `data` until the text is used up. It only has to return.
+#[doc(hidden)]
+pub fn fields_fuzz(data: &[u8]) {
+    let mut c = Cursor::new(data, 0, data.len(), 1, None);
+    while !c.at_end() {
+        let round = c.pos;
+        for step in 0..9 {
+            let _ = match step {
+                0 => c.int().map(drop),
+                1 => c.f32().map(drop),
+                2 => c.f32_list::<3>().map(drop),
+                3 => c.count("fuzz", 1).map(drop),
+                4 => c.hex_line().map(drop),
+                5 => material::path_fuzz(&mut c).map(drop),
+                6 => Ok(c.corner().map_or((), |_| ())),
+                7 => Ok(c.face_line().map_or((), |_| ())),
+                _ => {
+                    let line = c.rest_of_line();
+                    let _ = node::parse_name(line);
+                    let _ = text::parse_quoted(line);
+                    let _ = text::read_field(line);
+                    Ok(())
+                }
+            };
+        }
+        if c.pos == round {
+            // Nothing took a byte in a whole round: move on by one.
+            c.pos += 1;
+        }
+    }
 }

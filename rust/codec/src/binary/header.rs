@@ -2,7 +2,7 @@
 //! `\n`.
 
 use crate::model::Flavour;
-use crate::{Error, ErrorKind, Place, Warning};
+use crate::{Error, ErrorKind, Place, Warning, WarningCode};
 
 pub const LEN: usize = 32;
 const MAGIC: &[u8] = b"Caligari ";
@@ -37,7 +37,8 @@ pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
     let expected = [MAGIC, VERSION].concat();
     if prefix != &expected[..prefix.len()] || (bytes.len() >= 9 && &bytes[..9] != MAGIC) {
         if bytes.len() >= 9 && &bytes[..9] == MAGIC {
-            let version = String::from_utf8_lossy(&bytes[9..15]);
+            // The file may end inside the version (`Caligari V0`): show what there is.
+            let version = String::from_utf8_lossy(&bytes[9..bytes.len().min(15)]);
             return Err(Error::new(
                 ErrorKind::Unsupported,
                 at(9),
@@ -88,7 +89,7 @@ pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
     let mut warnings = Vec::new();
     if &bytes[18..LEN] != PADDING {
         warnings.push(Warning {
-            code: "odd-header",
+            code: WarningCode::OddHeader,
             place: at(18),
             message: "the header's padding is not 13 spaces and a newline; it is kept as it is".into(),
         });

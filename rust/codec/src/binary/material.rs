@@ -79,7 +79,7 @@ pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -
         procedural: None,
         bump: None,
     };
-    if minor < 8 {
+    if !crate::registry::fields::material_may_have_kd(minor) {
         read_sections(cur, &mut m, sized)?;
         return Ok(m);
     }
@@ -198,7 +198,7 @@ fn write_map(out: &mut Out, tag: &[u8; 2], map: &TextureMap) -> Result<(), Error
 }
 
 pub fn write(out: &mut Out, m: &Material, minor: u16) -> Result<(), Error> {
-    if m.kd.is_some() && minor < 8 {
+    if m.kd.is_some() && !crate::registry::fields::material_may_have_kd(minor) {
         return Err(out.error(format!("Mat1 V0.{minor:02} has no kd field; only V0.08 stores one")));
     }
     if m.texture.is_some() && m.procedural.is_some() {

@@ -19,6 +19,7 @@ use crate::model::ChunkType;
 pub use read::read;
 pub(crate) use read::read_ticked;
 pub use write::write;
+pub(crate) use write::check_chunk;
 
 /// Bytes of a binary chunk header.
 pub const CHUNK_HEADER_LEN: usize = 20;
@@ -27,29 +28,12 @@ pub const UNKNOWN_SIZE: u32 = u32::MAX;
 
 /// The chunk versions whose layout this module decodes; any other is kept raw.
 pub fn known_version(kind: ChunkType, major: u16, minor: u16) -> bool {
-    let m = minor;
-    match &kind.0 {
-        b"END " => (major, m) == (1, 0),
-        b"PolH" => major == 0 && (2..=8).contains(&m),
-        b"Mat1" => major == 0 && (5..=8).contains(&m),
-        b"PrTx" => major == 0 && (1..=8).contains(&m),
-        b"ShBx" => major == 0 && (2..=4).contains(&m),
-        b"Chan" => major == 0 && (11..=12).contains(&m),
-        b"PhAn" => (major, m) == (0, 7),
-        b"Lght" => major == 0 && (1..=8).contains(&m),
-        b"Came" | b"Bone" => major == 0,
-        b"Grou" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"BitM" | b"RSOb" => (major, m) == (0, 1),
-        _ => false,
-    }
+    crate::registry::knows(kind, major, minor)
 }
 
 /// Whether this is a chunk type this crate has a layout for (in some version).
 pub fn known_type(kind: ChunkType) -> bool {
-    matches!(
-        &kind.0,
-        b"END " | b"Grou" | b"PolH" | b"Mat1" | b"PrTx" | b"Unit" | b"OLay" | b"ObRQ" | b"Axes" | b"ShBx" | b"BitM"
-            | b"Chan" | b"PhAn" | b"RSOb" | b"Lght" | b"Came" | b"Bone"
-    )
+    crate::registry::lookup(kind).is_some()
 }
 
 /// A chunk type is four printable ASCII characters (`END ` has a space); anything else means

@@ -52,9 +52,7 @@ pub fn light_code(kind: LightKind) -> i16 {
 
 /// Which optional shadow fields a light of this version and these settings stores.
 fn shadow_fields(minor: u16, shadows: i16, shadow_type: i16) -> (bool, bool) {
-    let resolution = shadows != 0 && (shadow_type == 2 || shadow_type == 4);
-    let sharpness = shadows != 0 && minor > 3;
-    (resolution, sharpness)
+    crate::registry::fields::light_shadow_fields(minor, shadows, shadow_type)
 }
 
 pub fn read_light(cur: &mut Cursor, minor: u16) -> Result<Light, Error> {

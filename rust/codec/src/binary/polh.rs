@@ -9,9 +9,8 @@ use crate::{Error, ErrorKind};
 
 /// What follows the face list in each version.
 pub fn tail(minor: u16) -> (bool, bool) {
-    let draw_flags = minor >= 5;
-    let radiosity = minor == 6 || minor == 7;
-    (draw_flags, radiosity)
+    use crate::registry::fields;
+    (fields::polh_draw_flags(minor), fields::polh_radiosity(minor))
 }
 
 pub fn read(cur: &mut Cursor, minor: u16) -> Result<PolyMesh, Error> {
@@ -71,17 +70,23 @@ fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner
     Ok((faces, corners))
 }
 
-pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
+/// Whether the mesh's optional tail fields are the ones its version stores.
+pub fn check_tail(mesh: &PolyMesh, minor: u16) -> Result<(), String> {
     let (has_flags, has_radiosity) = tail(minor);
     if has_flags != mesh.draw_flags.is_some() || has_radiosity != mesh.radiosity_quality.is_some() {
-        return Err(out.error(format!(
+        return Err(format!(
             "PolH V0.{minor:02} {} draw flags and {} radiosity quality, but the mesh has {} and {}",
             if has_flags { "stores" } else { "has no" },
             if has_radiosity { "stores" } else { "has no" },
             if mesh.draw_flags.is_some() { "them" } else { "none" },
             if mesh.radiosity_quality.is_some() { "one" } else { "none" },
-        )));
+        ));
     }
+    Ok(())
+}
+
+pub fn write(out: &mut Out, mesh: &PolyMesh, minor: u16) -> Result<(), Error> {
+    check_tail(mesh, minor).map_err(|m| out.error(m))?;
     write_prefix(out, &mesh.node)?;
     out.count(mesh.vertices.len(), "vertex count")?;
     out.buf.reserve(mesh.vertices.len() * 12 + mesh.uvs.len() * 8 + mesh.faces.len() * 5 + mesh.corners.len() * 8 + 16);

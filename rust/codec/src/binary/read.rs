@@ -5,7 +5,7 @@ use super::{chan, header, material, node, polh, shbx, small};
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::progress::Ticker;
-use crate::{Decoded, Error, ErrorKind, Place, Warning};
+use crate::{Decoded, Error, ErrorKind, Place, Warning, WarningCode};
 
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
     read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()))
@@ -25,7 +25,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
     loop {
         if pos == bytes.len() {
             warnings.push(Warning {
-                code: "missing-end",
+                code: WarningCode::MissingEnd,
                 place: Place { offset: pos as u64, ..Place::default() },
                 message: "the file ends without an END chunk".into(),
             });
@@ -82,7 +82,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         if head.kind == ChunkType::END {
             if pos < bytes.len() {
                 warnings.push(Warning {
-                    code: "trailing-bytes",
+                    code: WarningCode::TrailingData,
                     place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
                     message: format!("{} bytes follow the END chunk; they are kept and written back", bytes.len() - pos),
                 });
@@ -159,9 +159,9 @@ fn decode(
             ));
         };
         let (code, message) = if known_type(head.kind) {
-            ("unknown-version", format!("{} {version} is a version we do not know; it is kept as it is", head.kind))
+            (WarningCode::UnknownVersion, format!("{} {version} is a version we do not know; it is kept as it is", head.kind))
         } else {
-            ("unknown-chunk", format!("chunk type {:?} is not one we know; it is kept as it is", head.kind.display()))
+            (WarningCode::UnknownChunk, format!("chunk type {:?} is not one we know; it is kept as it is", head.kind.display()))
         };
         warnings.push(Warning { code, place: place(start - CHUNK_HEADER_LEN), message });
         return Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end));
@@ -175,7 +175,7 @@ fn decode(
         (Ok(_), Some(end)) => {
             let left = end - cur.pos();
             warnings.push(Warning {
-                code: "undecoded-chunk",
+                code: WarningCode::UndecodedChunk,
                 place: place(cur.pos()),
                 message: format!("{} {version}: {left} bytes are left after its layout; the chunk is kept as it is", head.kind),
             });
@@ -183,7 +183,7 @@ fn decode(
         }
         (Err(e), Some(end)) if e.kind != ErrorKind::CountTooLarge => {
             warnings.push(Warning {
-                code: "undecoded-chunk",
+                code: WarningCode::UndecodedChunk,
                 place: e.place,
                 message: format!("{} {version} does not match its layout ({}); the chunk is kept as it is", head.kind, e.message),
             });

@@ -10,7 +10,7 @@ use crate::Error;
 pub const RECORDS: usize = 4;
 
 fn has_flags(minor: u16) -> bool {
-    minor >= 3
+    crate::registry::fields::shader_box_flags(minor)
 }
 
 pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<ShaderBox, Error> {

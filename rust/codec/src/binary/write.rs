@@ -4,7 +4,7 @@
 use super::out::Out;
 use super::{chan, header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
-use crate::{Error, ErrorKind, Place, Warning, Written};
+use crate::{Error, ErrorKind, Place, Warning, WarningCode, Written};
 
 pub fn write(file: &File) -> Result<Written, Error> {
     let mut buf = Vec::with_capacity(estimate(file));
@@ -16,14 +16,9 @@ pub fn write(file: &File) -> Result<Written, Error> {
     for chunk in &file.chunks {
         let h = &chunk.header;
         let place = |offset: usize| Place { chunk: Some((h.kind, h.id)), offset: offset as u64, ..Place::default() };
-        let ascii_only = match &chunk.body {
-            Body::Raw(r) => r.flavour == Flavour::Ascii,
-            Body::Camera(Camera { rest_flavour, .. }) | Body::Bone(Bone { rest_flavour, .. }) => *rest_flavour == Flavour::Ascii,
-            _ => false,
-        };
-        if ascii_only {
+        if ascii_only(&chunk.body) {
             warnings.push(Warning {
-                code: "dropped-chunk",
+                code: WarningCode::DroppedChunk,
                 place: place(buf.len()),
                 message: format!(
                     "{} V{}.{:02} id {} holds ASCII text we do not interpret, which cannot be written as binary; it was left out",
@@ -35,7 +30,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
         check_body_matches(h, &chunk.body).map_err(|m| Error::new(ErrorKind::CannotWrite, place(buf.len()), m))?;
         if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
             warnings.push(Warning {
-                code: "transform-row-dropped",
+                code: WarningCode::TransformRowDropped,
                 place: place(buf.len()),
                 message: format!("binary stores 3 rows of the transform; the 4th row {row:?} (not 0 0 0 1) was left out"),
             });
@@ -59,6 +54,34 @@ pub fn write(file: &File) -> Result<Written, Error> {
     }
     buf.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes: buf, warnings })
+}
+
+fn ascii_only(body: &Body) -> bool {
+    match body {
+        Body::Raw(r) => r.flavour == Flavour::Ascii,
+        Body::Camera(Camera { rest_flavour, .. }) | Body::Bone(Bone { rest_flavour, .. }) => *rest_flavour == Flavour::Ascii,
+        _ => false,
+    }
+}
+
+/// Whether [`write`] writes this chunk as it is: `Err` says what it would drop or refuse. A
+/// mesh's lists are not written for the check (they always fit); its version's tail is checked.
+pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
+    let h = &chunk.header;
+    if ascii_only(&chunk.body) {
+        return Err("it holds ASCII text we do not interpret, which binary cannot hold".into());
+    }
+    check_body_matches(h, &chunk.body)?;
+    if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
+        return Err(format!("binary stores 3 rows of the transform; the 4th row {row:?} (not 0 0 0 1) would be left out"));
+    }
+    let mut scratch = Vec::new();
+    let mut out = Out { buf: &mut scratch, chunk: (h.kind, h.id) };
+    let done = match &chunk.body {
+        Body::PolH(m) => polh::check_tail(m, h.minor).map_err(|m| out.error(m)).and_then(|()| node::write_prefix(&mut out, &m.node)),
+        b => body(&mut out, h, b),
+    };
+    done.map_err(|e| e.message)
 }
 
 fn node_of(body: &Body) -> Option<&NodePrefix> {

@@ -1,0 +1,16 @@
+//! The public entry point, header included: any bytes at all. The reader returns an error or a
+//! file, never panics; a file it accepts writes back in its own flavour.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let _ = cobweb_codec::flavour_of(data);
+    if let Ok(decoded) = cobweb_codec::read(data) {
+        cobweb_codec::write(&decoded.file, decoded.file.flavour).expect("an accepted file writes back in its own flavour");
+        let _ = cobweb_codec::info::info("fuzz.cob", &decoded);
+        for i in 0..decoded.file.chunks.len().min(64) {
+            let _ = cobweb_codec::info::chunk_details(&decoded.file.chunks[i]);
+        }
+    }
+});

@@ -1,0 +1,45 @@
+//! Whether a file read in one flavour can be written in the other as it is. The viewer's
+//! ASCII/binary toggle and `info` need to know at open time, not when a download fails: each
+//! reader's result is checked against the other flavour's writer, chunk by chunk.
+
+use crate::model::{Chunk, File, Flavour};
+use crate::{ascii, binary, Place, Warning, WarningCode};
+
+/// The other flavour.
+pub fn other(flavour: Flavour) -> Flavour {
+    match flavour {
+        Flavour::Ascii => Flavour::Binary,
+        Flavour::Binary => Flavour::Ascii,
+    }
+}
+
+/// Whether `flavour`'s writer writes this chunk as it is; `Err` says what it would drop or refuse.
+pub fn check_chunk(chunk: &Chunk, flavour: Flavour) -> Result<(), String> {
+    match flavour {
+        Flavour::Ascii => ascii::check_chunk(chunk),
+        Flavour::Binary => binary::check_chunk(chunk),
+    }
+}
+
+/// A `flavour-bound` warning for every chunk that `flavour` cannot hold as it is.
+pub fn bound_chunks(file: &File, flavour: Flavour) -> Vec<Warning> {
+    let name = match flavour {
+        Flavour::Ascii => "ASCII",
+        Flavour::Binary => "binary",
+    };
+    file.chunks
+        .iter()
+        .filter_map(|c| {
+            let why = check_chunk(c, flavour).err()?;
+            let h = &c.header;
+            let place = Place {
+                chunk: Some((h.kind, h.id)),
+                offset: c.span.offset,
+                line: c.span.line,
+                column: u32::from(c.span.line > 0),
+            };
+            let message = format!("{} V{}.{:02} id {} cannot be written as {name} as it is: {why}", h.kind.display().trim_end(), h.major, h.minor, h.id);
+            Some(Warning::new(WarningCode::FlavourBound, place, message))
+        })
+        .collect()
+}
