@@ -186,5 +186,7 @@ pub fn chunk_details(chunk: &Chunk) -> Value {
         "size": chunk.span.declared_size,
         "name": chunk_name(chunk),
         "fields": fields,
+        // A salvaged chunk: its fields were read despite irregular text, which is kept as written.
+        "salvaged": chunk.original.as_ref().map(|o| json!({ "normalised": o.normalised, "text_bytes": o.raw.data.len() })),
     })
 }

@@ -39,7 +39,7 @@ pub fn scene() -> File {
 }
 
 fn chunk(kind: ChunkType, major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind, major, minor, id, parent }, span: Span::default(), body }
+    Chunk { header: ChunkHeader { kind, major, minor, id, parent }, span: Span::default(), body, original: None }
 }
 
 fn push_object(chunks: &mut Vec<Chunk>, id: u32, parent: u32, mesh: PolyMesh, mat: Material) {

@@ -65,3 +65,30 @@ pub fn decode(t: &Thumbnail) -> Result<Rgb, Error> {
     }
     Ok(Rgb { width: w, height: rows, pixels })
 }
+
+/// The inverse of [`decode`]: a 24-bit bottom-up BITMAPINFOHEADER image, zlib-compressed, as
+/// trueSpace stores its thumbnails (94 x 94). For models the project makes (and test fixtures).
+pub fn encode(img: &Rgb) -> Thumbnail {
+    use std::io::Write;
+    let (w, h) = (img.width as usize, img.height as usize);
+    let stride = (w * 3 + 3) & !3;
+    let mut raw = Vec::with_capacity(stride * h);
+    for r in (0..h).rev() {
+        let start = raw.len();
+        for rgb in img.pixels[r * w * 3..(r + 1) * w * 3].chunks_exact(3) {
+            raw.extend_from_slice(&[rgb[2], rgb[1], rgb[0]]);
+        }
+        raw.resize(start + stride, 0);
+    }
+    let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+    // Writing into a Vec cannot fail.
+    let zipped = z.write_all(&raw).and_then(|()| z.finish()).unwrap_or_default();
+    let mut header = vec![0u8; 40];
+    header[0..4].copy_from_slice(&40u32.to_le_bytes());
+    header[4..8].copy_from_slice(&(img.width as i32).to_le_bytes());
+    header[8..12].copy_from_slice(&(img.height as i32).to_le_bytes());
+    header[12..14].copy_from_slice(&1u16.to_le_bytes());
+    header[14..16].copy_from_slice(&24u16.to_le_bytes());
+    header[20..24].copy_from_slice(&(raw.len() as u32).to_le_bytes());
+    Thumbnail { header, raw_size: raw.len() as u32, zipped }
+}

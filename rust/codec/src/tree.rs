@@ -16,16 +16,19 @@ pub fn can_own_children(kind: ChunkType) -> bool {
 }
 
 /// For each chunk, the index of its parent chunk (`None` for parent 0 = the root, and for a
-/// parent id that matches no earlier owner, which also gives an `orphan-parent` warning).
+/// parent id that matches no earlier chunk at all, which also gives an `orphan-parent` warning).
 pub fn parents(file: &File) -> (Vec<Option<usize>>, Vec<Warning>) {
     let mut owners: HashMap<u32, usize> = HashMap::new();
+    let mut others: HashMap<u32, usize> = HashMap::new();
     let mut out = Vec::with_capacity(file.chunks.len());
     let mut warnings = Vec::new();
     for (i, chunk) in file.chunks.iter().enumerate() {
         let h = &chunk.header;
         let parent = match h.parent {
             0 => None,
-            p => match owners.get(&p) {
+            // A chunk of a type that normally owns nothing (trueSpace 5 hangs a `Unit` under an
+            // `Axes`) is the parent when no owner has the id.
+            p => match owners.get(&p).or_else(|| others.get(&p)) {
                 Some(&owner) => Some(owner),
                 None => {
                     warnings.push(Warning {
@@ -45,6 +48,8 @@ pub fn parents(file: &File) -> (Vec<Option<usize>>, Vec<Warning>) {
         out.push(parent);
         if h.id != 0 && can_own_children(h.kind) {
             owners.insert(h.id, i);
+        } else if h.id != 0 && h.kind != ChunkType::END {
+            others.insert(h.id, i);
         }
     }
     (out, warnings)

@@ -238,6 +238,7 @@ fn model() -> BoxedStrategy<File> {
                 header: ChunkHeader { kind, major, minor, id, parent },
                 span: Span::default(),
                 body,
+                original: None,
             })
             .collect();
         chunks.push(common::end());

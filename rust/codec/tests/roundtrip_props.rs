@@ -257,9 +257,10 @@ fn model() -> BoxedStrategy<File> {
                 header: ChunkHeader { kind: ChunkType(*kind), major: 0, minor, id, parent },
                 span: Span::default(),
                 body,
+                original: None,
             })
             .collect();
-        chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End });
+        chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End, original: None });
         File { flavour: Flavour::Ascii, chunks, extras: Default::default() }
     })
     .boxed()
@@ -291,7 +292,7 @@ proptest! {
             radiosity_quality: None,
         };
         m.node.transform[3][3] = f32::from_bits(bits);
-        let chunk = Chunk { header: ChunkHeader { kind: ChunkType::POLH, major: 0, minor: 8, id: 1, parent: 0 }, span: Span::default(), body: Body::PolH(m) };
+        let chunk = Chunk { header: ChunkHeader { kind: ChunkType::POLH, major: 0, minor: 8, id: 1, parent: 0 }, span: Span::default(), body: Body::PolH(m), original: None };
         let file = File { flavour: Flavour::Ascii, chunks: vec![chunk], extras: Default::default() };
         let back = ascii::read(&ascii::write(&file).unwrap().bytes).unwrap();
         let Body::PolH(m) = &back.file.chunks[0].body else { panic!() };

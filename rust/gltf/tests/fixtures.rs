@@ -11,7 +11,7 @@ use common::*;
 const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 
 fn chunk(kind: ChunkType, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind, major: 0, minor: 8, id, parent }, span: Span::default(), body }
+    Chunk { header: ChunkHeader { kind, major: 0, minor: 8, id, parent }, span: Span::default(), body, original: None }
 }
 
 fn prefix(name: &str, dupecount: i16, transform: Transform) -> NodePrefix {
@@ -158,7 +158,7 @@ fn everything() -> File {
         ));
     }
     chunks.push(chunk(ChunkType::CAME, 60, 0, Body::Camera(Camera { node: prefix("Camera", 0, IDENTITY), rest: vec![], rest_flavour: Flavour::Binary })));
-    chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End });
+    chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End, original: None });
     File { flavour: Flavour::Binary, chunks, extras: Default::default() }
 }
 

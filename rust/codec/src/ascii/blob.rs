@@ -2,30 +2,68 @@
 //! object stream).
 
 use super::cursor::Cursor;
+use super::fields::{Fields, Mode};
 use super::out::Out;
 use crate::error::{Error, ErrorKind};
 use crate::model::{Stream, Thumbnail};
 
+const LABELS: &[&[u8]] = &[
+    b"ThumbNailHdrSize", b"ThumbHeader:", b"ColorBufSize", b"ColorBufZipSize", b"ZippedThumbnail:", b"RosettaVersion",
+    b"RosettaObjStreamSize:", b"RosettaObjStream:",
+];
+
 pub fn read_thumbnail(c: &mut Cursor) -> Result<Thumbnail, Error> {
-    c.expect(b"ThumbNailHdrSize")?;
-    let at = c.pos;
-    let header_size = c.u32("the thumbnail header size")?;
-    c.check_count(u64::from(header_size), 3, "thumbnail header byte", at)?;
-    c.expect(b"ThumbHeader:")?;
-    let header = c.hex_line()?;
+    thumbnail_fields(&mut Fields::new(c, Mode::Strict, LABELS))
+}
+
+/// Whatever is irregular: hex wrapped over lines, sizes that disagree with the bytes.
+pub fn read_thumbnail_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Thumbnail, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, LABELS);
+    let t = thumbnail_fields(&mut f).expect("a tolerant read does not fail");
+    (t, f)
+}
+
+fn thumbnail_fields(f: &mut Fields) -> Result<Thumbnail, Error> {
+    let at = f.c.pos;
+    let header_size = f.field(b"ThumbNailHdrSize", "the thumbnail header size", 40, |c| {
+        let at = c.pos;
+        let n = c.u32("the thumbnail header size")?;
+        c.check_count(u64::from(n), 3, "thumbnail header byte", at)?;
+        Ok(n)
+    })?;
+    let header = hex(f, b"ThumbHeader:", "the thumbnail header")?;
     if header.len() != header_size as usize {
-        return Err(c.err(ErrorKind::BadBody, format!("ThumbNailHdrSize says {header_size} bytes, but ThumbHeader holds {}", header.len())));
+        let message = format!("ThumbNailHdrSize says {header_size} bytes, but ThumbHeader holds {}", header.len());
+        if !f.tolerant() {
+            return Err(f.c.err(ErrorKind::BadBody, message));
+        }
+        f.warn("salvaged-field", at, format!("{message}; the bytes were kept"));
     }
-    c.expect(b"ColorBufSize")?;
-    let raw_size = c.u32("ColorBufSize")?;
-    c.expect(b"ColorBufZipSize")?;
-    let zip_size = c.u32("ColorBufZipSize")?;
-    c.expect(b"ZippedThumbnail:")?;
-    let zipped = c.hex_line()?;
+    let raw_size = f.field(b"ColorBufSize", "the thumbnail's pixel buffer size", 0, |c| c.u32("ColorBufSize"))?;
+    let at = f.c.pos;
+    let zip_size = f.field(b"ColorBufZipSize", "the thumbnail's compressed size", 0, |c| c.u32("ColorBufZipSize"))?;
+    let zipped = hex(f, b"ZippedThumbnail:", "the compressed thumbnail")?;
     if zipped.len() != zip_size as usize {
-        return Err(c.err(ErrorKind::BadBody, format!("ColorBufZipSize says {zip_size} bytes, but ZippedThumbnail holds {}", zipped.len())));
+        let message = format!("ColorBufZipSize says {zip_size} bytes, but ZippedThumbnail holds {}", zipped.len());
+        if !f.tolerant() {
+            return Err(f.c.err(ErrorKind::BadBody, message));
+        }
+        f.warn("salvaged-field", at, format!("{message}; the bytes were kept"));
     }
     Ok(Thumbnail { header, raw_size, zipped })
+}
+
+/// Strict: one line of hex, as trueSpace writes it. Tolerant: wrapped anywhere (a quiet note).
+fn hex(f: &mut Fields, label: &[u8], what: &str) -> Result<Vec<u8>, Error> {
+    if !f.tolerant() {
+        return f.field(label, what, Vec::new(), |c| c.hex_line());
+    }
+    let at = f.c.pos;
+    let (bytes, wrapped) = f.field(label, what, (Vec::new(), false), |c| c.hex_dump())?;
+    if wrapped {
+        f.quiet(at, &format!("the line breaks inside {what}'s hex dump dropped"));
+    }
+    Ok(bytes)
 }
 
 pub fn write_thumbnail(o: &mut Out, t: &Thumbnail) {

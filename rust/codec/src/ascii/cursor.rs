@@ -371,6 +371,44 @@ impl<'a> Cursor<'a> {
     }
 }
 
+impl Cursor<'_> {
+    /// Hex bytes as an editor may have left them: runs of hex digits over any number of lines,
+    /// a line break even between the two digits of one byte (`82 0` / `a 8d` is 82 0a 8d), up
+    /// to the first word that is not hex (the next label). Also whether it ran over lines.
+    pub fn hex_dump(&mut self) -> Result<(Vec<u8>, bool), Error> {
+        self.skip_blanks();
+        let b = self.file;
+        let start = self.pos;
+        let mut digits = Vec::new();
+        let mut p = self.pos;
+        let mut lines = false;
+        let mut taken = p;
+        loop {
+            let mut q = p;
+            while q < self.end && matches!(b[q], b' ' | b'\t' | b'\r' | b'\n') {
+                q += 1;
+            }
+            let word_start = q;
+            while q < self.end && !b[q].is_ascii_whitespace() {
+                q += 1;
+            }
+            let word = &b[word_start..q];
+            if word.is_empty() || !word.iter().all(u8::is_ascii_hexdigit) {
+                break;
+            }
+            lines |= b[p..word_start].contains(&b'\n');
+            digits.extend(word.iter().filter_map(|&c| hex_val(c)));
+            p = q;
+            taken = q;
+        }
+        if digits.len() % 2 != 0 {
+            return Err(Error::new(ErrorKind::BadBody, self.place_at(start), format!("an odd number of hex digits ({}): a byte is cut short", digits.len())));
+        }
+        self.pos = taken;
+        Ok((digits.chunks(2).map(|d| d[0] << 4 | d[1]).collect(), lines))
+    }
+}
+
 /// An optionally negative decimal i32 ending in `stop`; returns it and the bytes used (`stop`
 /// included).
 #[inline]

@@ -2,124 +2,98 @@
 //! trueSpace 7), then the optional `environment:`, `texture:` / `granite:` / `marble:` / `wood:`
 //! and `bump:` sections. Paths are length-prefixed (`texture: 9dwarf.jpg`), so any bytes survive.
 
-use super::cursor::Cursor;
+use super::cursor::{show, Cursor};
+use super::fields::{Fields, Mode};
 use super::out::Out;
 use crate::error::{Error, ErrorKind};
 use crate::model::*;
 
+/// Every label a material's text holds: a search for a misplaced field stops at any of them.
+const LABELS: &[&[u8]] = &[
+    b"mat#", b"shader:", b"facet:", b"rgb", b"alpha", b"ka", b"ks", b"exp", b"ior", b"kd", b"environment:", b"texture:",
+    b"bump:", b"granite:", b"marble:", b"wood:", b"flags", b"offset", b"repeats", b"amp", b"reserved", b"rgba1", b"rgba2",
+    b"rgba3", b"rgba4", b"amount1", b"amount2", b"amount3", b"amount4", b"sharpness", b"scale", b"seed", b"stonergba",
+    b"veinrgba", b"turbulence", b"grain", b"springrgba", b"summerrgba", b"ldratio", b"rdensity", b"rwidthvar",
+    b"rshapevar", b"center",
+];
+
 pub fn read(c: &mut Cursor, is_procedural_chunk: bool) -> Result<Material, Error> {
-    c.expect(b"mat#")?;
-    let number = c.u16("the material number")?;
-    c.expect(b"shader:")?;
-    let shader = shader_from(c)?;
-    c.expect(b"facet:")?;
-    let (facet, auto_angle) = facet_from(c)?;
-    c.expect(b"rgb")?;
-    let color = c.f32_list::<3>()?;
-    c.expect(b"alpha")?;
-    let alpha = c.f32()?;
-    c.expect(b"ka")?;
-    let ka = c.f32()?;
-    c.expect(b"ks")?;
-    let ks = c.f32()?;
-    c.expect(b"exp")?;
-    let exp = c.f32()?;
-    c.expect(b"ior")?;
-    let ior = c.f32()?;
-    let kd = if c.eat(b"kd") { Some(c.f32()?) } else { None };
-    let mut m = Material {
-        is_procedural_chunk,
-        number,
-        shader,
-        facet,
-        auto_angle,
-        color,
-        alpha,
-        ka,
-        ks,
-        exp,
-        ior,
-        kd,
-        environment: None,
-        texture: None,
-        procedural: None,
-        bump: None,
-    };
+    read_fields(&mut Fields::new(c, Mode::Strict, LABELS), is_procedural_chunk)
+}
+
+/// Field by field, whatever is irregular: see [`Fields`]. The defaults are those of
+/// [`Material::plain`].
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>, is_procedural_chunk: bool) -> (Material, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, LABELS);
+    let m = read_fields(&mut f, is_procedural_chunk).expect("a tolerant read does not fail");
+    (m, f)
+}
+
+fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Error> {
+    let d = Material::plain(0, Shader::Phong, Facet::Auto, [0.8, 0.8, 0.8]);
+    let number = f.field(b"mat#", "the material number", d.number, |c| c.u16("the material number"))?;
+    let shader = f.field(b"shader:", "the shader", d.shader, shader_from)?;
+    let (facet, auto_angle) = f.field(b"facet:", "the facet", (d.facet, d.auto_angle), facet_from)?;
+    let color = f.field(b"rgb", "the colour", d.color, |c| c.f32_list::<3>())?;
+    let alpha = f.field(b"alpha", "the alpha", d.alpha, |c| c.f32())?;
+    let ka = f.field(b"ka", "the ambient factor", d.ka, |c| c.f32())?;
+    let ks = f.field(b"ks", "the specular factor", d.ks, |c| c.f32())?;
+    let exp = f.field(b"exp", "the highlight size", d.exp, |c| c.f32())?;
+    let ior = f.field(b"ior", "the index of refraction", d.ior, |c| c.f32())?;
+    let kd = f.optional(b"kd", "the diffuse factor", |c| c.f32())?;
+    let mut m = Material { is_procedural_chunk, number, shader, facet, auto_angle, color, alpha, ka, ks, exp, ior, kd, ..d };
     loop {
-        if c.eat(b"environment:") {
-            let path = path(c)?;
-            c.expect(b"flags")?;
-            m.environment = Some(EnvironmentMap { flags: c.u8("environment flags")?, path });
-        } else if c.eat(b"texture:") {
-            let path = path(c)?;
-            let (offset, repeat) = offset_repeats(c)?;
-            c.expect(b"flags")?;
-            m.texture = Some(TextureMap { flags: c.u8("texture flags")?, path, offset, repeat });
-        } else if c.eat(b"bump:") {
-            let path = path(c)?;
-            let (offset, repeat) = offset_repeats(c)?;
-            c.expect(b"amp")?;
-            let amplitude = c.f32()?;
-            c.expect(b"flags")?;
-            m.bump = Some(BumpMap { map: TextureMap { flags: c.u8("bump flags")?, path, offset, repeat }, amplitude });
-        } else if c.eat(b"granite:") {
-            let reserved = reserved(c)?;
+        if f.c.eat(b"environment:") {
+            let path = path(f, "the environment map's path")?;
+            let flags = f.field(b"flags", "the environment map's flags", 0, |c| c.u8("environment flags"))?;
+            m.environment = Some(EnvironmentMap { flags, path });
+        } else if f.c.eat(b"texture:") {
+            let path = path(f, "the texture's path")?;
+            let (offset, repeat) = offset_repeats(f, "texture")?;
+            let flags = f.field(b"flags", "the texture's flags", 2, |c| c.u8("texture flags"))?;
+            m.texture = Some(TextureMap { flags, path, offset, repeat });
+        } else if f.c.eat(b"bump:") {
+            let path = path(f, "the bump map's path")?;
+            let (offset, repeat) = offset_repeats(f, "bump map")?;
+            let amplitude = f.field(b"amp", "the bump amplitude", 1.0, |c| c.f32())?;
+            let flags = f.field(b"flags", "the bump map's flags", 2, |c| c.u8("bump flags"))?;
+            m.bump = Some(BumpMap { map: TextureMap { flags, path, offset, repeat }, amplitude });
+        } else if f.c.eat(b"granite:") {
+            let reserved = reserved(f)?;
             let mut colors = [[0.0; 4]; 4];
             for (i, col) in colors.iter_mut().enumerate() {
-                c.expect(format!("rgba{}", i + 1).as_bytes())?;
-                *col = c.f32_list::<4>()?;
+                *col = f.field(format!("rgba{}", i + 1).as_bytes(), "a granite colour", [0.5, 0.5, 0.5, 1.0], |c| c.f32_list::<4>())?;
             }
             let mut amounts = [0.0; 4];
             for (i, a) in amounts.iter_mut().enumerate() {
-                c.expect(format!("amount{}", i + 1).as_bytes())?;
-                *a = c.f32()?;
+                *a = f.field(format!("amount{}", i + 1).as_bytes(), "a granite amount", 0.25, |c| c.f32())?;
             }
-            c.expect(b"sharpness")?;
-            let sharpness = c.f32()?;
-            c.expect(b"scale")?;
-            let scale = c.f32_list::<3>()?;
-            c.expect(b"seed")?;
-            let seed = c.i16("the seed")?;
+            let sharpness = f.field(b"sharpness", "the sharpness", 0.5, |c| c.f32())?;
+            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Granite(Granite { reserved, colors, amounts, sharpness, scale, seed }));
-        } else if c.eat(b"marble:") {
-            let reserved = reserved(c)?;
-            c.expect(b"stonergba")?;
-            let stone = c.f32_list::<4>()?;
-            c.expect(b"veinrgba")?;
-            let vein = c.f32_list::<4>()?;
-            c.expect(b"sharpness")?;
-            let sharpness = c.f32()?;
-            c.expect(b"scale")?;
-            let scale = c.f32_list::<3>()?;
-            c.expect(b"turbulence")?;
-            let turbulence = c.i16("the turbulence")?;
-            c.expect(b"grain")?;
-            let grain = c.i16("the grain")?;
-            c.expect(b"seed")?;
-            let seed = c.i16("the seed")?;
+        } else if f.c.eat(b"marble:") {
+            let reserved = reserved(f)?;
+            let stone = f.field(b"stonergba", "the stone colour", [0.9, 0.9, 0.9, 1.0], |c| c.f32_list::<4>())?;
+            let vein = f.field(b"veinrgba", "the vein colour", [0.3, 0.3, 0.3, 1.0], |c| c.f32_list::<4>())?;
+            let sharpness = f.field(b"sharpness", "the sharpness", 0.5, |c| c.f32())?;
+            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let turbulence = f.field(b"turbulence", "the turbulence", 0, |c| c.i16("the turbulence"))?;
+            let grain = f.field(b"grain", "the grain", 0, |c| c.i16("the grain"))?;
+            let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Marble(Marble { reserved, stone, vein, sharpness, scale, turbulence, grain, seed }));
-        } else if c.eat(b"wood:") {
-            let reserved = reserved(c)?;
-            c.expect(b"springrgba")?;
-            let spring = c.f32_list::<4>()?;
-            c.expect(b"summerrgba")?;
-            let summer = c.f32_list::<4>()?;
-            c.expect(b"ldratio")?;
-            let ratio = c.f32()?;
-            c.expect(b"rdensity")?;
-            let ring_density = c.f32()?;
-            c.expect(b"rwidthvar")?;
-            let ring_width_variation = c.f32()?;
-            c.expect(b"rshapevar")?;
-            let ring_shape_variation = c.f32()?;
-            c.expect(b"center")?;
-            let center = c.f32_list::<3>()?;
-            c.expect(b"scale")?;
-            let scale = c.f32_list::<3>()?;
-            c.expect(b"grain")?;
-            let grain = c.i16("the grain")?;
-            c.expect(b"seed")?;
-            let seed = c.i16("the seed")?;
+        } else if f.c.eat(b"wood:") {
+            let reserved = reserved(f)?;
+            let spring = f.field(b"springrgba", "the spring-wood colour", [0.8, 0.6, 0.4, 1.0], |c| c.f32_list::<4>())?;
+            let summer = f.field(b"summerrgba", "the summer-wood colour", [0.5, 0.3, 0.2, 1.0], |c| c.f32_list::<4>())?;
+            let ratio = f.field(b"ldratio", "the light/dark ratio", 0.5, |c| c.f32())?;
+            let ring_density = f.field(b"rdensity", "the ring density", 1.0, |c| c.f32())?;
+            let ring_width_variation = f.field(b"rwidthvar", "the ring width variation", 0.0, |c| c.f32())?;
+            let ring_shape_variation = f.field(b"rshapevar", "the ring shape variation", 0.0, |c| c.f32())?;
+            let center = f.field(b"center", "the centre", [0.0; 3], |c| c.f32_list::<3>())?;
+            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let grain = f.field(b"grain", "the grain", 0, |c| c.i16("the grain"))?;
+            let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Wood(Wood {
                 reserved,
                 spring,
@@ -133,6 +107,8 @@ pub fn read(c: &mut Cursor, is_procedural_chunk: bool) -> Result<Material, Error
                 grain,
                 seed,
             }));
+        } else if f.tolerant() && !f.c.at_end() {
+            f.skip_line("a material field");
         } else {
             break;
         }
@@ -141,47 +117,72 @@ pub fn read(c: &mut Cursor, is_procedural_chunk: bool) -> Result<Material, Error
 }
 
 /// trueSpace does not write the reserved byte; we do, but only when it is not 0.
-fn reserved(c: &mut Cursor) -> Result<u8, Error> {
-    if c.eat(b"reserved") {
-        c.u8("the reserved byte")
-    } else {
-        Ok(0)
-    }
+fn reserved(f: &mut Fields) -> Result<u8, Error> {
+    Ok(f.optional(b"reserved", "the reserved byte", |c| c.u8("the reserved byte"))?.unwrap_or(0))
 }
 
-fn offset_repeats(c: &mut Cursor) -> Result<(Vec2, Vec2), Error> {
-    c.expect(b"offset")?;
-    let offset = c.f32_list::<2>()?;
-    c.expect(b"repeats")?;
-    Ok((offset, c.f32_list::<2>()?))
+fn offset_repeats(f: &mut Fields, map: &str) -> Result<(Vec2, Vec2), Error> {
+    let offset = f.field(b"offset", &format!("the {map}'s offset"), [0.0; 2], |c| c.f32_list::<2>())?;
+    let repeat = f.field(b"repeats", &format!("the {map}'s repeats"), [1.0; 2], |c| c.f32_list::<2>())?;
+    Ok((offset, repeat))
 }
 
 /// `48D:\WINXPP Program Files\...`: a byte count, then exactly that many bytes. Without a count,
-/// the rest of the line.
-fn path(c: &mut Cursor) -> Result<Vec<u8>, Error> {
+/// the rest of the line. Tolerant, as real files have them: blanks after the counted bytes
+/// (trueSpace 5 writes one), and a count a hand edit made stale (the rest of the line is taken).
+fn path(f: &mut Fields, what: &str) -> Result<Vec<u8>, Error> {
+    let tolerant = f.tolerant();
+    let c = &mut *f.c;
     c.skip_blanks();
-    match split_path(c.bytes()) {
-        Some((p, used)) => {
-            c.pos += used;
-            Ok(p.to_vec())
-        }
-        None if c.bytes().first().is_some_and(u8::is_ascii_digit) => {
-            Err(c.err(ErrorKind::BadBody, "the path's length does not match the text that follows it"))
-        }
-        None => Ok(c.rest_of_line().to_vec()),
+    if let Some((p, used)) = split_path(c.bytes(), false) {
+        c.pos += used;
+        f.read += 1;
+        return Ok(p.to_vec());
     }
+    let at = c.pos;
+    let counted = c.bytes().first().is_some_and(u8::is_ascii_digit);
+    if !counted {
+        f.read += 1;
+        return Ok(c.rest_of_line().to_vec());
+    }
+    if !tolerant {
+        return Err(c.err(ErrorKind::BadBody, "the path's length does not match the text that follows it"));
+    }
+    if let Some((p, used)) = split_path(c.bytes(), true) {
+        c.pos += used;
+        f.read += 1;
+        f.quiet(at, &format!("blanks after {what} dropped"));
+        return Ok(p.to_vec());
+    }
+    let line = c.rest_of_line();
+    let digits = line.iter().take_while(|b| b.is_ascii_digit()).count().min(9);
+    let p = line[digits..].trim_ascii_end().to_vec();
+    f.read += 1;
+    let count = String::from_utf8_lossy(&line[..digits]).into_owned();
+    f.warn(
+        "stale-path-count",
+        at,
+        format!("{what} says it is {count} bytes long, but {} follow it on the line (edited by hand?); took the rest of the line, \"{}\"", p.len(), show(&p)),
+    );
+    Ok(p)
 }
 
 /// A path may itself start with digits (`3348D:...` is 33 bytes of `48D:...`): the count is the
-/// shortest digit prefix after whose bytes the line ends.
-fn split_path(s: &[u8]) -> Option<(&[u8], usize)> {
+/// shortest digit prefix after whose bytes the line ends (after blanks, when `blanks`).
+fn split_path(s: &[u8], blanks: bool) -> Option<(&[u8], usize)> {
     let digits = s.iter().take_while(|b| b.is_ascii_digit()).count().min(9);
     for k in 1..=digits {
         let n: usize = std::str::from_utf8(&s[..k]).ok()?.parse().ok()?;
         let Some(end) = k.checked_add(n).filter(|&e| e <= s.len()) else { break };
-        let after = &s[end..];
+        let mut after = &s[end..];
+        let mut used = end;
+        if blanks {
+            let b = after.iter().take_while(|&&b| b == b' ' || b == b'\t').count();
+            after = &after[b..];
+            used += b;
+        }
         if after.is_empty() || after.starts_with(b"\n") || after.starts_with(b"\r\n") {
-            return Some((&s[k..end], end));
+            return Some((&s[k..end], used));
         }
     }
     None
@@ -191,7 +192,7 @@ fn write_path(o: &mut Out, label: &str, p: &[u8]) -> Result<(), String> {
     let mut t = (p.len()).to_string().into_bytes();
     t.extend_from_slice(p);
     t.push(b'\n');
-    if split_path(&t).map(|(q, _)| q) != Some(p) {
+    if split_path(&t, false).map(|(q, _)| q) != Some(p) {
         return Err(format!("the path {:?} cannot be written so that it reads back the same", String::from_utf8_lossy(p)));
     }
     o.s(label).b(&t[..t.len() - 1]).nl();

@@ -30,11 +30,13 @@
 mod blob;
 mod chan;
 mod cursor;
+mod fields;
 mod material;
 mod node;
 mod out;
 mod polh;
 mod polh_par;
+mod salvage;
 mod scan;
 mod scene;
 mod shbx;
@@ -105,7 +107,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             }
             after_end = rest.to_vec();
             let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (h.newline - h.start) as u64 };
-            chunks.push(Chunk { header: h.header, span, body: Body::End });
+            chunks.push(Chunk::new(h.header, span, Body::End));
             break;
         }
 
@@ -120,6 +122,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         }
         let body_line = line + 1;
         let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+        let mut original = None;
         let body = match decode(&h.header, &mut c, ticker) {
             Decoded1::Body(b) => b,
             Decoded1::Unknown(code, why) => {
@@ -127,12 +130,22 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 raw(bytes, h.body_start, end)
             }
             Decoded1::Failed(e) => {
-                warnings.push(Warning { code: "bad-body", place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
-                raw(bytes, h.body_start, end)
+                let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+                match salvage::read(&h.header, &mut c) {
+                    Some(s) => {
+                        warnings.extend(s.warnings);
+                        original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
+                        s.body
+                    }
+                    None => {
+                        warnings.push(Warning { code: "bad-body", place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
+                        raw(bytes, h.body_start, end)
+                    }
+                }
             }
         };
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
-        chunks.push(Chunk { header: h.header, span, body });
+        chunks.push(Chunk { header: h.header, span, body, original });
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
         ticker.at(pos);
@@ -239,56 +252,15 @@ pub fn write(file: &File) -> Result<Written, Error> {
             continue;
         }
         let mut o = Out::default();
-        let res: Result<(), String> = match &chunk.body {
-            Body::End => Ok(()),
-            Body::Group(g) => node::write_node(&mut o, &g.node),
-            Body::PolH(m) => polh::write(&mut o, m),
-            Body::Material(m) => material::write(&mut o, m),
-            Body::Unit(u) => {
-                small::write_unit(&mut o, u);
-                Ok(())
-            }
-            Body::Layer(l) => {
-                small::write_layer(&mut o, l);
-                Ok(())
-            }
-            Body::RadiosityQuality(r) => {
-                small::write_radiosity(&mut o, r);
-                Ok(())
-            }
-            Body::Axes(a) => {
-                small::write_axes_chunk(&mut o, a);
-                Ok(())
-            }
-            Body::ShaderBox(s) => {
-                shbx::write(&mut o, s);
-                Ok(())
-            }
-            Body::Thumbnail(t) => {
-                blob::write_thumbnail(&mut o, t);
-                Ok(())
-            }
-            Body::Channel(ch) => chan::write(&mut o, ch),
-            Body::Physics(p) => {
-                small::write_physics(&mut o, p);
-                Ok(())
-            }
-            Body::Stream(s) => {
-                blob::write_stream(&mut o, s);
-                Ok(())
-            }
-            Body::Light(l) => scene::write_light(&mut o, l),
-            Body::Camera(cam) => scene::write_camera(&mut o, cam),
-            Body::Bone(b) => scene::write_bone(&mut o, b),
-            Body::Raw(r) if r.flavour == Flavour::Ascii => verbatim(&mut o, &r.data),
-            Body::Raw(_) => {
-                warnings.push(warn(
-                    "dropped-chunk",
-                    place,
-                    format!("chunk {} id {} came from a binary file and is not understood, so it cannot be written as ASCII; it was left out", h.kind.display().trim_end(), h.id),
-                ));
-                continue;
-            }
+        let res: Result<bool, String> = match (&chunk.body, &chunk.original) {
+            // A salvaged chunk's text is what the user gave: it goes back as it was.
+            (_, Some(original)) if original.raw.flavour == Flavour::Ascii => verbatim(&mut o, &original.raw.data).map(|()| true),
+            (body, _) => write_body(&mut o, body, &mut warnings, place, h),
+        };
+        let res = match res {
+            Ok(true) => Ok(()),
+            Ok(false) => continue,
+            Err(e) => Err(e),
         };
         if let Err(why) = res {
             return Err(Error::new(ErrorKind::CannotWrite, place, why));
@@ -303,6 +275,63 @@ pub fn write(file: &File) -> Result<Written, Error> {
     }
     bytes.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes, warnings })
+}
+
+/// One typed body as text; `Ok(false)` when the chunk cannot be written as ASCII and is left out
+/// (with a warning).
+fn write_body(o: &mut Out, body: &Body, warnings: &mut Vec<Warning>, place: Place, h: &ChunkHeader) -> Result<bool, String> {
+    let res: Result<(), String> = match body {
+            Body::End => Ok(()),
+            Body::Group(g) => node::write_node(o, &g.node),
+            Body::PolH(m) => polh::write(o, m),
+            Body::Material(m) => material::write(o, m),
+            Body::Unit(u) => {
+                small::write_unit(o, u);
+                Ok(())
+            }
+            Body::Layer(l) => {
+                small::write_layer(o, l);
+                Ok(())
+            }
+            Body::RadiosityQuality(r) => {
+                small::write_radiosity(o, r);
+                Ok(())
+            }
+            Body::Axes(a) => {
+                small::write_axes_chunk(o, a);
+                Ok(())
+            }
+            Body::ShaderBox(s) => {
+                shbx::write(o, s);
+                Ok(())
+            }
+            Body::Thumbnail(t) => {
+                blob::write_thumbnail(o, t);
+                Ok(())
+            }
+            Body::Channel(ch) => chan::write(o, ch),
+            Body::Physics(p) => {
+                small::write_physics(o, p);
+                Ok(())
+            }
+            Body::Stream(s) => {
+                blob::write_stream(o, s);
+                Ok(())
+            }
+            Body::Light(l) => scene::write_light(o, l),
+            Body::Camera(cam) => scene::write_camera(o, cam),
+            Body::Bone(b) => scene::write_bone(o, b),
+            Body::Raw(r) if r.flavour == Flavour::Ascii => verbatim(o, &r.data),
+            Body::Raw(_) => {
+                warnings.push(warn(
+                    "dropped-chunk",
+                    place,
+                    format!("chunk {} id {} came from a binary file and is not understood, so it cannot be written as ASCII; it was left out", h.kind.display().trim_end(), h.id),
+                ));
+                return Ok(false);
+            }
+        };
+        res.map(|()| true)
 }
 
 /// Text kept from an ASCII file goes back as it was, unless a line of it would be taken for a

@@ -5,7 +5,8 @@
 //! trueSpace prints colours as 0–255 integers; a binary colour that is not exactly k/255 is
 //! written as floats with a decimal point (`color (0.8000001, 1.0, 1.0)`), which tells the two apart.
 
-use super::cursor::Cursor;
+use super::cursor::{show, Cursor};
+use super::fields::{Fields, Mode};
 use super::out::{push_f32, push_f32_g, Out};
 use super::text::{parse_quoted, push_quoted};
 use crate::error::{Error, ErrorKind};
@@ -23,38 +24,139 @@ pub fn default_long_name(short: &[u8]) -> &[u8] {
     }
 }
 
+const LABELS: &[&[u8]] = &[b"Shader class:", b"Shader name:", b"Number of parameters:", b"Flags:"];
+
 pub fn read(c: &mut Cursor) -> Result<ShaderBox, Error> {
+    read_fields(&mut Fields::new(c, Mode::Strict, LABELS))
+}
+
+/// Record by record and line by line, whatever is irregular: an unquoted string, a stale
+/// parameter count, a line that is no parameter (see [`Fields`]).
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (ShaderBox, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, LABELS);
+    let b = read_fields(&mut f).expect("a tolerant read does not fail");
+    (b, f)
+}
+
+fn read_fields(f: &mut Fields) -> Result<ShaderBox, Error> {
     let mut records = Vec::new();
-    while c.eat(b"Shader class:") {
-        c.skip_blanks();
-        let at = c.pos;
-        let word = c.rest_of_line();
+    loop {
+        if !f.c.eat(b"Shader class:") {
+            if f.tolerant() && !f.c.at_end() {
+                f.skip_line("part of a shader record");
+                continue;
+            }
+            break;
+        }
+        f.c.skip_blanks();
+        let at = f.c.pos;
+        let written = f.c.rest_of_line();
+        let word = if f.tolerant() { written.trim_ascii_end() } else { written };
         let class = match CLASSES.iter().position(|w| w.as_bytes() == word) {
             Some(i) => i as u8,
             None => match std::str::from_utf8(word).ok().and_then(|s| s.parse::<u8>().ok()) {
                 Some(n) => n,
-                None => return Err(c_err(c, at, format!("unknown shader class `{}`", super::cursor::show(word)))),
+                None if f.tolerant() => {
+                    let n = records.len().min(255) as u8;
+                    f.warn("salvaged-field", at, format!("unknown shader class `{}`; assumed {} (its place in the box)", show(word), class_name(n)));
+                    n
+                }
+                None => return Err(c_err(f.c, at, format!("unknown shader class `{}`", show(word)))),
             },
         };
-        c.expect(b"Shader name:")?;
-        c.skip_blanks();
-        let at = c.pos;
-        let line = c.rest_of_line();
-        let (long, name) = parse_names(line).ok_or_else(|| c_err(c, at, "expected `\"long name\" (short name)`".into()))?;
-        let long_name = if long == default_long_name(&name) { None } else { Some(long) };
-        c.expect(b"Number of parameters:")?;
-        let n = c.count("shader parameter", 8)?;
-        let mut params = Vec::with_capacity(n);
-        for _ in 0..n {
-            c.skip_ws();
+        if written.len() != word.len() {
+            f.quiet(at, "blanks after the shader class dropped");
+        }
+        let tolerant = f.tolerant();
+        let none = (b"none".to_vec(), b"none".to_vec(), None);
+        let (long, name, loose) = f.field(b"Shader name:", "the shader name", none, |c| {
+            c.skip_blanks();
             let at = c.pos;
             let line = c.rest_of_line();
-            params.push(parse_param(line).map_err(|(off, msg)| c_err(c, at + off, msg))?);
+            match parse_names(line) {
+                Some((long, short)) => Ok((long, short, None)),
+                None => match parse_names_loose(line).filter(|_| tolerant) {
+                    Some((long, short)) => Ok((long, short, Some(at))),
+                    None => Err(c_err(c, at, "expected `\"long name\" (short name)`".into())),
+                },
+            }
+        })?;
+        if let Some(at) = loose {
+            f.warn("salvaged-field", at, format!("the shader name is not written `\"long name\" (short name)`; read it as \"{}\" ({})", show(&long), show(&name)));
         }
-        let flags = if c.eat(b"Flags:") { Some(c.u16("shader flags")?) } else { None };
+        let long_name = if long == default_long_name(&name) { None } else { Some(long) };
+        let n = f.field(b"Number of parameters:", "the parameter count", 0, |c| c.count("shader parameter", 8))?;
+        let params = if f.tolerant() { params_tolerant(f, n) } else { params_strict(f.c, n)? };
+        let flags = f.optional(b"Flags:", "the shader flags", |c| c.u16("shader flags"))?;
         records.push(ShaderRecord { class, name, long_name, params, flags });
     }
     Ok(ShaderBox { records })
+}
+
+fn class_name(n: u8) -> String {
+    CLASSES.get(usize::from(n)).map_or_else(|| n.to_string(), |w| (*w).to_string())
+}
+
+fn params_strict(c: &mut Cursor, n: usize) -> Result<Vec<ShaderParam>, Error> {
+    let mut params = Vec::with_capacity(n);
+    for _ in 0..n {
+        c.skip_ws();
+        let at = c.pos;
+        let line = c.rest_of_line();
+        params.push(parse_param(line).map_err(|(off, msg)| c_err(c, at + off, msg))?);
+    }
+    Ok(params)
+}
+
+/// Parameter lines up to the record's `Flags:` or the next record, whatever the count says.
+fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
+    let mut params = Vec::with_capacity(n);
+    let count_at = f.c.pos;
+    loop {
+        f.c.skip_ws();
+        if f.c.remaining() == 0 || f.c.looking_at(b"Flags:") || f.c.looking_at(b"Shader class:") {
+            break;
+        }
+        let at = f.c.pos;
+        let line = f.c.rest_of_line();
+        match parse_param(line) {
+            Ok(p) => {
+                f.read += 1;
+                if line.last().is_some_and(|&b| b == b' ' || b == b'\t') {
+                    f.quiet(at, "blanks after a shader parameter dropped");
+                }
+                params.push(p);
+            }
+            Err((off, msg)) => match parse_param_loose(line) {
+                Some((p, assumed)) => {
+                    f.read += 1;
+                    f.warn("salvaged-field", at, format!("shader parameter `{}`: {assumed}", show(&p.name)));
+                    params.push(p);
+                }
+                None => f.warn("skipped-text", at + off, format!("`{}` is not a shader parameter ({msg}); skipped", show(&line[..line.len().min(60)]))),
+            },
+        }
+    }
+    if params.len() != n {
+        f.warn("salvaged-field", count_at, format!("`Number of parameters: {n}`, but {} parameter lines follow; all of them were read", params.len()));
+    }
+    params
+}
+
+/// A parameter line as hand edits leave it: a string without its quotes (`file name: string
+/// assets/tech01.bmp`) or with only one, or blanks after the value.
+fn parse_param_loose(line: &[u8]) -> Option<(ShaderParam, String)> {
+    let trimmed = line.trim_ascii_end();
+    if let Ok(p) = parse_param(trimmed) {
+        return Some((p, "blanks after the value dropped".into()));
+    }
+    let (name, after) = split_param_name(trimmed)?;
+    let text = after.strip_prefix(b"string")?;
+    let text = text.trim_ascii();
+    let text = text.strip_prefix(b"\"").unwrap_or(text);
+    let text = text.strip_suffix(b"\"").unwrap_or(text);
+    let assumed = format!("the string has no quotes around it; took the rest of the line, \"{}\"", show(text));
+    Some((ShaderParam { name, value: ShaderValue::String(text.to_vec()) }, assumed))
 }
 
 fn c_err(c: &Cursor, at: usize, msg: String) -> Error {
@@ -77,6 +179,36 @@ fn parse_names(line: &[u8]) -> Option<(Vec<u8>, Vec<u8>)> {
     Some((inner[..k].to_vec(), inner[k + 3..].to_vec()))
 }
 
+/// `texture map (caligari texture)`, `"texture map"`, `texture map`: what is in the parentheses
+/// is the short name, the rest (quotes dropped) the long one; either stands for both.
+fn parse_names_loose(line: &[u8]) -> Option<(Vec<u8>, Vec<u8>)> {
+    let line = line.trim_ascii();
+    let unquote = |t: &[u8]| -> Vec<u8> {
+        let t = t.trim_ascii();
+        let t = t.strip_prefix(b"\"").unwrap_or(t);
+        t.strip_suffix(b"\"").unwrap_or(t).to_vec()
+    };
+    if line.is_empty() {
+        return None;
+    }
+    match (line.iter().rposition(|&b| b == b'('), line.last()) {
+        (Some(open), Some(b')')) => {
+            let short = unquote(&line[open + 1..line.len() - 1]);
+            let long = unquote(&line[..open]);
+            Some((if long.is_empty() { default_long_name(&short).to_vec() } else { long }, short))
+        }
+        _ => {
+            let long = unquote(line);
+            let short = match long.as_slice() {
+                b"plain color" => b"plain".to_vec(),
+                b"texture map" => b"caligari texture".to_vec(),
+                _ => long.clone(),
+            };
+            Some((long, short))
+        }
+    }
+}
+
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
     hay.windows(needle.len()).position(|w| w == needle)
 }
@@ -91,7 +223,7 @@ fn parse_param(line: &[u8]) -> Result<ShaderParam, (usize, String)> {
         Some(i) => (&after[..i], &after[i + 1..]),
         None => (after, &after[after.len()..]),
     };
-    let bad = |what: &str| (off, format!("expected {what} after `{}`", super::cursor::show(ty)));
+    let bad = |what: &str| (off, format!("expected {what} after `{}`", show(ty)));
     let value = match ty {
         b"float" => ShaderValue::Float(one_f32(rest).ok_or_else(|| bad("a number"))?),
         b"bool" => ShaderValue::Bool(std::str::from_utf8(rest.trim_ascii()).ok().and_then(|s| s.parse().ok()).ok_or_else(|| bad("an integer"))?),
@@ -102,7 +234,7 @@ fn parse_param(line: &[u8]) -> Result<ShaderParam, (usize, String)> {
             let hex = rest.strip_prefix(b"hex:").ok_or_else(|| bad("`hex:` and the value's bytes"))?;
             ShaderValue::Other { type_code, data: parse_hex(hex).ok_or_else(|| bad("hex bytes"))? }
         }
-        _ => return Err((off, format!("unknown shader parameter type `{}`", super::cursor::show(ty)))),
+        _ => return Err((off, format!("unknown shader parameter type `{}`", show(ty)))),
     };
     Ok(ShaderParam { name, value })
 }

@@ -1,6 +1,7 @@
 //! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ`, `Axes` and `PhAn`.
 
 use super::cursor::Cursor;
+use super::fields::{Fields, Mode};
 use super::node::{read_axes, write_axes};
 use super::out::Out;
 use crate::error::Error;
@@ -56,6 +57,35 @@ pub fn write_radiosity(o: &mut Out, r: &RadiosityQuality) {
 
 pub fn read_axes_chunk(c: &mut Cursor) -> Result<LocalAxes, Error> {
     read_axes(c)
+}
+
+const AXES_LABELS: &[&[u8]] = &[b"center", b"x axis", b"y axis", b"z axis", b"Transform"];
+
+/// trueSpace 5 writes some `Axes` as a `Transform` block (4 rows of 4): its translation is the
+/// centre and its first three columns the axes. Otherwise field by field (see [`Fields`]).
+pub fn read_axes_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (LocalAxes, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, AXES_LABELS);
+    let d = LocalAxes { center: [0.0; 3], x: [1.0, 0.0, 0.0], y: [0.0, 1.0, 0.0], z: [0.0, 0.0, 1.0] };
+    let field = |f: &mut Fields, label: &'static [u8], what: &str, default: Vec3| f.field(label, what, default, |c| c.vec3()).expect("tolerant");
+    if f.c.looking_at(b"Transform") {
+        let at = f.c.pos;
+        f.c.eat(b"Transform");
+        let mut m = [[0.0f32; 4]; 4];
+        for (r, row) in m.iter_mut().enumerate() {
+            for (k, v) in row.iter_mut().enumerate() {
+                let identity = if r == k { 1.0 } else { 0.0 };
+                *v = f.value(b"Transform", "a Transform number", identity, |c| c.f32()).expect("tolerant");
+            }
+        }
+        f.quiet(at, "the axes written as a Transform block become centre and x/y/z axes (its translation and first three columns)");
+        let column = |k: usize| [m[0][k], m[1][k], m[2][k]];
+        return (LocalAxes { center: column(3), x: column(0), y: column(1), z: column(2) }, f);
+    }
+    let center = field(&mut f, b"center", "the centre", d.center);
+    let x = field(&mut f, b"x axis", "the x axis", d.x);
+    let y = field(&mut f, b"y axis", "the y axis", d.y);
+    let z = field(&mut f, b"z axis", "the z axis", d.z);
+    (LocalAxes { center, x, y, z }, f)
 }
 
 pub fn write_axes_chunk(o: &mut Out, a: &LocalAxes) {

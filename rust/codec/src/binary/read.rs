@@ -76,6 +76,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 len: (body_end - pos) as u64,
             },
             body,
+            original: None,
         });
         pos = body_end;
         ticker.at(pos);

@@ -33,6 +33,14 @@ pub fn write(file: &File) -> Result<Written, Error> {
             continue;
         }
         check_body_matches(h, &chunk.body).map_err(|m| Error::new(ErrorKind::CannotWrite, place(buf.len()), m))?;
+        if let Some(original) = &chunk.original {
+            let what = if original.normalised.is_empty() { "its text was irregular".to_string() } else { original.normalised.join("; ") };
+            warnings.push(Warning {
+                code: "normalised-chunk",
+                place: place(buf.len()),
+                message: format!("{} id {} was salvaged from irregular ASCII text; written from the fields read ({what})", h.kind.display().trim_end(), h.id),
+            });
+        }
         if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
             warnings.push(Warning {
                 code: "transform-row-dropped",

@@ -123,6 +123,28 @@ pub struct Chunk {
     pub header: ChunkHeader,
     pub span: Span,
     pub body: Body,
+    /// Set when the typed read of an ASCII chunk met something irregular (a stale count, a wrapped
+    /// hex dump, an unquoted string, a line it did not expect): `body` holds every field that could
+    /// be read, and this the chunk's text, which the ASCII writer writes back instead of `body`.
+    #[serde(skip)]
+    pub original: Option<Box<Original>>,
+}
+
+/// A salvaged chunk's text as it was in the file, and what a typed rewrite of it normalises.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Original {
+    /// The body text from the header line's newline up to the next chunk header.
+    pub raw: Raw,
+    /// What the typed body holds differently from the text (one phrase each, with its line), for
+    /// the warning a conversion to the other flavour gives.
+    pub normalised: Vec<String>,
+}
+
+impl Chunk {
+    /// A chunk read exactly as its type's layout says (nothing salvaged).
+    pub fn new(header: ChunkHeader, span: Span, body: Body) -> Chunk {
+        Chunk { header, span, body, original: None }
+    }
 }
 
 /// The decoded body of a chunk, one variant per chunk type we understand.

@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+pub mod ts5;
+
 /// `<repo>/../shared/corpus`, or `$COBWEB_CORPUS`. A missing corpus fails the test.
 pub fn corpus() -> PathBuf {
     let dir = std::env::var_os("COBWEB_CORPUS")
@@ -32,7 +34,7 @@ pub const ASCII_FILES: &[&str] = &[
 use cobweb_codec::*;
 
 pub fn chunk(kind: &[u8; 4], major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind: ChunkType(*kind), major, minor, id, parent }, span: Span::default(), body }
+    Chunk { header: ChunkHeader { kind: ChunkType(*kind), major, minor, id, parent }, span: Span::default(), body, original: None }
 }
 
 pub fn end() -> Chunk {

@@ -1,0 +1,187 @@
+//! Labelled fields (`rgb 1,1,1`, `Shader class: color`) read in one of two modes.
+//!
+//! Strict: the layout exactly as trueSpace writes it; the first surprise is an error, and the
+//! chunk is read again tolerantly. Tolerant (real files, often edited by hand): a field whose
+//! label is not where expected is looked for further on, up to the next label the chunk knows;
+//! a value that does not read takes a default; text that matches nothing is skipped. Each of
+//! these is a warning naming the field, its line and what was assumed, so a material is never
+//! lost for one odd line. Harmless irregularities that a rewrite would still change (a blank
+//! after a counted path, a wrapped hex dump) are only noted, for the conversion's warning.
+
+use super::cursor::{show, Cursor};
+use crate::error::{Error, Warning};
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Strict,
+    Tolerant,
+}
+
+pub struct Fields<'c, 'a> {
+    pub c: &'c mut Cursor<'a>,
+    pub mode: Mode,
+    /// Every label of the chunk type: where a search for a missing field stops.
+    labels: &'static [&'static [u8]],
+    pub warnings: Vec<Warning>,
+    /// What a typed rewrite changes, one phrase each (loud and quiet ones).
+    pub normalised: Vec<String>,
+    /// Fields that were read as written: a tolerant read with none keeps the chunk as text.
+    pub read: usize,
+}
+
+impl<'c, 'a> Fields<'c, 'a> {
+    pub fn new(c: &'c mut Cursor<'a>, mode: Mode, labels: &'static [&'static [u8]]) -> Fields<'c, 'a> {
+        Fields { c, mode, labels, warnings: Vec::new(), normalised: Vec::new(), read: 0 }
+    }
+
+    pub fn tolerant(&self) -> bool {
+        self.mode == Mode::Tolerant
+    }
+
+    /// A warning at byte `at` that also goes into the list of what was normalised.
+    pub fn warn(&mut self, code: &'static str, at: usize, message: String) {
+        let place = self.c.place_at(at);
+        self.normalised.push(format!("line {}: {message}", place.line));
+        self.warnings.push(Warning { code, place, message });
+    }
+
+    /// An irregularity that loses nothing (no warning on reading; named when converting).
+    pub fn quiet(&mut self, at: usize, what: &str) {
+        let line = self.c.place_at(at).line;
+        self.normalised.push(format!("line {line}: {what}"));
+    }
+
+    /// `label value`. Strict: the label must come next. Tolerant: see the module comment.
+    pub fn field<T: std::fmt::Debug>(&mut self, label: &[u8], what: &str, default: T, read: impl FnOnce(&mut Cursor<'a>) -> Result<T, Error>) -> Result<T, Error> {
+        if self.mode == Mode::Strict {
+            self.c.expect(label)?;
+            return read(self.c);
+        }
+        if !self.find(label, what) {
+            let at = self.token_start();
+            self.warn("salvaged-field", at, format!("no `{}` ({what}) where it belongs; assumed {default:?}", show(label)));
+            return Ok(default);
+        }
+        self.value(label, what, default, read)
+    }
+
+    /// `label value` that may be absent (`kd`, `reserved`, `Flags:`): `None` when the label is
+    /// not next. A value that does not read is an error (strict) or `None` with a warning.
+    pub fn optional<T>(&mut self, label: &[u8], what: &str, read: impl FnOnce(&mut Cursor<'a>) -> Result<T, Error>) -> Result<Option<T>, Error> {
+        if !self.c.eat(label) {
+            return Ok(None);
+        }
+        if self.mode == Mode::Strict {
+            return read(self.c).map(Some);
+        }
+        let at = self.c.pos;
+        match read(self.c) {
+            Ok(v) => {
+                self.read += 1;
+                Ok(Some(v))
+            }
+            Err(e) => {
+                self.c.pos = at;
+                self.warnings.push(Warning { code: "salvaged-field", place: e.place, message: format!("{what} (`{}`): {}; left out", show(label), e.message) });
+                self.normalised.push(format!("line {}: {what} left out", e.place.line));
+                self.skip_value();
+                Ok(None)
+            }
+        }
+    }
+
+    /// The value after a label already consumed.
+    pub fn value<T: std::fmt::Debug>(&mut self, label: &[u8], what: &str, default: T, read: impl FnOnce(&mut Cursor<'a>) -> Result<T, Error>) -> Result<T, Error> {
+        if self.mode == Mode::Strict {
+            return read(self.c);
+        }
+        let at = self.c.pos;
+        match read(self.c) {
+            Ok(v) => {
+                self.read += 1;
+                Ok(v)
+            }
+            Err(e) => {
+                self.c.pos = at;
+                let message = format!("{what} (`{}`): {}; assumed {default:?}", show(label), e.message);
+                self.normalised.push(format!("line {}: {message}", e.place.line));
+                self.warnings.push(Warning { code: "salvaged-field", place: e.place, message });
+                self.skip_value();
+                Ok(default)
+            }
+        }
+    }
+
+    /// Tolerant: the line at the cursor matched nothing expected; it is skipped with a warning.
+    pub fn skip_line(&mut self, expected: &str) {
+        self.c.skip_ws();
+        let at = self.c.pos;
+        let line = self.c.rest_of_line();
+        let shown: String = show(&line[..line.len().min(60)]);
+        self.warn("skipped-text", at, format!("`{shown}` is not {expected}; skipped"));
+    }
+
+    fn token_start(&mut self) -> usize {
+        let save = self.c.pos;
+        self.c.skip_ws();
+        let at = self.c.pos;
+        self.c.pos = save;
+        at
+    }
+
+    /// Whether a label of this chunk type starts at `p` (and ends at a word boundary).
+    fn label_at(&self, p: usize, label: &[u8]) -> bool {
+        let s = &self.c.file()[p..self.c.end];
+        if !s.starts_with(label) {
+            return false;
+        }
+        let ends_word = matches!(label.last(), Some(b':' | b'#'));
+        ends_word || s.get(label.len()).is_none_or(|b| b.is_ascii_whitespace())
+    }
+
+    /// Tolerant: moves past `label` if it comes before any other label of the chunk, skipping
+    /// (with a warning) what lies before it. False, cursor unmoved, when it does not.
+    fn find(&mut self, label: &[u8], what: &str) -> bool {
+        let save = self.c.pos;
+        self.c.skip_ws();
+        let first = self.c.pos;
+        let file = self.c.file();
+        let mut p = first;
+        while p < self.c.end {
+            if self.label_at(p, label) {
+                if p > first {
+                    let skipped = show(&file[first..p.min(first + 60)]);
+                    self.warn("skipped-text", first, format!("`{}` before {what} (`{}`) is not part of it; skipped", skipped.trim_end(), show(label)));
+                }
+                self.c.pos = p + label.len();
+                return true;
+            }
+            if self.labels.iter().any(|l| self.label_at(p, l)) {
+                break;
+            }
+            while p < self.c.end && !file[p].is_ascii_whitespace() {
+                p += 1;
+            }
+            while p < self.c.end && file[p].is_ascii_whitespace() {
+                p += 1;
+            }
+        }
+        self.c.pos = save;
+        false
+    }
+
+    /// After a value that did not read: past its tokens, up to the next label or the line's end.
+    fn skip_value(&mut self) {
+        let file = self.c.file();
+        loop {
+            self.c.skip_blanks();
+            let p = self.c.pos;
+            if p >= self.c.end || matches!(file[p], b'\n' | b'\r') || self.labels.iter().any(|l| self.label_at(p, l)) {
+                return;
+            }
+            while self.c.pos < self.c.end && !file[self.c.pos].is_ascii_whitespace() {
+                self.c.pos += 1;
+            }
+        }
+    }
+}

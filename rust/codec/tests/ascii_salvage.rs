@@ -1,0 +1,215 @@
+//! Real trueSpace 5 ASCII files (PolH/Mat1 V0.06, ShBx V0.03, often touched by hand): every
+//! quirk of ../shared/FORMAT-NOTES.md "What real trueSpace 5 ASCII files do", and mutations of
+//! them. None of those files can be shared, so the fixture below is written in their style.
+//! Each test says which fields must come through; every variant must write back byte-identical
+//! as ASCII, and as binary with a warning saying what was normalised.
+
+mod common;
+
+use cobweb_codec::*;
+use common::ts5::{assemble, ts5_chunks, with};
+
+fn of<'a>(d: &'a Decoded, kind: ChunkType) -> &'a Chunk {
+    d.file.chunks.iter().find(|c| c.header.kind == kind).expect("chunk")
+}
+
+fn material(d: &Decoded) -> &Material {
+    match &of(d, ChunkType::MAT1).body {
+        Body::Material(m) => m,
+        other => panic!("Mat1 not interpreted: {other:?}\n{:?}", d.warnings),
+    }
+}
+
+fn shader_file_name(d: &Decoded) -> Vec<u8> {
+    let Body::ShaderBox(b) = &of(d, ChunkType::SHBX).body else { panic!("ShBx not interpreted: {:?}", d.warnings) };
+    match b.records[0].params.iter().find(|p| p.name == b"file name").map(|p| &p.value) {
+        Some(ShaderValue::String(s)) => s.clone(),
+        other => panic!("no file name: {other:?}"),
+    }
+}
+
+/// Nothing of an interpreted type left as text; the colour and texture came through; ASCII
+/// writes the file back byte for byte; binary writes the fields read, saying what it normalised.
+fn assert_recovered(bytes: &[u8], texture: &[u8]) -> Decoded {
+    let d = ascii::read(bytes).expect("the file opens");
+    for c in &d.file.chunks {
+        assert!(!matches!(c.body, Body::Raw(_)), "{} id {} kept as text only: {:?}", c.header.kind, c.header.id, d.warnings);
+    }
+    let m = material(&d);
+    assert_eq!(m.color, [0.784314, 0.117647, 0.0784314], "the colour");
+    assert_eq!((m.shader, m.facet, m.auto_angle), (Shader::Phong, Facet::Auto, 32));
+    assert_eq!((m.alpha, m.ks), (1.0, 0.5));
+    let t = m.texture.as_ref().expect("the texture");
+    assert_eq!(t.path, texture, "texture path {:?}", String::from_utf8_lossy(&t.path));
+    assert_eq!((t.offset, t.repeat, t.flags), ([0.0, 0.0], [1.0, 1.0], 2));
+    let Body::Thumbnail(th) = &of(&d, ChunkType::BITM).body else { panic!("BitM") };
+    let rgb = thumbnail::decode(th).expect("the thumbnail decodes");
+    assert_eq!(&rgb.pixels[..3], &[200, 30, 20]);
+    let (_, orphans) = tree::parents(&d.file);
+    assert!(orphans.is_empty(), "{orphans:?}");
+
+    let again = ascii::write(&d.file).expect("written");
+    assert!(again.bytes == bytes, "ASCII is not written back byte for byte");
+    let bin = binary::write(&d.file).expect("binary");
+    let back = binary::read(&bin.bytes).expect("binary reads");
+    assert_eq!(material(&back), m, "binary keeps the fields read");
+    for c in d.file.chunks.iter().filter(|c| c.original.is_some()) {
+        assert!(
+            bin.warnings.iter().any(|w| w.code == "normalised-chunk" && w.place.chunk == Some((c.header.kind, c.header.id))),
+            "no normalised-chunk warning for {} id {}: {:?}",
+            c.header.kind,
+            c.header.id,
+            bin.warnings
+        );
+    }
+    d
+}
+
+const TECH01: &[u8] = b"D:\\Source\\T3dcodeII\\tech01.bmp";
+
+#[test]
+fn a_truespace5_file_as_written_keeps_its_material_texture_axes_and_thumbnail() {
+    let d = assert_recovered(&assemble(&ts5_chunks()), TECH01);
+    assert_eq!(shader_file_name(&d), TECH01);
+    // The blank after the counted path and the Transform-style Axes are what trueSpace 5 writes:
+    // no warning, but the text is kept so that it goes back exactly.
+    assert!(d.warnings.is_empty(), "{:?}", d.warnings);
+    assert!(of(&d, ChunkType::MAT1).original.is_some());
+    let Body::Axes(a) = of(&d, ChunkType::AXES).body else { panic!("Axes") };
+    assert_eq!((a.center, a.x, a.y, a.z), ([2.0, 3.0, 4.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]));
+    // The Unit under the Axes belongs to it.
+    let (parents, _) = tree::parents(&d.file);
+    let axes = d.file.chunks.iter().position(|c| c.header.kind == ChunkType::AXES).unwrap();
+    let unit = d.file.chunks.iter().position(|c| c.header.id == 1004).unwrap();
+    assert_eq!(parents[unit], Some(axes));
+}
+
+#[test]
+fn a_count_made_stale_by_a_hand_edit_takes_the_rest_of_the_line_and_says_so() {
+    let bytes = with("Mat1", |b| b.replace("30D:\\Source\\T3dcodeII\\tech01.bmp ", "30textures/Tech01.BMP"));
+    let d = assert_recovered(&bytes, b"textures/Tech01.BMP");
+    let w = d.warnings.iter().find(|w| w.code == "stale-path-count").expect("a stale-path-count warning");
+    assert_eq!(w.place.line, 49, "{w}");
+    assert!(w.message.contains("30") && w.message.contains("textures/Tech01.BMP"), "{w}");
+}
+
+#[test]
+fn extra_blanks_anywhere_in_the_material_lose_nothing() {
+    let bytes = with("Mat1", |b| b.replace("rgb ", "rgb   ").replace("  ka", "    ka").replace("flags 2\n", "flags 2   \n").replace(" \n", "    \n"));
+    assert_recovered(&bytes, TECH01);
+}
+
+#[test]
+fn an_unexpected_line_in_a_material_is_skipped_and_every_field_around_it_is_read() {
+    let bytes = with("Mat1", |b| b.replace("alpha", "; texture fixed by hand, see readme\nalpha"));
+    let d = assert_recovered(&bytes, TECH01);
+    let w = d.warnings.iter().find(|w| w.code == "skipped-text").expect("a skipped-text warning");
+    assert!(w.message.contains("texture fixed by hand"), "{w}");
+    assert_eq!(w.place.line, 48, "{w}");
+}
+
+#[test]
+fn a_value_that_does_not_read_takes_a_default_with_a_warning_and_the_rest_is_read() {
+    let bytes = with("Mat1", |b| b.replace("ks 0.5", "ks 0.5  exp high").replace("exp 0  ior", "ior"));
+    let d = ascii::read(&bytes).unwrap();
+    let m = material(&d);
+    assert_eq!(m.color, [0.784314, 0.117647, 0.0784314]);
+    assert_eq!(m.texture.as_ref().unwrap().path, TECH01);
+    assert_eq!(m.exp, Material::plain(0, Shader::Phong, Facet::Auto, [0.0; 3]).exp);
+    let w = d.warnings.iter().find(|w| w.code == "salvaged-field").expect("a salvaged-field warning");
+    assert!(w.message.contains("highlight size") && w.message.contains("assumed"), "{w}");
+    assert_eq!((w.place.line, w.place.column), (48, 30), "{w}");
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}
+
+#[test]
+fn a_shader_string_without_quotes_is_the_rest_of_the_line() {
+    let bytes = with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"));
+    let d = assert_recovered(&bytes, TECH01);
+    assert_eq!(shader_file_name(&d), b"assets/tech01.bmp");
+    let w = d.warnings.iter().find(|w| w.code == "salvaged-field").expect("a warning");
+    assert!(w.message.contains("file name") && w.message.contains("no quotes"), "{w}");
+    let Body::ShaderBox(b) = &of(&d, ChunkType::SHBX).body else { panic!() };
+    assert_eq!(b.records.len(), 4, "every record after the odd line is read");
+    assert_eq!(b.records[2].params.len(), 2);
+}
+
+#[test]
+fn a_stale_parameter_count_reads_every_parameter_line() {
+    let bytes = with("ShBx", |b| b.replacen("Number of parameters: 7", "Number of parameters: 5", 1));
+    let d = assert_recovered(&bytes, TECH01);
+    let Body::ShaderBox(b) = &of(&d, ChunkType::SHBX).body else { panic!() };
+    assert_eq!(b.records[0].params.len(), 7);
+    assert_eq!(b.records[0].flags, Some(3));
+    assert!(d.warnings.iter().any(|w| w.code == "salvaged-field" && w.message.contains("7 parameter lines")), "{:?}", d.warnings);
+}
+
+#[test]
+fn a_hex_dump_wrapped_by_an_editor_even_inside_a_byte_reads_as_one() {
+    for width in [2048, 100, 7, 1] {
+        let bytes = with("BitM", |b| {
+            let mut out = String::new();
+            for line in b.lines() {
+                if let Some(hex) = line.strip_prefix("ZippedThumbnail:") {
+                    out.push_str("ZippedThumbnail:");
+                    let chars: Vec<char> = hex.chars().collect();
+                    for (i, piece) in chars.chunks(width).enumerate() {
+                        if i > 0 {
+                            out.push('\n');
+                        }
+                        out.extend(piece);
+                    }
+                    out.push('\n');
+                } else {
+                    out.push_str(line);
+                    out.push('\n');
+                }
+            }
+            out
+        });
+        let d = assert_recovered(&bytes, TECH01);
+        assert!(d.warnings.is_empty(), "width {width}: {:?}", d.warnings);
+    }
+}
+
+#[test]
+fn a_thumbnail_whose_sizes_disagree_with_its_bytes_keeps_the_bytes() {
+    let bytes = with("BitM", |b| b.replace("ThumbNailHdrSize 40", "ThumbNailHdrSize 44"));
+    let d = assert_recovered(&bytes, TECH01);
+    assert!(d.warnings.iter().any(|w| w.code == "salvaged-field" && w.message.contains("ThumbNailHdrSize says 44")), "{:?}", d.warnings);
+}
+
+#[test]
+fn a_crlf_copy_of_a_truespace5_file_keeps_every_field() {
+    let crlf: Vec<u8> = assemble(&ts5_chunks()).iter().flat_map(|&b| if b == b'\n' { vec![b'\r', b'\n'] } else { vec![b] }).collect();
+    let d = ascii::read(&crlf).expect("opens");
+    let m = material(&d);
+    assert_eq!(m.color, [0.784314, 0.117647, 0.0784314]);
+    assert_eq!(m.texture.as_ref().unwrap().path, TECH01);
+    assert_eq!(shader_file_name(&d), TECH01);
+    assert!(matches!(of(&d, ChunkType::AXES).body, Body::Axes(LocalAxes { center: [2.0, 3.0, 4.0], .. })));
+    assert!(d.file.chunks.iter().all(|c| !matches!(c.body, Body::Raw(_))), "{:?}", d.warnings);
+}
+
+#[test]
+fn every_mutation_together_still_gives_the_coloured_textured_material() {
+    let mut chunks = ts5_chunks();
+    for (h, body) in chunks.iter_mut() {
+        if h.starts_with("Mat1") {
+            *body = body.replace("30D:\\Source\\T3dcodeII\\tech01.bmp ", "12c:/maps/TECH01.bmp  ").replace("alpha", "junk here\nalpha");
+        } else if h.starts_with("ShBx") {
+            *body = body.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string c:/maps/TECH01.bmp").replace("Flags: 3\nShader class: transparency", "Flags: 3 \nShader class: transparency ");
+        }
+    }
+    let d = assert_recovered(&assemble(&chunks), b"c:/maps/TECH01.bmp");
+    assert_eq!(shader_file_name(&d), b"c:/maps/TECH01.bmp");
+}
+
+#[test]
+fn a_material_with_nothing_readable_is_kept_as_text_with_the_reason() {
+    let bytes = with("Mat1", |_| "this is not a material\nat all\n".into());
+    let d = ascii::read(&bytes).unwrap();
+    assert!(matches!(of(&d, ChunkType::MAT1).body, Body::Raw(_)));
+    assert!(d.warnings.iter().any(|w| w.code == "bad-body"), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}
