@@ -109,6 +109,13 @@ fn an_unexpected_line_in_a_material_is_skipped_and_every_field_around_it_is_read
 }
 
 #[test]
+fn a_stray_line_holding_words_that_are_labels_elsewhere_is_passed_over_whole() {
+    let bytes = with("Mat1", |b| b.replace("alpha", "fixed the texture: path and the rgb by hand\nalpha"));
+    let d = assert_recovered(&bytes, TECH01);
+    assert_eq!(d.warnings.iter().filter(|w| w.code == "skipped-text").count(), 1, "{:?}", d.warnings);
+}
+
+#[test]
 fn a_value_that_does_not_read_takes_a_default_with_a_warning_and_the_rest_is_read() {
     let bytes = with("Mat1", |b| b.replace("ks 0.5", "ks 0.5  exp high").replace("exp 0  ior", "ior"));
     let d = ascii::read(&bytes).unwrap();

@@ -393,6 +393,7 @@ impl<'a> Builder<'a> {
         self.root.extensions_used = used.into_iter().map(String::from).collect();
         self.stats.nodes = self.root.nodes.len();
         self.stats.textures = self.root.textures.len();
+        self.stats.missing_textures = std::mem::take(&mut self.images.missing);
         Document { root: self.root, bin: self.buffers.bin, images: self.images.embedded, warnings: self.warnings, stats: self.stats }
     }
 }

@@ -32,11 +32,13 @@ pub struct Images {
     by_key: HashMap<(String, bool), Option<json::Index<json::Texture>>>,
     sampler: Option<json::Index<json::texture::Sampler>>,
     pub used_transform: bool,
+    /// Base names of the textures the resolver did not have, in the order first named.
+    pub missing: Vec<String>,
 }
 
 impl Images {
     pub fn new() -> Images {
-        Images { embedded: Vec::new(), by_key: HashMap::new(), sampler: None, used_transform: false }
+        Images { embedded: Vec::new(), by_key: HashMap::new(), sampler: None, used_transform: false, missing: Vec::new() }
     }
 
     fn sampler(&mut self, root: &mut json::Root) -> json::Index<json::texture::Sampler> {
@@ -63,6 +65,9 @@ impl Images {
         let shown = String::from_utf8_lossy(path).into_owned();
         let made = match resolver.find(path) {
             None => {
+                if !self.missing.contains(&key.0) {
+                    self.missing.push(key.0.clone());
+                }
                 warnings.push(Warning {
                     code: "missing-texture",
                     place,
@@ -71,6 +76,9 @@ impl Images {
                 None
             }
             Some(image) => {
+                if let Some(note) = resolver.choice(path) {
+                    warnings.push(Warning { code: "texture-choice", place, message: note });
+                }
                 let converted = match bump {
                     Some(amp) => texture::normal_map(&image.name, &image.bytes, amp),
                     None => texture::embed(&image.name, &image.bytes),

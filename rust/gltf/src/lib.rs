@@ -38,6 +38,10 @@ pub struct Image {
 pub trait TextureResolver {
     /// `path` is as stored in the file (maybe a Windows path); match by base name.
     fn find(&self, path: &[u8]) -> Option<Image>;
+    /// When several files match `path`: a sentence naming the one `find` gives and the others.
+    fn choice(&self, _path: &[u8]) -> Option<String> {
+        None
+    }
 }
 
 /// A resolver that finds nothing: textures become warnings and materials keep their colour.
@@ -58,6 +62,8 @@ pub struct Stats {
     pub triangles: usize,
     pub materials: usize,
     pub textures: usize,
+    /// Base names (lower case) of textures the model names that were not found, each once.
+    pub missing_textures: Vec<String>,
 }
 
 #[derive(Clone, Debug)]

@@ -13,58 +13,128 @@ pub fn base_name(path: &[u8]) -> String {
     path[start..].iter().map(|&b| char::from(b).to_ascii_lowercase()).collect::<String>().trim().to_string()
 }
 
-/// Images the caller already holds (the viewer: the files the user dropped).
+/// The folder part of a name such as `models/textures/Tech01.BMP` (`/` or `\\`), lower-cased.
+fn folder_of(name: &str) -> String {
+    let name = name.replace('\\', "/");
+    name.rfind('/').map_or(String::new(), |i| name[..i].to_ascii_lowercase())
+}
+
+/// Candidates for each base name, best first: `(rank, order)` sorts them, so that a file beside
+/// the model beats one in a subfolder, and the first dropped or listed wins among equals.
+fn ranked<T>(mut items: Vec<(String, u8, T)>) -> HashMap<String, Vec<T>> {
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by_key(|&i| items[i].1);
+    let mut slots: Vec<Option<(String, u8, T)>> = items.drain(..).map(Some).collect();
+    let mut by_name: HashMap<String, Vec<T>> = HashMap::new();
+    for i in order {
+        if let Some((key, _, item)) = slots[i].take() {
+            by_name.entry(key).or_default().push(item);
+        }
+    }
+    by_name
+}
+
+fn choice_note(path: &[u8], names: &[String]) -> Option<String> {
+    let (used, others) = names.split_first()?;
+    (!others.is_empty()).then(|| {
+        format!("texture \"{}\": {} files match; used {used} (also found: {})", String::from_utf8_lossy(path), names.len(), others.join(", "))
+    })
+}
+
+/// Images the caller already holds (the viewer: the files the user dropped, named by their path
+/// inside the dropped folder when there is one).
 pub struct TextureSet {
-    by_name: HashMap<String, Image>,
+    by_name: HashMap<String, Vec<Image>>,
 }
 
 impl TextureSet {
     pub fn new(images: Vec<Image>) -> TextureSet {
-        let mut by_name = HashMap::new();
-        for image in images {
-            // The first of two same-named files wins, as a user would expect of a drop.
-            by_name.entry(base_name(image.name.as_bytes())).or_insert(image);
-        }
-        TextureSet { by_name }
+        TextureSet::beside(images, "")
+    }
+
+    /// Images named by their path in the drop; `model_folder` is the model's folder in the same
+    /// drop. Of two images with one base name, the one beside the model wins, then the one in a
+    /// folder below it, then the first dropped.
+    pub fn beside(images: Vec<Image>, model_folder: &str) -> TextureSet {
+        let home = folder_of(&format!("{model_folder}/x"));
+        let items = images
+            .into_iter()
+            .map(|image| {
+                let folder = folder_of(&image.name);
+                let rank = if folder == home {
+                    0
+                } else if home.is_empty() || folder.starts_with(&format!("{home}/")) {
+                    1
+                } else {
+                    2
+                };
+                (base_name(image.name.as_bytes()), rank, image)
+            })
+            .collect();
+        TextureSet { by_name: ranked(items) }
     }
 }
 
 impl TextureResolver for TextureSet {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        self.by_name.get(&base_name(path)).cloned()
+        self.by_name.get(&base_name(path))?.first().cloned()
+    }
+
+    fn choice(&self, path: &[u8]) -> Option<String> {
+        let names: Vec<String> = self.by_name.get(&base_name(path))?.iter().map(|i| i.name.clone()).collect();
+        choice_note(path, &names)
     }
 }
 
-/// Files in a directory (the CLI: the folder of the input file), and in its `textures`
-/// subfolder, where trueSpace projects and the corpus keep them. Read when asked for.
+/// Folders below the input's where trueSpace users keep textures.
+const TEXTURE_FOLDERS: &[&str] = &["textures", "texture", "maps", "images"];
+
+/// Files beside the input file (the CLI), and in its texture subfolders (`textures`, `maps`,
+/// `images`, any case), where trueSpace projects and the corpus keep them. Read when asked for.
 pub struct DirectoryResolver {
-    by_name: HashMap<String, PathBuf>,
+    by_name: HashMap<String, Vec<PathBuf>>,
 }
 
 impl DirectoryResolver {
     pub fn new(dir: impl AsRef<Path>) -> DirectoryResolver {
         let dir = dir.as_ref();
-        let mut by_name = HashMap::new();
-        for d in [dir.to_path_buf(), dir.join("textures"), dir.join("Textures")] {
+        let mut folders = vec![(dir.to_path_buf(), 0u8)];
+        if let Ok(entries) = std::fs::read_dir(dir) {
+            let mut subs: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
+            subs.sort();
+            for p in subs {
+                let name = p.file_name().map(|n| n.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+                if TEXTURE_FOLDERS.contains(&name.as_str()) {
+                    folders.push((p, 1));
+                }
+            }
+        }
+        let mut items = Vec::new();
+        for (d, rank) in folders {
             let Ok(entries) = std::fs::read_dir(&d) else { continue };
             let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file()).collect();
             // Sorted so that which of two case-variant names wins does not depend on the OS.
             files.sort();
             for p in files {
                 if let Some(name) = p.file_name() {
-                    by_name.entry(base_name(name.to_string_lossy().as_bytes())).or_insert(p);
+                    items.push((base_name(name.to_string_lossy().as_bytes()), rank, p));
                 }
             }
         }
-        DirectoryResolver { by_name }
+        DirectoryResolver { by_name: ranked(items) }
     }
 }
 
 impl TextureResolver for DirectoryResolver {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        let p = self.by_name.get(&base_name(path))?;
+        let p = self.by_name.get(&base_name(path))?.first()?;
         let bytes = std::fs::read(p).ok()?;
         Some(Image { name: p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(), bytes })
+    }
+
+    fn choice(&self, path: &[u8]) -> Option<String> {
+        let names: Vec<String> = self.by_name.get(&base_name(path))?.iter().map(|p| p.display().to_string()).collect();
+        choice_note(path, &names)
     }
 }
 
@@ -89,6 +159,32 @@ mod tests {
         let r = DirectoryResolver::new(&dir);
         let found = r.find(b"C:\\models\\skin.jpg").expect("found");
         assert_eq!(found.bytes, b"jpeg");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn of_several_files_with_one_name_the_one_beside_the_model_is_used_and_named() {
+        let image = |name: &str, b: u8| Image { name: name.into(), bytes: vec![b] };
+        let drop = vec![image("cd/other/TECH01.BMP", 1), image("cd/models/textures/tech01.bmp", 2), image("cd/models/Tech01.bmp", 3)];
+        let set = TextureSet::beside(drop.clone(), "cd/models");
+        assert_eq!(set.find(b"D:\\Source\\tech01.bmp").unwrap().bytes, [3]);
+        let note = set.choice(b"tech01.bmp").expect("a note");
+        assert!(note.contains("3 files match; used cd/models/Tech01.bmp"), "{note}");
+        // Without the model's place, the first dropped wins.
+        assert_eq!(TextureSet::new(drop).find(b"tech01.bmp").unwrap().bytes, [1]);
+        let one = TextureSet::new(vec![image("a.bmp", 1)]);
+        assert!(one.choice(b"a.bmp").is_none(), "one candidate is no choice");
+    }
+
+    #[test]
+    fn the_cli_prefers_the_file_beside_the_model_over_its_texture_folders() {
+        let dir = std::env::temp_dir().join(format!("cobweb-gltf-beside-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("MAPS")).expect("temp dir");
+        std::fs::write(dir.join("MAPS").join("tech01.bmp"), b"sub").expect("write");
+        std::fs::write(dir.join("TECH01.BMP"), b"beside").expect("write");
+        let r = DirectoryResolver::new(&dir);
+        assert_eq!(r.find(b"assets/Tech01.bmp").expect("found").bytes, b"beside");
+        assert!(r.choice(b"tech01.bmp").expect("a note").contains("TECH01.BMP"));
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -92,6 +92,49 @@ mod tests {
         }
     }
 
+    /// A BMP as trueSpace-era paint programs saved them: 8-bit palettised (or 32-bit BGRA),
+    /// bottom-up rows padded to 4 bytes.
+    fn bmp(bits: u16, w: u32, h: u32, palette: &[[u8; 3]], pixel: impl Fn(u32, u32) -> Vec<u8>) -> Vec<u8> {
+        let stride = ((w * u32::from(bits) / 8) + 3) & !3;
+        let offset = 14 + 40 + palette.len() as u32 * 4;
+        let mut b = Vec::new();
+        b.extend_from_slice(b"BM");
+        b.extend_from_slice(&(offset + stride * h).to_le_bytes());
+        b.extend_from_slice(&[0; 4]);
+        b.extend_from_slice(&offset.to_le_bytes());
+        for v in [40u32, w, h] {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&bits.to_le_bytes());
+        for v in [0u32, stride * h, 2835, 2835, palette.len() as u32, 0] {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        for c in palette {
+            b.extend_from_slice(&[c[2], c[1], c[0], 0]);
+        }
+        for y in (0..h).rev() {
+            let mut row: Vec<u8> = (0..w).flat_map(|x| pixel(x, y)).collect();
+            row.resize(stride as usize, 0);
+            b.extend_from_slice(&row);
+        }
+        b
+    }
+
+    #[test]
+    fn palettised_and_32_bit_bmp_textures_become_png_with_their_colours() {
+        let palette = [[10, 20, 30], [200, 40, 20], [0, 180, 90]];
+        let eight = bmp(8, 5, 3, &palette, |x, y| vec![((x + y) % 3) as u8]);
+        let e = embed("TECH01.BMP", &eight).expect("8-bit palettised BMP");
+        let img = image::load_from_memory_with_format(&e.bytes, ImageFormat::Png).expect("png").to_rgb8();
+        assert_eq!(img.dimensions(), (5, 3));
+        assert_eq!(img.get_pixel(1, 0).0, [200, 40, 20]);
+        assert_eq!(img.get_pixel(1, 1).0, [0, 180, 90]);
+        let thirty_two = bmp(32, 2, 2, &[], |x, _| if x == 0 { vec![20, 40, 200, 255] } else { vec![90, 180, 0, 255] });
+        let img = image::load_from_memory(&embed("a.bmp", &thirty_two).expect("32-bit BMP").bytes).expect("png").to_rgb8();
+        assert_eq!((img.get_pixel(0, 0).0, img.get_pixel(1, 1).0), ([200, 40, 20], [0, 180, 90]));
+    }
+
     #[test]
     fn jpeg_and_png_are_embedded_unchanged() {
         let png_bytes = sample(ImageFormat::Png);

@@ -16,6 +16,8 @@ pub struct Document {
     source: Vec<u8>,
     decoded: Decoded,
     images: Vec<Image>,
+    /// The model's folder inside a dropped folder ("" when dropped alone).
+    folder: String,
     last_warnings: Vec<Warning>,
     last_stats: Stats,
 }
@@ -47,7 +49,7 @@ impl Document {
     }
 
     fn new(name: String, source: Vec<u8>, decoded: Decoded) -> Document {
-        Document { name, source, decoded, images: Vec::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
+        Document { name, source, decoded, images: Vec::new(), folder: String::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
     }
 
     pub fn name(&self) -> String {
@@ -97,14 +99,20 @@ impl Document {
         })
     }
 
-    /// An image dropped with the model; textures are matched to it by base name.
+    /// An image dropped with the model (named by its path in a dropped folder, if any); textures
+    /// are matched to it by base name.
     pub fn add_texture(&mut self, name: &str, bytes: Vec<u8>) {
         self.images.push(Image { name: name.to_string(), bytes });
     }
 
+    /// Where the model lies in the drop (`cd/models`): of two same-named images, the one there wins.
+    pub fn set_folder(&mut self, folder: &str) {
+        self.folder = folder.to_string();
+    }
+
     /// The dropped images, matched to the model's texture paths by base name.
     fn textures(&self) -> TextureSet {
-        TextureSet::new(self.images.clone())
+        TextureSet::beside(self.images.clone(), &self.folder)
     }
 
     /// Binary glTF of the model.
@@ -145,7 +153,7 @@ impl Document {
     pub fn stats_json(&self) -> String {
         let s = &self.last_stats;
         json!({ "nodes": s.nodes, "meshes": s.meshes, "vertices": s.vertices, "triangles": s.triangles,
-                "materials": s.materials, "textures": s.textures }).to_string()
+                "materials": s.materials, "textures": s.textures, "missingTextures": s.missing_textures }).to_string()
     }
 }
 

@@ -147,22 +147,30 @@ impl<'c, 'a> Fields<'c, 'a> {
         let first = self.c.pos;
         let file = self.c.file();
         let mut p = first;
+        // A line that starts with no label is a stray line (a note left by hand): passed over
+        // whole, whatever words it holds.
+        let mut line_start = file[..first].iter().rev().find(|b| !matches!(b, b' ' | b'\t' | b'\r')).is_none_or(|&b| b == b'\n');
         while p < self.c.end {
-            if self.label_at(p, label) {
+            if line_start && !self.labels.iter().any(|l| self.label_at(p, l)) {
+                while p < self.c.end && file[p] != b'\n' {
+                    p += 1;
+                }
+            } else if self.label_at(p, label) {
                 if p > first {
                     let skipped = show(&file[first..p.min(first + 60)]);
                     self.warn("skipped-text", first, format!("`{}` before {what} (`{}`) is not part of it; skipped", skipped.trim_end(), show(label)));
                 }
                 self.c.pos = p + label.len();
                 return true;
-            }
-            if self.labels.iter().any(|l| self.label_at(p, l)) {
+            } else if self.labels.iter().any(|l| self.label_at(p, l)) {
                 break;
             }
             while p < self.c.end && !file[p].is_ascii_whitespace() {
                 p += 1;
             }
+            line_start = false;
             while p < self.c.end && file[p].is_ascii_whitespace() {
+                line_start |= file[p] == b'\n';
                 p += 1;
             }
         }

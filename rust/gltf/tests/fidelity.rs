@@ -1,0 +1,131 @@
+//! What a file says reaches the GLB: over the corpus and the trueSpace 5 fixtures (with their
+//! hand-edit mutations), no chunk of a type the reader interprets is left as text only, and
+//! every material that names a texture which is present comes out textured.
+
+mod common;
+#[path = "../../codec/tests/common/ts5.rs"]
+mod ts5;
+
+use cobweb_codec::{Body, ChunkType, File};
+use cobweb_gltf::{material, scene, to_glb, DirectoryResolver, TextureResolver};
+use common::*;
+use serde_json::Value;
+
+const INTERPRETED: &[&[u8; 4]] =
+    &[b"Grou", b"PolH", b"Mat1", b"PrTx", b"Unit", b"OLay", b"ObRQ", b"Axes", b"ShBx", b"BitM", b"Chan", b"PhAn", b"RSOb", b"Lght", b"Came", b"Bone"];
+
+const CORPUS: &[&str] = &[
+    "dwarf.cob",
+    "dwarf_ascii.cob",
+    "molecule.cob",
+    "molecule_ascii.cob",
+    "spider_4_3.cob",
+    "spider_4_3_ascii.cob",
+    "spider_6_6.cob",
+    "spider_6_6_ascii.cob",
+    "history/molecule_ascii.pre-5819.cob",
+];
+
+/// The trueSpace 5 fixture as written, and as hand edits leave it (each edit one quirk of
+/// ../shared/FORMAT-NOTES.md or a mutation of one), with the texture names they hold.
+fn fixtures() -> Vec<(String, Vec<u8>)> {
+    let wrap = |b: &str| b.replace("ZippedThumbnail:78 9c ", "ZippedThumbnail:78 9\nc ");
+    let mut out = vec![
+        ("as written".to_string(), ts5::assemble(&ts5::ts5_chunks())),
+        ("stale count".into(), ts5::with("Mat1", |b| b.replace("30D:\\Source\\T3dcodeII\\tech01.bmp ", "30maps/Tech01.BMP"))),
+        ("extra blanks".into(), ts5::with("Mat1", |b| b.replace("rgb ", "rgb   ").replace(" \n", "   \n"))),
+        ("odd line".into(), ts5::with("Mat1", |b| b.replace("alpha", "edited by hand\nalpha"))),
+        ("unquoted string".into(), ts5::with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"))),
+        ("wrapped hex".into(), ts5::with("BitM", wrap)),
+    ];
+    let crlf = out[0].1.iter().flat_map(|&b| if b == b'\n' { vec![b'\r', b'\n'] } else { vec![b] }).collect();
+    out.push(("crlf".into(), crlf));
+    out
+}
+
+fn uninterpreted(file: &File) -> Vec<String> {
+    file.chunks
+        .iter()
+        .filter(|c| matches!(c.body, Body::Raw(_)) && INTERPRETED.contains(&&c.header.kind.0))
+        .map(|c| format!("{} V{}.{:02} id {}", c.header.kind, c.header.major, c.header.minor, c.header.id))
+        .collect()
+}
+
+#[test]
+fn no_chunk_of_an_interpreted_type_is_left_as_text_in_the_corpus_or_the_fixtures() {
+    for name in CORPUS {
+        let file = read(name);
+        assert_eq!(uninterpreted(&file), Vec::<String>::new(), "{name}");
+    }
+    for (name, bytes) in fixtures() {
+        let d = cobweb_codec::read(&bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(uninterpreted(&d.file), Vec::<String>::new(), "{name}: {:?}", d.warnings);
+    }
+}
+
+/// For each material whose texture (Mat1 map or ShBx "file name") the resolver has: the glTF
+/// material made for it has a base colour texture.
+fn assert_present_textures_used(name: &str, file: &File, resolver: &dyn TextureResolver) -> usize {
+    let converted = to_glb(file, resolver).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let json = glb_json(&converted.bytes);
+    let textured: Vec<&str> = json["materials"]
+        .as_array()
+        .map(|m| m.iter().filter(|m| !m["pbrMetallicRoughness"]["baseColorTexture"].is_null()).filter_map(|m| m["name"].as_str()).collect())
+        .unwrap_or_default();
+    let mut warnings = Vec::new();
+    let sc = scene::build(file, &mut warnings);
+    let mut checked = 0;
+    for node in &sc.nodes {
+        if file.chunks[node.chunk].header.kind != ChunkType::POLH {
+            continue;
+        }
+        for (k, m) in sc.children_of(file, node.chunk, |b| match b {
+            Body::Material(m) => Some(m),
+            _ => None,
+        }) {
+            let shader_box = sc.children_of(file, k, |b| match b {
+                Body::ShaderBox(s) => Some(s),
+                _ => None,
+            });
+            let spec = material::spec(m, shader_box.first().map(|(_, s)| *s));
+            let Some(t) = spec.texture.filter(|t| resolver.find(&t.path).is_some()) else { continue };
+            let used = format!("{} material {}", node.name, m.number);
+            let faces_use_it = match &file.chunks[node.chunk].body {
+                Body::PolH(p) => p.faces.iter().any(|f| !f.is_hole() && f.material == m.number),
+                _ => false,
+            };
+            if faces_use_it {
+                assert!(textured.contains(&used.as_str()), "{name}: {used} names {:?}, which is present, but is not textured; textured: {textured:?}", String::from_utf8_lossy(&t.path));
+                checked += 1;
+            }
+        }
+    }
+    checked
+}
+
+fn glb_json(glb: &[u8]) -> Value {
+    let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+    serde_json::from_slice(&glb[20..20 + len]).expect("GLB JSON")
+}
+
+#[test]
+fn every_material_naming_a_present_texture_comes_out_textured() {
+    let textures = DirectoryResolver::new(corpus().join("assimp").join("textures"));
+    let mut checked = 0;
+    for name in CORPUS {
+        checked += assert_present_textures_used(name, &read(name), &textures);
+    }
+    assert!(checked >= 4, "the dwarf's materials in both flavours were checked ({checked})");
+
+    // The fixtures' texture, as trueSpace users keep it: upper case, 8-bit palettised, beside the model.
+    let dir = std::env::temp_dir().join(format!("cobweb-fidelity-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let bmp = ts5::palettised_bmp(8, 8, &[[200, 30, 20], [240, 220, 40]], |x, y| ((x / 2 + y / 2) % 2) as u8);
+    std::fs::write(dir.join("TECH01.BMP"), bmp).expect("write");
+    let beside = DirectoryResolver::new(&dir);
+    for (name, bytes) in fixtures() {
+        let file = cobweb_codec::read(&bytes).expect("reads").file;
+        assert_eq!(assert_present_textures_used(&name, &file, &beside), 1, "{name}: the panel's material was checked");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
