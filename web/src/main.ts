@@ -3,8 +3,9 @@ import './styles.css';
 import { CodecBridge, CodecFailure } from './codec/bridge';
 import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
 import { Downloads } from './export/downloads';
-import { classify, filesFromDrop } from './input/collect';
+import { classify, dropPath, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
+import { showMissingTextures } from './sidebar/missing';
 import { showThumbnail } from './sidebar/thumbnail';
 import { ChunkTree } from './sidebar/tree';
 import { showWarnings } from './sidebar/warnings';
@@ -115,7 +116,8 @@ function failure(thrown: unknown, file: string | null): CodecError {
 
 function payload(file: File): FilePayload {
   // The File itself goes to the worker (a reference, no copy); the worker reads it.
-  return { name: file.name, blob: file };
+  const path = dropPath(file);
+  return path ? { name: file.name, blob: file, path } : { name: file.name, blob: file };
 }
 
 /** Opens files the user dropped or picked: models go into the list, images are their textures. */
@@ -175,6 +177,7 @@ async function present(model: Model): Promise<void> {
   details.clear();
   void showThumbnail(element('#thumbnail'), result.thumbnail);
   showWarnings(element('#warnings'), [...result.info.warnings, ...result.warnings]);
+  showMissingTextures(element('#missing-textures'), result.stats?.missingTextures ?? []);
   element('#hint').hidden = true;
   if (!result.glb) {
     viewer.clear();

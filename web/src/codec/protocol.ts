@@ -50,6 +50,8 @@ export interface ConversionStats {
   triangles: number;
   materials: number;
   textures: number;
+  /** Base names of textures the model names that were not among the dropped files. */
+  missingTextures: string[];
 }
 
 export interface Thumbnail {
@@ -62,6 +64,8 @@ export interface Thumbnail {
 export interface FilePayload {
   name: string;
   blob: Blob;
+  /** Its path inside a dropped folder (`cd/models/TECH01.BMP`), when it came in one. */
+  path?: string;
 }
 
 export type ModelSource = { kind: 'file'; file: FilePayload } | { kind: 'sample' };

@@ -87,9 +87,16 @@ async function documentFor(ref: DocumentRef, opening?: Opening): Promise<Documen
     progress(opening.job, 'parsing');
     doc = Document.open_with_progress(ref.model.file.name, bytes, parseProgress(opening.job));
   }
-  for (const texture of ref.textures ?? []) doc.add_texture(texture.name, await bytesOf(texture.blob));
+  // Of two same-named images in a dropped folder, the one beside the model is its texture.
+  if (ref.model.kind === 'file' && ref.model.file.path) doc.set_folder(folderOf(ref.model.file.path));
+  for (const texture of ref.textures ?? []) doc.add_texture(texture.path ?? texture.name, await bytesOf(texture.blob));
   remember(ref.key, doc);
   return doc;
+}
+
+function folderOf(path: string): string {
+  const cut = path.lastIndexOf('/');
+  return cut < 0 ? '' : path.slice(0, cut);
 }
 
 function owned(bytes: Uint8Array): ArrayBuffer {

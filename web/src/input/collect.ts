@@ -5,6 +5,13 @@
 const MODEL = /\.(cob|scn)$/i;
 const IMAGE = /\.(jpe?g|png|bmp|tga)$/i;
 
+/** Where each file of a dropped folder was in it (`models/textures/TECH01.BMP`). */
+const dropPaths = new WeakMap<File, string>();
+
+export function dropPath(file: File): string | undefined {
+  return dropPaths.get(file);
+}
+
 export interface Collected {
   models: File[];
   images: File[];
@@ -30,7 +37,9 @@ export function filesFromDrop(data: DataTransfer): Promise<File[]> {
 
 async function walk(entry: FileSystemEntry): Promise<File[]> {
   if (entry.isFile) {
-    return [await new Promise<File>((resolve, reject) => (entry as FileSystemFileEntry).file(resolve, reject))];
+    const file = await new Promise<File>((resolve, reject) => (entry as FileSystemFileEntry).file(resolve, reject));
+    if (entry.fullPath) dropPaths.set(file, entry.fullPath.replace(/^\//, ''));
+    return [file];
   }
   if (!entry.isDirectory) return [];
   const reader = (entry as FileSystemDirectoryEntry).createReader();

@@ -1,0 +1,77 @@
+// Real trueSpace 5 files must look like trueSpace's own thumbnail of them (the BitM chunk): the
+// model's colour, and its texture once the image is there. The file is in trueSpace 5's style
+// (see support/ts5.ts), whose irregular lines once turned every material grey.
+import { dropFiles, expect, hideGrid, openViewer, settled, test, viewPixels } from './support/fixtures';
+import { bmp, coloursAgree, hueOf, ts5File, type Rgb } from './support/ts5';
+import type { Page } from '@playwright/test';
+
+const ORANGE: Rgb = [230, 120, 20];
+const GREY: Rgb = [204, 204, 204];
+
+/** Mean colour of the thumbnail's model pixels (those that differ from its corner), as shown. */
+async function thumbnailColour(page: Page): Promise<Rgb> {
+  await expect(page.locator('#thumbnail')).toBeVisible();
+  return page.evaluate(async () => {
+    const img = document.querySelector<HTMLImageElement>('#thumbnail')!;
+    await img.decode();
+    const canvas = new OffscreenCanvas(img.naturalWidth, img.naturalHeight);
+    const context = canvas.getContext('2d')!;
+    context.drawImage(img, 0, 0);
+    const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+    const bg = [data[0]!, data[1]!, data[2]!];
+    const sum = [0, 0, 0];
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i]! - bg[0]!) + Math.abs(data[i + 1]! - bg[1]!) + Math.abs(data[i + 2]! - bg[2]!) > 24) {
+        sum[0] += data[i]!;
+        sum[1] += data[i + 1]!;
+        sum[2] += data[i + 2]!;
+        n++;
+      }
+    }
+    return sum.map((s) => s / Math.max(1, n)) as [number, number, number];
+  });
+}
+
+async function modelColour(page: Page): Promise<Rgb> {
+  const view = await viewPixels(page);
+  expect(view.covered, 'the model covers part of the view').toBeGreaterThan(0.01);
+  return view.mean;
+}
+
+function shown(c: Rgb): string {
+  const { hue, saturation } = hueOf(c);
+  return `rgb(${c.map(Math.round).join(', ')}) hue ${hue.toFixed(0)} saturation ${saturation.toFixed(2)}`;
+}
+
+test('a trueSpace 5 file renders in the colour of its own thumbnail', async ({ page }) => {
+  await openViewer(page, '?autoplay=0');
+  await hideGrid(page);
+  await dropFiles(page, [{ name: 'panel.cob', bytes: ts5File(ORANGE, ORANGE) }]);
+  await settled(page);
+  const thumb = await thumbnailColour(page);
+  const model = await modelColour(page);
+  expect(coloursAgree(model, thumb), `model ${shown(model)} vs thumbnail ${shown(thumb)}`).toBe(true);
+  // The texture it names is not there: listed by name with the hint.
+  const missing = page.locator('[data-testid=missing-textures]');
+  await expect(missing).toBeVisible();
+  await expect(missing.locator('li')).toHaveText(['tech01.bmp']);
+  await expect(missing).toContainText(/drop the folder/i);
+});
+
+test('a grey model under a coloured thumbnail fails the comparison, and its texture, once dropped, passes it', async ({ page }) => {
+  await openViewer(page, '?autoplay=0');
+  await hideGrid(page);
+  await dropFiles(page, [{ name: 'grey.cob', bytes: ts5File(ORANGE, GREY) }]);
+  await settled(page);
+  const thumb = await thumbnailColour(page);
+  const grey = await modelColour(page);
+  expect(coloursAgree(grey, thumb), `grey model ${shown(grey)} must not pass for thumbnail ${shown(thumb)}`).toBe(false);
+
+  // The texture, named in another case than the file's, dropped on its own: it replaces the colour.
+  await dropFiles(page, [{ name: 'TECH01.BMP', bytes: bmp(ORANGE) }]);
+  await settled(page);
+  const textured = await modelColour(page);
+  expect(coloursAgree(textured, thumb), `textured model ${shown(textured)} vs thumbnail ${shown(thumb)}`).toBe(true);
+  await expect(page.locator('[data-testid=missing-textures]')).toBeHidden();
+});
