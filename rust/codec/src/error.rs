@@ -150,6 +150,14 @@ pub enum WarningCode {
     DroppedChunk,
     /// A binary Transform's 4th row that is not `0 0 0 1` (binary stores 3 rows).
     TransformRowDropped,
+    /// A field of an irregular ASCII chunk read in spite of the irregularity, or assumed.
+    SalvagedField,
+    /// Text inside an ASCII chunk that is no field of it, passed over (and kept).
+    SkippedText,
+    /// A counted ASCII path whose count no longer matches (edited by hand); the rest of the line taken.
+    StalePathCount,
+    /// A salvaged chunk written in the other flavour: its interpreted fields, normalised.
+    NormalisedChunk,
 }
 
 impl Code for WarningCode {
@@ -159,7 +167,7 @@ impl Code for WarningCode {
 }
 
 impl WarningCode {
-    pub const ALL: [WarningCode; 12] = [
+    pub const ALL: [WarningCode; 16] = [
         WarningCode::OddHeader,
         WarningCode::Crlf,
         WarningCode::StaleSize,
@@ -172,6 +180,10 @@ impl WarningCode {
         WarningCode::FlavourBound,
         WarningCode::DroppedChunk,
         WarningCode::TransformRowDropped,
+        WarningCode::SalvagedField,
+        WarningCode::SkippedText,
+        WarningCode::StalePathCount,
+        WarningCode::NormalisedChunk,
     ];
 
     pub fn as_str(&self) -> &'static str {
@@ -188,6 +200,10 @@ impl WarningCode {
             WarningCode::FlavourBound => "flavour-bound",
             WarningCode::DroppedChunk => "dropped-chunk",
             WarningCode::TransformRowDropped => "transform-row-dropped",
+            WarningCode::SalvagedField => "salvaged-field",
+            WarningCode::SkippedText => "skipped-text",
+            WarningCode::StalePathCount => "stale-path-count",
+            WarningCode::NormalisedChunk => "normalised-chunk",
         }
     }
 }

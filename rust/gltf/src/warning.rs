@@ -34,10 +34,12 @@ pub enum WarningCode {
     BadUv,
     /// Holes with no face before them.
     OrphanHole,
+    /// Several files matched a texture's name; says which one was used.
+    TextureChoice,
 }
 
 impl WarningCode {
-    pub const ALL: [WarningCode; 12] = [
+    pub const ALL: [WarningCode; 13] = [
         WarningCode::SingularParent,
         WarningCode::DuplicateMaterial,
         WarningCode::MissingMaterial,
@@ -50,6 +52,7 @@ impl WarningCode {
         WarningCode::BadFace,
         WarningCode::BadUv,
         WarningCode::OrphanHole,
+        WarningCode::TextureChoice,
     ];
 }
 
@@ -69,6 +72,7 @@ impl Code for WarningCode {
             WarningCode::BadFace => "bad-face",
             WarningCode::BadUv => "bad-uv",
             WarningCode::OrphanHole => "orphan-hole",
+            WarningCode::TextureChoice => "texture-choice",
         }
     }
 }

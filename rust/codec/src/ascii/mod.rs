@@ -30,11 +30,13 @@
 mod blob;
 mod chan;
 mod cursor;
+mod fields;
 mod material;
 mod node;
 mod out;
 mod polh;
 mod polh_par;
+mod salvage;
 mod scan;
 mod scene;
 mod shbx;
@@ -105,7 +107,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             }
             after_end = rest.to_vec();
             let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (h.newline - h.start) as u64 };
-            chunks.push(Chunk { header: h.header, span, body: Body::End });
+            chunks.push(Chunk::new(h.header, span, Body::End));
             break;
         }
 
@@ -120,6 +122,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         }
         let body_line = line + 1;
         let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+        let mut original = None;
         let body = match decode(&h.header, &mut c, ticker) {
             Decoded1::Body(b) => b,
             Decoded1::Unknown(code, why) => {
@@ -127,12 +130,22 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 raw(bytes, h.body_start, end)
             }
             Decoded1::Failed(e) => {
-                warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
-                raw(bytes, h.body_start, end)
+                let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+                match salvage::read(&h.header, &mut c) {
+                    Some(s) => {
+                        warnings.extend(s.warnings);
+                        original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
+                        s.body
+                    }
+                    None => {
+                        warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
+                        raw(bytes, h.body_start, end)
+                    }
+                }
             }
         };
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
-        chunks.push(Chunk { header: h.header, span, body });
+        chunks.push(Chunk { header: h.header, span, body, original });
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
         ticker.at(pos);
@@ -248,7 +261,11 @@ pub fn write(file: &File) -> Result<Written, Error> {
             }
         }
         let mut o = Out::default();
-        let res = body(&mut o, &chunk.body);
+        let res = match &chunk.original {
+            // A salvaged chunk's text is what the user gave: it goes back as it was.
+            Some(original) if original.raw.flavour == Flavour::Ascii => verbatim(&mut o, &original.raw.data),
+            _ => body(&mut o, &chunk.body),
+        };
         if let Err(why) = res {
             return Err(Error::new(ErrorKind::CannotWrite, place, why));
         }
