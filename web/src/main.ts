@@ -10,6 +10,9 @@ import { ChunkTree } from './sidebar/tree';
 import { showWarnings } from './sidebar/warnings';
 import { initialState, Store, type Model } from './state/store';
 import { showError } from './ui/banner';
+import { ToolbarMenu } from './ui/menu';
+import { SidebarPanel } from './ui/sidebar';
+import { Splitter } from './ui/splitter';
 import { progressAt } from './ui/progress';
 import { showStats } from './ui/stats';
 import { backgroundsFor, Viewer } from './viewer/viewer';
@@ -41,6 +44,21 @@ const downloads = new Downloads({
   glb: element('[data-testid=download-glb]'),
   gltf: element('[data-testid=download-gltf]'),
 });
+const menu = new ToolbarMenu(element('#btn-menu'), element('#toolbar'));
+const sidebar = new SidebarPanel({
+  sidebar: element('#sidebar'),
+  main: element('.main'),
+  toggle: element('#btn-sidebar'),
+  close: element('#btn-sidebar-close'),
+});
+menu.onOpen = () => sidebar.closeDrawer(false);
+sidebar.onOpen = () => menu.close(false);
+const splitter = new Splitter(element('#splitter'), element('#sidebar'), element('.main'));
+splitter.onToggle = () => {
+  sidebar.toggle();
+  // The splitter goes with the sidebar; the file button brings both back.
+  if (!sidebar.shown) element('#btn-sidebar').focus();
+};
 const autoplay = params.get('autoplay') !== '0';
 let nextKey = 1;
 
@@ -63,6 +81,7 @@ store.subscribe((state, previous) => {
   if (state.models !== previous.models || state.current !== previous.current) {
     renderModelList();
     document.title = store.model ? `${store.model.name} — cobweb` : 'cobweb — trueSpace viewer';
+    for (const label of document.querySelectorAll('[data-file-name]')) label.textContent = store.model?.name ?? 'cobweb';
   }
   const model = store.model;
   if (state.current !== previous.current || state.models !== previous.models || state.flavour !== previous.flavour) {
@@ -357,6 +376,16 @@ window.addEventListener('hashchange', () => {
   const url = modelFromHash();
   if (url) void openUrl(url);
 });
+
+// Phones and tablets do not know .cob and .scn: with only those and image types their pickers
+// would offer images alone. Any file may be picked there; opening sorts models from textures.
+if (window.matchMedia('(pointer: coarse)').matches) {
+  const input = element<HTMLInputElement>('#file-input');
+  input.accept = `${input.accept},application/octet-stream,image/*`;
+}
+
+// A read-only look at the camera for the browser tests (pinch-zoom must change its distance).
+if (params.has('testhooks')) Object.defineProperty(window, 'cobwebOrbit', { get: () => viewer.orbit });
 
 // ---- start --------------------------------------------------------------------------------
 

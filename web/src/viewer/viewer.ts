@@ -8,7 +8,7 @@ import { parseGlb } from './glb';
 import { StagedUploads } from './upload';
 import { chooseLighting, roomEnvironment, simpleLights, softwareRendering, type Lighting } from './lighting';
 import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
-import { pickTag, tagOf, watchClicks } from './picking';
+import { pickTag, tagOf, watchTaps } from './picking';
 
 export const BACKGROUNDS = ['theme', 'light', 'dark', 'environment'] as const;
 /** `environment` only means something with the room lighting. */
@@ -60,7 +60,7 @@ export class Viewer {
   private retired: THREE.Object3D[] = [];
   /** Null with `?upload=plain`: three.js uploads everything in the first frame (for comparison). */
   private readonly uploads: StagedUploads | null;
-  /** Called with the chunk index of a clicked object, or null for a click on nothing. */
+  /** Called with the chunk index of a tapped object, or null for a tap on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
   constructor(private readonly container: HTMLElement, options: ViewerOptions = {}) {
@@ -88,13 +88,24 @@ export class Viewer {
     this.canvas.dataset.antialias = String(this.renderer.getContext().getContextAttributes()?.antialias ?? false);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
+    // One finger orbits, two pan and pinch; OrbitControls also sets touch-action: none, so the
+    // page neither scrolls nor zooms under a gesture on the view.
+    this.controls.touches = { ONE: THREE.TOUCH.ROTATE, TWO: THREE.TOUCH.DOLLY_PAN };
     this.controls.addEventListener('change', () => this.requestRender());
     this.scene.add(this.helpers);
     this.camera.position.set(3, 2, 5);
 
-    watchClicks(this.canvas, (ndc) => {
-      if (!this.model) return;
-      this.onPick(pickTag(ndc, this.camera, this.model)?.chunk ?? null);
+    const pick = (ndc: THREE.Vector2) => (this.model ? pickTag(ndc, this.camera, this.model)?.chunk ?? null : null);
+    watchTaps(this.canvas, {
+      tap: (ndc) => {
+        if (this.model) this.onPick(pick(ndc));
+      },
+      doubleTap: (ndc) => {
+        if (!this.model) return;
+        const chunk = pick(ndc);
+        this.onPick(chunk);
+        this.frame(chunk);
+      },
     });
     new ResizeObserver(() => this.resize()).observe(container);
     window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => this.applyBackground());
@@ -160,10 +171,24 @@ export class Viewer {
     return this.mixer !== null;
   }
 
-  frame(): void {
-    frameCamera(this.camera, this.controls.target, this.bounds);
+  /** Puts the whole model in view, or the object made from chunk `chunk` if there is one. */
+  frame(chunk: number | null = null): void {
+    const object = chunk === null ? null : this.objectOf(chunk);
+    frameCamera(this.camera, this.controls.target, object ? boundsOf(object) : this.bounds);
+    if (object) {
+      // Close to one object, the rest of the model must still be in front of the far plane.
+      this.camera.far = Math.max(this.camera.far, this.camera.position.distanceTo(this.bounds.center) + this.bounds.radius * 20);
+      this.camera.updateProjectionMatrix();
+    }
     this.controls.update();
     this.requestRender();
+  }
+
+  /** Where the camera is, the point it orbits and its distance to it (a copy: read only). */
+  get orbit(): { distance: number; position: [number, number, number]; target: [number, number, number] } {
+    const { position } = this.camera;
+    const target = this.controls.target;
+    return { distance: position.distanceTo(target), position: position.toArray(), target: target.toArray() };
   }
 
   setWireframe(on: boolean): void {
@@ -196,11 +221,8 @@ export class Viewer {
       (this.highlight.material as THREE.Material).dispose();
       this.highlight = null;
     }
-    if (chunk !== null && this.model) {
-      let target: THREE.Object3D | null = null;
-      this.model.traverse((object) => {
-        if (!target && (object.userData as { cobweb?: { chunk?: number } }).cobweb?.chunk === chunk) target = object;
-      });
+    if (chunk !== null) {
+      const target = this.objectOf(chunk);
       if (target) {
         this.highlight = new THREE.BoxHelper(target, 0xffb020);
         (this.highlight.material as THREE.LineBasicMaterial).depthTest = false;
@@ -209,6 +231,14 @@ export class Viewer {
       }
     }
     this.requestRender();
+  }
+
+  private objectOf(chunk: number): THREE.Object3D | null {
+    let target: THREE.Object3D | null = null;
+    this.model?.traverse((object) => {
+      if (!target && (object.userData as { cobweb?: { chunk?: number } }).cobweb?.chunk === chunk) target = object;
+    });
+    return target;
   }
 
   /** Chunk indices that have an object in the scene (for the tree to mark them). */
