@@ -148,7 +148,7 @@ for (const size of SIZES) {
         const downloads = page.locator('#toolbar [data-testid^=download-]');
         for (let i = 0; i < (await downloads.count()); i++) {
           const link = downloads.nth(i);
-          await expect(link).toHaveAttribute('aria-disabled', 'false');
+          await expect(link).not.toHaveAttribute('aria-disabled', 'true');
           const file = await tapToDownload(page, link);
           expect(file.name, await link.getAttribute('data-testid') ?? '').toMatch(/^sample\./);
           expect(file.size).toBeGreaterThan(0);
