@@ -403,6 +403,25 @@ test.describe('phone keyboard', () => {
   });
 });
 
+test.describe('phone banner', () => {
+  handheld(PHONE, 'light');
+
+  test('on a phone an error banner pushes the buttons down and the menu still opens under its button', async ({ page }) => {
+    await openViewer(page);
+    await page.setInputFiles('#file-input', { name: 'notes.cob', mimeType: 'application/octet-stream', buffer: Buffer.from('just some text, not Caligari at all\n') });
+    await settled(page, 'error');
+    const banner = (await page.locator('[data-testid=error]').boundingBox())!;
+    const menu = page.locator('#btn-menu');
+    const button = (await menu.boundingBox())!;
+    expect(button.y, 'the menu button is below the banner').toBeGreaterThanOrEqual(banner.y + banner.height);
+    await menu.tap();
+    const panel = (await page.locator('#toolbar').boundingBox())!;
+    expect(panel.y, 'the menu opens under its button').toBeGreaterThanOrEqual(button.y + button.height);
+    expect(panel.y + panel.height, 'and ends on screen').toBeLessThanOrEqual(PHONE.height);
+    await expect(page.locator('#btn-screenshot')).toBeInViewport({ ratio: 1 });
+  });
+});
+
 test.describe('tablet splitter', () => {
   handheld(TABLET, 'light');
 

@@ -60,6 +60,10 @@ export class ToolbarMenu {
   }
 
   private sync(): void {
+    // Just under the button, wherever an error banner has pushed it down.
+    const top = Math.round(this.button.getBoundingClientRect().bottom + 6);
+    this.panel.style.top = this.isOpen ? `${top}px` : '';
+    this.panel.style.maxHeight = this.isOpen ? `calc(100dvh - ${top + 8}px)` : '';
     this.button.setAttribute('aria-expanded', String(this.isOpen));
     document.body.dataset.menu = this.isOpen ? 'open' : 'closed';
   }
