@@ -456,5 +456,13 @@ test.describe('tablet splitter', () => {
     await expect(sidebar).toBeVisible();
     await expect(toggle).toHaveAttribute('aria-expanded', 'true');
     expect(await width()).toBeGreaterThan(start + 16 + 50);
+
+    // End: as wide as the view allows; a narrower window narrows it again.
+    await splitter.focus();
+    await page.keyboard.press('End');
+    await expect.poll(width).toBeCloseTo(TABLET.width - 320, 0);
+    await page.setViewportSize({ width: 730, height: TABLET.height });
+    await expect.poll(width).toBeLessThanOrEqual(730 - 320);
+    await expect.poll(async () => (await page.locator('canvas').boundingBox())!.width).toBeGreaterThanOrEqual(320);
   });
 });

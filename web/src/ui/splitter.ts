@@ -15,6 +15,10 @@ export class Splitter {
     handle.addEventListener('dblclick', () => this.onToggle());
     handle.addEventListener('keydown', (event) => this.key(event));
     new ResizeObserver(() => this.describe()).observe(sidebar);
+    // A width set in a wide window must still leave the view its share in a narrower one.
+    window.addEventListener('resize', () => {
+      if (grid.style.getPropertyValue('--sidebar-width') && this.width > 0) this.setWidth(this.width);
+    });
   }
 
   private get limits(): { min: number; max: number } {
