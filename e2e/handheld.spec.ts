@@ -236,6 +236,8 @@ for (const size of SIZES) {
       const selected = page.locator('[data-testid=chunk][aria-selected=true]');
       await expect(selected).toHaveCount(1);
       await expect(selected).toHaveAttribute('data-type', /PolH|Grou/);
+      // The file button says what was selected (the drawer may be closed).
+      await expect(page.locator('[data-testid=sidebar-toggle] .selection')).toHaveText(/^(PolH|Grou)\b/);
 
       const picked = await selected.getAttribute('data-index');
       const framed = await orbit(page);
@@ -264,6 +266,7 @@ for (const size of SIZES) {
       await doubleTap(page, { x: box.x + box.width * 0.04, y: box.y + box.height * 0.96 });
       await expect.poll(async () => apart((await orbit(page)).position, framed.position), 'the model framed again').toBeLessThan(framed.distance * 1e-3);
       await expect(selected).toHaveCount(0);
+      await expect(page.locator('[data-testid=sidebar-toggle] .selection')).toHaveText('');
       await doubleTap(page, center);
       await expect(selected).toHaveAttribute('data-index', picked!);
       await expect.poll(async () => (await orbit(page)).distance, 'the sphere framed').toBeLessThan(framed.distance * 0.7);

@@ -84,6 +84,11 @@ store.subscribe((state, previous) => {
     for (const label of document.querySelectorAll('[data-file-name]')) label.textContent = store.model?.name ?? 'cobweb';
   }
   const model = store.model;
+  if (state.selected !== previous.selected || state.current !== previous.current) {
+    // With the drawer closed, the file button says what a tap selected.
+    const chunk = state.selected === null ? undefined : model?.result?.info.chunks[state.selected];
+    element('#selection-label').textContent = chunk ? `${chunk.type}${chunk.name ? ` ${chunk.name}` : ''}` : '';
+  }
   if (state.current !== previous.current || state.models !== previous.models || state.flavour !== previous.flavour) {
     downloads.show(model, state.flavour);
     showStats(element('[data-testid=stats]'), model);
