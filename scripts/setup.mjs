@@ -28,12 +28,12 @@ export function setupNode() {
 }
 
 export function setupBrowser() {
-  if (existsSync('/usr/bin/chromium') && existsSync('/usr/bin/chromedriver')) return;
-  step("Installing Debian's chromium and chromium-driver for the browser tests");
+  if (existsSync('/usr/bin/chromium') && existsSync('/usr/bin/chromedriver') && existsSync('/usr/bin/assimp')) return;
+  step("Installing Debian's chromium and chromium-driver for the browser tests, and assimp-utils (the outside reader the interchange tests use)");
   const sudo = process.getuid?.() === 0 ? [] : ['sudo'];
   const apt = (args) => (sudo.length ? run('sudo', ['apt-get', ...args]) : run('apt-get', args));
   apt(['update']);
-  apt(['install', '-y', '--no-install-recommends', 'chromium', 'chromium-driver']);
+  apt(['install', '-y', '--no-install-recommends', 'chromium', 'chromium-driver', 'assimp-utils']);
 }
 
 export function setup({ browser = false } = {}) {

@@ -49,9 +49,10 @@ pub struct InfoArgs {
 #[derive(Args, Debug)]
 #[command(after_help = "\
 Single file:  cobweb convert INPUT OUTPUT [--flavour ascii|binary]
-              The format follows OUTPUT's extension (.glb, .gltf, .cob, .scn) unless --to is
-              given. `-` is standard input or output; writing to `-` needs --to.
-Batch:        cobweb convert --to glb|gltf|ascii|binary --out-dir DIR INPUT...
+              The format follows OUTPUT's extension (.glb, .gltf, .cob, .scn, .obj, .stl)
+              unless --to is given. `-` is standard input or output; writing to `-` needs --to.
+              An .obj comes with its .mtl and the textures it names, written beside it.
+Batch:        cobweb convert --to glb|gltf|ascii|binary|obj|stl --out-dir DIR INPUT...
               Folders are searched recursively for .cob and .scn files; output files keep
               their path relative to the folder given. Files are converted in parallel; a
               failing file does not stop the others, and makes the exit code 1.
@@ -99,6 +100,10 @@ pub enum Target {
     Gltf,
     Ascii,
     Binary,
+    /// Wavefront OBJ, with its .mtl and textures written beside it
+    Obj,
+    /// Binary STL: one solid, world space, Z up, numbers as stored
+    Stl,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

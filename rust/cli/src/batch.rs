@@ -9,7 +9,7 @@ use std::sync::Mutex;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::convert::{convert_bytes, same_file, Format};
+use crate::convert::{convert_bytes, same_file, stem_of, write_beside, Format};
 use crate::files::{read_file, texture_dir, write_file};
 use crate::report::{error_line, guarded, to_stderr, warning_line, Failure, Reporter};
 
@@ -66,6 +66,12 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
         Format::Gltf => {
             out.set_extension("gltf");
         }
+        Format::Obj => {
+            out.set_extension("obj");
+        }
+        Format::Stl => {
+            out.set_extension("stl");
+        }
         Format::Caligari(_) => {
             if out.extension().is_none() {
                 out.set_extension("cob");
@@ -116,8 +122,9 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning>, Failure> {
     let bytes = read_file(&job.input)?;
     let textures = texture_dir(&job.input.to_string_lossy());
-    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref())?;
-    write_file(&job.output, &out)?;
+    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output))?;
+    write_file(&job.output, &out.main)?;
+    write_beside(&job.output, &out.beside)?;
     Ok(warnings)
 }
 

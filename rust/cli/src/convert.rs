@@ -5,7 +5,7 @@ use std::path::Path;
 use cobweb_codec::{Flavour, Warning};
 
 use crate::args::{FlavourArg, Target};
-use crate::files::{display_name, read_input, texture_dir, write_output, Input, STDIO};
+use crate::files::{display_name, read_input, texture_dir, write_file, write_output, Input, STDIO};
 use crate::report::{guarded, Failure, Reporter};
 
 /// What to write.
@@ -15,6 +15,15 @@ pub enum Format {
     Gltf,
     /// A trueSpace file; `None` keeps the input's flavour.
     Caligari(Option<Flavour>),
+    Obj,
+    Stl,
+}
+
+/// What a conversion writes: the output file, and files that travel with it (an OBJ's .mtl and
+/// textures), named relative to the output's folder.
+pub struct Output {
+    pub main: Vec<u8>,
+    pub beside: Vec<cobweb_interop::OutFile>,
 }
 
 impl Format {
@@ -24,6 +33,8 @@ impl Format {
             Target::Gltf => Format::Gltf,
             Target::Ascii => Format::Caligari(Some(Flavour::Ascii)),
             Target::Binary => Format::Caligari(Some(Flavour::Binary)),
+            Target::Obj => Format::Obj,
+            Target::Stl => Format::Stl,
         }
         .with_flavour(flavour)
     }
@@ -35,6 +46,8 @@ impl Format {
             "glb" => Format::Glb,
             "gltf" => Format::Gltf,
             "cob" | "scn" => Format::Caligari(None),
+            "obj" => Format::Obj,
+            "stl" => Format::Stl,
             _ => return None,
         };
         Some(format.with_flavour(flavour))
@@ -48,9 +61,17 @@ impl Format {
     }
 }
 
-/// Decodes `bytes` and produces `format`. The input bytes and the model are dropped as soon as
-/// the next step no longer needs them: on a 67 MB file that is most of the peak memory.
-pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning>), Failure> {
+fn resolver(textures: Option<&Path>) -> Box<dyn cobweb_gltf::TextureResolver> {
+    match textures {
+        Some(dir) => Box::new(cobweb_gltf::DirectoryResolver::new(dir)),
+        None => Box::new(cobweb_gltf::NoTextures),
+    }
+}
+
+/// Decodes `bytes` and produces `format`; `stem` names an OBJ's .mtl. The input bytes and the
+/// model are dropped as soon as the next step no longer needs them: on a 67 MB file that is
+/// most of the peak memory.
+pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem: &str) -> Result<(Output, Vec<Warning>), Failure> {
     let mut clock = Phases::start();
     let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
     drop(bytes);
@@ -63,11 +84,21 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> R
             warnings.extend(written.warnings);
             written.bytes
         }
+        Format::Obj | Format::Stl => {
+            let exported = if format == Format::Obj {
+                cobweb_interop::obj_out::to_obj(&file, stem, resolver(textures).as_ref())
+            } else {
+                cobweb_interop::stl_out::to_stl(&file, stem)
+            }
+            .map_err(Failure::Convert)?;
+            warnings.extend(exported.warnings);
+            let mut files = exported.files.into_iter();
+            let main = files.next().map(|f| f.bytes).unwrap_or_default();
+            clock.mark(if format == Format::Obj { "OBJ" } else { "STL" });
+            return Ok((Output { main, beside: files.collect() }, warnings));
+        }
         Format::Glb | Format::Gltf => {
-            let resolver: Box<dyn cobweb_gltf::TextureResolver> = match textures {
-                Some(dir) => Box::new(cobweb_gltf::DirectoryResolver::new(dir)),
-                None => Box::new(cobweb_gltf::NoTextures),
-            };
+            let resolver = resolver(textures);
             let converted = if format == Format::Glb {
                 cobweb_gltf::to_glb(&file, resolver.as_ref())
             } else {
@@ -79,7 +110,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> R
         }
     };
     clock.mark(if matches!(format, Format::Caligari(_)) { "encode" } else { "glTF" });
-    Ok((out, warnings))
+    Ok((Output { main: out, beside: Vec::new() }, warnings))
 }
 
 /// `COBWEB_TIMINGS=1` prints how long each step of a conversion took, on stderr: what the
@@ -109,10 +140,11 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         let mut clock = Phases::start();
         let bytes = read_input(input)?;
         clock.mark("read");
-        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref())?;
+        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref(), &stem_of(Path::new(output)))?;
         reporter.warnings(&name, &warnings);
         let mut clock = Phases::start();
-        write_output(output, &out)?;
+        write_output(output, &out.main)?;
+        write_beside(Path::new(output), &out.beside)?;
         drop(out);
         clock.mark("write");
         Ok(())
@@ -124,6 +156,20 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
             false
         }
     }
+}
+
+/// An output's file name without its extension: what an OBJ's .mtl is named after.
+pub fn stem_of(output: &Path) -> String {
+    output.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "output".into())
+}
+
+/// Writes the files that travel with `output` into its folder.
+pub fn write_beside(output: &Path, beside: &[cobweb_interop::OutFile]) -> Result<(), Failure> {
+    let dir = output.parent().unwrap_or(Path::new(""));
+    for f in beside {
+        write_file(&dir.join(&f.name), &f.bytes)?;
+    }
+    Ok(())
 }
 
 /// True when both paths exist and are the same file (writing one would destroy the other).

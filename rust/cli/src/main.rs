@@ -28,7 +28,7 @@ fn usage_error(message: String) -> ! {
 fn run_convert(args: &ConvertArgs, reporter: Reporter) -> bool {
     if let Some(out_dir) = &args.out_dir {
         let Some(target) = args.to else {
-            usage_error("--out-dir needs --to glb|gltf|ascii|binary".into());
+            usage_error("--out-dir needs --to glb|gltf|ascii|binary|obj|stl".into());
         };
         if args.paths.iter().any(|p| p == STDIO) {
             usage_error("batch conversion reads files and folders, not standard input".into());
@@ -43,14 +43,17 @@ fn run_convert(args: &ConvertArgs, reporter: Reporter) -> bool {
     };
     let format = match args.to {
         Some(target) => Format::from_target(target, args.flavour),
-        None if output == STDIO => usage_error("writing to standard output needs --to glb|gltf|ascii|binary".into()),
+        None if output == STDIO => usage_error("writing to standard output needs --to glb|gltf|ascii|binary|obj|stl".into()),
         None => match Format::from_extension(output, args.flavour) {
             Some(format) => format,
             None => usage_error(format!(
-                "cannot tell the format of {output} from its extension (.glb, .gltf, .cob, .scn); use --to"
+                "cannot tell the format of {output} from its extension (.glb, .gltf, .cob, .scn, .obj, .stl); use --to"
             )),
         },
     };
+    if format == Format::Obj && output == STDIO {
+        usage_error("an OBJ comes with its .mtl and textures: write it to a file, not to standard output".into());
+    }
     convert::run_single(input, output, format, reporter)
 }
 

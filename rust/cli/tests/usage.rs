@@ -16,7 +16,7 @@ fn usage_errors_exit_2() {
         vec!["convert", &dwarf],
         vec!["convert", &dwarf, "a.glb", "b.glb"],
         vec!["convert", &dwarf, "-"],
-        vec!["convert", &dwarf, "out.obj"],
+        vec!["convert", &dwarf, "out.png"],
         vec!["convert", "--to", "png", &dwarf, "out.glb"],
         vec!["convert", "--out-dir", "/tmp/cobweb-never", &dwarf],
         vec!["convert", "--to", "glb", "--out-dir", "/tmp/cobweb-never", "-"],

@@ -14,7 +14,7 @@ mod buffer;
 mod document;
 mod gltf_material;
 pub mod material;
-mod math;
+pub mod math;
 mod morph;
 pub mod mesh;
 pub mod procedural;

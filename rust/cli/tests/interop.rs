@@ -1,0 +1,62 @@
+//! `cobweb convert` to OBJ and STL: single files and batches, what travels with an OBJ.
+
+mod common;
+
+use common::*;
+
+#[test]
+fn an_obj_output_comes_with_its_mtl_and_the_textures_it_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("dwarf.obj");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), out.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let obj = std::fs::read_to_string(&out).unwrap();
+    assert!(obj.contains("mtllib dwarf.mtl\n"), "{}", &obj[..200.min(obj.len())]);
+    assert!(obj.lines().any(|l| l.starts_with("f ")));
+    let mtl = std::fs::read_to_string(dir.path().join("dwarf.mtl")).unwrap();
+    let maps: Vec<&str> = mtl.lines().filter_map(|l| l.strip_prefix("map_Kd ")).collect();
+    assert!(!maps.is_empty(), "{mtl}");
+    for map in maps {
+        assert!(dir.path().join(map).is_file(), "{map} named in the .mtl is written beside it");
+    }
+}
+
+#[test]
+fn to_stl_writes_one_binary_solid() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("spider.bin");
+    let run = cobweb(&["convert", "--to", "stl", &corpus_file("spider_6_6_ascii.cob"), out.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let bytes = std::fs::read(&out).unwrap();
+    let count = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
+    assert!(count > 0);
+    assert_eq!(bytes.len(), 84 + 50 * count);
+}
+
+#[test]
+fn a_batch_to_obj_writes_one_obj_and_mtl_per_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "obj", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("molecule.cob"), &corpus_file("spider_4_3_ascii.cob")]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for stem in ["molecule", "spider_4_3_ascii"] {
+        assert!(out_dir.join(format!("{stem}.obj")).is_file(), "{stem}.obj; {}", run.stderr);
+        assert!(out_dir.join(format!("{stem}.mtl")).is_file(), "{stem}.mtl");
+    }
+}
+
+#[test]
+fn a_batch_to_stl_names_outputs_stl() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "stl", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("spider_4_3.cob")]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(out_dir.join("spider_4_3.stl").is_file());
+}
+
+#[test]
+fn an_obj_to_standard_output_is_a_usage_error() {
+    let run = cobweb(&["convert", "--to", "obj", &corpus_file("molecule.cob"), "-"]);
+    assert_eq!(run.code, 2, "{}", run.stderr);
+    assert!(run.stderr.contains(".mtl"), "{}", run.stderr);
+}

@@ -1,0 +1,134 @@
+//! OBJ + MTL and STL out of the real corpus files, read back by assimp 5.2.5.
+
+mod common;
+
+use cobweb_gltf::DirectoryResolver;
+use cobweb_interop::triangles::{self, Space};
+use common::*;
+
+/// What an OBJ reader must find: one mesh per (object, material). assimp's raw OBJ import
+/// gives every face corner its own vertex, so a part has 3 vertices per triangle.
+fn expected_parts(file: &cobweb_codec::File) -> Vec<(usize, usize)> {
+    let mut warnings = Vec::new();
+    let mut out = Vec::new();
+    for o in triangles::objects(file, Space::YUpMetres, true, &mut warnings) {
+        for p in &o.parts {
+            out.push((p.indices.len(), p.indices.len() / 3));
+        }
+    }
+    out
+}
+
+#[test]
+fn assimp_reads_every_corpus_obj_with_our_meshes_vertices_and_faces() {
+    for name in CORPUS {
+        let file = read(name);
+        let stem = name.trim_end_matches(".cob");
+        let exported = cobweb_interop::obj_out::to_obj(&file, stem, &DirectoryResolver::new(corpus())).expect("OBJ");
+        let dir = temp_dir();
+        write_all(dir.path(), &exported.files);
+        let got: Vec<(usize, usize)> = assimp_info_raw(&dir.path().join(format!("{stem}.obj"))).iter().map(|m| (m.vertices, m.faces)).collect();
+        let mut want = expected_parts(&file);
+        let mut got_sorted = got.clone();
+        want.sort();
+        got_sorted.sort();
+        assert_eq!(got_sorted, want, "{name}: assimp's meshes (vertices, faces) differ from ours");
+        assert_eq!(exported.counts.parts, want.len(), "{name}");
+    }
+}
+
+#[test]
+fn the_dwarf_obj_carries_its_textures_and_names_them_in_the_mtl() {
+    let file = read("dwarf.cob");
+    let exported = cobweb_interop::obj_out::to_obj(&file, "dwarf", &DirectoryResolver::new(corpus())).expect("OBJ");
+    let names: Vec<&str> = exported.files.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(&names[..2], ["dwarf.obj", "dwarf.mtl"]);
+    let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
+    for image in &exported.files[2..] {
+        assert!(mtl.contains(&format!("map_Kd {}", image.name)), "{} is not named in the .mtl:\n{mtl}", image.name);
+        assert!(!image.bytes.is_empty());
+    }
+    assert!(exported.files.len() >= 3, "the dwarf's textures are in corpus/assimp/textures: {names:?}");
+    assert!(mtl.contains("\nKd ") && mtl.contains("\nNs ") && mtl.contains("\nd "), "{mtl}");
+}
+
+/// World-space bounds straight from the model: each PolH's vertices through its own
+/// object-to-world matrix, Z up turned to Y up, units to metres. Independent of the mesh code.
+fn model_bounds_y_up(file: &cobweb_codec::File) -> ([f64; 3], [f64; 3]) {
+    const METRES: [f64; 8] = [0.001, 0.01, 1.0, 1000.0, 0.0254, 0.3048, 0.9144, 1609.344];
+    let unit = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::Unit(u) => Some(METRES[u.units as usize]),
+        _ => None,
+    });
+    let s = unit.unwrap_or(1.0);
+    let mut lo = [f64::MAX; 3];
+    let mut hi = [f64::MIN; 3];
+    for c in &file.chunks {
+        let cobweb_codec::Body::PolH(m) = &c.body else { continue };
+        let t = m.node.transform;
+        for v in &m.vertices {
+            let w: Vec<f64> = (0..3).map(|r| (0..3).map(|k| t[r][k] as f64 * v[k] as f64).sum::<f64>() + t[r][3] as f64).collect();
+            let y_up = [w[0] * s, w[2] * s, -w[1] * s];
+            for k in 0..3 {
+                lo[k] = lo[k].min(y_up[k]);
+                hi[k] = hi[k].max(y_up[k]);
+            }
+        }
+    }
+    (lo, hi)
+}
+
+#[test]
+fn an_obj_places_every_vertex_in_world_space_y_up() {
+    for name in ["molecule.cob", "spider_4_3.cob", "dwarf.cob"] {
+        let file = read(name);
+        let exported = cobweb_interop::obj_out::to_obj(&file, "m", &cobweb_gltf::NoTextures).expect("OBJ");
+        let obj = String::from_utf8(exported.files[0].bytes.clone()).expect("UTF-8");
+        let mut lo = [f64::MAX; 3];
+        let mut hi = [f64::MIN; 3];
+        for line in obj.lines().filter(|l| l.starts_with("v ")) {
+            let v: Vec<f64> = line[2..].split(' ').map(|s| s.parse().expect("number")).collect();
+            for k in 0..3 {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
+        let (want_lo, want_hi) = model_bounds_y_up(&file);
+        let size = (0..3).map(|k| want_hi[k] - want_lo[k]).fold(0.0, f64::max);
+        for k in 0..3 {
+            assert!((want_lo[k] - lo[k]).abs() < 1e-5 * size && (want_hi[k] - hi[k]).abs() < 1e-5 * size, "{name} axis {k}: OBJ {lo:?}..{hi:?}, model {want_lo:?}..{want_hi:?}");
+        }
+    }
+}
+
+#[test]
+fn assimp_reads_every_corpus_stl_as_one_mesh_with_all_triangles() {
+    for name in CORPUS {
+        let file = read(name);
+        let exported = cobweb_interop::stl_out::to_stl(&file, "out").expect("STL");
+        let bytes = &exported.files[0].bytes;
+        let count = u32::from_le_bytes(bytes[80..84].try_into().expect("4 bytes")) as usize;
+        assert_eq!(bytes.len(), 84 + 50 * count, "{name}: binary STL size");
+        assert_eq!(count, exported.counts.triangles);
+        let dir = temp_dir();
+        write_all(dir.path(), &exported.files);
+        let meshes = assimp_info(&dir.path().join("out.stl"));
+        assert_eq!(meshes.len(), 1, "{name}: {meshes:?}");
+        assert_eq!(meshes[0].faces, count, "{name}: assimp's triangle count");
+    }
+}
+
+#[test]
+fn stl_keeps_truespace_world_coordinates_as_stored() {
+    // The spider stands in trueSpace's Z-up world; STL keeps Z up and the stored numbers.
+    let file = read("spider_4_3.cob");
+    let stl = cobweb_interop::stl_out::to_stl(&file, "s").expect("STL").files.remove(0).bytes;
+    let mut warnings = Vec::new();
+    let objects = triangles::objects(&file, Space::ZUpAsStored, false, &mut warnings);
+    let first = objects[0].positions[objects[0].parts[0].indices[0] as usize];
+    let at = |k: usize| f32::from_le_bytes(stl[84 + 12 + 4 * k..88 + 12 + 4 * k].try_into().expect("4 bytes"));
+    assert_eq!([at(0), at(1), at(2)], first);
+    let yup = triangles::objects(&file, Space::YUpMetres, false, &mut warnings);
+    let p = yup[0].positions[yup[0].parts[0].indices[0] as usize];
+    assert!((p[1] - first[2]).abs() < 1e-5 && (p[2] + first[1]).abs() < 1e-5, "Z up {first:?} vs Y up {p:?} (spider units are metres)");
+}
