@@ -52,6 +52,9 @@ Single file:  cobweb convert INPUT OUTPUT [--flavour ascii|binary]
               The format follows OUTPUT's extension (.glb, .gltf, .cob, .scn, .obj, .stl)
               unless --to is given. `-` is standard input or output; writing to `-` needs --to.
               An .obj comes with its .mtl and the textures it names, written beside it.
+              A .glb, .gltf or .obj INPUT becomes a trueSpace file (binary unless
+              --flavour ascii); the files it refers to are looked up beside it, and its
+              textures are written beside the output.
 Batch:        cobweb convert --to glb|gltf|ascii|binary|obj|stl --out-dir DIR INPUT...
               Folders are searched recursively for .cob and .scn files; output files keep
               their path relative to the folder given. Files are converted in parallel; a

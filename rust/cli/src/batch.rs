@@ -73,7 +73,7 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
             out.set_extension("stl");
         }
         Format::Caligari(_) => {
-            if out.extension().is_none() {
+            if out.extension().is_none() || crate::convert::import_source(&input.to_string_lossy()).is_some() {
                 out.set_extension("cob");
             }
         }
@@ -121,6 +121,14 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning>, Failure> {
     let bytes = read_file(&job.input)?;
+    if let Some(source) = crate::convert::import_source(&job.input.to_string_lossy()) {
+        let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output))?;
+        write_file(&job.output, &out.main)?;
+        write_beside(&job.output, &out.beside)?;
+        // Import notes carry no place in a trueSpace file: they go out as plain warnings.
+        let place = cobweb_codec::Place::default();
+        return Ok(warnings.into_iter().map(|message| cobweb_codec::Warning { code: "import", place, message }).collect());
+    }
     let textures = texture_dir(&job.input.to_string_lossy());
     let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output))?;
     write_file(&job.output, &out.main)?;

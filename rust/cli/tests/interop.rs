@@ -60,3 +60,67 @@ fn an_obj_to_standard_output_is_a_usage_error() {
     assert_eq!(run.code, 2, "{}", run.stderr);
     assert!(run.stderr.contains(".mtl"), "{}", run.stderr);
 }
+
+#[test]
+fn a_glb_converts_into_a_cob_of_either_flavour() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("spider.glb");
+    let run = cobweb(&["convert", &corpus_file("spider_4_3.cob"), glb.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for (flavour, letter) in [("ascii", b'A'), ("binary", b'B')] {
+        let cob = dir.path().join(format!("spider_{flavour}.cob"));
+        let run = cobweb(&["convert", glb.to_str().unwrap(), cob.to_str().unwrap(), "--flavour", flavour]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let bytes = std::fs::read(&cob).unwrap();
+        assert_eq!(bytes[15], letter, "{flavour}");
+        let run = cobweb(&["validate", cob.to_str().unwrap()]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+    }
+}
+
+#[test]
+fn an_obj_converts_into_a_cob_with_its_textures_beside_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("dwarf.obj");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), obj.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let out = dir.path().join("back");
+    std::fs::create_dir(&out).unwrap();
+    let cob = out.join("dwarf.cob");
+    let run = cobweb(&["convert", obj.to_str().unwrap(), cob.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(out.join("dwarf.jpg").is_file() && out.join("axe.jpg").is_file(), "textures beside the .cob: {:?}", std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_gltf_with_a_missing_buffer_fails_naming_it_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let gltf = dir.path().join("broken.gltf");
+    std::fs::write(&gltf, r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":8,"uri":"gone.bin"}]}"#).unwrap();
+    let cob = dir.path().join("broken.cob");
+    let run = cobweb(&["convert", gltf.to_str().unwrap(), cob.to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains(&format!("error: {}: buffers[0] (gone.bin): ", gltf.display())), "{}", run.stderr);
+    assert!(!cob.exists());
+}
+
+#[test]
+fn a_glb_cannot_become_an_stl() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("m.glb");
+    assert_eq!(cobweb(&["convert", &corpus_file("molecule.cob"), glb.to_str().unwrap()]).code, 0);
+    let run = cobweb(&["convert", glb.to_str().unwrap(), dir.path().join("m.stl").to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains(".cob or .scn"), "{}", run.stderr);
+}
+
+#[test]
+fn a_batch_of_glbs_becomes_cobs() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("m.glb");
+    assert_eq!(cobweb(&["convert", &corpus_file("molecule.cob"), glb.to_str().unwrap()]).code, 0);
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "ascii", "--out-dir", out_dir.to_str().unwrap(), glb.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(std::fs::read(out_dir.join("m.cob")).unwrap()[15], b'A');
+}

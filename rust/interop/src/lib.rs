@@ -3,10 +3,21 @@
 //! Out of trueSpace: [`obj_out`] (Wavefront OBJ + MTL, textures beside them) and [`stl_out`]
 //! (binary STL), both from the triangles and world matrices the glTF converter builds
 //! ([`triangles`]), so that every format shows the same surface.
+//!
+//! Into trueSpace: [`gltf_in`] (GLB, .gltf) and [`obj_in`] (OBJ + MTL) read into one neutral
+//! scene ([`import`]), which [`cob_build`] turns into the codec's model, written by the codec's
+//! own writers in either flavour, textures beside it ([`image_out`]).
 
+pub mod cob_build;
+pub mod gltf_in;
+pub mod image_out;
+pub mod import;
+pub mod obj_in;
 pub mod obj_out;
 pub mod stl_out;
 pub mod triangles;
+
+pub use import::{DirectoryFiles, FileSet, FileSource, ImportError, NoFiles};
 
 use cobweb_codec::Warning;
 
@@ -36,4 +47,64 @@ pub struct Exported {
     pub files: Vec<OutFile>,
     pub warnings: Vec<Warning>,
     pub counts: Counts,
+}
+
+/// A model converted into a trueSpace file.
+#[derive(Clone, Debug)]
+pub struct Imported {
+    /// The `.cob` (or `.scn`, when the source has lights) first, then its textures.
+    pub files: Vec<OutFile>,
+    /// What was not converted, or converted approximately, one sentence each.
+    pub warnings: Vec<String>,
+    pub counts: cob_build::BuiltCounts,
+}
+
+/// The input formats [`to_cob`] takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// GLB or `.gltf` JSON (told apart by the `gltf` crate).
+    Gltf,
+    Obj,
+}
+
+impl Source {
+    /// From a file name's extension, case-insensitively.
+    pub fn from_name(name: &str) -> Option<Source> {
+        let ext = name.rsplit_once('.')?.1.to_ascii_lowercase();
+        match ext.as_str() {
+            "glb" | "gltf" => Some(Source::Gltf),
+            "obj" => Some(Source::Obj),
+            _ => None,
+        }
+    }
+}
+
+/// Converts a glTF or OBJ model into a trueSpace file of `flavour`; `stem` names the output
+/// (`stem.cob`, or `stem.scn` when there are lights), `files` gives what the model refers to.
+/// Nothing is produced unless the whole model converts.
+pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, flavour: cobweb_codec::Flavour) -> Result<Imported, ImportError> {
+    let (scene, mut warnings) = match source {
+        Source::Gltf => {
+            let r = gltf_in::read(bytes, files)?;
+            (r.scene, r.warnings)
+        }
+        Source::Obj => {
+            let r = obj_in::read(bytes, files)?;
+            (r.scene, r.warnings)
+        }
+    };
+    let mut built = cob_build::build(&scene);
+    if flavour == cobweb_codec::Flavour::Ascii {
+        cob_build::integer_free_colours(&mut built.file);
+    }
+    warnings.extend(built.warnings.iter().map(|w| w.message.clone()));
+    if built.counts.objects == 0 && built.counts.lights == 0 {
+        return Err(ImportError::new("model", "it holds no mesh with a triangle and no light: there is nothing to write"));
+    }
+    let written = cobweb_codec::write(&built.file, flavour).map_err(|e| ImportError::new("writing the trueSpace file", e.message))?;
+    warnings.extend(written.warnings.iter().map(|w| w.message.clone()));
+    let ext = if built.counts.lights > 0 { "scn" } else { "cob" };
+    let mut out = vec![OutFile { name: format!("{stem}.{ext}"), bytes: written.bytes }];
+    out.extend(scene.images.into_iter().filter(|i| !i.bytes.is_empty()).map(|i| OutFile { name: i.name, bytes: i.bytes }));
+    Ok(Imported { files: out, warnings, counts: built.counts })
 }

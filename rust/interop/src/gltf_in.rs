@@ -1,0 +1,284 @@
+//! glTF 2.0 (GLB or `.gltf`) → [`SceneIn`], with the `gltf` crate's validating reader. Buffers
+//! and images come from the GLB's BIN chunk, data URIs, or the caller's [`FileSource`], never
+//! from the file system behind the caller's back. Every accessor is checked against its buffer
+//! before it is read, so a bad count is an error naming it, not a huge allocation or a panic.
+
+use base64::Engine as _;
+use gltf::mesh::Mode;
+
+use crate::image_out;
+use crate::import::*;
+
+pub struct Read {
+    pub scene: SceneIn,
+    pub warnings: Vec<String>,
+}
+
+fn err(place: impl Into<String>, message: impl Into<String>) -> ImportError {
+    ImportError::new(place, message)
+}
+
+/// `%20` and friends in a URI, as the glTF spec says URIs are encoded.
+fn percent_decode(uri: &str) -> String {
+    let bytes = uri.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            if let Some(b) = std::str::from_utf8(&bytes[i + 1..i + 3]).ok().and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                out.push(b);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// A `data:` URI's bytes (`;base64` only, as glTF writers use).
+fn data_uri(uri: &str, place: &str) -> Result<Vec<u8>, ImportError> {
+    let (head, data) = uri.split_once(',').ok_or_else(|| err(place, "the data URI has no comma before its data"))?;
+    if !head.ends_with(";base64") {
+        return Err(err(place, format!("the data URI `{}` is not base64", head.chars().take(60).collect::<String>())));
+    }
+    base64::engine::general_purpose::STANDARD.decode(data.trim()).map_err(|e| err(place, format!("the data URI's base64 is broken: {e}")))
+}
+
+fn load(uri: &str, place: &str, files: &dyn FileSource) -> Result<Vec<u8>, ImportError> {
+    if uri.starts_with("data:") {
+        return data_uri(uri, place);
+    }
+    let name = percent_decode(uri);
+    files.find(&name).ok_or_else(|| err(format!("{place} ({name})"), format!("the file {name} it names was not found (give it beside the model, or drop it with the model)")))
+}
+
+pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| err("glTF", e.to_string()))?;
+    let mut warnings = Vec::new();
+    let doc = &gltf.document;
+    for ext in doc.extensions_required() {
+        if ext != "KHR_lights_punctual" {
+            return Err(err("extensionsRequired", format!("the extension {ext} is required and not supported")));
+        }
+    }
+    let mut buffers = Vec::new();
+    for b in doc.buffers() {
+        let place = format!("buffers[{}]", b.index());
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => gltf.blob.clone().ok_or_else(|| err(&place, "names the GLB's BIN chunk, which the file does not have"))?,
+            gltf::buffer::Source::Uri(uri) => load(uri, &place, files)?,
+        };
+        if data.len() < b.length() {
+            return Err(err(place, format!("holds {} bytes but declares {}", data.len(), b.length())));
+        }
+        buffers.push(data);
+    }
+    // Every view inside its buffer, every accessor inside its view.
+    for v in doc.views() {
+        let end = v.offset().checked_add(v.length());
+        if end.map_or(true, |e| e > buffers[v.buffer().index()].len()) {
+            return Err(err(format!("bufferViews[{}]", v.index()), format!("bytes {}..{} lie outside buffer {}", v.offset(), v.offset() as u128 + v.length() as u128, v.buffer().index())));
+        }
+    }
+    for a in doc.accessors() {
+        let place = format!("accessors[{}]", a.index());
+        if a.sparse().is_some() {
+            return Err(err(place, "sparse accessors are not supported"));
+        }
+        let Some(view) = a.view() else {
+            if a.count() > 0 {
+                return Err(err(place, "has no bufferView (an all-zero accessor), which is not supported"));
+            }
+            continue;
+        };
+        let size = a.size();
+        let stride = view.stride().unwrap_or(size);
+        let need = (a.count() as u128).checked_sub(1).map_or(0, |n| n * stride as u128 + size as u128) + a.offset() as u128;
+        if need > view.length() as u128 {
+            return Err(err(place, format!("{} elements need {need} bytes; its bufferView {} has {}", a.count(), view.index(), view.length())));
+        }
+    }
+    let mut images = Vec::new();
+    for img in doc.images() {
+        let place = format!("images[{}]", img.index());
+        let (bytes, name) = match img.source() {
+            gltf::image::Source::View { view, .. } => {
+                let data = &buffers[view.buffer().index()][view.offset()..view.offset() + view.length()];
+                (data.to_vec(), img.name().map(str::to_string).unwrap_or_else(|| format!("image{}", img.index())))
+            }
+            gltf::image::Source::Uri { uri, .. } => {
+                let name = if uri.starts_with("data:") { img.name().map(str::to_string).unwrap_or_else(|| format!("image{}", img.index())) } else { percent_decode(uri) };
+                (load(uri, &place, files)?, name)
+            }
+        };
+        match image_out::for_truespace(&name, bytes) {
+            Ok(image) => images.push(Some(image)),
+            Err(e) => {
+                warnings.push(format!("{place}: {e}; the material keeps its colour"));
+                images.push(None);
+            }
+        }
+    }
+    let mut kept_images = Vec::new();
+    let mut image_index = Vec::new();
+    for image in images {
+        image_index.push(image.map(|i| {
+            // Two images of one name would overwrite each other beside the .cob.
+            let mut name = i.name.clone();
+            let mut n = 2;
+            while kept_images.iter().any(|k: &ImageIn| k.name.eq_ignore_ascii_case(&name)) {
+                name = match i.name.rsplit_once('.') {
+                    Some((stem, ext)) => format!("{stem}_{n}.{ext}"),
+                    None => format!("{}_{n}", i.name),
+                };
+                n += 1;
+            }
+            kept_images.push(ImageIn { name, bytes: i.bytes });
+            kept_images.len() - 1
+        }));
+    }
+    let materials = doc
+        .materials()
+        .map(|m| {
+            let pbr = m.pbr_metallic_roughness();
+            let c = pbr.base_color_factor();
+            let texture = pbr.base_color_texture().and_then(|t| image_index.get(t.texture().source().index()).copied().flatten());
+            if m.alpha_mode() == gltf::material::AlphaMode::Mask {
+                warnings.push(format!("materials[{}]: alpha mask is written as plain opacity", m.index().unwrap_or(0)));
+            }
+            MaterialIn {
+                name: m.name().unwrap_or("material").to_string(),
+                color: [srgb(c[0]), srgb(c[1]), srgb(c[2])],
+                alpha: if m.alpha_mode() == gltf::material::AlphaMode::Opaque { 1.0 } else { c[3] },
+                metallic: pbr.metallic_factor(),
+                roughness: pbr.roughness_factor(),
+                texture,
+            }
+        })
+        .collect();
+    let scene = doc.default_scene().or_else(|| doc.scenes().next());
+    let mut roots = Vec::new();
+    if let Some(scene) = scene {
+        for n in scene.nodes() {
+            roots.push(node(&n, &IDENTITY, &buffers, &mut warnings, 0)?);
+        }
+    } else {
+        warnings.push("the file has no scene: nothing to convert".into());
+    }
+    if doc.skins().next().is_some() {
+        warnings.push("skins are not converted: meshes are written in their rest pose".into());
+    }
+    if doc.animations().next().is_some() {
+        warnings.push("animations are not converted".into());
+    }
+    Ok(Read { scene: SceneIn { roots, materials, images: kept_images }, warnings })
+}
+
+const IDENTITY: ColumnMajor = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+
+fn mul(a: &ColumnMajor, b: &ColumnMajor) -> ColumnMajor {
+    let mut r = [[0.0f32; 4]; 4];
+    for c in 0..4 {
+        for row in 0..4 {
+            r[c][row] = (0..4).map(|k| a[k][row] as f64 * b[c][k] as f64).sum::<f64>() as f32;
+        }
+    }
+    r
+}
+
+/// Linear → sRGB display value: the inverse of the export's sRGB → linear.
+pub fn srgb(c: f32) -> f32 {
+    let c = if c.is_finite() { c.clamp(0.0, 1.0) } else { 1.0 };
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+fn node(n: &gltf::Node, parent: &ColumnMajor, buffers: &[Vec<u8>], warnings: &mut Vec<String>, depth: usize) -> Result<NodeIn, ImportError> {
+    if depth > 256 {
+        return Err(err(format!("nodes[{}]", n.index()), "the node tree is more than 256 deep"));
+    }
+    let world = mul(parent, &n.transform().matrix());
+    let name = n.name().map(str::to_string).unwrap_or_else(|| format!("node{}", n.index()));
+    if n.camera().is_some() {
+        warnings.push(format!("nodes[{}] ({name}): cameras are not converted (trueSpace's Came layout is not known)", n.index()));
+    }
+    if n.skin().is_some() {
+        warnings.push(format!("nodes[{}] ({name}): its skin is not converted", n.index()));
+    }
+    let mesh = match n.mesh() {
+        Some(m) => Some(mesh(&m, buffers, warnings)?),
+        None => None,
+    };
+    let light = n.light().map(|l| {
+        use gltf::khr_lights_punctual::Kind;
+        let c = l.color();
+        let (kind, angle, hotspot) = match l.kind() {
+            Kind::Directional => (LightType::Directional, 0.0, 0.0),
+            Kind::Point => (LightType::Point, 0.0, 0.0),
+            Kind::Spot { inner_cone_angle, outer_cone_angle } => (LightType::Spot, (outer_cone_angle * 2.0).to_degrees(), (inner_cone_angle * 2.0).to_degrees()),
+        };
+        LightIn { kind, color: [srgb(c[0]), srgb(c[1]), srgb(c[2])], angle, hotspot }
+    });
+    let mut children = Vec::new();
+    for c in n.children() {
+        children.push(node(&c, &world, buffers, warnings, depth + 1)?);
+    }
+    Ok(NodeIn { name, world, mesh, light, children })
+}
+
+fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Result<MeshIn, ImportError> {
+    let mut parts = Vec::new();
+    if m.weights().is_some() || m.primitives().any(|p| p.morph_targets().next().is_some()) {
+        warnings.push(format!("meshes[{}]: morph targets are not converted (the base shape is)", m.index()));
+    }
+    for p in m.primitives() {
+        let place = format!("meshes[{}].primitives[{}]", m.index(), p.index());
+        let reader = p.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
+        let check = |semantic: &str, a: Option<gltf::Accessor>, dims: &[gltf::accessor::Dimensions], types: &[gltf::accessor::DataType]| -> Result<(), ImportError> {
+            if let Some(a) = a {
+                if !dims.contains(&a.dimensions()) || !types.contains(&a.data_type()) {
+                    return Err(err(format!("{place}.{semantic} (accessors[{}])", a.index()), format!("{:?} {:?} is not a type glTF allows here", a.dimensions(), a.data_type())));
+                }
+            }
+            Ok(())
+        };
+        use gltf::accessor::{DataType as T, Dimensions as D};
+        check("POSITION", p.get(&gltf::Semantic::Positions), &[D::Vec3], &[T::F32])?;
+        check("NORMAL", p.get(&gltf::Semantic::Normals), &[D::Vec3], &[T::F32])?;
+        check("TEXCOORD_0", p.get(&gltf::Semantic::TexCoords(0)), &[D::Vec2], &[T::F32, T::U8, T::U16])?;
+        check("indices", p.indices(), &[D::Scalar], &[T::U8, T::U16, T::U32])?;
+        let Some(positions) = reader.read_positions() else {
+            warnings.push(format!("{place}: no POSITION; left out"));
+            continue;
+        };
+        let positions: Vec<[f32; 3]> = positions.collect();
+        let normals = reader.read_normals().map(|n| n.collect::<Vec<_>>());
+        let uvs = reader.read_tex_coords(0).map(|t| t.into_f32().collect::<Vec<_>>());
+        let indices: Vec<u32> = match reader.read_indices() {
+            Some(i) => i.into_u32().collect(),
+            None => (0..positions.len() as u32).collect(),
+        };
+        if let Some(bad) = indices.iter().find(|&&i| i as usize >= positions.len()) {
+            return Err(err(format!("{place}.indices"), format!("index {bad} is past the {} vertices", positions.len())));
+        }
+        let triangles: Vec<[u32; 3]> = match p.mode() {
+            Mode::Triangles => indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
+            Mode::TriangleStrip => (2..indices.len()).map(|k| if k % 2 == 0 { [indices[k - 2], indices[k - 1], indices[k]] } else { [indices[k - 1], indices[k - 2], indices[k]] }).collect(),
+            Mode::TriangleFan => (2..indices.len()).map(|k| [indices[0], indices[k - 1], indices[k]]).collect(),
+            other => {
+                warnings.push(format!("{place}: {other:?} primitives are not faces; left out"));
+                continue;
+            }
+        };
+        if normals.as_ref().is_some_and(|n| n.len() != positions.len()) || uvs.as_ref().is_some_and(|t| t.len() != positions.len()) {
+            return Err(err(place, "its attributes do not all have the same count"));
+        }
+        parts.push(PartIn { material: p.material().index(), positions, normals, uvs, triangles });
+    }
+    Ok(MeshIn { parts })
+}

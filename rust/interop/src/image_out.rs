@@ -1,0 +1,36 @@
+//! Textures as trueSpace can read them: JPEG, BMP and TGA are kept as they are; anything else
+//! (PNG, ...) is decoded and written as a 24-bit BMP under the same stem.
+
+use crate::import::ImageIn;
+
+fn stem_and_ext(name: &str) -> (&str, String) {
+    match name.rsplit_once('.') {
+        Some((stem, ext)) if !stem.is_empty() && !ext.contains('/') => (stem, ext.to_ascii_lowercase()),
+        _ => (name, String::new()),
+    }
+}
+
+/// The file name is the base name of `name` (a URI path or an image name).
+pub fn for_truespace(name: &str, bytes: Vec<u8>) -> Result<ImageIn, String> {
+    let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
+    let base = if base.is_empty() { "texture" } else { base };
+    let (stem, ext) = stem_and_ext(base);
+    match image::guess_format(&bytes) {
+        Ok(image::ImageFormat::Jpeg) => {
+            let name = if ext == "jpg" || ext == "jpeg" { base.to_string() } else { format!("{stem}.jpg") };
+            Ok(ImageIn { name, bytes })
+        }
+        Ok(image::ImageFormat::Bmp) => {
+            let name = if ext == "bmp" { base.to_string() } else { format!("{stem}.bmp") };
+            Ok(ImageIn { name, bytes })
+        }
+        // TGA has no magic number: its name tells it.
+        _ if ext == "tga" && image::load_from_memory_with_format(&bytes, image::ImageFormat::Tga).is_ok() => Ok(ImageIn { name: base.to_string(), bytes }),
+        _ => {
+            let decoded = image::load_from_memory(&bytes).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
+            let mut out = std::io::Cursor::new(Vec::new());
+            decoded.to_rgb8().write_to(&mut out, image::ImageFormat::Bmp).map_err(|e| format!("{base} cannot be written as BMP ({e})"))?;
+            Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
+        }
+    }
+}

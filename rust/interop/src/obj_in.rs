@@ -1,0 +1,142 @@
+//! Wavefront OBJ (+ MTL, textures) → [`SceneIn`], with `tobj` (triangulated, one index per
+//! corner). Consecutive tobj models of one name (a group that changes material) are one object.
+//! OBJ is Y up with counter-clockwise fronts and V up; V is turned to glTF's convention here so
+//! the trueSpace builder has one convention to undo.
+
+use std::io::BufReader;
+
+use crate::image_out;
+use crate::import::*;
+
+pub struct Read {
+    pub scene: SceneIn,
+    pub warnings: Vec<String>,
+}
+
+const IDENTITY: ColumnMajor = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+
+pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+    let mut warnings = Vec::new();
+    let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    let missing_mtl = std::cell::RefCell::new(Vec::new());
+    let loaded = tobj::load_obj_buf(&mut BufReader::new(bytes), &options, |path| {
+        let name = path.to_string_lossy().into_owned();
+        match files.find(&name) {
+            Some(mtl) => tobj::load_mtl_buf(&mut BufReader::new(&mtl[..])),
+            None => {
+                missing_mtl.borrow_mut().push(name);
+                Err(tobj::LoadError::OpenFileFailed)
+            }
+        }
+    });
+    let (models, materials) = loaded.map_err(|e| match locate(bytes) {
+        Some((line, what)) => ImportError::new(format!("line {line}"), what),
+        None => ImportError::new("OBJ", e.to_string()),
+    })?;
+    for name in missing_mtl.into_inner() {
+        warnings.push(format!("the material library {name} was not found; faces are grey"));
+    }
+    let materials = match materials {
+        Ok(m) => m,
+        Err(e) if e == tobj::LoadError::OpenFileFailed => Vec::new(),
+        Err(e) => {
+            warnings.push(format!("the material library could not be read ({e}); faces are grey"));
+            Vec::new()
+        }
+    };
+    let mut images: Vec<ImageIn> = Vec::new();
+    let materials_in = materials
+        .iter()
+        .map(|m| {
+            let texture = m.diffuse_texture.as_ref().and_then(|t| {
+                let found = files.find(t);
+                let Some(bytes) = found else {
+                    warnings.push(format!("material {}: texture {t} was not found", m.name));
+                    return None;
+                };
+                match image_out::for_truespace(t, bytes) {
+                    Ok(image) => Some(match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
+                        Some(i) => i,
+                        None => {
+                            images.push(image);
+                            images.len() - 1
+                        }
+                    }),
+                    Err(e) => {
+                        warnings.push(format!("material {}: {e}", m.name));
+                        None
+                    }
+                }
+            });
+            // Ns (Phong exponent) → roughness as the glTF export reads an exponent.
+            let roughness = m.shininess.map_or(0.6, |n| (2.0 / (n.max(0.0) + 2.0)).sqrt().sqrt());
+            MaterialIn {
+                name: m.name.clone(),
+                color: m.diffuse.unwrap_or([0.8, 0.8, 0.8]),
+                alpha: m.dissolve.unwrap_or(1.0),
+                metallic: 0.0,
+                roughness,
+                texture,
+            }
+        })
+        .collect();
+    let mut roots: Vec<NodeIn> = Vec::new();
+    for model in models {
+        let mesh = &model.mesh;
+        let positions: Vec<[f32; 3]> = mesh.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+        let normals = (!mesh.normals.is_empty()).then(|| mesh.normals.chunks_exact(3).map(|n| [n[0], n[1], n[2]]).collect::<Vec<_>>());
+        let uvs = (!mesh.texcoords.is_empty()).then(|| mesh.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]).collect::<Vec<_>>());
+        let triangles: Vec<[u32; 3]> = mesh.indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
+        let part = PartIn { material: mesh.material_id.filter(|&i| i < materials.len()), positions, normals, uvs, triangles };
+        match roots.last_mut() {
+            Some(last) if last.name == model.name => {
+                if let Some(m) = last.mesh.as_mut() {
+                    m.parts.push(part);
+                }
+            }
+            _ => roots.push(NodeIn {
+                name: if model.name.is_empty() { "object".into() } else { model.name.clone() },
+                world: IDENTITY,
+                mesh: Some(MeshIn { parts: vec![part] }),
+                light: None,
+                children: Vec::new(),
+            }),
+        }
+    }
+    Ok(Read { scene: SceneIn { roots, materials: materials_in, images }, warnings })
+}
+
+/// The first face corner that names a vertex, UV or normal the file has not defined yet (OBJ
+/// indices count what came before, 1-based, or back from the end when negative): tobj says
+/// that an index is out of range, not where.
+fn locate(bytes: &[u8]) -> Option<(usize, String)> {
+    let text = String::from_utf8_lossy(bytes);
+    let mut counts = [0i64; 3];
+    for (n, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => counts[0] += 1,
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            Some("f") | Some("l") | Some("p") => {
+                for corner in words {
+                    for (k, field) in corner.split('/').enumerate().take(3) {
+                        if field.is_empty() {
+                            continue;
+                        }
+                        let what = ["vertex", "texture coordinate", "normal"][k];
+                        let Ok(i) = field.parse::<i64>() else {
+                            return Some((n + 1, format!("`{corner}` is not a face corner")));
+                        };
+                        let have = counts[k];
+                        if i == 0 || i > have || i < -have {
+                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but only {have} are defined before this line")));
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}

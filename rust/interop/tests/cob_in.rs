@@ -1,0 +1,160 @@
+//! glTF / GLB / OBJ into trueSpace files, read back by assimp 5.2.5 and by our own reader.
+
+mod common;
+
+use cobweb_codec::Flavour;
+use cobweb_interop::{to_cob, NoFiles, Source};
+use common::*;
+
+/// (vertices, faces) per glTF primitive, as assimp's raw COB import must give them: one mesh
+/// per object and material, one vertex per face corner.
+fn primitives_of(glb: &[u8]) -> Vec<(usize, usize)> {
+    let g = gltf::Gltf::from_slice(glb).expect("our GLB is valid");
+    let blob = g.blob.clone().unwrap_or_default();
+    let mut out = Vec::new();
+    for m in g.document.meshes() {
+        for p in m.primitives() {
+            let r = p.reader(|_| Some(&blob[..]));
+            let n = r.read_indices().map(|i| i.into_u32().count()).unwrap_or_else(|| r.read_positions().map_or(0, |p| p.count()));
+            out.push((n, n / 3));
+        }
+    }
+    out.sort();
+    out
+}
+
+fn assimp_parts(path: &std::path::Path) -> Vec<(usize, usize)> {
+    let mut got: Vec<(usize, usize)> = assimp_info_raw(path).iter().map(|m| (m.vertices, m.faces)).collect();
+    got.sort();
+    got
+}
+
+#[test]
+fn assimp_reads_every_cob_we_write_from_a_corpus_glb_in_both_flavours() {
+    for name in CORPUS {
+        let file = read(name);
+        let glb = cobweb_gltf::to_glb(&file, &cobweb_gltf::DirectoryResolver::new(corpus())).expect("GLB").bytes;
+        let want = primitives_of(&glb);
+        for flavour in [Flavour::Binary, Flavour::Ascii] {
+            let imported = to_cob(&glb, Source::Gltf, "out", &NoFiles, flavour).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let dir = temp_dir();
+            write_all(dir.path(), &imported.files);
+            let cob = dir.path().join(&imported.files[0].name);
+            assert_eq!(assimp_parts(&cob), want, "{name} via GLB, {flavour:?}: assimp's (vertices, faces) per mesh");
+            // Our own strict reader takes it without a warning.
+            let decoded = cobweb_codec::read(&imported.files[0].bytes).expect("our reader reads it");
+            assert!(decoded.warnings.is_empty(), "{name} {flavour:?}: {:?}", decoded.warnings);
+            assert!(matches!(decoded.file.chunks.last().map(|c| &c.body), Some(cobweb_codec::Body::End)), "END last");
+        }
+    }
+}
+
+#[test]
+fn every_chunk_we_write_has_its_own_id_except_end() {
+    let glb = cobweb_gltf::to_glb(&read("molecule.cob"), &NoTexturesResolver).expect("GLB").bytes;
+    let imported = to_cob(&glb, Source::Gltf, "m", &NoFiles, Flavour::Binary).expect("COB");
+    let file = cobweb_codec::read(&imported.files[0].bytes).expect("read").file;
+    let mut ids: Vec<u32> = file.chunks.iter().filter(|c| c.header.kind != cobweb_codec::ChunkType::END).map(|c| c.header.id).collect();
+    let n = ids.len();
+    ids.sort();
+    ids.dedup();
+    assert_eq!(ids.len(), n);
+    assert_eq!(file.chunks.last().map(|c| (c.header.id, c.header.parent)), Some((0, 0)));
+    assert_eq!(&imported.files[0].bytes[..32], b"Caligari V00.01BLH             \n");
+}
+
+use cobweb_gltf::NoTextures as NoTexturesResolver;
+
+/// A small OBJ with two groups, two materials, UVs and normals, and its .mtl.
+const CUBE_OBJ: &str = "mtllib cube.mtl
+v -1 -1 1
+v 1 -1 1
+v 1 1 1
+v -1 1 1
+v -1 -1 -1
+v 1 -1 -1
+v 1 1 -1
+v -1 1 -1
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 0 1
+vn 0 0 -1
+g front
+usemtl red
+f 1/1/1 2/2/1 3/3/1 4/4/1
+usemtl blue
+f 6/1/2 5/2/2 8/3/2 7/4/2
+g sides
+usemtl red
+f 2/1 6/2 7/3 3/4
+f 5/1 1/2 4/3 8/4
+";
+
+const CUBE_MTL: &str = "newmtl red\nKd 1 0 0\nNs 50\nd 1\nmap_Kd red.bmp\nnewmtl blue\nKd 0 0 1\nd 0.5\n";
+
+fn cube_files() -> cobweb_interop::FileSet {
+    let mut bmp = std::io::Cursor::new(Vec::new());
+    image::RgbImage::from_pixel(2, 2, image::Rgb([255, 0, 0])).write_to(&mut bmp, image::ImageFormat::Bmp).expect("BMP");
+    cobweb_interop::FileSet(vec![("cube.mtl".into(), CUBE_MTL.as_bytes().to_vec()), ("red.bmp".into(), bmp.into_inner())])
+}
+
+#[test]
+fn assimp_reads_the_cob_we_write_from_an_obj_with_its_meshes_vertices_and_faces() {
+    for flavour in [Flavour::Binary, Flavour::Ascii] {
+        let imported = to_cob(CUBE_OBJ.as_bytes(), Source::Obj, "cube", &cube_files(), flavour).expect("COB");
+        assert!(imported.warnings.is_empty(), "{:?}", imported.warnings);
+        let names: Vec<&str> = imported.files.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, ["cube.cob", "red.bmp"]);
+        let dir = temp_dir();
+        write_all(dir.path(), &imported.files);
+        // front: red (2 triangles), blue (2); sides: red (4). One vertex per corner.
+        assert_eq!(assimp_parts(&dir.path().join("cube.cob")), vec![(6, 2), (6, 2), (12, 4)], "{flavour:?}");
+        let file = cobweb_codec::read(&imported.files[0].bytes).expect("read").file;
+        let mats: Vec<&cobweb_codec::Material> = file.chunks.iter().filter_map(|c| match &c.body {
+            cobweb_codec::Body::Material(m) => Some(m),
+            _ => None,
+        }).collect();
+        assert_eq!(mats.len(), 3);
+        let red = if flavour == Flavour::Binary { [1.0, 0.0, 0.0] } else { [0.9999, 0.0001, 0.0001] };
+        assert_eq!(mats[0].color, red, "exact in binary; off 0 and 1 in ASCII, where assimp cannot read integers");
+        assert_eq!(mats[0].texture.as_ref().map(|t| t.path.as_slice()), Some(&b"red.bmp"[..]));
+        assert_eq!(mats[1].alpha, 0.5);
+        // The normals are the face normals: faceted.
+        assert_eq!(mats[0].facet, cobweb_codec::Facet::Faceted);
+    }
+}
+
+#[test]
+fn a_png_texture_is_written_beside_the_cob_as_bmp() {
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([0, 255, 0, 255])).write_to(&mut png, image::ImageFormat::Png).expect("PNG");
+    let mtl = "newmtl g\nKd 1 1 1\nmap_Kd leaf.png\n";
+    let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl g\nf 1/1 2/2 3/3\n";
+    let files = cobweb_interop::FileSet(vec![("a.mtl".into(), mtl.into()), ("leaf.png".into(), png.into_inner())]);
+    let imported = to_cob(obj.as_bytes(), Source::Obj, "a", &files, Flavour::Binary).expect("COB");
+    assert_eq!(imported.files[1].name, "leaf.bmp");
+    assert_eq!(image::guess_format(&imported.files[1].bytes).ok(), Some(image::ImageFormat::Bmp));
+    let file = cobweb_codec::read(&imported.files[0].bytes).expect("read").file;
+    let shbx = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::ShaderBox(s) => Some(s),
+        _ => None,
+    }).expect("a ShBx");
+    assert_eq!(shbx.records[0].params[0].value, cobweb_codec::ShaderValue::String(b"leaf.bmp".to_vec()));
+}
+
+#[test]
+fn smooth_normals_give_an_autofacet_angle() {
+    // Two triangles folded 90° along a shared edge, with the edge normals averaged.
+    let s = std::f32::consts::FRAC_1_SQRT_2;
+    let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nvn {s} 0 {s}\nvn 1 0 0\nf 1//2 2//1 3//2\nf 1//2 3//2 4//3\n");
+    let imported = to_cob(obj.as_bytes(), Source::Obj, "fold", &NoFiles, Flavour::Binary).expect("COB");
+    let file = cobweb_codec::read(&imported.files[0].bytes).expect("read").file;
+    let m = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::Material(m) => Some(m.clone()),
+        _ => None,
+    }).expect("Mat1");
+    assert_eq!(m.facet, cobweb_codec::Facet::Auto);
+    assert_eq!(m.auto_angle, 90, "twice the 45° between a smoothed normal and its face");
+}
