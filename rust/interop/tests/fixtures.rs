@@ -1,4 +1,5 @@
-//! Inputs that cannot convert: a clear error naming the place, and nothing produced.
+//! Hand-written glTF and OBJ inputs: a scene with a group and a light, and inputs that cannot
+//! convert (a clear error naming the place, and nothing produced).
 
 use cobweb_codec::Flavour;
 use cobweb_interop::{to_cob, FileSet, ImportError, NoFiles, Source};
@@ -84,4 +85,34 @@ fn an_obj_face_past_the_vertices_names_its_line() {
 fn an_obj_without_faces_is_an_error_not_an_empty_file() {
     let e = fails(b"v 0 0 0\n", Source::Obj, &NoFiles);
     assert!(e.message.contains("nothing to write"), "{e}");
+}
+
+#[test]
+fn a_gltf_light_and_a_parent_node_become_lght_and_grou_in_a_scn() {
+    // A group node holding a mesh node and a spot light, with a translation.
+    let json = gltf_json("tri.bin", 3).replace(
+        r#""nodes":[{"mesh":0}],"#,
+        r#""nodes":[{"name":"rig","translation":[0,0,5],"children":[1,2]},{"name":"tri","mesh":0},{"name":"spot","extensions":{"KHR_lights_punctual":{"light":0}}}],
+"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[{"type":"spot","color":[1,1,1],"spot":{"innerConeAngle":0.2,"outerConeAngle":0.5}}]}},"#,
+    );
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    for flavour in [Flavour::Binary, Flavour::Ascii] {
+        let done = to_cob(json.as_bytes(), Source::Gltf, "rig", &files, flavour).expect("converts");
+        assert_eq!(done.files[0].name, "rig.scn");
+        let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+        let kinds: Vec<String> = file.chunks.iter().map(|c| c.header.kind.display()).collect();
+        assert_eq!(kinds, ["Grou", "Unit", "PolH", "Mat1", "ShBx", "Lght", "END "], "{flavour:?}");
+        let light = file.chunks.iter().find_map(|c| match &c.body {
+            cobweb_codec::Body::Light(l) => Some(l.clone()),
+            _ => None,
+        }).expect("Lght");
+        assert_eq!(light.kind, cobweb_codec::LightKind::Spot);
+        assert!((light.angle - 1.0f32.to_degrees()).abs() < 1e-3, "full cone angle in degrees: {}", light.angle);
+        // glTF's +Z is trueSpace's -Y: the group stands at (0, -5, 0).
+        let grou = &file.chunks[0];
+        let cobweb_codec::Body::Group(g) = &grou.body else { panic!("Grou first") };
+        assert_eq!([g.node.transform[0][3], g.node.transform[1][3], g.node.transform[2][3]], [0.0, -5.0, 0.0]);
+        // Children name the group as parent.
+        assert!(file.chunks[2..6].iter().filter(|c| c.header.kind.display() != "ShBx" && c.header.kind.display() != "Mat1").all(|c| c.header.parent == grou.header.id));
+    }
 }
