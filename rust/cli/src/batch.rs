@@ -9,7 +9,7 @@ use std::sync::Mutex;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::convert::{convert_bytes, same_file, Format};
+use crate::convert::{convert_bytes, same_file, stem_of, write_beside, Format};
 use crate::files::{read_file, texture_dir, write_file};
 use crate::report::{error_line, guarded, to_stderr, warning_line, Failure, Reporter};
 
@@ -66,8 +66,14 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
         Format::Gltf => {
             out.set_extension("gltf");
         }
+        Format::Obj => {
+            out.set_extension("obj");
+        }
+        Format::Stl => {
+            out.set_extension("stl");
+        }
         Format::Caligari(_) => {
-            if out.extension().is_none() {
+            if out.extension().is_none() || crate::convert::import_source(&input.to_string_lossy()).is_some() {
                 out.set_extension("cob");
             }
         }
@@ -115,9 +121,18 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'static str>>, Failure> {
     let bytes = read_file(&job.input)?;
+    if let Some(source) = crate::convert::import_source(&job.input.to_string_lossy()) {
+        let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output))?;
+        write_file(&job.output, &out.main)?;
+        write_beside(&job.output, &out.beside)?;
+        // Import notes carry no place in a trueSpace file: they go out as plain warnings.
+        let place = cobweb_codec::Place::default();
+        return Ok(warnings.into_iter().map(|message| cobweb_codec::Warning { code: "import", place, message }).collect());
+    }
     let textures = texture_dir(&job.input.to_string_lossy());
-    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref())?;
-    write_file(&job.output, &out)?;
+    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output))?;
+    write_file(&job.output, &out.main)?;
+    write_beside(&job.output, &out.beside)?;
     Ok(warnings)
 }
 

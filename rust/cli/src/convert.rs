@@ -5,7 +5,7 @@ use std::path::Path;
 use cobweb_codec::{Flavour, Warning};
 
 use crate::args::{FlavourArg, Target};
-use crate::files::{display_name, read_input, texture_dir, write_output, Input, STDIO};
+use crate::files::{display_name, read_input, texture_dir, write_file, write_output, Input, STDIO};
 use crate::report::{guarded, Failure, Reporter};
 
 /// What to write.
@@ -15,6 +15,15 @@ pub enum Format {
     Gltf,
     /// A trueSpace file; `None` keeps the input's flavour.
     Caligari(Option<Flavour>),
+    Obj,
+    Stl,
+}
+
+/// What a conversion writes: the output file, and files that travel with it (an OBJ's .mtl and
+/// textures), named relative to the output's folder.
+pub struct Output {
+    pub main: Vec<u8>,
+    pub beside: Vec<cobweb_interop::OutFile>,
 }
 
 impl Format {
@@ -24,6 +33,8 @@ impl Format {
             Target::Gltf => Format::Gltf,
             Target::Ascii => Format::Caligari(Some(Flavour::Ascii)),
             Target::Binary => Format::Caligari(Some(Flavour::Binary)),
+            Target::Obj => Format::Obj,
+            Target::Stl => Format::Stl,
         }
         .with_flavour(flavour)
     }
@@ -35,6 +46,8 @@ impl Format {
             "glb" => Format::Glb,
             "gltf" => Format::Gltf,
             "cob" | "scn" => Format::Caligari(None),
+            "obj" => Format::Obj,
+            "stl" => Format::Stl,
             _ => return None,
         };
         Some(format.with_flavour(flavour))
@@ -48,9 +61,17 @@ impl Format {
     }
 }
 
-/// Decodes `bytes` and produces `format`. The input bytes and the model are dropped as soon as
-/// the next step no longer needs them: on a 67 MB file that is most of the peak memory.
-pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> Result<(Vec<u8>, Vec<Warning<&'static str>>), Failure> {
+fn resolver(textures: Option<&Path>) -> Box<dyn cobweb_gltf::TextureResolver> {
+    match textures {
+        Some(dir) => Box::new(cobweb_gltf::DirectoryResolver::new(dir)),
+        None => Box::new(cobweb_gltf::NoTextures),
+    }
+}
+
+/// Decodes `bytes` and produces `format`; `stem` names an OBJ's .mtl. The input bytes and the
+/// model are dropped as soon as the next step no longer needs them: on a 67 MB file that is
+/// most of the peak memory.
+pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem: &str) -> Result<(Output, Vec<Warning<&'static str>>), Failure> {
     let mut clock = Phases::start();
     let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
     drop(bytes);
@@ -63,11 +84,21 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> R
             warnings.extend(written.warnings.into_iter().map(Warning::erased));
             written.bytes
         }
+        Format::Obj | Format::Stl => {
+            let exported = if format == Format::Obj {
+                cobweb_interop::obj_out::to_obj(&file, stem, resolver(textures).as_ref())
+            } else {
+                cobweb_interop::stl_out::to_stl(&file, stem)
+            }
+            .map_err(Failure::Convert)?;
+            warnings.extend(exported.warnings.into_iter().map(Warning::erased));
+            let mut files = exported.files.into_iter();
+            let main = files.next().map(|f| f.bytes).unwrap_or_default();
+            clock.mark(if format == Format::Obj { "OBJ" } else { "STL" });
+            return Ok((Output { main, beside: files.collect() }, warnings));
+        }
         Format::Glb | Format::Gltf => {
-            let resolver: Box<dyn cobweb_gltf::TextureResolver> = match textures {
-                Some(dir) => Box::new(cobweb_gltf::DirectoryResolver::new(dir)),
-                None => Box::new(cobweb_gltf::NoTextures),
-            };
+            let resolver = resolver(textures);
             let converted = if format == Format::Glb {
                 cobweb_gltf::to_glb(&file, resolver.as_ref())
             } else {
@@ -79,7 +110,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>) -> R
         }
     };
     clock.mark(if matches!(format, Format::Caligari(_)) { "encode" } else { "glTF" });
-    Ok((out, warnings))
+    Ok((Output { main: out, beside: Vec::new() }, warnings))
 }
 
 /// `COBWEB_TIMINGS=1` prints how long each step of a conversion took, on stderr: what the
@@ -99,6 +130,25 @@ impl Phases {
     }
 }
 
+/// The model format of an input other than trueSpace, by its extension.
+pub fn import_source(input: &str) -> Option<cobweb_interop::Source> {
+    cobweb_interop::Source::from_name(input)
+}
+
+/// A glTF or OBJ input → a trueSpace file (binary unless told), its textures written beside
+/// it. The files the model refers to are looked up beside the input.
+pub fn import_bytes(bytes: &[u8], input: &Path, source: cobweb_interop::Source, format: Format, stem: &str) -> Result<(Output, Vec<String>), Failure> {
+    let flavour = match format {
+        Format::Caligari(f) => f.unwrap_or(Flavour::Binary),
+        _ => return Err(Failure::Other("a glTF or OBJ input converts to a trueSpace file (.cob or .scn) only".into())),
+    };
+    let dir = input.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
+    let imported = cobweb_interop::to_cob(bytes, source, stem, &cobweb_interop::DirectoryFiles(dir), flavour).map_err(|e| Failure::Other(e.to_string()))?;
+    let mut files = imported.files.into_iter();
+    let main = files.next().map(|f| f.bytes).unwrap_or_default();
+    Ok((Output { main, beside: files.collect() }, imported.warnings))
+}
+
 /// `cobweb convert INPUT OUTPUT`; true on success.
 pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter) -> bool {
     let name = display_name(input);
@@ -106,13 +156,25 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         if input != STDIO && output != STDIO && same_file(Path::new(input), Path::new(output)) {
             return Err(Failure::Other(format!("the output {output} is the input itself")));
         }
+        if let Some(source) = import_source(input).filter(|_| input != STDIO) {
+            let bytes = read_input(input)?;
+            let (out, warnings) = import_bytes(&bytes, Path::new(input), source, format, &stem_of(Path::new(output)))?;
+            if !reporter.quiet {
+                for w in &warnings {
+                    crate::report::to_stderr(&format!("warning: {name}: {w}"));
+                }
+            }
+            write_output(output, &out.main)?;
+            return write_beside(Path::new(output), &out.beside);
+        }
         let mut clock = Phases::start();
         let bytes = read_input(input)?;
         clock.mark("read");
-        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref())?;
+        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref(), &stem_of(Path::new(output)))?;
         reporter.warnings(&name, &warnings);
         let mut clock = Phases::start();
-        write_output(output, &out)?;
+        write_output(output, &out.main)?;
+        write_beside(Path::new(output), &out.beside)?;
         drop(out);
         clock.mark("write");
         Ok(())
@@ -124,6 +186,20 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
             false
         }
     }
+}
+
+/// An output's file name without its extension: what an OBJ's .mtl is named after.
+pub fn stem_of(output: &Path) -> String {
+    output.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "output".into())
+}
+
+/// Writes the files that travel with `output` into its folder.
+pub fn write_beside(output: &Path, beside: &[cobweb_interop::OutFile]) -> Result<(), Failure> {
+    let dir = output.parent().unwrap_or(Path::new(""));
+    for f in beside {
+        write_file(&dir.join(&f.name), &f.bytes)?;
+    }
+    Ok(())
 }
 
 /// True when both paths exist and are the same file (writing one would destroy the other).

@@ -1,4 +1,4 @@
-//! What the converter tells the user: its own warning codes (the codec's are about the file's
+//! What the converters (glTF here, and the interchange formats) tell the user: their own warning codes (the codec's are about the file's
 //! structure, these about what could not become glTF as it is).
 
 use cobweb_codec::Code;
@@ -36,10 +36,12 @@ pub enum WarningCode {
     OrphanHole,
     /// Several files matched a texture's name; says which one was used.
     TextureChoice,
+    /// A mesh with no triangle left to write (interchange formats).
+    EmptyMesh,
 }
 
 impl WarningCode {
-    pub const ALL: [WarningCode; 13] = [
+    pub const ALL: [WarningCode; 14] = [
         WarningCode::SingularParent,
         WarningCode::DuplicateMaterial,
         WarningCode::MissingMaterial,
@@ -53,6 +55,7 @@ impl WarningCode {
         WarningCode::BadUv,
         WarningCode::OrphanHole,
         WarningCode::TextureChoice,
+        WarningCode::EmptyMesh,
     ];
 }
 
@@ -73,6 +76,7 @@ impl Code for WarningCode {
             WarningCode::BadUv => "bad-uv",
             WarningCode::OrphanHole => "orphan-hole",
             WarningCode::TextureChoice => "texture-choice",
+            WarningCode::EmptyMesh => "empty-mesh",
         }
     }
 }

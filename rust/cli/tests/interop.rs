@@ -1,0 +1,126 @@
+//! `cobweb convert` to OBJ and STL: single files and batches, what travels with an OBJ.
+
+mod common;
+
+use common::*;
+
+#[test]
+fn an_obj_output_comes_with_its_mtl_and_the_textures_it_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("dwarf.obj");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), out.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let obj = std::fs::read_to_string(&out).unwrap();
+    assert!(obj.contains("mtllib dwarf.mtl\n"), "{}", &obj[..200.min(obj.len())]);
+    assert!(obj.lines().any(|l| l.starts_with("f ")));
+    let mtl = std::fs::read_to_string(dir.path().join("dwarf.mtl")).unwrap();
+    let maps: Vec<&str> = mtl.lines().filter_map(|l| l.strip_prefix("map_Kd ")).collect();
+    assert!(!maps.is_empty(), "{mtl}");
+    for map in maps {
+        assert!(dir.path().join(map).is_file(), "{map} named in the .mtl is written beside it");
+    }
+}
+
+#[test]
+fn to_stl_writes_one_binary_solid() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("spider.bin");
+    let run = cobweb(&["convert", "--to", "stl", &corpus_file("spider_6_6_ascii.cob"), out.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let bytes = std::fs::read(&out).unwrap();
+    let count = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
+    assert!(count > 0);
+    assert_eq!(bytes.len(), 84 + 50 * count);
+}
+
+#[test]
+fn a_batch_to_obj_writes_one_obj_and_mtl_per_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "obj", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("molecule.cob"), &corpus_file("spider_4_3_ascii.cob")]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for stem in ["molecule", "spider_4_3_ascii"] {
+        assert!(out_dir.join(format!("{stem}.obj")).is_file(), "{stem}.obj; {}", run.stderr);
+        assert!(out_dir.join(format!("{stem}.mtl")).is_file(), "{stem}.mtl");
+    }
+}
+
+#[test]
+fn a_batch_to_stl_names_outputs_stl() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "stl", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("spider_4_3.cob")]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(out_dir.join("spider_4_3.stl").is_file());
+}
+
+#[test]
+fn an_obj_to_standard_output_is_a_usage_error() {
+    let run = cobweb(&["convert", "--to", "obj", &corpus_file("molecule.cob"), "-"]);
+    assert_eq!(run.code, 2, "{}", run.stderr);
+    assert!(run.stderr.contains(".mtl"), "{}", run.stderr);
+}
+
+#[test]
+fn a_glb_converts_into_a_cob_of_either_flavour() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("spider.glb");
+    let run = cobweb(&["convert", &corpus_file("spider_4_3.cob"), glb.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for (flavour, letter) in [("ascii", b'A'), ("binary", b'B')] {
+        let cob = dir.path().join(format!("spider_{flavour}.cob"));
+        let run = cobweb(&["convert", glb.to_str().unwrap(), cob.to_str().unwrap(), "--flavour", flavour]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let bytes = std::fs::read(&cob).unwrap();
+        assert_eq!(bytes[15], letter, "{flavour}");
+        let run = cobweb(&["validate", cob.to_str().unwrap()]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+    }
+}
+
+#[test]
+fn an_obj_converts_into_a_cob_with_its_textures_beside_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("dwarf.obj");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), obj.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let out = dir.path().join("back");
+    std::fs::create_dir(&out).unwrap();
+    let cob = out.join("dwarf.cob");
+    let run = cobweb(&["convert", obj.to_str().unwrap(), cob.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(out.join("dwarf.jpg").is_file() && out.join("axe.jpg").is_file(), "textures beside the .cob: {:?}", std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_gltf_with_a_missing_buffer_fails_naming_it_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let gltf = dir.path().join("broken.gltf");
+    std::fs::write(&gltf, r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":8,"uri":"gone.bin"}]}"#).unwrap();
+    let cob = dir.path().join("broken.cob");
+    let run = cobweb(&["convert", gltf.to_str().unwrap(), cob.to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains(&format!("error: {}: buffers[0] (gone.bin): ", gltf.display())), "{}", run.stderr);
+    assert!(!cob.exists());
+}
+
+#[test]
+fn a_glb_cannot_become_an_stl() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("m.glb");
+    assert_eq!(cobweb(&["convert", &corpus_file("molecule.cob"), glb.to_str().unwrap()]).code, 0);
+    let run = cobweb(&["convert", glb.to_str().unwrap(), dir.path().join("m.stl").to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains(".cob or .scn"), "{}", run.stderr);
+}
+
+#[test]
+fn a_batch_of_glbs_becomes_cobs() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("m.glb");
+    assert_eq!(cobweb(&["convert", &corpus_file("molecule.cob"), glb.to_str().unwrap()]).code, 0);
+    let out_dir = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "ascii", "--out-dir", out_dir.to_str().unwrap(), glb.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(std::fs::read(out_dir.join("m.cob")).unwrap()[15], b'A');
+}

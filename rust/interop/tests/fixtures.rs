@@ -1,0 +1,118 @@
+//! Hand-written glTF and OBJ inputs: a scene with a group and a light, and inputs that cannot
+//! convert (a clear error naming the place, and nothing produced).
+
+use cobweb_codec::Flavour;
+use cobweb_interop::{to_cob, FileSet, ImportError, NoFiles, Source};
+
+/// One triangle: 3 positions (36 bytes) then 3 u16 indices (6 bytes, padded to 8).
+fn triangle_bin() -> Vec<u8> {
+    let mut b = Vec::new();
+    for p in [[0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+        for x in p {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    for i in [0u16, 1, 2, 0] {
+        b.extend_from_slice(&i.to_le_bytes());
+    }
+    b
+}
+
+/// A .gltf naming `uri` for its buffer, with `count` positions.
+fn gltf_json(uri: &str, count: u64) -> String {
+    format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{{"mesh":0}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"indices":1}}]}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":{count},"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},
+{{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":6}}],
+"buffers":[{{"byteLength":44,"uri":"{uri}"}}]}}"#
+    )
+}
+
+fn fails(bytes: &[u8], source: Source, files: &dyn cobweb_interop::FileSource) -> ImportError {
+    match to_cob(bytes, source, "out", files, Flavour::Binary) {
+        Ok(done) => panic!("converted, with files {:?}", done.files.iter().map(|f| &f.name).collect::<Vec<_>>()),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn a_well_formed_gltf_with_its_bin_beside_it_converts() {
+    // The fixture the failures below spoil, shown to be good.
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    let done = to_cob(gltf_json("tri.bin", 3).as_bytes(), Source::Gltf, "t", &files, Flavour::Binary).expect("converts");
+    assert_eq!(done.counts.faces, 1);
+}
+
+#[test]
+fn a_gltf_whose_buffer_file_is_missing_names_the_buffer_and_the_file() {
+    let e = fails(gltf_json("tri.bin", 3).as_bytes(), Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "buffers[0] (tri.bin)");
+    assert!(e.message.contains("tri.bin") && e.message.contains("not found"), "{e}");
+}
+
+#[test]
+fn a_broken_data_uri_names_the_buffer() {
+    let e = fails(gltf_json("data:application/octet-stream;base64,AAA*", 3).as_bytes(), Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "buffers[0]");
+    assert!(e.message.contains("base64"), "{e}");
+}
+
+#[test]
+fn a_count_of_two_to_the_31_is_refused_before_anything_is_read() {
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    let e = fails(gltf_json("tri.bin", 1 << 31).as_bytes(), Source::Gltf, &files);
+    assert_eq!(e.place, "accessors[0]");
+    assert!(e.message.contains("2147483648 elements") && e.message.contains("bufferView 0 has 36"), "{e}");
+}
+
+#[test]
+fn a_glb_that_is_not_json_names_gltf() {
+    let e = fails(b"glTF\x02\x00\x00\x00\x10\x00\x00\x00garbage!", Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "glTF");
+}
+
+#[test]
+fn an_obj_face_past_the_vertices_names_its_line() {
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
+    let e = fails(obj.as_bytes(), Source::Obj, &NoFiles);
+    assert_eq!(e.place, "line 5");
+    assert!(e.message.contains("vertex 9") && e.message.contains("only 3"), "{e}");
+}
+
+#[test]
+fn an_obj_without_faces_is_an_error_not_an_empty_file() {
+    let e = fails(b"v 0 0 0\n", Source::Obj, &NoFiles);
+    assert!(e.message.contains("nothing to write"), "{e}");
+}
+
+#[test]
+fn a_gltf_light_and_a_parent_node_become_lght_and_grou_in_a_scn() {
+    // A group node holding a mesh node and a spot light, with a translation.
+    let json = gltf_json("tri.bin", 3).replace(
+        r#""nodes":[{"mesh":0}],"#,
+        r#""nodes":[{"name":"rig","translation":[0,0,5],"children":[1,2]},{"name":"tri","mesh":0},{"name":"spot","extensions":{"KHR_lights_punctual":{"light":0}}}],
+"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[{"type":"spot","color":[1,1,1],"spot":{"innerConeAngle":0.2,"outerConeAngle":0.5}}]}},"#,
+    );
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    for flavour in [Flavour::Binary, Flavour::Ascii] {
+        let done = to_cob(json.as_bytes(), Source::Gltf, "rig", &files, flavour).expect("converts");
+        assert_eq!(done.files[0].name, "rig.scn");
+        let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+        let kinds: Vec<String> = file.chunks.iter().map(|c| c.header.kind.display()).collect();
+        assert_eq!(kinds, ["Grou", "Unit", "PolH", "Mat1", "ShBx", "Lght", "END "], "{flavour:?}");
+        let light = file.chunks.iter().find_map(|c| match &c.body {
+            cobweb_codec::Body::Light(l) => Some(l.clone()),
+            _ => None,
+        }).expect("Lght");
+        assert_eq!(light.kind, cobweb_codec::LightKind::Spot);
+        assert!((light.angle - 1.0f32.to_degrees()).abs() < 1e-3, "full cone angle in degrees: {}", light.angle);
+        // glTF's +Z is trueSpace's -Y: the group stands at (0, -5, 0).
+        let grou = &file.chunks[0];
+        let cobweb_codec::Body::Group(g) = &grou.body else { panic!("Grou first") };
+        assert_eq!([g.node.transform[0][3], g.node.transform[1][3], g.node.transform[2][3]], [0.0, -5.0, 0.0]);
+        // Children name the group as parent.
+        assert!(file.chunks[2..6].iter().filter(|c| c.header.kind.display() != "ShBx" && c.header.kind.display() != "Mat1").all(|c| c.header.parent == grou.header.id));
+    }
+}
