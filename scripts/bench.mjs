@@ -10,7 +10,8 @@
 // round is a warm-up, the median of the rest is reported. Node tools are timed inside the child
 // from reading the input to writing the GLB (Node start and module instantiation excluded, and
 // recorded apart), so that both sides of each pair are timed on the same work.
-// Results: bench-results.json at the top, a markdown table on stdout, raw runs in bench-out/.
+// Results: bench-results.json at the top, a markdown table on stdout and in docs/benchmarks.md,
+// raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -237,6 +238,8 @@ async function bench() {
     }
   }
 
+  const info = machine();
+  const load = { start: Number(loadAtStart), end: Number(os.loadavg()[0].toFixed(1)) };
   const results = [];
   for (const job of Object.keys(inputs)) {
     for (const tool of pairs.flat()) {
@@ -248,11 +251,12 @@ async function bench() {
         median_s: Number(median(s.map((x) => x.seconds)).toFixed(4)),
         peak_mb: Number(median(s.map((x) => x.peak_mb)).toFixed(1)),
         runs: s.length,
+        cpu: info.cpu,
+        load,
       });
     }
   }
   writeFileSync(join(root, 'bench-results.json'), JSON.stringify(results, null, 2) + '\n');
-  const info = machine();
   writeFileSync(join(outDir, 'bench-raw.json'), JSON.stringify({ machine: info, segments, rings, samples, failures }, null, 2) + '\n');
 
   const cpu = Object.fromEntries(Object.entries(samples).map(([k, v]) => [k, median(v.map((x) => x.cpu_s))]));
@@ -260,6 +264,22 @@ async function bench() {
   const table = markdown(results, cpu, info, failures, { segments, rings, sizes: Object.fromEntries(Object.entries(inputs).map(([j, p]) => [j, statSync(p).size])) });
   console.log('\n' + table);
   writeFileSync(join(outDir, 'bench-table.md'), table + '\n');
+  writeDiaryTable(table, process.argv.slice(2).join(' '));
+}
+
+/** Puts the run's table into docs/benchmarks.md between its markers, with the command and date. */
+function writeDiaryTable(table, args) {
+  const path = join(root, 'docs', 'benchmarks.md');
+  if (!existsSync(path)) return;
+  const text = readFileSync(path, 'utf8');
+  const start = '<!-- bench:start -->';
+  const end = '<!-- bench:end -->';
+  const a = text.indexOf(start);
+  const b = text.indexOf(end);
+  if (a < 0 || b < a) return;
+  const when = new Date().toISOString().slice(0, 16).replace('T', ' ');
+  const body = `${start}\nThe last run (\`node scripts/bench.mjs${args ? ` ${args}` : ''}\`, ${when} UTC):\n\n${table}\n`;
+  writeFileSync(path, text.slice(0, a) + body + text.slice(b));
 }
 
 const PEERS = { 'cobweb-cli': 'assimp', 'cobweb-wasm': 'assimpjs' };
