@@ -39,16 +39,6 @@ fn is_nowhere(place: &Place) -> bool {
     place.chunk.is_none() && place.offset == 0 && place.line == 0
 }
 
-/// Where a chunk is, for messages: `chunk PolH id 5 at byte 1234` or `... at line 17`.
-pub fn chunk_place(kind: cobweb_codec::ChunkType, id: u32, span: &cobweb_codec::Span) -> String {
-    let kind = kind.display();
-    if span.line > 0 {
-        format!("chunk {} id {} at line {}", kind.trim_end(), id, span.line)
-    } else {
-        format!("chunk {} id {} at byte {}", kind.trim_end(), id, span.offset)
-    }
-}
-
 /// Prints diagnostics; errors are always shown, the rest only without `--quiet`.
 #[derive(Clone, Copy, Debug)]
 pub struct Reporter {

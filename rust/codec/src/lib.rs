@@ -45,6 +45,7 @@ pub mod registry;
 pub mod synth;
 pub mod thumbnail;
 pub mod tree;
+pub mod validate;
 
 /// The 32-byte header every Caligari file starts with.
 pub const HEADER_LEN: usize = binary::header::LEN;

@@ -144,6 +144,22 @@ impl Document {
         Ok(written.bytes)
     }
 
+    /// The codec's structure checks (what `cobweb validate` prints), each with its place.
+    pub fn problems_json(&self) -> String {
+        let problems = cobweb_codec::validate::check(&self.decoded.file);
+        Value::Array(
+            problems
+                .iter()
+                .map(|p| {
+                    let mut v = place_json(&p.place);
+                    v["message"] = json!(format!("{}: {p}", self.name));
+                    v
+                })
+                .collect(),
+        )
+        .to_string()
+    }
+
     /// Warnings of the last `glb`, `gltf` or `export` call.
     pub fn last_warnings_json(&self) -> String {
         Value::Array(self.last_warnings.iter().map(|w| warning(&self.name, w)).collect()).to_string()
