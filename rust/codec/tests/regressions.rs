@@ -26,3 +26,19 @@ fn a_nineteen_digit_ascii_integer_is_an_error_not_an_overflow() {
     assert_eq!(w.place.line, 3);
     ascii::fields_fuzz(b"9999999999999999999 -9999999999999999999 99999999999999999999999");
 }
+
+#[test]
+fn a_size_that_jumps_over_a_chunk_header_does_not_swallow_that_chunk_into_kept_text() {
+    // Found by fuzzing the public entry point: an unknown chunk's Size landed exactly on a later
+    // header, so its kept text held the chunk between, and writing the file back refused it.
+    let src = "Caligari V00.01ALH             \nZzzz V0.01 Id 1 Parent 0 Size 00000054\nhello\nUnit V0.01 Id 2 Parent 0 Size 00000009\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0";
+    assert_eq!(&src[src.find("hello").unwrap() - 1..src.find("END ").unwrap()].len(), &54, "the size covers both chunks");
+    let d = read(src.as_bytes()).unwrap();
+    let kinds: Vec<_> = d.file.chunks.iter().map(|c| c.header.kind).collect();
+    assert_eq!(kinds, [ChunkType(*b"Zzzz"), ChunkType::UNIT, ChunkType::END]);
+    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Ascii, data: b"hello\n".to_vec() }));
+    assert!(matches!(d.file.chunks[1].body, Body::Unit(Unit { units: 2 })));
+    assert!(d.warnings.iter().any(|w| w.code == WarningCode::StaleSize && w.place.chunk == Some((ChunkType(*b"Zzzz"), 1))));
+    let again = write(&d.file, Flavour::Ascii).expect("it writes back");
+    assert_eq!(read(&again.bytes).unwrap().file.chunks, d.file.chunks);
+}

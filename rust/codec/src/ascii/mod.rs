@@ -111,7 +111,19 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             break;
         }
 
-        let (end, trusted) = scan::body_end(bytes, &h);
+        let (mut end, mut trusted) = scan::body_end(bytes, &h);
+        let body_line = line + 1;
+        let mut read = read_body(bytes, &h, end, body_line, ticker);
+        // A size that lands on a later header may have jumped over one: text kept verbatim must
+        // not hold a header line (it would read back as a chunk of its own), so such a body ends
+        // at the first header inside it. A typed body could not have read past one.
+        if trusted && read.keeps_text() {
+            if let Some(inner) = scan::header_inside(bytes, h.body_start, end) {
+                end = inner;
+                trusted = false;
+                read = read_body(bytes, &h, end, body_line, ticker);
+            }
+        }
         // Size -1 means "unknown", which the document allows.
         if !trusted && h.declared_size != -1 && !size_fits_without_cr(bytes, &h, end) {
             warnings.push(warn(
@@ -120,30 +132,8 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 format!("Size says {} but the body runs to the next chunk header ({} bytes); the file was probably edited by hand", h.declared_size, end - h.newline),
             ));
         }
-        let body_line = line + 1;
-        let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
-        let mut original = None;
-        let body = match decode(&h.header, &mut c, ticker) {
-            Decoded1::Body(b) => b,
-            Decoded1::Unknown(code, why) => {
-                warnings.push(warn(code, header_place, why));
-                raw(bytes, h.body_start, end)
-            }
-            Decoded1::Failed(e) => {
-                let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
-                match salvage::read(&h.header, &mut c) {
-                    Some(s) => {
-                        warnings.extend(s.warnings);
-                        original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
-                        s.body
-                    }
-                    None => {
-                        warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
-                        raw(bytes, h.body_start, end)
-                    }
-                }
-            }
-        };
+        warnings.extend(read.warnings);
+        let (body, original) = (read.body, read.original);
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
         chunks.push(Chunk { header: h.header, span, body, original });
         line += count_newlines(&bytes[h.start..end]);
@@ -151,6 +141,53 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         ticker.at(pos);
     }
     Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end } }, warnings })
+}
+
+/// One chunk's body as the reader makes it: typed, salvaged field by field (with the original
+/// text kept), or kept as text.
+struct BodyRead {
+    body: Body,
+    original: Option<Box<Original>>,
+    warnings: Vec<Warning>,
+}
+
+impl BodyRead {
+    /// Whether the chunk keeps some of its text verbatim.
+    fn keeps_text(&self) -> bool {
+        self.original.is_some()
+            || matches!(&self.body, Body::Raw(_))
+            || matches!(&self.body, Body::Camera(Camera { rest_flavour: Flavour::Ascii, .. }) | Body::Bone(Bone { rest_flavour: Flavour::Ascii, .. }))
+    }
+}
+
+fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, ticker: &mut Ticker) -> BodyRead {
+    let who = Some((h.header.kind, h.header.id));
+    let header_place = Place { chunk: who, offset: h.start as u64, line: body_line - 1, column: 1 };
+    let mut warnings = Vec::new();
+    let mut original = None;
+    let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+    let body = match decode(&h.header, &mut c, ticker) {
+        Decoded1::Body(b) => b,
+        Decoded1::Unknown(code, why) => {
+            warnings.push(warn(code, header_place, why));
+            raw(bytes, h.body_start, end)
+        }
+        Decoded1::Failed(e) => {
+            let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
+            match salvage::read(&h.header, &mut c) {
+                Some(s) => {
+                    warnings.extend(s.warnings);
+                    original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
+                    s.body
+                }
+                None => {
+                    warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
+                    raw(bytes, h.body_start, end)
+                }
+            }
+        }
+    };
+    BodyRead { body, original, warnings }
 }
 
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per

@@ -136,3 +136,15 @@ pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
     }
     (bytes.len(), false)
 }
+
+/// The first line in `start..end` that reads as a chunk header, if any.
+pub fn header_inside(bytes: &[u8], start: usize, end: usize) -> Option<usize> {
+    let mut p = start;
+    while p < end {
+        if header_line(&bytes[..end], p).is_some() {
+            return Some(p);
+        }
+        p = bytes[p..end].iter().position(|&c| c == b'\n').map(|i| p + i + 1)?;
+    }
+    None
+}
