@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { Document, initSync } from '../../web/src/wasm/pkg/cobweb_wasm.js';
+import { Document, import_to_cob, initSync } from '../../web/src/wasm/pkg/cobweb_wasm.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const corpus = resolve(here, '../../../shared/corpus/assimp');
@@ -49,10 +49,11 @@ export function sampleInfo(): Info {
   }
 }
 
-export function exportOf(name: string, bytes: Uint8Array, format: 'ascii' | 'binary' | 'glb' | 'gltf'): Uint8Array {
+export function exportOf(name: string, bytes: Uint8Array, format: 'ascii' | 'binary' | 'glb' | 'gltf' | 'stl'): Uint8Array {
   return withDocument(name, bytes, (doc) => {
     if (format === 'glb') return doc.glb();
     if (format === 'gltf') return doc.gltf();
+    if (format === 'stl') return doc.stl();
     return doc.export(format);
   });
 }
@@ -65,4 +66,22 @@ export function openError(name: string, bytes: Uint8Array): { code: string; offs
   } catch (thrown) {
     return JSON.parse((thrown as Error).message) as { code: string; offset: number | null; message: string };
   }
+}
+
+/** OBJ export as the codec writes it: the .obj first, the .mtl, then textures. */
+export function objOf(name: string, bytes: Uint8Array, stem: string): { name: string; bytes: Uint8Array }[] {
+  return withDocument(name, bytes, (doc) => doc.obj(stem) as { name: string; bytes: Uint8Array }[]);
+}
+
+/** A glTF/OBJ model converted as the codec does it: the .cob first, then its textures. */
+export function importOf(name: string, bytes: Uint8Array, flavour: 'ascii' | 'binary'): { name: string; bytes: Uint8Array }[] {
+  return (import_to_cob(name, bytes, [], [], flavour) as { files: { name: string; bytes: Uint8Array }[] }).files;
+}
+
+/** The GLB the codec makes of a model with its textures (embedded). */
+export function glbWith(name: string, bytes: Uint8Array, textures: { name: string; bytes: Uint8Array }[]): Uint8Array {
+  return withDocument(name, bytes, (doc) => {
+    for (const t of textures) doc.add_texture(t.name, t.bytes);
+    return doc.glb();
+  });
 }

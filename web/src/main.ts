@@ -2,7 +2,7 @@
 import './styles.css';
 import { CodecBridge, CodecFailure } from './codec/bridge';
 import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
-import { Downloads } from './export/downloads';
+import { Downloads, ON_DEMAND } from './export/downloads';
 import { classify, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
 import { showThumbnail } from './sidebar/thumbnail';
@@ -40,7 +40,25 @@ const downloads = new Downloads({
   cob: element('[data-testid=download-cob]'),
   glb: element('[data-testid=download-glb]'),
   gltf: element('[data-testid=download-gltf]'),
+  obj: element('[data-testid=download-obj]'),
+  stl: element('[data-testid=download-stl]'),
+  imported: element('[data-testid=download-imported]'),
 });
+// OBJ and STL are made on the first click; the click is replayed once the link has its URL.
+for (const testid of ['download-obj', 'download-stl']) {
+  const link = element<HTMLAnchorElement>(`[data-testid=${testid}]`);
+  link.addEventListener('click', (event) => {
+    const format = downloads.onDemand(link);
+    const model = store.model;
+    if (!format || link.hasAttribute('href') || !model?.result) return;
+    event.preventDefault();
+    if (link.getAttribute('aria-disabled') === 'true') return;
+    link.setAttribute('aria-disabled', 'true');
+    void ensureExports(model.key, [format]).then(() => {
+      if (link.hasAttribute('href')) link.click();
+    });
+  });
+}
 const autoplay = params.get('autoplay') !== '0';
 let nextKey = 1;
 
@@ -120,9 +138,13 @@ function payload(file: File): FilePayload {
 
 /** Opens files the user dropped or picked: models go into the list, images are their textures. */
 async function openFiles(files: readonly File[]): Promise<void> {
-  const { models, images } = classify(files);
-  if (models.length === 0 && images.length === 0) {
-    fail({ code: 'no-model', message: 'Nothing to open: drop .cob or .scn files (and their textures).', file: null, chunk: null, offset: null, line: null, column: null });
+  const { models, images, foreign, companions } = classify(files);
+  if (models.length === 0 && images.length === 0 && foreign.length === 0) {
+    fail({ code: 'no-model', message: 'Nothing to open: drop .cob or .scn files (and their textures), or .glb, .gltf or .obj models to convert.', file: null, chunk: null, offset: null, line: null, column: null });
+    return;
+  }
+  if (foreign.length > 0) {
+    await openForeign(foreign, companions, models, images);
     return;
   }
   if (bridge.busy) bridge.restart();
@@ -142,6 +164,28 @@ async function openFiles(files: readonly File[]): Promise<void> {
     const first = added[0];
     if (!first) return;
     await open(first, null, added.slice(1));
+  } catch (thrown) {
+    fail(failure(thrown, null));
+  }
+}
+
+/** Converts dropped glTF/GLB/OBJ models into trueSpace files (in the chosen flavour) and opens
+ *  those, with the .cob files dropped beside them. */
+async function openForeign(foreign: File[], companions: File[], models: File[], images: File[]): Promise<void> {
+  if (bridge.busy) bridge.restart();
+  store.update({ status: 'loading', error: null, progress: progressAt('reading the drop') });
+  try {
+    const added: Model[] = [];
+    for (const file of foreign) {
+      const made = await bridge.importModel(payload(file), companions.map(payload), store.state.flavour);
+      const cob = new File([made.model.blob], made.model.name);
+      const textures = made.textures.map((t) => payload(new File([t.blob], t.name)));
+      added.push({ ...blankModel(made.model.name, { kind: 'file', file: payload(cob) }, textures), imported: made.zip });
+    }
+    const textures = images.map(payload);
+    for (const file of models) added.push(blankModel(file.name, { kind: 'file', file: payload(file) }, textures));
+    const first = added[0];
+    if (first) await open(first, null, added.slice(1));
   } catch (thrown) {
     fail(failure(thrown, null));
   }
@@ -205,7 +249,9 @@ async function present(model: Model): Promise<void> {
 async function ensureExports(key: string, only?: ExportFormat[]): Promise<void> {
   const model = store.state.models.find((m) => m.key === key);
   if (!model?.result) return;
-  const wanted = Downloads.missing(model, store.state.flavour).filter((f) => !only || only.includes(f));
+  // The links' usual exports, or of `only` those and the on-demand ones (OBJ, STL) asked for.
+  const usual = Downloads.missing(model, store.state.flavour);
+  const wanted = only ? only.filter((f) => usual.includes(f) || (ON_DEMAND.includes(f) && !model.exports[f])) : usual;
   for (const format of wanted) {
     try {
       const result = await bridge.export({ key, model: model.source, textures: model.textures }, format as ExportFormat);

@@ -136,7 +136,22 @@ impl Document {
         Ok(written.bytes)
     }
 
-    /// Warnings of the last `glb`, `gltf` or `export` call.
+    /// Wavefront OBJ: `[{name, bytes}]`, the `.obj` first, then the `.mtl` and the dropped
+    /// textures it names (the worker zips them).
+    pub fn obj(&mut self, stem: &str) -> Result<js_sys::Array, JsError> {
+        let exported = cobweb_interop::obj_out::to_obj(&self.decoded.file, stem, &self.textures()).map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = exported.warnings;
+        Ok(named_files(exported.files))
+    }
+
+    /// Binary STL of every object, in trueSpace's world space.
+    pub fn stl(&mut self) -> Result<Vec<u8>, JsError> {
+        let exported = cobweb_interop::stl_out::to_stl(&self.decoded.file, "model").map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = exported.warnings;
+        Ok(exported.files.into_iter().next().map(|f| f.bytes).unwrap_or_default())
+    }
+
+    /// Warnings of the last `glb`, `gltf`, `export`, `obj` or `stl` call.
     pub fn last_warnings_json(&self) -> String {
         Value::Array(self.last_warnings.iter().map(|w| warning(&self.name, w)).collect()).to_string()
     }
@@ -147,6 +162,46 @@ impl Document {
         json!({ "nodes": s.nodes, "meshes": s.meshes, "vertices": s.vertices, "triangles": s.triangles,
                 "materials": s.materials, "textures": s.textures }).to_string()
     }
+}
+
+fn named_files(files: Vec<cobweb_interop::OutFile>) -> js_sys::Array {
+    let out = js_sys::Array::new();
+    for f in files {
+        let entry = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&entry, &"name".into(), &JsValue::from_str(&f.name));
+        let _ = js_sys::Reflect::set(&entry, &"bytes".into(), &js_sys::Uint8Array::from(&f.bytes[..]).into());
+        out.push(&entry);
+    }
+    out
+}
+
+/// A glTF/GLB or OBJ model (`name` tells which) → a trueSpace file of `flavour` (`"ascii"` or
+/// `"binary"`). `names[i]`/`files[i]` are the other dropped files (a `.bin`, the `.mtl`, images).
+/// Returns `{files: [{name, bytes}], warnings: [text]}`, the `.cob` (or `.scn`) first, then its
+/// textures; throws `{code: "bad-input", message, file, place}` when the model cannot convert.
+#[wasm_bindgen]
+pub fn import_to_cob(name: &str, bytes: &[u8], names: Vec<String>, files: Vec<js_sys::Uint8Array>, flavour: &str) -> Result<JsValue, JsError> {
+    let usage = |message: String| JsError::new(&json!({ "code": "usage", "message": message, "file": name }).to_string());
+    let flavour = match flavour {
+        "ascii" => Flavour::Ascii,
+        "binary" => Flavour::Binary,
+        other => return Err(usage(format!("unknown flavour {other:?}"))),
+    };
+    let source = cobweb_interop::Source::from_name(name).ok_or_else(|| usage(format!("{name}: not a .glb, .gltf or .obj file")))?;
+    let set = cobweb_interop::FileSet(names.into_iter().zip(files.iter().map(|f| f.to_vec())).collect());
+    let stem = name.rsplit(['/', '\\']).next().unwrap_or(name);
+    let stem = stem.rsplit_once('.').map_or(stem, |(s, _)| s);
+    let imported = cobweb_interop::to_cob(bytes, source, stem, &set, flavour).map_err(|e| {
+        JsError::new(&json!({ "code": "bad-input", "message": format!("{name}: {e}"), "file": name, "place": e.place }).to_string())
+    })?;
+    let out = js_sys::Object::new();
+    let _ = js_sys::Reflect::set(&out, &"files".into(), &named_files(imported.files).into());
+    let warnings = js_sys::Array::new();
+    for w in imported.warnings {
+        warnings.push(&JsValue::from_str(&format!("{name}: {w}")));
+    }
+    let _ = js_sys::Reflect::set(&out, &"warnings".into(), &warnings.into());
+    Ok(out.into())
 }
 
 fn place_json(place: &cobweb_codec::Place) -> Value {

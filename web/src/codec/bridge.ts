@@ -4,7 +4,7 @@
 // worker idle for `idleMs` is stopped (its documents hold the parsed files, hundreds of MB for
 // big ones); the next call starts a new one, which reopens documents from the page's Blobs.
 import type {
-  ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ModelSource,
+  ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ImportResult, ModelSource,
   OpenResult, Reply, Request, WorkerStage,
 } from './protocol';
 
@@ -63,6 +63,14 @@ export class CodecBridge {
     return this.call((job) => ({ kind: 'export', job, doc: this.ref(doc), format }), null).then((reply) => {
       if (reply.kind !== 'exported') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
       this.held.add(doc.key);
+      return reply.result;
+    });
+  }
+
+  /** A dropped glTF/GLB/OBJ (with its .bin, .mtl, images) → a trueSpace file. */
+  importModel(source: FilePayload, companions: FilePayload[], flavour: 'ascii' | 'binary'): Promise<ImportResult> {
+    return this.call((job) => ({ kind: 'import', job, source, companions, flavour }), null).then((reply) => {
+      if (reply.kind !== 'imported') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
       return reply.result;
     });
   }

@@ -83,7 +83,19 @@ export interface OpenResult {
   convertMs: number;
 }
 
-export type ExportFormat = 'ascii' | 'binary' | 'gltf';
+/** `obj` is a zip of the .obj, its .mtl and the textures; `stl` one binary STL. */
+export type ExportFormat = 'ascii' | 'binary' | 'gltf' | 'obj' | 'stl';
+
+/** A glTF/GLB/OBJ model turned into a trueSpace file. */
+export interface ImportResult {
+  /** The .cob (or .scn) alone, to open in the viewer. */
+  model: { name: string; blob: Blob };
+  /** Its textures, as written beside it. */
+  textures: { name: string; blob: Blob }[];
+  /** The .cob and its textures in one zip. */
+  zip: { name: string; blob: Blob };
+  warnings: string[];
+}
 
 export interface ExportResult {
   /** The codec's bytes, as a Blob made in the worker (for a download link). */
@@ -110,6 +122,7 @@ export type Request =
   | { kind: 'open'; job: number; doc: Required<DocumentRef>; testHooks: boolean }
   | { kind: 'export'; job: number; doc: DocumentRef; format: ExportFormat }
   | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
+  | { kind: 'import'; job: number; source: FilePayload; companions: FilePayload[]; flavour: 'ascii' | 'binary' }
   | { kind: 'forget'; key: string };
 
 /** The worker's steps in opening a file, in order; the page gives each a share of its progress bar. */
@@ -122,6 +135,7 @@ export type Reply =
   | { kind: 'opened'; job: number; result: OpenResult }
   | { kind: 'exported'; job: number; result: ExportResult }
   | { kind: 'chunk'; job: number; result: ChunkResult }
+  | { kind: 'imported'; job: number; result: ImportResult }
   | { kind: 'failed'; job: number; error: CodecError; /** the WASM instance is unusable (a panic) */ poisoned: boolean };
 
 /** File names that trigger the worker's test-only failure modes (only with `?testhooks`). */

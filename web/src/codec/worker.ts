@@ -1,11 +1,12 @@
 // The codec worker: holds the WASM Documents and answers the page's requests. Results go back
 // as transferred ArrayBuffers, never copied. One job at a time (the WASM calls are synchronous).
-import init, { Document } from '../wasm/pkg/cobweb_wasm.js';
+import { zipSync } from 'fflate';
+import init, { Document, import_to_cob } from '../wasm/pkg/cobweb_wasm.js';
 import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
 import {
   TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
-  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type Thumbnail, type WorkerStage,
+  type ExportResult, type FileInfo, type ImportResult, type OpenResult, type Reply, type Request, type Thumbnail, type WorkerStage,
 } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -176,11 +177,54 @@ async function exportAs(request: Extract<Request, { kind: 'export' }>): Promise<
   await loadWasm();
   const doc = await documentFor(request.doc);
   const format: ExportFormat = request.format;
-  const bytes = format === 'gltf' ? doc.gltf() : doc.export(format);
-  const type = format === 'gltf' ? 'model/gltf+json' : 'application/octet-stream';
-  const blob = new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
+  let blob: Blob;
+  if (format === 'obj') {
+    const files = doc.obj(stemOf(doc.name())) as NamedBytes[];
+    blob = zipOf(files);
+  } else {
+    const bytes = format === 'gltf' ? doc.gltf() : format === 'stl' ? doc.stl() : doc.export(format);
+    const type = format === 'gltf' ? 'model/gltf+json' : format === 'stl' ? 'model/stl' : 'application/octet-stream';
+    blob = new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
+  }
   const result: ExportResult = { blob, warnings: (JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning) };
   post({ kind: 'exported', job: request.job, result });
+}
+
+interface NamedBytes {
+  name: string;
+  bytes: Uint8Array;
+}
+
+function stemOf(name: string): string {
+  const file = name.split(/[\\/]/).pop() ?? name;
+  const dot = file.lastIndexOf('.');
+  return dot > 0 ? file.slice(0, dot) : file;
+}
+
+/** Stored, not deflated, when the entry is already compressed (JPEG, PNG). */
+function zipOf(files: NamedBytes[]): Blob {
+  const entries: Record<string, [Uint8Array, { level: 0 | 6 }]> = {};
+  for (const f of files) entries[f.name] = [f.bytes, { level: /\.(jpe?g|png)$/i.test(f.name) ? 0 : 6 }];
+  const zipped = zipSync(entries);
+  return new Blob([zipped as Uint8Array<ArrayBuffer>], { type: 'application/zip' });
+}
+
+async function importModel(request: Extract<Request, { kind: 'import' }>): Promise<void> {
+  await loadWasm();
+  const source = new Uint8Array(await request.source.blob.arrayBuffer());
+  const names = request.companions.map((f) => f.name);
+  const files = await Promise.all(request.companions.map(async (f) => new Uint8Array(await f.blob.arrayBuffer())));
+  const out = import_to_cob(request.source.name, source, names, files, request.flavour) as { files: NamedBytes[]; warnings: string[] };
+  const [model, ...textures] = out.files;
+  if (!model) throw new Error(JSON.stringify({ code: 'internal', message: `${request.source.name}: the converter wrote no file` }));
+  const blob = (f: NamedBytes) => new Blob([f.bytes as Uint8Array<ArrayBuffer>], { type: 'application/octet-stream' });
+  const result: ImportResult = {
+    model: { name: model.name, blob: blob(model) },
+    textures: textures.map((t) => ({ name: t.name, blob: blob(t) })),
+    zip: { name: `${stemOf(model.name)}.zip`, blob: zipOf(out.files) },
+    warnings: out.warnings,
+  };
+  post({ kind: 'imported', job: request.job, result });
 }
 
 async function chunk(request: Extract<Request, { kind: 'chunk' }>): Promise<void> {
@@ -198,6 +242,7 @@ async function handle(request: Request): Promise<void> {
     case 'open': return open(request);
     case 'export': return exportAs(request);
     case 'chunk': return chunk(request);
+    case 'import': return importModel(request);
     case 'forget':
       documents.get(request.key)?.free();
       documents.delete(request.key);
@@ -214,7 +259,8 @@ self.addEventListener('message', (event: MessageEvent<Request>) => {
       await handle(request);
     } catch (thrown) {
       if (request.kind === 'forget') return;
-      const file = 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name : null;
+      const file = request.kind === 'import' ? request.source.name
+        : 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name : null;
       const { error, poisoned } = toCodecError(thrown, file);
       post({ kind: 'failed', job: request.job, error, poisoned });
     }

@@ -4,16 +4,24 @@
 
 const MODEL = /\.(cob|scn)$/i;
 const IMAGE = /\.(jpe?g|png|bmp|tga)$/i;
+/** Models of other formats, converted into trueSpace files. */
+const FOREIGN = /\.(glb|gltf|obj)$/i;
 
 export interface Collected {
   models: File[];
   images: File[];
+  /** glTF/GLB/OBJ models to convert into .cob. */
+  foreign: File[];
+  /** What a foreign model may refer to: every other dropped file (.bin, .mtl, images). */
+  companions: File[];
 }
 
 export function classify(files: readonly File[]): Collected {
   const models = files.filter((f) => MODEL.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
   const images = files.filter((f) => IMAGE.test(f.name));
-  return { models, images };
+  const foreign = files.filter((f) => FOREIGN.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
+  const companions = files.filter((f) => !MODEL.test(f.name) && !FOREIGN.test(f.name));
+  return { models, images, foreign, companions };
 }
 
 /** Must be called synchronously in the drop handler: the items die with the event. */

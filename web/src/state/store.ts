@@ -15,6 +15,8 @@ export interface Model {
   result: OpenResult | null;
   counts: SceneCounts | null;
   exports: Partial<Record<ExportFormat, ExportResult>>;
+  /** When the model was made from a dropped glTF/GLB/OBJ: the .cob and its textures, zipped. */
+  imported?: { name: string; blob: Blob };
 }
 
 export interface AppState {

@@ -1,0 +1,144 @@
+// Interchange through the WASM build: OBJ and STL out of every corpus file, and a glTF written
+// by another writer (three.js's GLTFExporter) into a .cob, whose GLB is then valid and shows the
+// same bounds, triangle count and materials as the scene three.js exported.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import validator from 'gltf-validator';
+import * as THREE from 'three';
+import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { corpusFiles, label, open, Document, thrown } from './wasm.mjs';
+import { import_to_cob } from '../web/src/wasm/pkg/cobweb_wasm.js';
+
+// GLTFExporter reads its Blobs with FileReader, which Node lacks: the two calls it makes.
+globalThis.FileReader ??= class {
+  readAsArrayBuffer(blob) {
+    blob.arrayBuffer().then((b) => { this.result = b; this.onloadend?.(); });
+  }
+  readAsDataURL(blob) {
+    blob.arrayBuffer().then((b) => {
+      this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`;
+      this.onloadend?.();
+    });
+  }
+};
+
+for (const path of corpusFiles()) {
+  test(`${label(path)}: OBJ (with its .mtl) and STL come out of the WASM build`, () => {
+    const doc = open(path);
+    const files = doc.obj('model');
+    assert.equal(files[0].name, 'model.obj');
+    assert.equal(files[1].name, 'model.mtl');
+    const obj = Buffer.from(files[0].bytes).toString('utf8');
+    assert.match(obj, /^mtllib model\.mtl$/m);
+    const faces = obj.split('\n').filter((l) => l.startsWith('f ')).length;
+    assert.ok(faces > 0);
+    const stl = doc.stl();
+    const count = Buffer.from(stl).readUInt32LE(80);
+    assert.equal(count, faces, 'STL and OBJ hold the same triangles');
+    assert.equal(stl.length, 84 + 50 * count);
+  });
+}
+
+async function validate(bytes, name) {
+  const report = await validator.validateBytes(new Uint8Array(bytes), {
+    uri: name,
+    maxIssues: 50,
+    externalResourceFunction: () => Promise.reject(new Error('glTF must be self-contained')),
+  });
+  const issues = report.issues.messages.filter((m) => m.severity <= 1);
+  assert.deepEqual(issues, [], `${name}: ${JSON.stringify(issues, null, 1)}`);
+  return report;
+}
+
+/** Two meshes, three materials, a hierarchy with a translation, rotation and scale. */
+function threeScene() {
+  const scene = new THREE.Scene();
+  const group = new THREE.Group();
+  group.name = 'rig';
+  group.position.set(1, 2, 3);
+  group.rotation.set(0.3, 0.5, 0.1);
+  scene.add(group);
+  const box = new THREE.Mesh(new THREE.BoxGeometry(2, 1, 0.5), new THREE.MeshStandardMaterial({ color: 0xcc3311, roughness: 0.4 }));
+  box.name = 'box';
+  group.add(box);
+  const sphereGeometry = new THREE.SphereGeometry(0.7, 16, 8);
+  sphereGeometry.addGroup(0, 240, 0);
+  sphereGeometry.addGroup(240, sphereGeometry.index.count - 240, 1);
+  const sphere = new THREE.Mesh(sphereGeometry, [
+    new THREE.MeshStandardMaterial({ color: 0x2266aa, metalness: 1, roughness: 0.2 }),
+    new THREE.MeshStandardMaterial({ color: 0x55aa33, transparent: true, opacity: 0.5 }),
+  ]);
+  sphere.name = 'sphere';
+  sphere.position.set(-2, 0, 0);
+  sphere.scale.set(1, 2, 1);
+  group.add(sphere);
+  scene.updateMatrixWorld(true);
+  return scene;
+}
+
+async function load(bytes) {
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+  const gltf = await new GLTFLoader().parseAsync(buffer, '');
+  gltf.scene.updateMatrixWorld(true);
+  return gltf.scene;
+}
+
+function summary(root) {
+  let triangles = 0;
+  const colours = [];
+  root.traverse((o) => {
+    if (!o.isMesh) return;
+    const g = o.geometry;
+    const whole = [{ start: 0, count: g.index ? g.index.count : g.attributes.position.count, materialIndex: 0 }];
+    // Groups only mean materials when there is an array of them (BoxGeometry has six groups).
+    const groups = Array.isArray(o.material) && g.groups.length ? g.groups : whole;
+    const materials = Array.isArray(o.material) ? o.material : [o.material];
+    for (const group of groups) {
+      triangles += group.count / 3;
+      const m = materials[group.materialIndex ?? 0];
+      colours.push([m.color.r, m.color.g, m.color.b, m.opacity].map((c) => Math.round(c * 100) / 100).join(','));
+    }
+  });
+  return { triangles, colours: colours.sort(), box: new THREE.Box3().setFromObject(root) };
+}
+
+test('a GLB written by three.js GLTFExporter → .cob → GLB is valid with the same bounds, triangles and materials', async () => {
+  const scene = threeScene();
+  const exported = await new GLTFExporter().parseAsync(scene, { binary: true });
+  const glb = new Uint8Array(exported);
+  await validate(glb, 'three.glb');
+  for (const flavour of ['binary', 'ascii']) {
+    const made = import_to_cob('three.glb', glb, [], [], flavour);
+    assert.equal(made.files[0].name, 'three.cob');
+    const doc = Document.open('three.cob', made.files[0].bytes);
+    const again = doc.glb();
+    await validate(again, `three-${flavour}.glb`);
+    const before = summary(scene);
+    const after = summary(await load(again));
+    assert.equal(before.colours.length, 3, 'the box and the sphere\'s two materials');
+    assert.ok(before.triangles > 200);
+    assert.equal(after.triangles, before.triangles, `${flavour}: triangles`);
+    assert.deepEqual(after.colours, before.colours, `${flavour}: material colours and opacity`);
+    const size = before.box.getSize(new THREE.Vector3()).length();
+    for (const key of ['min', 'max']) {
+      assert.ok(after.box[key].distanceTo(before.box[key]) < 1e-4 * size, `${flavour}: bounds ${key} ${after.box[key].toArray()} vs ${before.box[key].toArray()}`);
+    }
+  }
+});
+
+test('a .gltf and its .bin dropped together convert; without the .bin the error names the buffer', async () => {
+  const exported = await new GLTFExporter().parseAsync(threeScene(), { binary: false });
+  // Move the embedded buffer out into a file, as most .gltf files keep it.
+  const buffer = exported.buffers[0];
+  const bin = Buffer.from(buffer.uri.split(',')[1], 'base64');
+  buffer.uri = 'scene data.bin';
+  const json = new TextEncoder().encode(JSON.stringify(exported));
+  const made = import_to_cob('scene.gltf', json, ['scene data.bin'], [new Uint8Array(bin)], 'binary');
+  assert.equal(made.files[0].name, 'scene.cob');
+  const error = thrown(() => import_to_cob('scene.gltf', json, [], [], 'binary'));
+  assert.equal(error.code, 'bad-input');
+  assert.equal(error.place, 'buffers[0] (scene data.bin)');
+  assert.match(error.message, /^scene\.gltf: buffers\[0\] \(scene data\.bin\): /);
+});
