@@ -68,9 +68,12 @@ export function openError(name: string, bytes: Uint8Array): { code: string; offs
   }
 }
 
-/** OBJ export as the codec writes it: the .obj first, the .mtl, then textures. */
-export function objOf(name: string, bytes: Uint8Array, stem: string): { name: string; bytes: Uint8Array }[] {
-  return withDocument(name, bytes, (doc) => doc.obj(stem) as { name: string; bytes: Uint8Array }[]);
+/** OBJ export as the codec writes it, given the same textures: the .obj, the .mtl, then textures. */
+export function objOf(name: string, bytes: Uint8Array, stem: string, textures: { name: string; bytes: Uint8Array }[]): { name: string; bytes: Uint8Array }[] {
+  return withDocument(name, bytes, (doc) => {
+    for (const t of textures) doc.add_texture(t.name, t.bytes);
+    return doc.obj(stem) as { name: string; bytes: Uint8Array }[];
+  });
 }
 
 /** A glTF/OBJ model converted as the codec does it: the .cob first, then its textures. */
