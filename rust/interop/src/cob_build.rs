@@ -187,18 +187,15 @@ impl Builder<'_> {
                 }));
             }
             let mut uv_index = Vec::with_capacity(part.positions.len());
-            match &part.uvs {
-                Some(list) => {
-                    for t in list {
-                        let flipped = [t[0], 1.0 - t[1]];
-                        let next = uvs.len() as i32;
-                        uv_index.push(*uv_of.entry(flipped.map(f32::to_bits)).or_insert_with(|| {
-                            uvs.push(flipped);
-                            next
-                        }));
-                    }
+            if let Some(list) = &part.uvs {
+                for t in list {
+                    let flipped = [t[0], 1.0 - t[1]];
+                    let next = uvs.len() as i32;
+                    uv_index.push(*uv_of.entry(flipped.map(f32::to_bits)).or_insert_with(|| {
+                        uvs.push(flipped);
+                        next
+                    }));
                 }
-                None => {}
             }
             for tri in &part.triangles {
                 let [a, b, c] = tri.map(|i| i as usize);

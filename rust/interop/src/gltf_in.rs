@@ -78,7 +78,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     // Every view inside its buffer, every accessor inside its view.
     for v in doc.views() {
         let end = v.offset().checked_add(v.length());
-        if end.map_or(true, |e| e > buffers[v.buffer().index()].len()) {
+        if !matches!(end, Some(e) if e <= buffers[v.buffer().index()].len()) {
             return Err(err(format!("bufferViews[{}]", v.index()), format!("bytes {}..{} lie outside buffer {}", v.offset(), v.offset() as u128 + v.length() as u128, v.buffer().index())));
         }
     }

@@ -38,7 +38,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     }
     let materials = match materials {
         Ok(m) => m,
-        Err(e) if e == tobj::LoadError::OpenFileFailed => Vec::new(),
+        Err(tobj::LoadError::OpenFileFailed) => Vec::new(),
         Err(e) => {
             warnings.push(format!("the material library could not be read ({e}); faces are grey"));
             Vec::new()
