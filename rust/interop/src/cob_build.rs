@@ -352,3 +352,27 @@ fn clamp01(x: f32) -> f32 {
         0.0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_facet_type_follows_how_far_normals_bend_from_their_faces() {
+        assert_eq!(facet_of(None), (Facet::Faceted, 30));
+        assert_eq!(facet_of(Some(0.2)), (Facet::Faceted, 30));
+        assert_eq!(facet_of(Some(22.5)), (Facet::Auto, 45));
+        assert_eq!(facet_of(Some(95.0)), (Facet::Smooth, 180));
+    }
+
+    #[test]
+    fn a_transform_turns_gltf_y_up_into_truespace_z_up() {
+        // A glTF node at (1, 2, 3), rotated 90° about glTF's Y (up).
+        let world: ColumnMajor = [[0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [1.0, 2.0, 3.0, 1.0]];
+        let p = prefix("n", &world);
+        assert_eq!(p.axes.center, [1.0, -3.0, 2.0]);
+        // glTF's up axis (Y) is trueSpace's Z: the node's local Z axis stays world Z.
+        assert_eq!(p.axes.z, [0.0, 0.0, 1.0]);
+        assert_eq!(p.transform[3], [0.0, 0.0, 0.0, 1.0]);
+    }
+}

@@ -282,3 +282,31 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
     }
     Ok(MeshIn { parts })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_undoes_the_exports_linear_conversion() {
+        for k in 0..=255 {
+            let display = k as f32 / 255.0;
+            let linear = if display <= 0.04045 { display / 12.92 } else { ((display + 0.055) / 1.055).powf(2.4) };
+            assert!((srgb(linear) - display).abs() < 1e-5, "{display}");
+        }
+    }
+
+    #[test]
+    fn uris_are_percent_decoded_and_a_stray_percent_is_kept() {
+        assert_eq!(percent_decode("my%20scene.bin"), "my scene.bin");
+        assert_eq!(percent_decode("100%"), "100%");
+        assert_eq!(percent_decode("a%zzb"), "a%zzb");
+        assert_eq!(percent_decode("%C3%A9t%C3%A9.png"), "été.png");
+    }
+
+    #[test]
+    fn a_data_uri_that_is_not_base64_is_refused() {
+        assert!(data_uri("data:application/octet-stream,abc", "buffers[0]").unwrap_err().message.contains("not base64"));
+        assert_eq!(data_uri("data:application/octet-stream;base64,AAEC", "buffers[0]").unwrap(), vec![0, 1, 2]);
+    }
+}
