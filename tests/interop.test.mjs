@@ -3,7 +3,10 @@
 // same bounds, triangle count and materials as the scene three.js exported.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import validator from 'gltf-validator';
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
@@ -78,6 +81,24 @@ function threeScene() {
   return scene;
 }
 
+/** `assimp info FILE -r`: (vertices, faces) per mesh. assimp 5.2.5 comes with the set-up; a
+ *  missing one fails the test. */
+function assimpMeshes(bytes, name) {
+  const dir = mkdtempSync(join(tmpdir(), 'cobweb-assimp-'));
+  try {
+    const path = join(dir, name);
+    writeFileSync(path, bytes);
+    const run = spawnSync('assimp', ['info', path, '-r'], { encoding: 'utf8' });
+    assert.ok(!run.error, `assimp is not installed: run the set-up (node scripts/setup.mjs, or apt-get install -y --no-install-recommends assimp-utils): ${run.error}`);
+    const out = run.stdout + run.stderr;
+    assert.match(out, /Importing file \.\.\. +OK/, `assimp could not read ${name}:\n${out}`);
+    const table = out.split('Meshes:  (name)')[1] ?? '';
+    return [...table.matchAll(/\[(\d+) \/ \d+ \/ (\d+) \|/g)].map((m) => [Number(m[1]), Number(m[2])]);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
 async function load(bytes) {
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
   const gltf = await new GLTFLoader().parseAsync(buffer, '');
@@ -112,6 +133,17 @@ test('a GLB written by three.js GLTFExporter → .cob → GLB is valid with the 
   for (const flavour of ['binary', 'ascii']) {
     const made = import_to_cob('three.glb', glb, [], [], flavour);
     assert.equal(made.files[0].name, 'three.cob');
+    // assimp reads it with one mesh per primitive, and as many faces (a vertex per corner).
+    const primitives = [];
+    scene.traverse((o) => {
+      if (!o.isMesh) return;
+      const g = o.geometry;
+      if (Array.isArray(o.material)) for (const group of g.groups) primitives.push(group.count / 3);
+      else primitives.push(g.index.count / 3);
+    });
+    const meshes = assimpMeshes(made.files[0].bytes, `three-${flavour}.cob`);
+    assert.deepEqual(meshes.map(([, f]) => f).sort((a, b) => a - b), primitives.sort((a, b) => a - b), `${flavour}: assimp's faces per mesh`);
+    assert.deepEqual(meshes.map(([v]) => v), meshes.map(([, f]) => 3 * f), `${flavour}: assimp's vertices`);
     const doc = Document.open('three.cob', made.files[0].bytes);
     const again = doc.glb();
     await validate(again, `three-${flavour}.glb`);
