@@ -27,7 +27,8 @@ pub fn bound_chunks(file: &File, flavour: Flavour) -> Vec<Warning> {
         Flavour::Ascii => "ASCII",
         Flavour::Binary => "binary",
     };
-    file.chunks
+    let mut bound: Vec<Warning> = file
+        .chunks
         .iter()
         .filter_map(|c| {
             let why = check_chunk(c, flavour).err()?;
@@ -41,5 +42,13 @@ pub fn bound_chunks(file: &File, flavour: Flavour) -> Vec<Warning> {
             let message = format!("{} V{}.{:02} id {} cannot be written as {name} as it is: {why}", h.kind.display().trim_end(), h.major, h.minor, h.id);
             Some(Warning::new(WarningCode::FlavourBound, place, message))
         })
-        .collect()
+        .collect();
+    let after = &file.extras.after_end;
+    if flavour == Flavour::Ascii && !ascii::after_end_fits(after) {
+        let end = file.chunks.last().filter(|c| c.header.kind == crate::model::ChunkType::END);
+        let place = Place { chunk: end.map(|c| (c.header.kind, c.header.id)), offset: end.map_or(0, |c| c.span.offset + c.span.len), ..Place::default() };
+        let message = format!("the {} bytes after the END chunk cannot follow it on its line in ASCII; an ASCII copy puts them on a line of their own", after.len());
+        bound.push(Warning::new(WarningCode::FlavourBound, place, message));
+    }
+    bound
 }

@@ -85,7 +85,8 @@ fn the_same_fact_has_the_same_warning_code_in_both_flavours() {
     // Bytes after END.
     let mut b = bin.clone();
     b.extend_from_slice(b"junk");
-    assert_eq!(codes(&b), [WarningCode::TrailingData]);
+    // (and ASCII could not put them on the END line: said too)
+    assert_eq!(codes(&b), [WarningCode::TrailingData, WarningCode::FlavourBound]);
     let mut t = text.clone();
     t.extend_from_slice(b"\njunk");
     assert_eq!(codes(&t), [WarningCode::TrailingData]);

@@ -42,3 +42,23 @@ fn a_size_that_jumps_over_a_chunk_header_does_not_swallow_that_chunk_into_kept_t
     let again = write(&d.file, Flavour::Ascii).expect("it writes back");
     assert_eq!(read(&again.bytes).unwrap().file.chunks, d.file.chunks);
 }
+
+#[test]
+fn bytes_after_end_in_a_binary_file_cross_to_ascii_on_a_line_of_their_own() {
+    // Found by the cross_flavour target: binary bytes after END were glued to the ASCII END
+    // line, which then no longer read as a header (the copy read back without an END).
+    let mut bin = b"Caligari V00.01BLH             \n".to_vec();
+    bin.extend_from_slice(b"END \x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00");
+    bin.extend_from_slice(b"junk\x00\x01");
+    let d = read(&bin).unwrap();
+    assert!(d.warnings.iter().any(|w| w.code == WarningCode::FlavourBound && w.message.contains("after the END")), "{:?}", d.warnings);
+    let first = write(&d.file, Flavour::Ascii).unwrap().bytes;
+    assert!(first.ends_with(b"Size        0\njunk\x00\x01"), "{:?}", String::from_utf8_lossy(&first));
+    let back = read(&first).unwrap();
+    assert_eq!(back.file.chunks.last().unwrap().header.kind, ChunkType::END);
+    assert_eq!(write(&back.file, Flavour::Ascii).unwrap().bytes, first, "a fixed point");
+    // Blank or line-break-led trailing bytes need no move and no warning.
+    let mut clean = bin[..52].to_vec();
+    clean.extend_from_slice(b"\n\n");
+    assert!(read(&clean).unwrap().warnings.iter().all(|w| w.code != WarningCode::FlavourBound));
+}

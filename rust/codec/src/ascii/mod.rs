@@ -314,8 +314,22 @@ pub fn write(file: &File) -> Result<Written, Error> {
         bytes.extend_from_slice(format!("{:08}\n", o.buf.len() + 1).as_bytes());
         bytes.extend_from_slice(&o.buf);
     }
-    bytes.extend_from_slice(&file.extras.after_end);
+    let after = &file.extras.after_end;
+    if !after_end_fits(after) {
+        // Bytes from a binary file glued to `Size        0` would break the END line: they go
+        // on a line of their own (the reader said so at open time).
+        bytes.push(b'\n');
+    }
+    bytes.extend_from_slice(after);
     Ok(Written { bytes, warnings })
+}
+
+/// Whether bytes kept after END can follow `Size        0` as they are: the rest of that line
+/// must be blank, or the END line no longer reads as a header.
+pub(crate) fn after_end_fits(after: &[u8]) -> bool {
+    let line = after.split(|&c| c == b'\n').next().unwrap_or(&[]);
+    let line = if after.len() > line.len() { line.strip_suffix(b"\r").unwrap_or(line) } else { line };
+    line.iter().all(|&c| c == b' ' || c == b'\t')
 }
 
 /// One chunk's body as text. Raw binary bodies are the caller's business.
