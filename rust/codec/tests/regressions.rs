@@ -62,3 +62,15 @@ fn bytes_after_end_in_a_binary_file_cross_to_ascii_on_a_line_of_their_own() {
     clean.extend_from_slice(b"\n\n");
     assert!(read(&clean).unwrap().warnings.iter().all(|w| w.code != WarningCode::FlavourBound));
 }
+
+#[test]
+fn a_form_feed_in_an_irregular_thumbnail_is_passed_over_not_looped_on() {
+    // Found by fuzzing (a timeout): salvaging a field stepped over blanks but not a form feed,
+    // and never moved again.
+    let body = "ThumbNailHdrSize 40\nThumbHeader:00\nColorBufSize \x15@\x0cB\nColorBufZipSize 1\nZippedThumbnail:00\n";
+    let src = format!("Caligari V00.01ALH             \nBitM V0.01 Id 0 Parent 0 Size {:08}\n{body}END  V1.00 Id 0 Parent 0 Size        0", body.len() + 1);
+    let d = read(src.as_bytes()).unwrap();
+    assert_eq!(d.file.chunks.len(), 2);
+    assert!(d.warnings.iter().any(|w| w.place.chunk == Some((ChunkType::BITM, 0))), "{:?}", d.warnings);
+    assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes(), "its text is kept");
+}

@@ -191,6 +191,11 @@ impl<'c, 'a> Fields<'c, 'a> {
             while self.c.pos < self.c.end && !file[self.c.pos].is_ascii_whitespace() {
                 self.c.pos += 1;
             }
+            // A form feed or vertical tab is white space that `skip_blanks` leaves: step over
+            // it, or this loop never ends (found by fuzzing).
+            if self.c.pos == p {
+                self.c.pos += 1;
+            }
         }
     }
 }
