@@ -38,7 +38,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             warnings.push(Warning {
                 code: "normalised-chunk",
                 place: place(buf.len()),
-                message: format!("{} id {} was salvaged from irregular ASCII text; written from the fields read ({what})", h.kind.display().trim_end(), h.id),
+                message: format!("{} id {} was salvaged from irregular ASCII text; written from the fields read, normalised: {what}", h.kind.display().trim_end(), h.id),
             });
         }
         if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
