@@ -220,3 +220,25 @@ fn a_material_with_nothing_readable_is_kept_as_text_with_the_reason() {
     assert!(d.warnings.iter().any(|w| w.code == "bad-body"), "{:?}", d.warnings);
     assert!(ascii::write(&d.file).unwrap().bytes == bytes);
 }
+
+#[test]
+fn small_chunks_with_an_odd_line_keep_every_value() {
+    let mut chunks = ts5_chunks();
+    chunks.insert(2, ("OLay V0.01 Id 1001 Parent 0".into(), "Layer Index 3\nShow Notebook 1 (on)\nObject Mode Off 0\n".into()));
+    chunks.insert(3, ("ObRQ V0.01 Id 1010 Parent 1001".into(), "Object Radiosity Quality: 2\n; set by hand\nObject Radiosity Max Area: 4\nObject Radiosity Min Area: 1\nObject Radiosity Mesh Accuracy: 8\n".into()));
+    for (h, body) in chunks.iter_mut() {
+        if h.starts_with("Unit V0.01 Id 1002") {
+            *body = "Units 3 (feet)\n".into();
+        }
+    }
+    let bytes = assemble(&chunks);
+    let d = ascii::read(&bytes).unwrap();
+    assert!(matches!(d.file.chunks[2].body, Body::Layer(Layer { layer_index: 3, show_notebook: 1, object_mode_off: 0 })), "{:?}", d.warnings);
+    assert!(matches!(d.file.chunks[3].body, Body::RadiosityQuality(RadiosityQuality { quality: 2, max_area: 4, min_area: 1, mesh_accuracy: 8 })), "{:?}", d.warnings);
+    let unit = d.file.chunks.iter().find(|c| c.header.id == 1002).unwrap();
+    assert_eq!(unit.body, Body::Unit(Unit { units: 3 }));
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("(feet)")), "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("set by hand")), "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("(on)")), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}

@@ -1,5 +1,5 @@
 //! The second read of a chunk whose strict read failed: field by field (see [`Fields`]), for
-//! the types whose fields are labelled. What could be read becomes the typed body; the chunk's
+//! the types whose fields are labelled (Mat1, PrTx, ShBx, Axes, BitM, Unit, OLay, ObRQ). What could be read becomes the typed body; the chunk's
 //! text is kept beside it by the caller, so it is still written back byte for byte.
 
 use super::cursor::Cursor;
@@ -34,6 +34,18 @@ pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
         b"Axes" if v == (0, 1) => {
             let (a, f) = small::read_axes_tolerant(c);
             finish(Body::Axes(a), f)
+        }
+        b"Unit" if v == (0, 1) => {
+            let (u, f) = small::read_unit_tolerant(c);
+            finish(Body::Unit(u), f)
+        }
+        b"OLay" if v == (0, 1) => {
+            let (l, f) = small::read_layer_tolerant(c);
+            finish(Body::Layer(l), f)
+        }
+        b"ObRQ" if v == (0, 1) => {
+            let (r, f) = small::read_radiosity_tolerant(c);
+            finish(Body::RadiosityQuality(r), f)
         }
         b"BitM" if v == (0, 1) => {
             let (t, f) = blob::read_thumbnail_tolerant(c);

@@ -7,9 +7,23 @@ use super::out::Out;
 use crate::error::Error;
 use crate::model::*;
 
+const SMALL_LABELS: &[&[u8]] = &[
+    b"Units", b"Layer Index", b"Show Notebook", b"Object Mode Off", b"Object Radiosity Quality:", b"Object Radiosity Max Area:",
+    b"Object Radiosity Min Area:", b"Object Radiosity Mesh Accuracy:",
+];
+
 pub fn read_unit(c: &mut Cursor) -> Result<Unit, Error> {
-    c.expect(b"Units")?;
-    Ok(Unit { units: c.i16("the unit")? })
+    unit_fields(&mut Fields::new(c, Mode::Strict, SMALL_LABELS))
+}
+
+pub fn read_unit_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Unit, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, SMALL_LABELS);
+    let u = unit_fields(&mut f).expect("a tolerant read does not fail");
+    (u, f)
+}
+
+fn unit_fields(f: &mut Fields) -> Result<Unit, Error> {
+    Ok(Unit { units: f.field(b"Units", "the unit", 2, |c| c.i16("the unit"))? })
 }
 
 pub fn write_unit(o: &mut Out, u: &Unit) {
@@ -17,12 +31,19 @@ pub fn write_unit(o: &mut Out, u: &Unit) {
 }
 
 pub fn read_layer(c: &mut Cursor) -> Result<Layer, Error> {
-    c.expect(b"Layer Index")?;
-    let layer_index = c.i16("the layer index")?;
-    c.expect(b"Show Notebook")?;
-    let show_notebook = c.i16("Show Notebook")?;
-    c.expect(b"Object Mode Off")?;
-    let object_mode_off = c.i16("Object Mode Off")?;
+    layer_fields(&mut Fields::new(c, Mode::Strict, SMALL_LABELS))
+}
+
+pub fn read_layer_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Layer, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, SMALL_LABELS);
+    let l = layer_fields(&mut f).expect("a tolerant read does not fail");
+    (l, f)
+}
+
+fn layer_fields(f: &mut Fields) -> Result<Layer, Error> {
+    let layer_index = f.field(b"Layer Index", "the layer index", 0, |c| c.i16("the layer index"))?;
+    let show_notebook = f.field(b"Show Notebook", "Show Notebook", 0, |c| c.i16("Show Notebook"))?;
+    let object_mode_off = f.field(b"Object Mode Off", "Object Mode Off", 0, |c| c.i16("Object Mode Off"))?;
     Ok(Layer { layer_index, show_notebook, object_mode_off })
 }
 
@@ -40,10 +61,20 @@ const RADIOSITY: [&str; 4] = [
 ];
 
 pub fn read_radiosity(c: &mut Cursor) -> Result<RadiosityQuality, Error> {
+    radiosity_fields(&mut Fields::new(c, Mode::Strict, SMALL_LABELS))
+}
+
+pub fn read_radiosity_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (RadiosityQuality, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, SMALL_LABELS);
+    let r = radiosity_fields(&mut f).expect("a tolerant read does not fail");
+    (r, f)
+}
+
+fn radiosity_fields(f: &mut Fields) -> Result<RadiosityQuality, Error> {
     let mut v = [0i16; 4];
     for (label, slot) in RADIOSITY.iter().zip(v.iter_mut()) {
-        c.expect(label.as_bytes())?;
-        *slot = c.i16(&label[..label.len() - 1])?;
+        let what = &label[..label.len() - 1];
+        *slot = f.field(label.as_bytes(), what, 0, |c| c.i16(what))?;
     }
     Ok(RadiosityQuality { quality: v[0], max_area: v[1], min_area: v[2], mesh_accuracy: v[3] })
 }
