@@ -75,3 +75,56 @@ test('a grey model under a coloured thumbnail fails the comparison, and its text
   expect(coloursAgree(textured, thumb), `textured model ${shown(textured)} vs thumbnail ${shown(thumb)}`).toBe(true);
   await expect(page.locator('[data-testid=missing-textures]')).toBeHidden();
 });
+
+test('of two same-named textures in a dropped folder, the one beside the model is used', async ({ page }) => {
+  await openViewer(page, '?autoplay=0');
+  await hideGrid(page);
+  const BLUE: Rgb = [30, 80, 230];
+  const files = [
+    // The other folder's copy comes first in the drop: only the preference for the model's own
+    // folder picks the right one.
+    { path: 'cd/other/tech01.bmp', data: Buffer.from(bmp(BLUE)).toString('base64') },
+    { path: 'cd/models/panel.cob', data: Buffer.from(ts5File(ORANGE, GREY)).toString('base64') },
+    { path: 'cd/models/TECH01.BMP', data: Buffer.from(bmp(ORANGE)).toString('base64') },
+  ];
+  // Chromium's real entries cannot be made by a script: stand-ins with the same interface.
+  await page.evaluate((list) => {
+    type Node = { name: string; children: Map<string, Node>; file?: File; path: string };
+    const root: Node = { name: '', children: new Map(), path: '' };
+    for (const { path, data } of list) {
+      const binary = atob(data);
+      const bytes = new Uint8Array(binary.length);
+      for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+      let at = root;
+      const parts = path.split('/');
+      parts.forEach((part, i) => {
+        if (!at.children.has(part)) at.children.set(part, { name: part, children: new Map(), path: `${at.path}/${part}` });
+        at = at.children.get(part)!;
+        if (i === parts.length - 1) at.file = new File([bytes], part);
+      });
+    }
+    const entry = (node: Node): unknown => node.file
+      ? { isFile: true, isDirectory: false, name: node.name, fullPath: node.path, file: (ok: (f: File) => void) => setTimeout(() => ok(node.file!)) }
+      : {
+        isFile: false, isDirectory: true, name: node.name, fullPath: node.path,
+        createReader: () => {
+          let done = false;
+          return { readEntries: (ok: (batch: unknown[]) => void) => { const batch = done ? [] : [...node.children.values()].map(entry); done = true; setTimeout(() => ok(batch)); } };
+        },
+      };
+    const top = entry(root.children.get('cd')!);
+    DataTransferItem.prototype.webkitGetAsEntry = function () {
+      return top as FileSystemEntry;
+    };
+    const dt = new DataTransfer();
+    dt.items.add(new File([''], 'cd'));
+    (window as unknown as { __drop: DataTransfer }).__drop = dt;
+  }, files);
+  const dataTransfer = await page.evaluateHandle(() => (window as unknown as { __drop: DataTransfer }).__drop);
+  await page.dispatchEvent('[data-testid=drop-zone]', 'drop', { dataTransfer });
+  await settled(page);
+  const thumb = await thumbnailColour(page);
+  const model = await modelColour(page);
+  expect(coloursAgree(model, thumb), `model ${shown(model)} vs thumbnail ${shown(thumb)} (blue would be the other folder's copy)`).toBe(true);
+  await expect(page.locator('#warnings')).toContainText(/2 files match; used cd\/models\/TECH01\.BMP/);
+});
