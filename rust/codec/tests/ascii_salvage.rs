@@ -242,3 +242,20 @@ fn small_chunks_with_an_odd_line_keep_every_value() {
     assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("(on)")), "{:?}", d.warnings);
     assert!(ascii::write(&d.file).unwrap().bytes == bytes);
 }
+
+#[test]
+fn a_group_with_a_note_inside_keeps_its_name_axes_and_transform() {
+    let mut chunks = ts5_chunks();
+    let body = "Name Panels\ncenter 1 2 3\nx axis 1 0 0\n; moved by hand\ny axis 0 1 0\nz axis 0 0 1\nTransform\n1 0 0 1\n0 1 0 2\n0 0 1 three\n0 0 0 1\n";
+    chunks.insert(1, ("Grou V0.01 Id 900 Parent 0".into(), body.into()));
+    let bytes = assemble(&chunks);
+    let d = ascii::read(&bytes).unwrap();
+    let Body::Group(g) = &d.file.chunks[1].body else { panic!("{:?}", d.warnings) };
+    assert_eq!((g.node.name.text.as_str(), g.node.axes.center), ("Panels", [1.0, 2.0, 3.0]));
+    assert_eq!(g.node.transform[0], [1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(g.node.transform[2], [0.0, 0.0, 1.0, 0.0], "the unreadable translation keeps the identity's 0");
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("moved by hand")), "{:?}", d.warnings);
+    let w = d.warnings.iter().find(|w| w.code == "salvaged-field").expect("the bad number");
+    assert!(w.message.contains("row 3 column 4"), "{w}");
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}

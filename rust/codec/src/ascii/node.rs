@@ -1,6 +1,7 @@
 //! The records shared by Grou, PolH, Lght, Came and Bone: `Name`, local axes and `Transform`.
 
 use super::cursor::Cursor;
+use super::fields::{Fields, Mode};
 use super::out::Out;
 use super::text::{bytes_from_text, parse_quoted, push_quoted, text_from_bytes};
 use crate::error::Error;
@@ -18,6 +19,30 @@ pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
         }
     }
     Ok(NodePrefix { name, axes, transform })
+}
+
+const NODE_LABELS: &[&[u8]] = &[b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform"];
+
+/// The prefix field by field, whatever is irregular (see [`Fields`]); for `Grou`, whose body is
+/// only this.
+pub fn read_node_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
+    let tolerant = "a tolerant read does not fail";
+    let name = f.field(b"Name", "the name", Name::default(), |c| Ok(parse_name(c.rest_of_line()))).expect(tolerant);
+    let vec = |f: &mut Fields, label: &'static [u8], what: &str, d: [f32; 3]| f.field(label, what, d, |c| c.vec3()).expect(tolerant);
+    let center = vec(&mut f, b"center", "the centre", [0.0; 3]);
+    let x = vec(&mut f, b"x axis", "the x axis", [1.0, 0.0, 0.0]);
+    let y = vec(&mut f, b"y axis", "the y axis", [0.0, 1.0, 0.0]);
+    let z = vec(&mut f, b"z axis", "the z axis", [0.0, 0.0, 1.0]);
+    let mut transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    if f.field(b"Transform", "the transform", false, |_| Ok(true)).expect(tolerant) {
+        for (r, row) in transform.iter_mut().enumerate() {
+            for (k, v) in row.iter_mut().enumerate() {
+                *v = f.value(b"Transform", &format!("the transform's row {} column {}", r + 1, k + 1), *v, |c| c.f32()).expect(tolerant);
+            }
+        }
+    }
+    (NodePrefix { name, axes: LocalAxes { center, x, y, z }, transform }, f)
 }
 
 pub fn write_node(o: &mut Out, n: &NodePrefix) -> Result<(), String> {

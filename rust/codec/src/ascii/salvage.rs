@@ -1,10 +1,10 @@
 //! The second read of a chunk whose strict read failed: field by field (see [`Fields`]), for
-//! the types whose fields are labelled (Mat1, PrTx, ShBx, Axes, BitM, Unit, OLay, ObRQ). What could be read becomes the typed body; the chunk's
+//! the types whose fields are labelled (Grou, Mat1, PrTx, ShBx, Axes, BitM, Unit, OLay, ObRQ). What could be read becomes the typed body; the chunk's
 //! text is kept beside it by the caller, so it is still written back byte for byte.
 
 use super::cursor::Cursor;
 use super::fields::Fields;
-use super::{blob, material, shbx, small};
+use super::{blob, material, node, shbx, small};
 use crate::error::Warning;
 use crate::model::*;
 
@@ -19,6 +19,10 @@ pub struct Salvaged {
 pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
     let v = (h.major, h.minor);
     match &h.kind.0 {
+        b"Grou" if v == (0, 1) => {
+            let (node, f) = node::read_node_tolerant(c);
+            finish(Body::Group(Group { node }), f)
+        }
         b"Mat1" if h.major == 0 && (5..=8).contains(&h.minor) => {
             let (m, f) = material::read_tolerant(c, false);
             finish(Body::Material(m), f)
