@@ -9,7 +9,7 @@ mod common;
 use cobweb_codec::*;
 use common::ts5::{assemble, ts5_chunks, with};
 
-fn of<'a>(d: &'a Decoded, kind: ChunkType) -> &'a Chunk {
+fn of(d: &Decoded, kind: ChunkType) -> &Chunk {
     d.file.chunks.iter().find(|c| c.header.kind == kind).expect("chunk")
 }
 
