@@ -9,7 +9,7 @@ mod common;
 use cobweb_codec::*;
 use common::ts5::{assemble, ts5_chunks, with};
 
-fn of<'a>(d: &'a Decoded, kind: ChunkType) -> &'a Chunk {
+fn of(d: &Decoded, kind: ChunkType) -> &Chunk {
     d.file.chunks.iter().find(|c| c.header.kind == kind).expect("chunk")
 }
 
@@ -218,5 +218,44 @@ fn a_material_with_nothing_readable_is_kept_as_text_with_the_reason() {
     let d = ascii::read(&bytes).unwrap();
     assert!(matches!(of(&d, ChunkType::MAT1).body, Body::Raw(_)));
     assert!(d.warnings.iter().any(|w| w.code == "undecoded-chunk"), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}
+
+#[test]
+fn small_chunks_with_an_odd_line_keep_every_value() {
+    let mut chunks = ts5_chunks();
+    chunks.insert(2, ("OLay V0.01 Id 1001 Parent 0".into(), "Layer Index 3\nShow Notebook 1 (on)\nObject Mode Off 0\n".into()));
+    chunks.insert(3, ("ObRQ V0.01 Id 1010 Parent 1001".into(), "Object Radiosity Quality: 2\n; set by hand\nObject Radiosity Max Area: 4\nObject Radiosity Min Area: 1\nObject Radiosity Mesh Accuracy: 8\n".into()));
+    for (h, body) in chunks.iter_mut() {
+        if h.starts_with("Unit V0.01 Id 1002") {
+            *body = "Units 3 (feet)\n".into();
+        }
+    }
+    let bytes = assemble(&chunks);
+    let d = ascii::read(&bytes).unwrap();
+    assert!(matches!(d.file.chunks[2].body, Body::Layer(Layer { layer_index: 3, show_notebook: 1, object_mode_off: 0 })), "{:?}", d.warnings);
+    assert!(matches!(d.file.chunks[3].body, Body::RadiosityQuality(RadiosityQuality { quality: 2, max_area: 4, min_area: 1, mesh_accuracy: 8 })), "{:?}", d.warnings);
+    let unit = d.file.chunks.iter().find(|c| c.header.id == 1002).unwrap();
+    assert_eq!(unit.body, Body::Unit(Unit { units: 3 }));
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("(feet)")), "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("set by hand")), "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("(on)")), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+}
+
+#[test]
+fn a_group_with_a_note_inside_keeps_its_name_axes_and_transform() {
+    let mut chunks = ts5_chunks();
+    let body = "Name Panels\ncenter 1 2 3\nx axis 1 0 0\n; moved by hand\ny axis 0 1 0\nz axis 0 0 1\nTransform\n1 0 0 1\n0 1 0 2\n0 0 1 three\n0 0 0 1\n";
+    chunks.insert(1, ("Grou V0.01 Id 900 Parent 0".into(), body.into()));
+    let bytes = assemble(&chunks);
+    let d = ascii::read(&bytes).unwrap();
+    let Body::Group(g) = &d.file.chunks[1].body else { panic!("{:?}", d.warnings) };
+    assert_eq!((g.node.name.text.as_str(), g.node.axes.center), ("Panels", [1.0, 2.0, 3.0]));
+    assert_eq!(g.node.transform[0], [1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(g.node.transform[2], [0.0, 0.0, 1.0, 0.0], "the unreadable translation keeps the identity's 0");
+    assert!(d.warnings.iter().any(|w| w.code == "skipped-text" && w.message.contains("moved by hand")), "{:?}", d.warnings);
+    let w = d.warnings.iter().find(|w| w.code == "salvaged-field").expect("the bad number");
+    assert!(w.message.contains("row 3 column 4"), "{w}");
     assert!(ascii::write(&d.file).unwrap().bytes == bytes);
 }
