@@ -145,12 +145,14 @@ for (const size of SIZES) {
         await ascii.tap();
         await expect(ascii).toBeChecked();
         await expect(page.locator('[data-testid=download-cob]')).toContainText('ascii');
-        const downloads = page.locator('#toolbar [data-testid^=download-]');
+        // Every download the sample offers (the imported-model zip shows only for an import).
+        const downloads = page.locator('#toolbar [data-testid^=download-]:not([hidden])');
         for (let i = 0; i < (await downloads.count()); i++) {
           const link = downloads.nth(i);
           await expect(link).not.toHaveAttribute('aria-disabled', 'true');
           const file = await tapToDownload(page, link);
-          expect(file.name, await link.getAttribute('data-testid') ?? '').toMatch(/^sample\./);
+          // sample.cob, sample.glb, …, and the OBJ's zip sample_obj.zip.
+          expect(file.name, await link.getAttribute('data-testid') ?? '').toMatch(/^sample[._]/);
           expect(file.size).toBeGreaterThan(0);
         }
 

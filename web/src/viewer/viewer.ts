@@ -118,6 +118,8 @@ export class Viewer {
   async show(glb: ArrayBuffer): Promise<SceneCounts> {
     const generation = ++this.generation;
     const gltf: GLTF = await parseGlb(glb);
+    // A file of lights or unknown chunks alone converts to a glTF without a scene.
+    gltf.scene ??= new THREE.Group();
     performance.mark('cobweb:gltf-parsed');
     // Compile the shaders without blocking (KHR_parallel_shader_compile) before the first frame.
     if (this.renderer.extensions.has('KHR_parallel_shader_compile')) {
