@@ -3,6 +3,7 @@ import './styles.css';
 import { CodecBridge, CodecFailure } from './codec/bridge';
 import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
 import { Downloads } from './export/downloads';
+import { Gallery } from './gallery/archive';
 import { classify, dropPath, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
 import { showMissingTextures } from './sidebar/missing';
@@ -59,6 +60,26 @@ splitter.onToggle = () => {
   sidebar.toggle();
   // The splitter goes with the sidebar; the file button brings both back.
   if (!sidebar.shown) element('#btn-sidebar').focus();
+};
+const gallery = new Gallery({
+  root: element('#gallery'),
+  cards: element('#gallery-cards'),
+  filter: element('#gallery-filter'),
+  sort: element('#gallery-sort'),
+  count: element('#gallery-count'),
+  back: element('#btn-gallery'),
+  start: element('#convert-all'),
+  format: element('#convert-format'),
+  cancel: element('#convert-cancel'),
+  bar: element('#convert-progress'),
+  status: element('#convert-status'),
+  failures: element('#convert-failures'),
+  download: element('#convert-download'),
+}, store, bridge);
+gallery.onOpen = (file, textures) => {
+  // The drop's models are in the list already (by the same payload); a card opens its own.
+  const listed = store.state.models.find((m) => m.source.kind === 'file' && m.source.file === file);
+  void (listed ? switchTo(listed.key) : open(blankModel(file.name, { kind: 'file', file }, textures), null));
 };
 const autoplay = params.get('autoplay') !== '0';
 let nextKey = 1;
@@ -163,30 +184,40 @@ function payload(file: File): FilePayload {
   return path ? { name: file.name, blob: file, path } : { name: file.name, blob: file };
 }
 
-/** Opens files the user dropped or picked: models go into the list, images are their textures. */
+const NOTHING = 'Nothing to open: drop .cob or .scn files (and their textures), a folder or a .zip of them.';
+
+/** Opens files the user dropped or picked: models go into the list, images are their textures,
+ *  a .zip is read (in the worker) into both; several models open the gallery as well. */
 async function openFiles(files: readonly File[]): Promise<void> {
-  const { models, images } = classify(files);
-  if (models.length === 0 && images.length === 0) {
-    fail({ code: 'no-model', message: 'Nothing to open: drop .cob or .scn files (and their textures).', file: null, chunk: null, offset: null, line: null, column: null });
+  const dropped = classify(files.map(payload));
+  if (dropped.models.length === 0 && dropped.images.length === 0 && dropped.zips.length === 0) {
+    fail({ code: 'no-model', message: NOTHING, file: null, chunk: null, offset: null, line: null, column: null });
     return;
   }
   if (bridge.busy) bridge.restart();
   store.update({ status: 'loading', error: null, progress: progressAt('reading the drop') });
   try {
-    const textures = images.map(payload);
+    const unzipped: FilePayload[] = [];
+    for (const zip of dropped.zips) unzipped.push(...await bridge.unzip(zip));
+    const { models, images: textures } = classify([...dropped.models, ...dropped.images, ...unzipped]);
+    if (models.length === 0 && textures.length === 0) {
+      fail({ code: 'no-model', message: NOTHING, file: null, chunk: null, offset: null, line: null, column: null });
+      return;
+    }
     const current = store.model;
     if (models.length === 0 && current) {
       // Only images: they are the textures of the model on screen.
       await open({ ...current, key: `m${nextKey++}`, textures: [...current.textures, ...textures] }, current.key);
       return;
     }
-    const added: Model[] = [];
-    for (const file of models) {
-      added.push(blankModel(file.name, { kind: 'file', file: payload(file) }, textures));
-    }
+    const added = models.map((file) => blankModel(file.name, { kind: 'file', file }, textures));
     const first = added[0];
     if (!first) return;
-    await open(first, null, added.slice(1));
+    const opening = open(first, null, added.slice(1));
+    // After the first model's job is sent, so the view does not wait for the cards.
+    if (models.length > 1) gallery.start(models, textures);
+    else gallery.close();
+    await opening;
   } catch (thrown) {
     fail(failure(thrown, null));
   }

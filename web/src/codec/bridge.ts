@@ -4,8 +4,8 @@
 // worker idle for `idleMs` is stopped (its documents hold the parsed files, hundreds of MB for
 // big ones); the next call starts a new one, which reopens documents from the page's Blobs.
 import type {
-  ChunkResult, CodecError, DocumentRef, ExportFormat, ExportResult, FilePayload, ModelSource,
-  OpenResult, Reply, Request, WorkerStage,
+  ArchiveFormat, ArchiveItem, ChunkResult, CodecError, ConvertAllResult, DocumentRef, ExportFormat, ExportResult,
+  FilePayload, ModelSource, OpenResult, Reply, Request, ScanResult, WorkerStage,
 } from './protocol';
 
 export interface BridgeOptions {
@@ -25,6 +25,8 @@ export class CodecFailure extends Error {
 }
 
 interface Pending {
+  /** Called with a convert-all job's steps. */
+  onStep?: (done: number, total: number, path: string) => void;
   resolve: (reply: Reply) => void;
   reject: (failure: CodecFailure) => void;
   timer: ReturnType<typeof setTimeout> | null;
@@ -75,6 +77,32 @@ export class CodecBridge {
     });
   }
 
+  /** One gallery card's summary of a file (the worker opens, converts and frees it). */
+  scan(file: FilePayload, textures: FilePayload[]): Promise<ScanResult> {
+    return this.call((job) => ({ kind: 'scan', job, file, textures }), file.name).then((reply) => {
+      if (reply.kind !== 'scanned') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`, file.name));
+      return reply.result;
+    });
+  }
+
+  /** The models and images inside a dropped .zip, with their paths in it. */
+  unzip(file: FilePayload): Promise<FilePayload[]> {
+    return this.call((job) => ({ kind: 'unzip', job, file }), file.name).then((reply) => {
+      if (reply.kind !== 'unzipped') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`, file.name));
+      return reply.files;
+    });
+  }
+
+  /** Every item converted to `format` into one .zip; `restart()` cancels it. */
+  convertAll(items: ArchiveItem[], textures: FilePayload[], format: ArchiveFormat,
+    onStep: (done: number, total: number, path: string) => void): Promise<ConvertAllResult> {
+    const request = (job: number): Request => ({ kind: 'convert-all', job, items, textures, format, testHooks: this.options.testHooks });
+    return this.call(request, null, onStep).then((reply) => {
+      if (reply.kind !== 'converted-all') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
+      return reply.result;
+    });
+  }
+
   forget(key: string): void {
     if (this.worker && this.held.delete(key)) this.send({ kind: 'forget', key });
   }
@@ -120,10 +148,10 @@ export class CodecBridge {
     }, this.options.idleMs);
   }
 
-  private call(make: (job: number) => Request, file: string | null): Promise<Reply> {
+  private call(make: (job: number) => Request, file: string | null, onStep?: Pending['onStep']): Promise<Reply> {
     const job = this.nextJob++;
     return new Promise<Reply>((resolve, reject) => {
-      const pending: Pending = { resolve, reject, timer: null };
+      const pending: Pending = { resolve, reject, timer: null, onStep };
       this.pending.set(job, pending);
       this.arm(job, pending, file);
       this.send(make(job));
@@ -145,6 +173,12 @@ export class CodecBridge {
     if (reply.kind === 'progress') {
       this.arm(reply.job, pending);
       this.options.onProgress?.(reply.stage, reply.fraction);
+      return;
+    }
+    if (reply.kind === 'convert-step') {
+      // A long conversion is alive; jobs queued behind it are only waiting.
+      for (const [job, other] of this.pending) this.arm(job, other);
+      pending.onStep?.(reply.done, reply.total, reply.path);
       return;
     }
     if (pending.timer !== null) clearTimeout(pending.timer);

@@ -112,8 +112,48 @@ export interface DocumentRef {
   textures?: FilePayload[];
 }
 
+/** What a gallery card shows of one file of an archive; the file is opened, converted and freed. */
+export interface ScanResult {
+  size: number;
+  flavour: 'ascii' | 'binary' | null;
+  /** PolH chunks: trueSpace's polygon objects. */
+  objects: number;
+  triangles: number | null;
+  warnings: CodecWarning[];
+  /** Why the file cannot be read or converted; null when it converts. */
+  error: CodecError | null;
+  /** trueSpace's own BitM picture, when the file has one. */
+  thumbnail: Thumbnail | null;
+  /** The model's GLB, only when it has no thumbnail: the page draws its picture from it. */
+  glb: ArrayBuffer | null;
+}
+
+/** Convert-all targets, as the gallery's select names them. */
+export const ARCHIVE_FORMATS = ['glb', 'gltf', 'obj', 'stl', 'cob-ascii', 'cob-binary'] as const;
+export type ArchiveFormat = (typeof ARCHIVE_FORMATS)[number];
+
+/** One model of a convert-all job, with the relative path its output keeps in the zip. */
+export interface ArchiveItem {
+  file: FilePayload;
+  path: string;
+}
+
+export interface ConvertFailure {
+  path: string;
+  message: string;
+}
+
+export interface ConvertAllResult {
+  zip: Blob;
+  converted: number;
+  failures: ConvertFailure[];
+}
+
 export type Request =
   | { kind: 'open'; job: number; doc: Required<DocumentRef>; testHooks: boolean }
+  | { kind: 'scan'; job: number; file: FilePayload; textures: FilePayload[] }
+  | { kind: 'unzip'; job: number; file: FilePayload }
+  | { kind: 'convert-all'; job: number; items: ArchiveItem[]; textures: FilePayload[]; format: ArchiveFormat; testHooks: boolean }
   | { kind: 'export'; job: number; doc: DocumentRef; format: ExportFormat }
   | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
   | { kind: 'forget'; key: string };
@@ -128,11 +168,18 @@ export type Reply =
   | { kind: 'opened'; job: number; result: OpenResult }
   | { kind: 'exported'; job: number; result: ExportResult }
   | { kind: 'chunk'; job: number; result: ChunkResult }
+  | { kind: 'scanned'; job: number; result: ScanResult }
+  | { kind: 'unzipped'; job: number; files: FilePayload[] }
+  /** A convert-all job has finished `done` of `total` files (`path` the last one). */
+  | { kind: 'convert-step'; job: number; done: number; total: number; path: string }
+  | { kind: 'converted-all'; job: number; result: ConvertAllResult }
   | { kind: 'failed'; job: number; error: CodecError; /** the WASM instance is unusable (a panic) */ poisoned: boolean };
 
 /** File names that trigger the worker's test-only failure modes (only with `?testhooks`). */
 export const TEST_CRASH_NAME = '__cobweb_test_crash__.cob';
 export const TEST_HANG_NAME = '__cobweb_test_hang__.cob';
+/** Opens and reads like any file; only "convert all" hangs on it (to test cancelling). */
+export const TEST_CONVERT_HANG_NAME = '__cobweb_test_convert_hang__.cob';
 
 /** Reads a thrown WASM error: its message is JSON; anything else is a panic or a bug. */
 export function toCodecError(thrown: unknown, file: string | null): { error: CodecError; poisoned: boolean } {

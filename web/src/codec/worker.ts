@@ -1,32 +1,19 @@
 // The codec worker: holds the WASM Documents and answers the page's requests. Results go back
 // as transferred ArrayBuffers, never copied. One job at a time (the WASM calls are synchronous).
-import init, { Document } from '../wasm/pkg/cobweb_wasm.js';
-import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
+import { Document } from '../wasm/pkg/cobweb_wasm.js';
 import {
   TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
-  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type Thumbnail, type WorkerStage,
+  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type WorkerStage,
 } from './protocol';
+import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
+import { convertAll, scan, unzip } from './worker-archive';
 
 declare const self: DedicatedWorkerGlobalScope;
-
-let ready: Promise<unknown> | null = null;
-function loadWasm(): Promise<unknown> {
-  const loading = ready ?? init({ module_or_path: wasmUrl }).catch((cause: unknown) => {
-    ready = null;
-    throw new Error(JSON.stringify({ code: 'wasm-load', message: `the codec could not be loaded (${String(cause)})` }));
-  });
-  ready = loading;
-  return loading;
-}
 
 /** Documents by key, most recently used last; a few are kept so switching models is instant. */
 const documents = new Map<string, Document>();
 const KEEP = 3;
-
-function post(reply: Reply, transfer: Transferable[] = []): void {
-  self.postMessage(reply, transfer);
-}
 
 function progress(job: number, stage: WorkerStage, fraction = 0): void {
   post({ kind: 'progress', job, stage, fraction });
@@ -56,10 +43,6 @@ function remember(key: string, doc: Document): void {
     documents.delete(oldest);
     old.free();
   }
-}
-
-async function bytesOf(blob: Blob): Promise<Uint8Array> {
-  return new Uint8Array(await blob.arrayBuffer());
 }
 
 /** How to open a document that is not held: reporting progress to `job`, from bytes already
@@ -92,26 +75,6 @@ async function documentFor(ref: DocumentRef, opening?: Opening): Promise<Documen
   for (const texture of ref.textures ?? []) doc.add_texture(texture.path ?? texture.name, await bytesOf(texture.blob));
   remember(ref.key, doc);
   return doc;
-}
-
-function folderOf(path: string): string {
-  const cut = path.lastIndexOf('/');
-  return cut < 0 ? '' : path.slice(0, cut);
-}
-
-function owned(bytes: Uint8Array): ArrayBuffer {
-  // wasm-bindgen hands out a fresh copy; take its buffer when it is exactly the view.
-  if (bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer) return bytes.buffer;
-  return bytes.slice().buffer as ArrayBuffer;
-}
-
-function thumbnailOf(doc: Document): Thumbnail | null {
-  const raw = doc.thumbnail_rgba();
-  if (!raw || raw.length < 4) return null;
-  const width = raw[0]! | (raw[1]! << 8);
-  const height = raw[2]! | (raw[3]! << 8);
-  if (raw.length < 4 + width * height * 4) return null;
-  return { width, height, rgba: owned(raw.slice(4, 4 + width * height * 4)) };
 }
 
 function runTestHook(name: string): void {
@@ -205,6 +168,9 @@ async function handle(request: Request): Promise<void> {
     case 'open': return open(request);
     case 'export': return exportAs(request);
     case 'chunk': return chunk(request);
+    case 'scan': return scan(request);
+    case 'unzip': return unzip(request);
+    case 'convert-all': return convertAll(request);
     case 'forget':
       documents.get(request.key)?.free();
       documents.delete(request.key);
@@ -221,7 +187,8 @@ self.addEventListener('message', (event: MessageEvent<Request>) => {
       await handle(request);
     } catch (thrown) {
       if (request.kind === 'forget') return;
-      const file = 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name : null;
+      const file = 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name
+        : 'file' in request ? request.file.name : null;
       const { error, poisoned } = toCodecError(thrown, file);
       post({ kind: 'failed', job: request.job, error, poisoned });
     }

@@ -4,6 +4,7 @@
 
 const MODEL = /\.(cob|scn)$/i;
 const IMAGE = /\.(jpe?g|png|bmp|tga)$/i;
+const ZIP = /\.zip$/i;
 
 /** Where each file of a dropped folder was in it (`models/textures/TECH01.BMP`). */
 const dropPaths = new WeakMap<File, string>();
@@ -12,15 +13,17 @@ export function dropPath(file: File): string | undefined {
   return dropPaths.get(file);
 }
 
-export interface Collected {
-  models: File[];
-  images: File[];
+export interface Collected<T> {
+  models: T[];
+  images: T[];
+  zips: T[];
 }
 
-export function classify(files: readonly File[]): Collected {
+export function classify<T extends { name: string }>(files: readonly T[]): Collected<T> {
   const models = files.filter((f) => MODEL.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
   const images = files.filter((f) => IMAGE.test(f.name));
-  return { models, images };
+  const zips = files.filter((f) => ZIP.test(f.name));
+  return { models, images, zips };
 }
 
 /** Must be called synchronously in the drop handler: the items die with the event. */

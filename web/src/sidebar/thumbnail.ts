@@ -25,3 +25,12 @@ export async function showThumbnail(image: HTMLImageElement, thumbnail: Thumbnai
   image.src = shownUrl;
   image.hidden = false;
 }
+
+/** The thumbnail as a PNG (for the gallery's cards), or null when it cannot be drawn. */
+export async function thumbnailPng(thumbnail: Thumbnail): Promise<Blob | null> {
+  const canvas = new OffscreenCanvas(thumbnail.width, thumbnail.height);
+  const context = canvas.getContext('2d');
+  if (!context) return null;
+  context.putImageData(new ImageData(new Uint8ClampedArray(thumbnail.rgba), thumbnail.width, thumbnail.height), 0, 0);
+  return canvas.convertToBlob({ type: 'image/png' });
+}

@@ -1,6 +1,8 @@
 // The one app state. Components read it and say what changed through `update`; listeners run
 // after every update with the previous state so they can skip work that is already done.
-import type { CodecError, ExportFormat, ExportResult, FilePayload, ModelSource, OpenResult } from '../codec/protocol';
+import type {
+  ArchiveFormat, CodecError, ConvertFailure, ExportFormat, ExportResult, FilePayload, ModelSource, OpenResult, ScanResult,
+} from '../codec/protocol';
 import type { Background, SceneCounts } from '../viewer/viewer';
 import type { Progress } from '../ui/progress';
 
@@ -17,7 +19,49 @@ export interface Model {
   exports: Partial<Record<ExportFormat, ExportResult>>;
 }
 
+export type CardState = 'ready' | 'warning' | 'error';
+
+/** One model file of an archive; its card appears once `scan` is in. */
+export interface ArchiveEntry {
+  key: string;
+  file: FilePayload;
+  /** Where it is in the drop (`models/cars/bus.cob`), its name when dropped alone. */
+  path: string;
+  scan: ScanResult | null;
+  state: CardState | null;
+  /** An object URL of its picture (BitM, or our render), once drawn. */
+  picture: string | null;
+}
+
+export type ArchiveSort = 'name' | 'folder' | 'size' | 'triangles' | 'state';
+
+export interface Conversion {
+  format: ArchiveFormat;
+  status: 'running' | 'done' | 'cancelled' | 'failed';
+  done: number;
+  total: number;
+  startedAt: number;
+  /** Milliseconds left, estimated from the pace so far; null before the first file. */
+  left: number | null;
+  failures: ConvertFailure[];
+  /** Why the whole job stopped (status failed). */
+  message: string | null;
+}
+
+/** Archive mode: the gallery of a drop with several models. */
+export interface ArchiveState {
+  entries: ArchiveEntry[];
+  textures: FilePayload[];
+  /** The gallery is on screen (not the viewer). */
+  shown: boolean;
+  sort: ArchiveSort;
+  filter: string;
+  conversion: Conversion | null;
+}
+
 export interface AppState {
+  /** The gallery of the last drop with several models; null otherwise. */
+  archive: ArchiveState | null;
   status: Status;
   models: Model[];
   /** Key of the model on screen. */
@@ -62,12 +106,18 @@ export class Store {
     this.update({ models: this.value.models.map((m) => (m.key === key ? { ...m, ...patch } : m)) });
   }
 
+  /** Changes the archive (if there is one). */
+  updateArchive(patch: Partial<ArchiveState>): void {
+    if (this.value.archive) this.update({ archive: { ...this.value.archive, ...patch } });
+  }
+
   subscribe(listener: Listener): void {
     this.listeners.push(listener);
   }
 }
 
 export const initialState: AppState = {
+  archive: null,
   status: 'empty',
   models: [],
   current: null,

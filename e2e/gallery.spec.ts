@@ -1,0 +1,235 @@
+// Archive mode: a drop of several models (or a .zip of a folder) is a gallery of cards, each read
+// by the codec; a card opens in the viewer and back returns to the gallery as it was; "convert
+// all" downloads one .zip whose entries are exactly what the codec writes for each file.
+import { readFileSync } from 'node:fs';
+import { unzipSync, zipSync } from 'fflate';
+import validator from 'gltf-validator';
+import type { Download, Page } from '@playwright/test';
+import { exportOf, infoOf, openError, withDocument } from './support/codec';
+import { dropFiles, expect, fromCorpus, openViewer, settled, test, type DropFile } from './support/fixtures';
+
+// spider_4_3_ascii.cob has no BitM chunk: its card shows our own render instead.
+const NAMES = ['molecule.cob', 'molecule_ascii.cob', 'spider_4_3_ascii.cob', 'spider_6_6.cob', 'history/molecule_ascii.pre-5819.cob'];
+/** Not a trueSpace file at all: its card must be an error naming why, and converting it fails. */
+const BAD: DropFile = { name: 'notes.cob', bytes: new TextEncoder().encode('just some text, not Caligari at all\n') };
+
+type CardState = 'ready' | 'warning' | 'error';
+
+/** What the codec itself says of a file: an error, warnings (reading or converting), or neither. */
+function expectedState(file: DropFile): CardState {
+  if (openError(file.name, file.bytes)) return 'error';
+  return withDocument(file.name, file.bytes, (doc) => {
+    const read = (JSON.parse(doc.info_json()) as { warnings: unknown[] }).warnings.length;
+    try {
+      doc.glb();
+    } catch {
+      return 'error';
+    }
+    const converted = (JSON.parse(doc.last_warnings_json()) as unknown[]).length;
+    return read + converted > 0 ? 'warning' : 'ready';
+  });
+}
+
+function same(a: Uint8Array, b: Uint8Array): boolean {
+  return a.length === b.length && Buffer.from(a).equals(Buffer.from(b));
+}
+
+async function allRead(page: Page, count: number): Promise<void> {
+  await expect(page.locator('[data-testid=gallery] [data-testid=card]')).toHaveCount(count, { timeout: 60_000 });
+  await expect(page.locator('[data-testid=gallery-count]')).toHaveAttribute('data-reading', 'false');
+}
+
+async function cardNames(page: Page): Promise<string[]> {
+  return page.locator('[data-testid=card]').evaluateAll((cards) => cards.map((c) => (c as HTMLElement).dataset.name ?? ''));
+}
+
+function zipEntries(download: string): Record<string, Uint8Array> {
+  return unzipSync(new Uint8Array(readFileSync(download)));
+}
+
+test('several dropped models become a gallery: a card per file with its picture, facts and state', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  const gallery = page.locator('[data-testid=gallery]');
+  await expect(gallery).toBeVisible();
+  await allRead(page, files.length);
+  // The viewer underneath opened the first model as before (the list of opened models too).
+  await settled(page);
+  await expect(page.locator('#model-list option')).toHaveCount(files.length + 1);
+
+  const states = new Set<CardState>();
+  for (const file of files) {
+    const card = gallery.locator(`[data-testid=card][data-name="${file.name}"]`);
+    const state = expectedState(file);
+    states.add(state);
+    await expect(card).toHaveAttribute('data-state', state);
+    if (state === 'error') {
+      await expect(card.locator('.card-error')).toContainText(openError(file.name, file.bytes)!.message);
+      continue;
+    }
+    const info = infoOf(file.name, file.bytes);
+    await expect(card).toContainText(info.flavour === 'ascii' ? 'ASCII' : 'binary');
+    await expect(card).toContainText(`${info.chunks.filter((c) => c.type === 'PolH').length} object`);
+    // Drawn: trueSpace's BitM thumbnail, or for a file without one our own render.
+    const picture = card.locator('img.card-picture');
+    await expect(picture).toBeVisible();
+    await expect.poll(() => picture.evaluate((img: HTMLImageElement) => img.complete && img.naturalWidth > 0)).toBe(true);
+  }
+  expect([...states].sort(), 'the drop has a card of every state').toEqual(['error', 'ready', 'warning']);
+  // Our render is not a blank picture: it has pixels of more than one colour.
+  const rendered = gallery.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"] img.card-picture');
+  const colours = await rendered.evaluate(async (img: HTMLImageElement) => {
+    const canvas = new OffscreenCanvas(img.naturalWidth, img.naturalHeight);
+    const context = canvas.getContext('2d')!;
+    context.drawImage(img, 0, 0);
+    const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+    const seen = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) if (data[i + 3]! > 0) seen.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+    return seen.size;
+  });
+  expect(colours).toBeGreaterThan(8);
+});
+
+test('the gallery filters by name and sorts by name, size and problems', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  expect(await cardNames(page)).toEqual(files.map((f) => f.name).sort((a, b) => a.localeCompare(b)));
+
+  await page.locator('[data-testid=gallery-filter]').fill('SPIDER');
+  await expect.poll(() => cardNames(page)).toEqual(['spider_4_3_ascii.cob', 'spider_6_6.cob']);
+  await expect(page.locator('[data-testid=gallery-count]')).toContainText('2 match the filter');
+  await page.locator('[data-testid=gallery-filter]').fill('');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(files.length);
+
+  await page.locator('[data-testid=gallery-sort]').selectOption('size');
+  const bySize = [...files].sort((a, b) => b.bytes.length - a.bytes.length).map((f) => f.name);
+  await expect.poll(() => cardNames(page)).toEqual(bySize);
+
+  await page.locator('[data-testid=gallery-sort]').selectOption('state');
+  await expect.poll(async () => (await cardNames(page))[0]).toBe(BAD.name);
+});
+
+test('a card opens its model in the viewer and back returns to the gallery as it was', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  await settled(page);
+  await page.locator('[data-testid=gallery-filter]').fill('spider');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(2);
+
+  const spider = files.find((f) => f.name === 'spider_6_6.cob')!;
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_6_6.cob');
+  await settled(page);
+  await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider.name, spider.bytes).chunks.length);
+
+  await page.locator('[data-testid=gallery-back]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeVisible();
+  await expect(page.locator('[data-testid=gallery-filter]')).toHaveValue('spider');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(2);
+  await expect(page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-open')).toBeFocused();
+
+  // The browser's own back does the same.
+  await page.locator('[data-testid=gallery-filter]').fill('');
+  await page.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_4_3_ascii.cob');
+  await page.goBack();
+  await expect(page.locator('[data-testid=gallery]')).toBeVisible();
+
+  // A single file dropped afterwards is today's viewer again, without a gallery.
+  await dropFiles(page, fromCorpus('spider_6_6.cob'));
+  await settled(page);
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=gallery-back]')).toBeHidden();
+});
+
+test('convert all to GLB: one zip of the codec\'s own GLB of each file, valid glTF, with the failure named', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  // Every status line the job shows, as it shows them.
+  await page.evaluate(() => {
+    const seen: string[] = [];
+    (window as unknown as { statusSeen: string[] }).statusSeen = seen;
+    const status = document.querySelector('[data-testid=convert-status]')!;
+    new MutationObserver(() => seen.push(status.textContent ?? '')).observe(status, { childList: true, characterData: true, subtree: true });
+  });
+  await expect(page.locator('[data-testid=convert-format] option[value=obj]')).toBeDisabled();
+  await page.locator('[data-testid=convert-format]').selectOption('glb');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  expect(download.suggestedFilename()).toBe('cobweb-glb.zip');
+  const entries = zipEntries(await download.path());
+
+  const good = files.filter((f) => f !== BAD);
+  expect(Object.keys(entries).sort()).toEqual(good.map((f) => f.name.replace(/\.cob$/, '.glb')).sort());
+  for (const file of good) {
+    const glb = entries[file.name.replace(/\.cob$/, '.glb')]!;
+    expect(same(glb, exportOf(file.name, file.bytes, 'glb')), `${file.name}: the zip's GLB is the codec's bytes`).toBe(true);
+    const report = await validator.validateBytes(glb);
+    expect(report.issues.numErrors, `${file.name}: ${JSON.stringify(report.issues.messages.slice(0, 5))}`).toBe(0);
+  }
+  await expect(page.locator('[data-testid=convert-status]')).toHaveText(`${good.length} of ${files.length} files converted; 1 failed:`);
+  const failures = page.locator('[data-testid=convert-failures] li');
+  await expect(failures).toHaveCount(1);
+  await expect(failures).toContainText(openError(BAD.name, BAD.bytes)!.message);
+  const seen = await page.evaluate(() => (window as unknown as { statusSeen: string[] }).statusSeen);
+  for (let done = 1; done < files.length; done++) {
+    expect(seen.some((line) => line.startsWith(`${done} / ${files.length} files, about `) && line.endsWith(' left')), `progress ${done} / ${files.length} in ${JSON.stringify(seen)}`).toBe(true);
+  }
+});
+
+test('a dropped .zip of folders is a gallery; convert all keeps each file\'s path with the new extension', async ({ page }) => {
+  await openViewer(page);
+  const [molecule, spider, dwarfTexture] = fromCorpus('molecule_ascii.cob', 'spider_6_6.cob', 'textures/dwarf.jpg');
+  const zip = zipSync({
+    'cd/atoms/molecule_ascii.cob': molecule!.bytes,
+    'cd/bugs/spider_6_6.cob': spider!.bytes,
+    'cd/bugs/textures/dwarf.jpg': dwarfTexture!.bytes,
+    'cd/readme.txt': new TextEncoder().encode('not a model'),
+  });
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zip }]);
+  await allRead(page, 2);
+  await expect(page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-folder')).toHaveText('cd/bugs');
+
+  await page.locator('[data-testid=convert-format]').selectOption('cob-ascii');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  expect(download.suggestedFilename()).toBe('cd-cob-ascii.zip');
+  const entries = zipEntries(await download.path());
+  // The trueSpace files name their textures: those go along, where they were.
+  expect(Object.keys(entries).sort()).toEqual(['cd/atoms/molecule_ascii.cob', 'cd/bugs/spider_6_6.cob', 'cd/bugs/textures/dwarf.jpg']);
+  expect(same(entries['cd/atoms/molecule_ascii.cob']!, exportOf(molecule!.name, molecule!.bytes, 'ascii'))).toBe(true);
+  expect(same(entries['cd/bugs/spider_6_6.cob']!, exportOf(spider!.name, spider!.bytes, 'ascii'))).toBe(true);
+  expect(same(entries['cd/bugs/textures/dwarf.jpg']!, dwarfTexture!.bytes)).toBe(true);
+  await expect(page.locator('[data-testid=convert-status]')).toHaveText('2 of 2 files converted');
+});
+
+test('cancelling convert all stops the job: nothing is downloaded and the gallery still works', async ({ page }) => {
+  await openViewer(page, '?testhooks');
+  const downloads: Download[] = [];
+  page.on('download', (d) => downloads.push(d));
+  const [molecule, spider] = fromCorpus('molecule.cob', 'spider_6_6.cob');
+  // A real model under the test hook's name: it reads like any file, and only converting it hangs.
+  await dropFiles(page, [molecule!, spider!, { name: '__cobweb_test_convert_hang__.cob', bytes: molecule!.bytes }]);
+  await allRead(page, 3);
+  await page.locator('[data-testid=convert-all]').click();
+  const cancel = page.locator('[data-testid=convert-cancel]');
+  await expect(cancel).toBeVisible();
+  await expect(page.locator('[data-testid=convert-progress]')).toBeVisible();
+  await cancel.click();
+  await expect(page.locator('[data-testid=convert-status]')).toHaveAttribute('data-status', 'cancelled');
+  await expect(page.locator('[data-testid=convert-status]')).toContainText('nothing was downloaded');
+  await expect(cancel).toBeHidden();
+  await expect(page.locator('[data-testid=convert-all]')).toBeEnabled();
+  // The hung worker was replaced: a card still opens.
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await settled(page);
+  await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider!.name, spider!.bytes).chunks.length);
+  expect(downloads).toHaveLength(0);
+});

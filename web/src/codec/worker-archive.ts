@@ -1,0 +1,198 @@
+// Archive mode in the worker: a dropped .zip read into files, one card's summary of a file, and
+// "convert all" into one streamed .zip. Each file is opened, converted and freed before the next,
+// so the worker holds one model at a time; the zip grows as a Blob (Chromium keeps big Blobs on
+// disk), in slices, never as one growing buffer.
+import { Zip, ZipDeflate, ZipPassThrough, unzipSync } from 'fflate';
+import { Document } from '../wasm/pkg/cobweb_wasm.js';
+import {
+  TEST_CONVERT_HANG_NAME, normalizeWarning, toCodecError,
+  type ArchiveFormat, type CodecError, type ConvertFailure, type FileInfo, type FilePayload, type Request, type ScanResult,
+} from './protocol';
+import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
+
+/** What a dropped zip may hold that the viewer uses: models and their textures. */
+const WANTED = /\.(cob|scn|jpe?g|png|bmp|tga)$/i;
+/** Entries flushed into the zip Blob once this many bytes are waiting. */
+const SLICE_BYTES = 8 * 1024 * 1024;
+
+export async function unzip(request: Extract<Request, { kind: 'unzip' }>): Promise<void> {
+  const { file } = request;
+  const bytes = await bytesOf(file.blob);
+  let entries: Record<string, Uint8Array>;
+  try {
+    // Only the entries the viewer can use are inflated; folders and macOS resource forks are passed over.
+    entries = unzipSync(bytes, { filter: (entry) => WANTED.test(entry.name) && !entry.name.startsWith('__MACOSX/') });
+  } catch (thrown) {
+    const reason = thrown instanceof Error ? thrown.message : String(thrown);
+    throw new Error(JSON.stringify({ code: 'zip', message: `${file.name}: not a readable .zip (${reason})`, file: file.name }));
+  }
+  const inside = file.path ? folderOf(file.path) : '';
+  const files: FilePayload[] = Object.entries(entries).map(([path, data]) => {
+    const name = path.split('/').pop() ?? path;
+    return { name, blob: new Blob([data as Uint8Array<ArrayBuffer>]), path: inside ? `${inside}/${path}` : path };
+  });
+  post({ kind: 'unzipped', job: request.job, files });
+}
+
+async function openDocument(file: FilePayload, textures: FilePayload[]): Promise<Document> {
+  const doc = Document.open(file.name, await bytesOf(file.blob));
+  try {
+    if (file.path) doc.set_folder(folderOf(file.path));
+    for (const texture of textures) doc.add_texture(texture.path ?? texture.name, await bytesOf(texture.blob));
+    return doc;
+  } catch (thrown) {
+    doc.free();
+    throw thrown;
+  }
+}
+
+function failed(thrown: unknown, file: string): CodecError {
+  const { error, poisoned } = toCodecError(thrown, file);
+  // A panic leaves the WASM instance unusable: the job stops and the page replaces the worker.
+  if (poisoned) throw thrown;
+  return error;
+}
+
+export async function scan(request: Extract<Request, { kind: 'scan' }>): Promise<void> {
+  const { file } = request;
+  await loadWasm();
+  const result: ScanResult = { size: file.blob.size, flavour: null, objects: 0, triangles: null, warnings: [], error: null, thumbnail: null, glb: null };
+  let doc: Document;
+  try {
+    doc = await openDocument(file, request.textures);
+  } catch (thrown) {
+    result.error = failed(thrown, file.name);
+    post({ kind: 'scanned', job: request.job, result });
+    return;
+  }
+  try {
+    const info = JSON.parse(doc.info_json()) as FileInfo;
+    result.flavour = info.flavour;
+    result.objects = info.chunks.filter((c) => c.type === 'PolH').length;
+    result.warnings = info.warnings.map(normalizeWarning);
+    result.thumbnail = thumbnailOf(doc);
+    try {
+      const glb = doc.glb();
+      if (!result.thumbnail) result.glb = owned(glb);
+      result.triangles = (JSON.parse(doc.stats_json()) as { triangles: number }).triangles;
+      result.warnings.push(...(JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning));
+    } catch (thrown) {
+      result.error = failed(thrown, file.name);
+    }
+  } finally {
+    doc.free();
+  }
+  const transfer: Transferable[] = [];
+  if (result.thumbnail) transfer.push(result.thumbnail.rgba);
+  if (result.glb) transfer.push(result.glb);
+  post({ kind: 'scanned', job: request.job, result }, transfer);
+}
+
+/** The relative path of `path` converted to `format`: the same folders, the new extension. */
+export function convertedPath(path: string, format: ArchiveFormat): string {
+  if (format === 'cob-ascii' || format === 'cob-binary') return path;
+  const dot = path.lastIndexOf('.');
+  const stem = dot > path.lastIndexOf('/') + 1 ? path.slice(0, dot) : path;
+  return `${stem}.${format}`;
+}
+
+function convert(doc: Document, format: ArchiveFormat): Uint8Array {
+  switch (format) {
+    case 'glb': return doc.glb();
+    case 'gltf': return doc.gltf();
+    case 'cob-ascii': return doc.export('ascii');
+    case 'cob-binary': return doc.export('binary');
+    default:
+      throw new Error(JSON.stringify({ code: 'usage', message: `${doc.name()}: the codec has no ${format} writer` }));
+  }
+}
+
+/** A zip written as it goes: finished bytes are folded into a Blob every few megabytes. */
+class ZipBlob {
+  private readonly zip: Zip;
+  private blob = new Blob([]);
+  private waiting: Uint8Array[] = [];
+  private waitingBytes = 0;
+  private error: Error | null = null;
+  private done = false;
+
+  constructor() {
+    this.zip = new Zip((error, chunk, final) => {
+      if (error) {
+        this.error = error;
+        return;
+      }
+      this.waiting.push(chunk);
+      this.waitingBytes += chunk.length;
+      if (this.waitingBytes >= SLICE_BYTES || final) this.fold();
+      if (final) this.done = true;
+    });
+  }
+
+  /** Adds one entry; text compresses well, GLB and images hardly do and are stored as they are. */
+  add(path: string, bytes: Uint8Array, compress: boolean): void {
+    const entry = compress ? new ZipDeflate(path, { level: 6 }) : new ZipPassThrough(path);
+    this.zip.add(entry);
+    entry.push(bytes, true);
+    if (this.error) throw this.error;
+  }
+
+  finish(): Blob {
+    this.zip.end();
+    if (this.error) throw this.error;
+    if (!this.done) throw new Error('the zip did not finish');
+    return this.blob;
+  }
+
+  private fold(): void {
+    this.blob = new Blob([this.blob, ...(this.waiting as Uint8Array<ArrayBuffer>[])], { type: 'application/zip' });
+    this.waiting = [];
+    this.waitingBytes = 0;
+  }
+}
+
+/** Two dropped files of the same relative path get `name (2).ext`, so no entry hides another. */
+function uniquePath(path: string, taken: Set<string>): string {
+  let candidate = path;
+  for (let n = 2; taken.has(candidate.toLowerCase()); n++) {
+    const dot = path.lastIndexOf('.');
+    candidate = dot > path.lastIndexOf('/') ? `${path.slice(0, dot)} (${n})${path.slice(dot)}` : `${path} (${n})`;
+  }
+  taken.add(candidate.toLowerCase());
+  return candidate;
+}
+
+export async function convertAll(request: Extract<Request, { kind: 'convert-all' }>): Promise<void> {
+  const { job, items, format } = request;
+  await loadWasm();
+  const zip = new ZipBlob();
+  const taken = new Set<string>();
+  const failures: ConvertFailure[] = [];
+  // GLB and glTF carry their textures inside; the trueSpace files name theirs, which go beside them.
+  const embeds = format === 'glb' || format === 'gltf';
+  let converted = 0;
+  for (const [done, item] of items.entries()) {
+    if (request.testHooks && item.file.name === TEST_CONVERT_HANG_NAME) {
+      for (;;) {
+        // Spins like a conversion that never ends: only cancelling (or the watchdog) stops it.
+      }
+    }
+    const out = uniquePath(convertedPath(item.path, format), taken);
+    try {
+      const doc = await openDocument(item.file, embeds ? request.textures : []);
+      try {
+        zip.add(out, convert(doc, format), format === 'gltf' || format === 'cob-ascii');
+        converted++;
+      } finally {
+        doc.free();
+      }
+    } catch (thrown) {
+      failures.push({ path: item.path, message: failed(thrown, item.file.name).message });
+    }
+    post({ kind: 'convert-step', job, done: done + 1, total: items.length, path: item.path });
+  }
+  if (!embeds) {
+    for (const texture of request.textures) zip.add(uniquePath(texture.path ?? texture.name, taken), await bytesOf(texture.blob), false);
+  }
+  post({ kind: 'converted-all', job, result: { zip: zip.finish(), converted, failures } });
+}

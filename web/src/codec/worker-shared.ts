@@ -1,0 +1,47 @@
+// What every job of the codec worker needs: the WASM loaded once, replies posted, files read,
+// the WASM face's buffers taken without a copy, and the BitM thumbnail as RGBA.
+import init, { type Document } from '../wasm/pkg/cobweb_wasm.js';
+import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
+import type { Reply, Thumbnail } from './protocol';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+let ready: Promise<unknown> | null = null;
+export function loadWasm(): Promise<unknown> {
+  const loading = ready ?? init({ module_or_path: wasmUrl }).catch((cause: unknown) => {
+    ready = null;
+    throw new Error(JSON.stringify({ code: 'wasm-load', message: `the codec could not be loaded (${String(cause)})` }));
+  });
+  ready = loading;
+  return loading;
+}
+
+export function post(reply: Reply, transfer: Transferable[] = []): void {
+  self.postMessage(reply, transfer);
+}
+
+export async function bytesOf(blob: Blob): Promise<Uint8Array> {
+  return new Uint8Array(await blob.arrayBuffer());
+}
+
+export function folderOf(path: string): string {
+  const cut = path.lastIndexOf('/');
+  return cut < 0 ? '' : path.slice(0, cut);
+}
+
+
+export function owned(bytes: Uint8Array): ArrayBuffer {
+  // wasm-bindgen hands out a fresh copy; take its buffer when it is exactly the view.
+  if (bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer) return bytes.buffer;
+  return bytes.slice().buffer as ArrayBuffer;
+}
+
+export function thumbnailOf(doc: Document): Thumbnail | null {
+  const raw = doc.thumbnail_rgba();
+  if (!raw || raw.length < 4) return null;
+  const width = raw[0]! | (raw[1]! << 8);
+  const height = raw[2]! | (raw[3]! << 8);
+  if (raw.length < 4 + width * height * 4) return null;
+  return { width, height, rgba: owned(raw.slice(4, 4 + width * height * 4)) };
+}
+
