@@ -233,3 +233,14 @@ test('cancelling convert all stops the job: nothing is downloaded and the galler
   await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider!.name, spider!.bytes).chunks.length);
   expect(downloads).toHaveLength(0);
 });
+
+test('a .zip that cannot be read names itself in the banner', async ({ page }) => {
+  await openViewer(page);
+  // A zip's end record with nothing before it that it points to: a cut-off download.
+  const bytes = new Uint8Array([0x50, 0x4b, 0x05, 0x06, 0, 0, 0, 0, 1, 0, 1, 0, 46, 0, 0, 0, 10, 0, 0, 0, 0, 0]);
+  await dropFiles(page, [{ name: 'cut.zip', bytes }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'zip');
+  await expect(page.locator('[data-testid=error]')).toContainText('cut.zip: not a readable .zip');
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+});

@@ -2,7 +2,7 @@
 // time in the worker (so a card the user opens waits for one file at most), "convert all" runs
 // there too and hands back one .zip. The viewer keeps working as before underneath.
 import { CodecFailure, type CodecBridge } from '../codec/bridge';
-import { ARCHIVE_FORMATS, type ArchiveFormat, type FilePayload, type ScanResult } from '../codec/protocol';
+import { ARCHIVE_FORMATS, type ArchiveFormat, type FilePayload, type ScanResult, type Thumbnail } from '../codec/protocol';
 import { thumbnailPng } from '../sidebar/thumbnail';
 import type { ArchiveEntry, ArchiveSort, CardState, Conversion, Store } from '../state/store';
 import { Cards } from './cards';
@@ -110,15 +110,15 @@ export class Gallery {
         }
       }
       if (generation !== this.generation) return;
-      // The GLB is only for drawing a picture: the store keeps the summary.
-      const { glb } = scan;
-      this.patch(entry.key, { scan: { ...scan, glb: null }, state: stateOf(scan) });
-      void this.picture(entry, scan, glb, generation);
+      // The pixels and the GLB are only for drawing the picture: the store keeps the summary.
+      const { thumbnail, glb } = scan;
+      this.patch(entry.key, { scan: { ...scan, thumbnail: null, glb: null }, state: stateOf(scan) });
+      void this.picture(entry, thumbnail, glb, generation);
     }
   }
 
-  private async picture(entry: ArchiveEntry, scan: ScanResult, glb: ArrayBuffer | null, generation: number): Promise<void> {
-    const png = scan.thumbnail ? await thumbnailPng(scan.thumbnail) : glb ? await renderPicture(glb) : null;
+  private async picture(entry: ArchiveEntry, thumbnail: Thumbnail | null, glb: ArrayBuffer | null, generation: number): Promise<void> {
+    const png = thumbnail ? await thumbnailPng(thumbnail) : glb ? await renderPicture(glb) : null;
     if (!png || generation !== this.generation) return;
     this.patch(entry.key, { picture: URL.createObjectURL(png) });
   }
