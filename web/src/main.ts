@@ -3,7 +3,7 @@ import './styles.css';
 import { CodecBridge, CodecFailure } from './codec/bridge';
 import type { CodecError, ExportFormat, FilePayload, ModelSource } from './codec/protocol';
 import { Downloads } from './export/downloads';
-import { Gallery } from './gallery/archive';
+import { Gallery, galleryElements } from './gallery/archive';
 import { classify, dropPath, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
 import { showMissingTextures } from './sidebar/missing';
@@ -61,21 +61,7 @@ splitter.onToggle = () => {
   // The splitter goes with the sidebar; the file button brings both back.
   if (!sidebar.shown) element('#btn-sidebar').focus();
 };
-const gallery = new Gallery({
-  root: element('#gallery'),
-  cards: element('#gallery-cards'),
-  filter: element('#gallery-filter'),
-  sort: element('#gallery-sort'),
-  count: element('#gallery-count'),
-  back: element('#btn-gallery'),
-  start: element('#convert-all'),
-  format: element('#convert-format'),
-  cancel: element('#convert-cancel'),
-  bar: element('#convert-progress'),
-  status: element('#convert-status'),
-  failures: element('#convert-failures'),
-  download: element('#convert-download'),
-}, store, bridge);
+const gallery = new Gallery(galleryElements(element), store, bridge);
 gallery.onOpen = (file, textures) => {
   // The drop's models are in the list already (by the same payload); a card opens its own.
   const listed = store.state.models.find((m) => m.source.kind === 'file' && m.source.file === file);
@@ -184,14 +170,17 @@ function payload(file: File): FilePayload {
   return path ? { name: file.name, blob: file, path } : { name: file.name, blob: file };
 }
 
-const NOTHING = 'Nothing to open: drop .cob or .scn files (and their textures), a folder or a .zip of them.';
+const NOTHING: CodecError = {
+  code: 'no-model', message: 'Nothing to open: drop .cob or .scn files (and their textures), a folder or a .zip of them.',
+  file: null, chunk: null, offset: null, line: null, column: null,
+};
 
 /** Opens files the user dropped or picked: models go into the list, images are their textures,
  *  a .zip is read (in the worker) into both; several models open the gallery as well. */
 async function openFiles(files: readonly File[]): Promise<void> {
   const dropped = classify(files.map(payload));
   if (dropped.models.length === 0 && dropped.images.length === 0 && dropped.zips.length === 0) {
-    fail({ code: 'no-model', message: NOTHING, file: null, chunk: null, offset: null, line: null, column: null });
+    fail(NOTHING);
     return;
   }
   if (bridge.busy) bridge.restart();
@@ -201,7 +190,7 @@ async function openFiles(files: readonly File[]): Promise<void> {
     for (const zip of dropped.zips) unzipped.push(...await bridge.unzip(zip));
     const { models, images: textures } = classify([...dropped.models, ...dropped.images, ...unzipped]);
     if (models.length === 0 && textures.length === 0) {
-      fail({ code: 'no-model', message: NOTHING, file: null, chunk: null, offset: null, line: null, column: null });
+      fail(NOTHING);
       return;
     }
     const current = store.model;

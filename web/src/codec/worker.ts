@@ -4,7 +4,7 @@ import { Document } from '../wasm/pkg/cobweb_wasm.js';
 import {
   TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
-  type ExportResult, type FileInfo, type OpenResult, type Reply, type Request, type WorkerStage,
+  type ExportResult, type FileInfo, type OpenResult, type Request, type WorkerStage,
 } from './protocol';
 import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';

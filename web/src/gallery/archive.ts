@@ -19,6 +19,17 @@ export interface GalleryElements extends ConversionElements {
   count: HTMLElement;
 }
 
+/** The gallery's parts of the page (index.html). */
+export function galleryElements(element: <T extends HTMLElement>(selector: string) => T): GalleryElements {
+  return {
+    root: element('#gallery'), cards: element('#gallery-cards'), filter: element('#gallery-filter'),
+    sort: element('#gallery-sort'), count: element('#gallery-count'), back: element('#btn-gallery'),
+    start: element('#convert-all'), format: element('#convert-format'), cancel: element('#convert-cancel'),
+    bar: element('#convert-progress'), status: element('#convert-status'), failures: element('#convert-failures'),
+    download: element('#convert-download'),
+  };
+}
+
 function stateOf(scan: ScanResult): CardState {
   if (scan.error) return 'error';
   return scan.warnings.length > 0 ? 'warning' : 'ready';
