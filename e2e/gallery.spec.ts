@@ -49,11 +49,22 @@ function zipEntries(download: string): Record<string, Uint8Array> {
 
 test('several dropped models become a gallery: a card per file with its picture, facts and state', async ({ page }) => {
   await openViewer(page);
+  // How many cards there were each time the gallery changed.
+  await page.evaluate(() => {
+    const counts: number[] = [];
+    (window as unknown as { cardCounts: number[] }).cardCounts = counts;
+    const gallery = document.querySelector('[data-testid=gallery]')!;
+    new MutationObserver(() => counts.push(gallery.querySelectorAll('[data-testid=card]').length))
+      .observe(gallery, { childList: true, subtree: true });
+  });
   const files = [...fromCorpus(...NAMES), BAD];
   await dropFiles(page, files);
   const gallery = page.locator('[data-testid=gallery]');
   await expect(gallery).toBeVisible();
   await allRead(page, files.length);
+  // Cards come one by one as the files are read, not all at the end.
+  const counts = await page.evaluate(() => (window as unknown as { cardCounts: number[] }).cardCounts);
+  for (let n = 1; n <= files.length; n++) expect(counts, `a moment with ${n} cards`).toContain(n);
   // The viewer underneath opened the first model as before (the list of opened models too).
   await settled(page);
   await expect(page.locator('#model-list option')).toHaveCount(files.length + 1);
