@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { unzipSync, zipSync } from 'fflate';
 import validator from 'gltf-validator';
 import type { Download, Page } from '@playwright/test';
-import { exportOf, infoOf, openError, withDocument } from './support/codec';
+import { TEXTURES, exportOf, infoOf, openError, withDocument } from './support/codec';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test, type DropFile } from './support/fixtures';
 
 // spider_4_3_ascii.cob has no BitM chunk: its card shows our own render instead.
@@ -254,4 +254,32 @@ test('a .zip that cannot be read names itself in the banner', async ({ page }) =
   await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'zip');
   await expect(page.locator('[data-testid=error]')).toContainText('cut.zip: not a readable .zip');
   await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+});
+
+test('convert all to GLB embeds each model\'s textures from the drop, as the codec does with them', async ({ page }) => {
+  await openViewer(page);
+  const [dwarf, molecule, ...textures] = fromCorpus('dwarf.cob', 'molecule.cob', ...TEXTURES);
+  const inZip: Record<string, Uint8Array> = { 'cd/dwarf.cob': dwarf!.bytes, 'cd/molecule.cob': molecule!.bytes };
+  for (const texture of textures) inZip[`cd/textures/${texture.name}`] = texture.bytes;
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zipSync(inZip) }]);
+  await allRead(page, 2);
+  // With its textures beside it, the dwarf's card has no missing-texture warning.
+  const dwarfCard = page.locator('[data-testid=card][data-name="dwarf.cob"]');
+  await expect(dwarfCard).toContainText('1,896 triangles');
+  await expect(dwarfCard.locator('.card-warning', { hasText: 'was not found' })).toHaveCount(0);
+
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const entries = zipEntries(await download.path());
+  expect(Object.keys(entries).sort()).toEqual(['cd/dwarf.glb', 'cd/molecule.glb']);
+  const expected = withDocument(dwarf!.name, dwarf!.bytes, (doc) => {
+    doc.set_folder('cd');
+    for (const texture of textures) doc.add_texture(`cd/textures/${texture.name}`, texture.bytes);
+    return doc.glb();
+  });
+  const glb = entries['cd/dwarf.glb']!;
+  expect(same(glb, expected), 'the dwarf\'s GLB is the codec\'s bytes with its textures').toBe(true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + new DataView(glb.buffer, glb.byteOffset).getUint32(12, true)))) as { images?: unknown[] };
+  expect(json.images?.length ?? 0, 'the textures are inside the GLB').toBeGreaterThan(0);
+  const report = await validator.validateBytes(glb);
+  expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
 });
