@@ -278,8 +278,9 @@ test('convert all to GLB embeds each model\'s textures from the drop, as the cod
   });
   const glb = entries['cd/dwarf.glb']!;
   expect(same(glb, expected), 'the dwarf\'s GLB is the codec\'s bytes with its textures').toBe(true);
-  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + new DataView(glb.buffer, glb.byteOffset).getUint32(12, true)))) as { images?: unknown[] };
-  expect(json.images?.length ?? 0, 'the textures are inside the GLB').toBeGreaterThan(0);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + new DataView(glb.buffer, glb.byteOffset).getUint32(12, true)))) as { images?: { name?: string }[] };
+  // Inside the GLB, named by their file names as `cobweb convert` names them (not by the path in the drop).
+  expect((json.images ?? []).map((i) => i.name).sort()).toEqual(['axe.jpg', 'dwarf.jpg']);
   const report = await validator.validateBytes(glb);
   expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
 });

@@ -77,7 +77,11 @@ impl TextureSet {
 
 impl TextureResolver for TextureSet {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        self.by_name.get(&base_name(path))?.first().cloned()
+        let image = self.by_name.get(&base_name(path))?.first()?;
+        // The path in the drop only ranks same-named files: the glTF names the image by its file
+        // name, as the CLI's DirectoryResolver does, so both give the same bytes.
+        let name = image.name.rsplit(['/', '\\']).next().unwrap_or(&image.name).to_string();
+        Some(Image { name, bytes: image.bytes.clone() })
     }
 
     fn choice(&self, path: &[u8]) -> Option<String> {
@@ -174,6 +178,14 @@ mod tests {
         assert_eq!(TextureSet::new(drop).find(b"tech01.bmp").unwrap().bytes, [1]);
         let one = TextureSet::new(vec![image("a.bmp", 1)]);
         assert!(one.choice(b"a.bmp").is_none(), "one candidate is no choice");
+    }
+
+    #[test]
+    fn a_dropped_image_is_named_by_its_file_name_as_the_cli_names_it() {
+        let set = TextureSet::beside(vec![Image { name: "cd/models/textures/Tech01.BMP".into(), bytes: vec![1] }], "cd/models");
+        assert_eq!(set.find(b"D:\\Source\\tech01.bmp").unwrap().name, "Tech01.BMP");
+        let windows = TextureSet::new(vec![Image { name: "cd\\maps\\wood.bmp".into(), bytes: vec![2] }]);
+        assert_eq!(windows.find(b"wood.bmp").unwrap().name, "wood.bmp");
     }
 
     #[test]
