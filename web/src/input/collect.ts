@@ -6,6 +6,7 @@ const MODEL = /\.(cob|scn)$/i;
 const IMAGE = /\.(jpe?g|png|bmp|tga)$/i;
 /** Models of other formats, converted into trueSpace files. */
 const FOREIGN = /\.(glb|gltf|obj)$/i;
+const ZIP = /\.zip$/i;
 
 /** Where each file of a dropped folder was in it (`models/textures/TECH01.BMP`). */
 const dropPaths = new WeakMap<File, string>();
@@ -14,21 +15,23 @@ export function dropPath(file: File): string | undefined {
   return dropPaths.get(file);
 }
 
-export interface Collected {
-  models: File[];
-  images: File[];
+export interface Collected<T> {
+  models: T[];
+  images: T[];
+  zips: T[];
   /** glTF/GLB/OBJ models to convert into .cob. */
-  foreign: File[];
+  foreign: T[];
   /** What a foreign model may refer to: every other dropped file (.bin, .mtl, images). */
-  companions: File[];
+  companions: T[];
 }
 
-export function classify(files: readonly File[]): Collected {
+export function classify<T extends { name: string }>(files: readonly T[]): Collected<T> {
   const models = files.filter((f) => MODEL.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
   const images = files.filter((f) => IMAGE.test(f.name));
+  const zips = files.filter((f) => ZIP.test(f.name));
   const foreign = files.filter((f) => FOREIGN.test(f.name)).sort((a, b) => a.name.localeCompare(b.name));
-  const companions = files.filter((f) => !MODEL.test(f.name) && !FOREIGN.test(f.name));
-  return { models, images, foreign, companions };
+  const companions = files.filter((f) => !MODEL.test(f.name) && !FOREIGN.test(f.name) && !ZIP.test(f.name));
+  return { models, images, zips, foreign, companions };
 }
 
 /** Must be called synchronously in the drop handler: the items die with the event. */

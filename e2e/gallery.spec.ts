@@ -1,0 +1,312 @@
+// Archive mode: a drop of several models (or a .zip of a folder) is a gallery of cards, each read
+// by the codec; a card opens in the viewer and back returns to the gallery as it was; "convert
+// all" downloads one .zip whose entries are exactly what the codec writes for each file.
+import { readFileSync } from 'node:fs';
+import { unzipSync, zipSync } from 'fflate';
+import validator from 'gltf-validator';
+import type { Download, Page } from '@playwright/test';
+import { TEXTURES, exportOf, infoOf, objOf, openError, withDocument } from './support/codec';
+import { dropFiles, expect, fromCorpus, openViewer, settled, test, type DropFile } from './support/fixtures';
+
+// spider_4_3_ascii.cob has no BitM chunk: its card shows our own render instead.
+const NAMES = ['molecule.cob', 'molecule_ascii.cob', 'spider_4_3_ascii.cob', 'spider_6_6.cob', 'history/molecule_ascii.pre-5819.cob'];
+/** Not a trueSpace file at all: its card must be an error naming why, and converting it fails. */
+const BAD: DropFile = { name: 'notes.cob', bytes: new TextEncoder().encode('just some text, not Caligari at all\n') };
+
+type CardState = 'ready' | 'warning' | 'error';
+
+/** What the codec itself says of a file: an error, warnings (reading or converting), or neither. */
+function expectedState(file: DropFile): CardState {
+  if (openError(file.name, file.bytes)) return 'error';
+  return withDocument(file.name, file.bytes, (doc) => {
+    const read = (JSON.parse(doc.info_json()) as { warnings: unknown[] }).warnings.length;
+    try {
+      doc.glb();
+    } catch {
+      return 'error';
+    }
+    const converted = (JSON.parse(doc.last_warnings_json()) as unknown[]).length;
+    return read + converted > 0 ? 'warning' : 'ready';
+  });
+}
+
+function same(a: Uint8Array, b: Uint8Array): boolean {
+  return a.length === b.length && Buffer.from(a).equals(Buffer.from(b));
+}
+
+async function allRead(page: Page, count: number): Promise<void> {
+  await expect(page.locator('[data-testid=gallery] [data-testid=card]')).toHaveCount(count, { timeout: 60_000 });
+  await expect(page.locator('[data-testid=gallery-count]')).toHaveAttribute('data-reading', 'false');
+}
+
+async function cardNames(page: Page): Promise<string[]> {
+  return page.locator('[data-testid=card]').evaluateAll((cards) => cards.map((c) => (c as HTMLElement).dataset.name ?? ''));
+}
+
+function zipEntries(download: string): Record<string, Uint8Array> {
+  return unzipSync(new Uint8Array(readFileSync(download)));
+}
+
+test('several dropped models become a gallery: a card per file with its picture, facts and state', async ({ page }) => {
+  await openViewer(page);
+  // How many cards there were each time the gallery changed.
+  await page.evaluate(() => {
+    const counts: number[] = [];
+    (window as unknown as { cardCounts: number[] }).cardCounts = counts;
+    const gallery = document.querySelector('[data-testid=gallery]')!;
+    new MutationObserver(() => counts.push(gallery.querySelectorAll('[data-testid=card]').length))
+      .observe(gallery, { childList: true, subtree: true });
+  });
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  const gallery = page.locator('[data-testid=gallery]');
+  await expect(gallery).toBeVisible();
+  await allRead(page, files.length);
+  // Cards come one by one as the files are read, not all at the end.
+  const counts = await page.evaluate(() => (window as unknown as { cardCounts: number[] }).cardCounts);
+  for (let n = 1; n <= files.length; n++) expect(counts, `a moment with ${n} cards`).toContain(n);
+  // The viewer underneath opened the first model as before (the list of opened models too).
+  await settled(page);
+  await expect(page.locator('#model-list option')).toHaveCount(files.length + 1);
+
+  const states = new Set<CardState>();
+  for (const file of files) {
+    const card = gallery.locator(`[data-testid=card][data-name="${file.name}"]`);
+    const state = expectedState(file);
+    states.add(state);
+    await expect(card).toHaveAttribute('data-state', state);
+    if (state === 'error') {
+      await expect(card.locator('.card-error')).toContainText(openError(file.name, file.bytes)!.message);
+      continue;
+    }
+    const info = infoOf(file.name, file.bytes);
+    await expect(card).toContainText(info.flavour === 'ascii' ? 'ASCII' : 'binary');
+    await expect(card).toContainText(`${info.chunks.filter((c) => c.type === 'PolH').length} object`);
+    // Drawn: trueSpace's BitM thumbnail, or for a file without one our own render.
+    const picture = card.locator('img.card-picture');
+    await expect(picture).toBeVisible();
+    await expect.poll(() => picture.evaluate((img: HTMLImageElement) => img.complete && img.naturalWidth > 0)).toBe(true);
+  }
+  expect([...states].sort(), 'the drop has a card of every state').toEqual(['error', 'ready', 'warning']);
+  // Our render is not a blank picture: it has pixels of more than one colour.
+  const rendered = gallery.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"] img.card-picture');
+  const colours = await rendered.evaluate(async (img: HTMLImageElement) => {
+    const canvas = new OffscreenCanvas(img.naturalWidth, img.naturalHeight);
+    const context = canvas.getContext('2d')!;
+    context.drawImage(img, 0, 0);
+    const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+    const seen = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) if (data[i + 3]! > 0) seen.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+    return seen.size;
+  });
+  expect(colours).toBeGreaterThan(8);
+});
+
+test('the gallery filters by name and sorts by name, size and problems', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  expect(await cardNames(page)).toEqual(files.map((f) => f.name).sort((a, b) => a.localeCompare(b)));
+
+  await page.locator('[data-testid=gallery-filter]').fill('SPIDER');
+  await expect.poll(() => cardNames(page)).toEqual(['spider_4_3_ascii.cob', 'spider_6_6.cob']);
+  await expect(page.locator('[data-testid=gallery-count]')).toContainText('2 match the filter');
+  await page.locator('[data-testid=gallery-filter]').fill('');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(files.length);
+
+  await page.locator('[data-testid=gallery-sort]').selectOption('size');
+  const bySize = [...files].sort((a, b) => b.bytes.length - a.bytes.length).map((f) => f.name);
+  await expect.poll(() => cardNames(page)).toEqual(bySize);
+
+  await page.locator('[data-testid=gallery-sort]').selectOption('state');
+  await expect.poll(async () => (await cardNames(page))[0]).toBe(BAD.name);
+});
+
+test('a card opens its model in the viewer and back returns to the gallery as it was', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  await settled(page);
+  await page.locator('[data-testid=gallery-filter]').fill('spider');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(2);
+
+  const spider = files.find((f) => f.name === 'spider_6_6.cob')!;
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_6_6.cob');
+  await settled(page);
+  await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider.name, spider.bytes).chunks.length);
+
+  await page.locator('[data-testid=gallery-back]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeVisible();
+  await expect(page.locator('[data-testid=gallery-filter]')).toHaveValue('spider');
+  await expect(page.locator('[data-testid=card]')).toHaveCount(2);
+  await expect(page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-open')).toBeFocused();
+
+  // The browser's own back does the same.
+  await page.locator('[data-testid=gallery-filter]').fill('');
+  await page.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"]').click();
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_4_3_ascii.cob');
+  await page.goBack();
+  await expect(page.locator('[data-testid=gallery]')).toBeVisible();
+
+  // A single file dropped afterwards is today's viewer again, without a gallery.
+  await dropFiles(page, fromCorpus('spider_6_6.cob'));
+  await settled(page);
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+  await expect(page.locator('[data-testid=gallery-back]')).toBeHidden();
+});
+
+test('convert all to GLB: one zip of the codec\'s own GLB of each file, valid glTF, with the failure named', async ({ page }) => {
+  await openViewer(page);
+  const files = [...fromCorpus(...NAMES), BAD];
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  // Every status line the job shows, as it shows them.
+  await page.evaluate(() => {
+    const seen: string[] = [];
+    (window as unknown as { statusSeen: string[] }).statusSeen = seen;
+    const status = document.querySelector('[data-testid=convert-status]')!;
+    new MutationObserver(() => seen.push(status.textContent ?? '')).observe(status, { childList: true, characterData: true, subtree: true });
+  });
+  await page.locator('[data-testid=convert-format]').selectOption('glb');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  expect(download.suggestedFilename()).toBe('cobweb-glb.zip');
+  const entries = zipEntries(await download.path());
+
+  const good = files.filter((f) => f !== BAD);
+  expect(Object.keys(entries).sort()).toEqual(good.map((f) => f.name.replace(/\.cob$/, '.glb')).sort());
+  for (const file of good) {
+    const glb = entries[file.name.replace(/\.cob$/, '.glb')]!;
+    expect(same(glb, exportOf(file.name, file.bytes, 'glb')), `${file.name}: the zip's GLB is the codec's bytes`).toBe(true);
+    const report = await validator.validateBytes(glb);
+    expect(report.issues.numErrors, `${file.name}: ${JSON.stringify(report.issues.messages.slice(0, 5))}`).toBe(0);
+  }
+  await expect(page.locator('[data-testid=convert-status]')).toHaveText(`${good.length} of ${files.length} files converted; 1 failed:`);
+  const failures = page.locator('[data-testid=convert-failures] li');
+  await expect(failures).toHaveCount(1);
+  await expect(failures).toContainText(openError(BAD.name, BAD.bytes)!.message);
+  const seen = await page.evaluate(() => (window as unknown as { statusSeen: string[] }).statusSeen);
+  for (let done = 1; done < files.length; done++) {
+    expect(seen.some((line) => line.startsWith(`${done} / ${files.length} files, about `) && line.endsWith(' left')), `progress ${done} / ${files.length} in ${JSON.stringify(seen)}`).toBe(true);
+  }
+});
+
+test('a dropped .zip of folders is a gallery; convert all keeps each file\'s path with the new extension', async ({ page }) => {
+  await openViewer(page);
+  const [molecule, spider, dwarfTexture] = fromCorpus('molecule_ascii.cob', 'spider_6_6.cob', 'textures/dwarf.jpg');
+  const zip = zipSync({
+    'cd/atoms/molecule_ascii.cob': molecule!.bytes,
+    'cd/bugs/spider_6_6.cob': spider!.bytes,
+    'cd/bugs/textures/dwarf.jpg': dwarfTexture!.bytes,
+    'cd/readme.txt': new TextEncoder().encode('not a model'),
+  });
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zip }]);
+  await allRead(page, 2);
+  await expect(page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-folder')).toHaveText('cd/bugs');
+
+  await page.locator('[data-testid=convert-format]').selectOption('cob-ascii');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  expect(download.suggestedFilename()).toBe('cd-cob-ascii.zip');
+  const entries = zipEntries(await download.path());
+  // The trueSpace files name their textures: those go along, where they were.
+  expect(Object.keys(entries).sort()).toEqual(['cd/atoms/molecule_ascii.cob', 'cd/bugs/spider_6_6.cob', 'cd/bugs/textures/dwarf.jpg']);
+  expect(same(entries['cd/atoms/molecule_ascii.cob']!, exportOf(molecule!.name, molecule!.bytes, 'ascii'))).toBe(true);
+  expect(same(entries['cd/bugs/spider_6_6.cob']!, exportOf(spider!.name, spider!.bytes, 'ascii'))).toBe(true);
+  expect(same(entries['cd/bugs/textures/dwarf.jpg']!, dwarfTexture!.bytes)).toBe(true);
+  await expect(page.locator('[data-testid=convert-status]')).toHaveText('2 of 2 files converted');
+});
+
+test('cancelling convert all stops the job: nothing is downloaded and the gallery still works', async ({ page }) => {
+  await openViewer(page, '?testhooks');
+  const downloads: Download[] = [];
+  page.on('download', (d) => downloads.push(d));
+  const [molecule, spider] = fromCorpus('molecule.cob', 'spider_6_6.cob');
+  // A real model under the test hook's name: it reads like any file, and only converting it hangs.
+  await dropFiles(page, [molecule!, spider!, { name: '__cobweb_test_convert_hang__.cob', bytes: molecule!.bytes }]);
+  await allRead(page, 3);
+  await page.locator('[data-testid=convert-all]').click();
+  const cancel = page.locator('[data-testid=convert-cancel]');
+  await expect(cancel).toBeVisible();
+  await expect(page.locator('[data-testid=convert-progress]')).toBeVisible();
+  await cancel.click();
+  await expect(page.locator('[data-testid=convert-status]')).toHaveAttribute('data-status', 'cancelled');
+  await expect(page.locator('[data-testid=convert-status]')).toContainText('nothing was downloaded');
+  await expect(cancel).toBeHidden();
+  await expect(page.locator('[data-testid=convert-all]')).toBeEnabled();
+  // The hung worker was replaced: a card still opens.
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await settled(page);
+  await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider!.name, spider!.bytes).chunks.length);
+  expect(downloads).toHaveLength(0);
+});
+
+test('a .zip that cannot be read names itself in the banner', async ({ page }) => {
+  await openViewer(page);
+  // A zip's end record with nothing before it that it points to: a cut-off download.
+  const bytes = new Uint8Array([0x50, 0x4b, 0x05, 0x06, 0, 0, 0, 0, 1, 0, 1, 0, 46, 0, 0, 0, 10, 0, 0, 0, 0, 0]);
+  await dropFiles(page, [{ name: 'cut.zip', bytes }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'zip');
+  await expect(page.locator('[data-testid=error]')).toContainText('cut.zip: not a readable .zip');
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+});
+
+test('convert all to GLB embeds each model\'s textures from the drop, as the codec does with them', async ({ page }) => {
+  await openViewer(page);
+  const [dwarf, molecule, ...textures] = fromCorpus('dwarf.cob', 'molecule.cob', ...TEXTURES);
+  const inZip: Record<string, Uint8Array> = { 'cd/dwarf.cob': dwarf!.bytes, 'cd/molecule.cob': molecule!.bytes };
+  for (const texture of textures) inZip[`cd/textures/${texture.name}`] = texture.bytes;
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zipSync(inZip) }]);
+  await allRead(page, 2);
+  // With its textures beside it, the dwarf's card has no missing-texture warning.
+  const dwarfCard = page.locator('[data-testid=card][data-name="dwarf.cob"]');
+  await expect(dwarfCard).toContainText('1,896 triangles');
+  await expect(dwarfCard.locator('.card-warning', { hasText: 'was not found' })).toHaveCount(0);
+
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const entries = zipEntries(await download.path());
+  expect(Object.keys(entries).sort()).toEqual(['cd/dwarf.glb', 'cd/molecule.glb']);
+  const expected = withDocument(dwarf!.name, dwarf!.bytes, (doc) => {
+    doc.set_folder('cd');
+    for (const texture of textures) doc.add_texture(`cd/textures/${texture.name}`, texture.bytes);
+    return doc.glb();
+  });
+  const glb = entries['cd/dwarf.glb']!;
+  expect(same(glb, expected), 'the dwarf\'s GLB is the codec\'s bytes with its textures').toBe(true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + new DataView(glb.buffer, glb.byteOffset).getUint32(12, true)))) as { images?: { name?: string }[] };
+  // Inside the GLB, named by their file names as `cobweb convert` names them (not by the path in the drop).
+  expect((json.images ?? []).map((i) => i.name).sort()).toEqual(['axe.jpg', 'dwarf.jpg']);
+  const report = await validator.validateBytes(glb);
+  expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
+});
+
+test('convert all to STL and OBJ: each file as the codec writes it, an OBJ with its .mtl', async ({ page }) => {
+  await openViewer(page);
+  const files = fromCorpus('molecule.cob', 'spider_6_6.cob');
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  const format = page.locator('[data-testid=convert-format]');
+
+  await format.selectOption('stl');
+  const [stl] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const stls = zipEntries(await stl.path());
+  expect(Object.keys(stls).sort()).toEqual(['molecule.stl', 'spider_6_6.stl']);
+  for (const file of files) {
+    expect(same(stls[file.name.replace(/\.cob$/, '.stl')]!, exportOf(file.name, file.bytes, 'stl')), `${file.name}: the STL is the codec's bytes`).toBe(true);
+  }
+
+  await format.selectOption('obj');
+  const [obj] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const objs = zipEntries(await obj.path());
+  expect(Object.keys(objs).sort()).toEqual(['molecule.mtl', 'molecule.obj', 'spider_6_6.mtl', 'spider_6_6.obj']);
+  for (const file of files) {
+    const stem = file.name.replace(/\.cob$/, '');
+    for (const made of objOf(file.name, file.bytes, stem, [])) {
+      expect(same(objs[made.name]!, made.bytes), `${made.name} is the codec's bytes`).toBe(true);
+    }
+  }
+});
