@@ -74,3 +74,21 @@ fn a_form_feed_in_an_irregular_thumbnail_is_passed_over_not_looped_on() {
     assert!(d.warnings.iter().any(|w| w.place.chunk == Some((ChunkType::BITM, 0))), "{:?}", d.warnings);
     assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes(), "its text is kept");
 }
+
+#[test]
+fn a_binary_end_of_an_unknown_version_still_ends_the_ascii_copy() {
+    // Found by the cross_flavour target: the END chunk, kept raw for its unknown version, was left
+    // out of the ASCII copy, so the bytes after it joined the chunk before.
+    let mut bin = b"Caligari V00.01BLH             \n".to_vec();
+    bin.extend_from_slice(b"Unit\x00\x00\x01\x00\x02\x00\x00\x00\x00\x00\x00\x00\x02\x00\x00\x00\x02\x00");
+    bin.extend_from_slice(b"END \x09\x00\x09\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00");
+    bin.extend_from_slice(b"tail");
+    let d = read(&bin).unwrap();
+    assert!(matches!(d.file.chunks[1].body, Body::Raw(_)));
+    let first = write(&d.file, Flavour::Ascii).unwrap().bytes;
+    let back = read(&first).unwrap();
+    assert_eq!(back.file.chunks.len(), 2, "{}", String::from_utf8_lossy(&first));
+    assert!(matches!(back.file.chunks[0].body, Body::Unit(Unit { units: 2 })));
+    assert_eq!(back.file.chunks[1].header.kind, ChunkType::END);
+    assert_eq!(write(&back.file, Flavour::Ascii).unwrap().bytes, first, "a fixed point");
+}

@@ -279,7 +279,9 @@ pub fn write(file: &File) -> Result<Written, Error> {
     for (i, chunk) in file.chunks.iter().enumerate() {
         let h = &chunk.header;
         let place = Place { chunk: Some((h.kind, h.id)), ..Place::default() };
-        if let Body::End = chunk.body {
+        // An END of a version we do not know still ends the file (its binary bytes, if any, are
+        // what the reader said ASCII cannot hold).
+        if matches!(chunk.body, Body::End) || (h.kind == ChunkType::END && matches!(&chunk.body, Body::Raw(r) if r.flavour != Flavour::Ascii)) {
             push_header(&mut bytes, h);
             bytes.extend_from_slice(format!("{:>8}", 0).as_bytes());
             if i + 1 < n {
