@@ -186,7 +186,9 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
           // The .obj and its .mtl, side by side; the textures go beside them once, below.
           const folder = out.slice(0, out.lastIndexOf('/') + 1);
           const stem = out.slice(folder.length).replace(/\.obj$/, '');
-          for (const f of doc.obj(stem) as { name: string; bytes: Uint8Array }[]) zip.add(uniquePath(folder + f.name, taken), f.bytes, true);
+          const [main, ...beside] = doc.obj(stem) as { name: string; bytes: Uint8Array }[];
+          if (main) zip.add(out, main.bytes, true);
+          for (const f of beside) zip.add(uniquePath(folder + f.name, taken), f.bytes, true);
         } else {
           zip.add(out, convert(doc, format), format === 'gltf' || format === 'cob-ascii');
         }
