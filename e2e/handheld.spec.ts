@@ -44,8 +44,12 @@ function apart(a: readonly number[], b: readonly number[]): number {
 async function reach(page: Page, control: Locator): Promise<void> {
   const menu = page.locator('#btn-menu');
   if (!(await control.isVisible()) && (await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') {
-    await menu.tap();
-    await expect(menu).toHaveAttribute('aria-expanded', 'true');
+    // Right after a gesture on the view, a loaded machine may deliver the gesture's last pointer
+    // event after this tap, which closes the menu again (a tap outside): tap once more then.
+    await expect(async () => {
+      if ((await menu.getAttribute('aria-expanded')) !== 'true') await menu.tap();
+      await expect(menu).toHaveAttribute('aria-expanded', 'true', { timeout: 2_000 });
+    }).toPass({ timeout: 30_000 });
   }
   await expect(control).toBeVisible();
   await control.scrollIntoViewIfNeeded();
