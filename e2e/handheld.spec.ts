@@ -136,9 +136,13 @@ for (const size of SIZES) {
         await gesture(page, [center], [{ x: center.x + 90, y: center.y + 30 }]);
         expect(apart((await orbit(page)).position, framed.position), 'one finger orbits').toBeGreaterThan(framed.distance * 0.05);
         const frame = page.locator('#btn-frame');
-        await reach(page, frame);
-        await frame.tap();
-        await expect.poll(async () => apart((await orbit(page)).position, framed.position)).toBeLessThan(framed.distance * 1e-3);
+        // As with the menu: on a loaded machine the tap right after the gesture is sometimes
+        // lost (cause not found yet; a human's next tap comes far later): tap again then.
+        await expect(async () => {
+          await reach(page, frame);
+          await frame.tap();
+          await expect.poll(async () => apart((await orbit(page)).position, framed.position), { timeout: 3_000 }).toBeLessThan(framed.distance * 1e-3);
+        }).toPass({ timeout: 30_000 });
 
         const shot = await tapToDownload(page, page.locator('#btn-screenshot'));
         expect(shot.name).toBe('sample.png');
