@@ -264,18 +264,7 @@ impl<'a> Builder<'a> {
             .collect();
         let animate = self.options.animations && !vertex_channels.is_empty();
         let built = mesh::build(m, &shading, with_uvs, animate, residual);
-        let counts = [
-            (built.degenerate, WarningCode::DegenerateFace, "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
-            (built.fallback, WarningCode::TriangulationFallback, "faces the triangulator could not take were fanned instead"),
-            (built.bad_corners, WarningCode::BadFace, "faces naming vertices outside the vertex list skipped"),
-            (built.bad_uvs, WarningCode::BadUv, "corners naming UVs outside the UV list given UV (0, 0)"),
-            (built.orphan_holes, WarningCode::OrphanHole, "holes with no face before them ignored"),
-        ];
-        for (n, code, what) in counts {
-            if n > 0 {
-                self.warnings.push(Warning { code, place, message: format!("{name}: {n} {what}") });
-            }
-        }
+        self.warnings.extend(built.warnings(&name.to_string(), place));
         let triangles: usize = built.groups.iter().map(|g| g.indices.len() / 3).sum();
         if triangles == 0 {
             return None;

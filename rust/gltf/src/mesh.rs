@@ -108,6 +108,24 @@ fn shade_of(s: FaceShading) -> Shade {
 /// worth writing, and splitting vertices for, when a material is textured); `residual` (when
 /// the node's matrix had a shear glTF cannot hold) is applied to positions and normals.
 /// `keep_sources` fills `Built::source` even without baked colours (morph targets need it).
+impl Built {
+    /// What the build skipped or assumed, one warning per kind, for the mesh named `name`.
+    pub fn warnings(&self, name: &str, place: cobweb_codec::Place) -> Vec<crate::Warning> {
+        use crate::WarningCode;
+        [
+            (self.degenerate, WarningCode::DegenerateFace, "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
+            (self.fallback, WarningCode::TriangulationFallback, "faces the triangulator could not take were fanned instead"),
+            (self.bad_corners, WarningCode::BadFace, "faces naming vertices outside the vertex list skipped"),
+            (self.bad_uvs, WarningCode::BadUv, "corners naming UVs outside the UV list given UV (0, 0)"),
+            (self.orphan_holes, WarningCode::OrphanHole, "holes with no face before them ignored"),
+        ]
+        .into_iter()
+        .filter(|(n, _, _)| *n > 0)
+        .map(|(n, code, what)| crate::Warning::new(code, place, format!("{name}: {n} {what}")))
+        .collect()
+    }
+}
+
 pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>) -> Built {
     build_split(mesh, shading, with_uvs, keep_sources, residual, None)
 }

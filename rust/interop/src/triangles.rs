@@ -65,18 +65,7 @@ pub fn objects(file: &File, space: Space, with_uvs: bool, warnings: &mut Vec<War
         };
         let uvs = with_uvs && !polh.uvs.is_empty();
         let built = mesh::build(polh, &shading, uvs, false, None);
-        let counts = [
-            (built.degenerate, WarningCode::DegenerateFace, "degenerate faces (zero area or fewer than 3 distinct points) skipped"),
-            (built.fallback, WarningCode::TriangulationFallback, "faces the triangulator could not take were fanned instead"),
-            (built.bad_corners, WarningCode::BadFace, "faces naming vertices outside the vertex list skipped"),
-            (built.bad_uvs, WarningCode::BadUv, "corners naming UVs outside the UV list given UV (0, 0)"),
-            (built.orphan_holes, WarningCode::OrphanHole, "holes with no face before them ignored"),
-        ];
-        for (n, code, what) in counts {
-            if n > 0 {
-                warnings.push(Warning { code, place, message: format!("{}: {n} {what}", node.name) });
-            }
-        }
+        warnings.extend(built.warnings(&node.name, place));
         let world: Mat4 = match space {
             Space::YUpMetres => node.world,
             Space::ZUpAsStored => match math::inverse(&node.conversion) {
