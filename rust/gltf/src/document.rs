@@ -28,6 +28,22 @@ fn extras(chunk: usize, id: u32) -> json::extras::Extras {
     serde_json::value::RawValue::from_string(format!("{{\"cobweb\":{{\"chunk\":{chunk},\"id\":{id}}}}}")).ok()
 }
 
+/// The material's chunk (absent for the grey stand-in) and the texture paths it names, found or
+/// not, so a viewer can list each material with its textures and name the missing ones.
+fn material_extras(chunk: Option<usize>, spec: &Spec) -> json::extras::Extras {
+    let mut tag = serde_json::Map::new();
+    if let Some(chunk) = chunk {
+        tag.insert("chunk".into(), chunk.into());
+    }
+    if let Some(t) = &spec.texture {
+        tag.insert("texture".into(), String::from_utf8_lossy(&t.path).into_owned().into());
+    }
+    if let Some((t, _)) = &spec.bump {
+        tag.insert("bump".into(), String::from_utf8_lossy(&t.path).into_owned().into());
+    }
+    serde_json::value::RawValue::from_string(serde_json::json!({ "cobweb": tag }).to_string()).ok()
+}
+
 fn node(name: String, chunk: usize, id: u32) -> json::Node {
     json::Node {
         camera: None,
@@ -325,6 +341,8 @@ impl<'a> Builder<'a> {
             let mat_place = chunk_place(self.file, mat_chunk);
             let baked = spec.procedural.is_some();
             let material = gltf_material::push(&mut self.root, &mut self.images, &mut self.used, self.resolver, format!("{name} material {}", g.material), &spec, baked, mat_place, &mut self.warnings);
+            let own = (mat_chunk != chunk).then_some(mat_chunk);
+            self.root.materials[material.value()].extras = material_extras(own, &spec);
             self.stats.materials += 1;
             let indices = self.buffers.indices(&mut self.root, &g.indices, vcount);
             let mut attributes = BTreeMap::new();
