@@ -6,6 +6,7 @@ import { Downloads, ON_DEMAND } from './export/downloads';
 import { Gallery, galleryElements } from './gallery/archive';
 import { classify, dropPath, filesFromDrop } from './input/collect';
 import { ChunkDetails } from './sidebar/details';
+import { InspectionPanels } from './sidebar/inspection';
 import { showMissingTextures } from './sidebar/missing';
 import { showThumbnail } from './sidebar/thumbnail';
 import { ChunkTree } from './sidebar/tree';
@@ -14,10 +15,12 @@ import { initialState, Store, type Flavour, type Model } from './state/store';
 import { showError } from './ui/banner';
 import { ToolbarMenu } from './ui/menu';
 import { SidebarPanel } from './ui/sidebar';
+import { Tabs } from './ui/tabs';
 import { Splitter } from './ui/splitter';
 import { progressAt } from './ui/progress';
 import { showStats } from './ui/stats';
 import { backgroundsFor, Viewer } from './viewer/viewer';
+import { STANDARD_VIEWS, viewForKey, type StandardView } from './viewer/views';
 
 function element<T extends HTMLElement>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -41,6 +44,9 @@ const viewer = new Viewer(element('#viewport'), {
 });
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
 const details = new ChunkDetails(element('#details'));
+const tabs = new Tabs(element('#about-tabs'));
+const inspection = new InspectionPanels(store, bridge, element('[data-testid=validation]'), element('[data-testid=materials]'));
+inspection.materials.onSelect = (chunk) => void select(chunk);
 const downloads = new Downloads({
   cob: element('[data-testid=download-cob]'),
   glb: element('[data-testid=download-glb]'),
@@ -124,6 +130,8 @@ store.subscribe((state, previous) => {
   if (state.grid !== previous.grid) viewer.setGrid(state.grid);
   if (state.background !== previous.background) viewer.setBackground(state.background);
   if (state.playing !== previous.playing) viewer.setPlaying(state.playing);
+  if (state.projection !== previous.projection) viewer.setProjection(state.projection);
+  pressed('#btn-projection', state.projection === 'orthographic');
   pressed('#btn-wireframe', state.wireframe);
   pressed('#btn-grid', state.grid);
   pressed('#btn-play', state.playing);
@@ -293,7 +301,7 @@ async function present(model: Model): Promise<void> {
     tree.show(result.info.chunks, new Set());
     fail(result.glbError ?? failure(new Error('no glTF'), model.name));
     // The file itself was read: it can still be written again in either flavour.
-    void ensureExports(model.key, ['ascii', 'binary']);
+    void ensureExports(model.key, ['ascii', 'binary']).then(() => inspection.inspect(model));
     return;
   }
   try {
@@ -310,7 +318,8 @@ async function present(model: Model): Promise<void> {
     fail(failure(thrown, model.name));
     return;
   }
-  void ensureExports(model.key);
+  // After the exports the links need: the validator is the slowest of the worker's jobs.
+  void ensureExports(model.key).then(() => inspection.inspect(model));
 }
 
 /** Fetches the exports the download links need (in the background, after the first frame). */
@@ -373,6 +382,7 @@ function modelFromHash(): string | null {
 let detailsJob = 0;
 async function select(index: number | null): Promise<void> {
   store.update({ selected: index });
+  if (index !== null) tabs.show('details');
   tree.select(index);
   viewer.select(index);
   const model = store.model;
@@ -441,6 +451,8 @@ const actions = {
     store.update({ background: choices[(at + 1) % choices.length] ?? 'theme' });
   },
   play: () => store.update({ playing: !store.state.playing }),
+  projection: () => store.update({ projection: store.state.projection === 'orthographic' ? 'perspective' : 'orthographic' }),
+  view: (view: StandardView) => viewer.setView(view),
   screenshot: async () => {
     const blob = await viewer.screenshot();
     const link = document.createElement('a');
@@ -455,12 +467,28 @@ element('#btn-wireframe').addEventListener('click', actions.wireframe);
 element('#btn-grid').addEventListener('click', actions.grid);
 element('#btn-background').addEventListener('click', actions.background);
 element('#btn-play').addEventListener('click', actions.play);
+element('#btn-projection').addEventListener('click', actions.projection);
+element<HTMLSelectElement>('#view-select').addEventListener('change', (event) => {
+  const select = event.target as HTMLSelectElement;
+  const view = STANDARD_VIEWS.find((v) => v === select.value);
+  // Back to the prompt: choosing the same view again after orbiting works.
+  select.value = '';
+  if (view) actions.view(view);
+});
 element('#btn-screenshot').addEventListener('click', () => void actions.screenshot());
 
 window.addEventListener('keydown', (event) => {
-  if (event.ctrlKey || event.metaKey || event.altKey) return;
   const target = event.target as HTMLElement;
   if (target.closest('input, select, textarea, [contenteditable]')) return;
+  // The number keys (row or numpad) by where they are, so Shift+1 is not '!'.
+  const view = event.metaKey || event.altKey ? null : viewForKey(event.code, event.shiftKey || event.ctrlKey);
+  if (view) {
+    event.preventDefault();
+    if (view === 'toggle') actions.projection();
+    else actions.view(view);
+    return;
+  }
+  if (event.ctrlKey || event.metaKey || event.altKey) return;
   const action = ({ f: actions.frame, w: actions.wireframe, g: actions.grid } as Record<string, () => void>)[event.key.toLowerCase()];
   if (!action) return;
   event.preventDefault();

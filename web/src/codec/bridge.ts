@@ -5,7 +5,7 @@
 // big ones); the next call starts a new one, which reopens documents from the page's Blobs.
 import type {
   ArchiveFormat, ArchiveItem, ChunkResult, CodecError, ConvertAllResult, DocumentRef, ExportFormat, ExportResult,
-  FilePayload, ImportResult, ModelSource, OpenResult, Reply, Request, ScanResult, WorkerStage,
+  FilePayload, ImportResult, Inspection, ModelSource, OpenResult, Reply, Request, ScanResult, WorkerStage,
 } from './protocol';
 
 export interface BridgeOptions {
@@ -107,6 +107,15 @@ export class CodecBridge {
     const request = (job: number): Request => ({ kind: 'convert-all', job, items, textures, format, testHooks: this.options.testHooks });
     return this.call(request, null, onStep).then((reply) => {
       if (reply.kind !== 'converted-all') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
+      return reply.result;
+    });
+  }
+
+  /** The validation and materials panels' data; `validate` false leaves the validator out. */
+  inspect(doc: Required<DocumentRef>, glb: Blob | null, validate: boolean): Promise<Inspection> {
+    return this.call((job) => ({ kind: 'inspect', job, doc: this.ref(doc), glb, validate }), null).then((reply) => {
+      if (reply.kind !== 'inspected') throw new CodecFailure(bridgeError('internal', `unexpected reply ${reply.kind}`));
+      this.held.add(doc.key);
       return reply.result;
     });
   }

@@ -140,6 +140,64 @@ export interface ScanResult {
   glb: ArrayBuffer | null;
 }
 
+/** One message of the Khronos glTF validator's report. */
+export interface ValidatorMessage {
+  code: string;
+  message: string;
+  /** 0 error, 1 warning, 2 info, 3 hint (the validator's own numbering). */
+  severity: number;
+  /** JSON pointer into the glTF (`/meshes/0/primitives/0`), when the message has one. */
+  pointer: string | null;
+  /** Byte offset into the GLB, for messages about its binary layout. */
+  offset: number | null;
+}
+
+/** The Khronos validator's report on the GLB we produced, counts and messages. */
+export interface ValidatorReport {
+  version: string;
+  errors: number;
+  warnings: number;
+  infos: number;
+  hints: number;
+  messages: ValidatorMessage[];
+  /** More messages than the cap: only the first are listed (the counts are all of them). */
+  truncated: boolean;
+}
+
+/** One glTF material as the materials list shows it. */
+export interface MaterialInfo {
+  name: string;
+  /** Its chunk (Mat1) in the file; null for the grey stand-in of a missing material. */
+  chunk: number | null;
+  /** Base colour as sRGB 0..1 (white when a texture gives the colour), and its opacity. */
+  colour: [number, number, number];
+  opacity: number;
+  /** The colour texture and the bump map the material names, each found (with its picture) or not. */
+  textures: MaterialTexture[];
+  /** The objects whose faces use it: their names and chunks. */
+  users: { name: string; chunk: number | null }[];
+}
+
+export interface MaterialTexture {
+  role: 'colour' | 'bump';
+  /** The path as the file names it. */
+  path: string;
+  found: boolean;
+  /** The embedded image (found colour textures only), for a thumbnail. */
+  image: Blob | null;
+}
+
+/** What the inspection panels show of an opened model. */
+export interface Inspection {
+  /** Null when the validator was not run (a big GLB is validated on request) or failed. */
+  validator: ValidatorReport | null;
+  /** Why the validator has no report (it could not run, or the GLB is big and waits for a click). */
+  validatorNote: string | null;
+  /** The codec's structure checks (`cobweb validate`), each with its place. */
+  problems: CodecWarning[];
+  materials: MaterialInfo[];
+}
+
 /** Convert-all targets, as the gallery's select names them. */
 export const ARCHIVE_FORMATS = ['glb', 'gltf', 'obj', 'stl', 'cob-ascii', 'cob-binary'] as const;
 export type ArchiveFormat = (typeof ARCHIVE_FORMATS)[number];
@@ -169,6 +227,7 @@ export type Request =
   | { kind: 'export'; job: number; doc: DocumentRef; format: ExportFormat }
   | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
   | { kind: 'import'; job: number; source: FilePayload; companions: FilePayload[]; flavour: 'ascii' | 'binary' }
+  | { kind: 'inspect'; job: number; doc: DocumentRef; glb: Blob | null; validate: boolean }
   | { kind: 'forget'; key: string };
 
 /** The worker's steps in opening a file, in order; the page gives each a share of its progress bar. */
@@ -183,6 +242,7 @@ export type Reply =
   | { kind: 'chunk'; job: number; result: ChunkResult }
   | { kind: 'imported'; job: number; result: ImportResult }
   | { kind: 'scanned'; job: number; result: ScanResult }
+  | { kind: 'inspected'; job: number; result: Inspection }
   | { kind: 'unzipped'; job: number; files: FilePayload[] }
   /** A convert-all job has finished `done` of `total` files (`path` the last one). */
   | { kind: 'convert-step'; job: number; done: number; total: number; path: string }

@@ -9,6 +9,7 @@ import {
 } from './protocol';
 import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';
+import { inspect } from './worker-inspect';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -216,6 +217,9 @@ async function handle(request: Request): Promise<void> {
     case 'scan': return scan(request);
     case 'unzip': return unzip(request);
     case 'convert-all': return convertAll(request);
+    case 'inspect':
+      await loadWasm();
+      return inspect(request, await documentFor(request.doc));
     case 'forget':
       documents.get(request.key)?.free();
       documents.delete(request.key);

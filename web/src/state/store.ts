@@ -1,9 +1,10 @@
 // The one app state. Components read it and say what changed through `update`; listeners run
 // after every update with the previous state so they can skip work that is already done.
 import type {
-  ArchiveFormat, CodecError, ConvertFailure, ExportFormat, ExportResult, FilePayload, ModelSource, OpenResult, ScanResult,
+  ArchiveFormat, CodecError, ConvertFailure, ExportFormat, ExportResult, FilePayload, Inspection, ModelSource, OpenResult, ScanResult,
 } from '../codec/protocol';
 import type { Background, SceneCounts } from '../viewer/viewer';
+import type { Projection } from '../viewer/views';
 import type { Progress } from '../ui/progress';
 
 export type Status = 'empty' | 'loading' | 'ready' | 'error';
@@ -17,6 +18,8 @@ export interface Model {
   result: OpenResult | null;
   counts: SceneCounts | null;
   exports: Partial<Record<ExportFormat, ExportResult>>;
+  /** The validation and materials panels' data, once the worker has inspected the model. */
+  inspection?: Inspection;
   /** When the model was made from a dropped glTF/GLB/OBJ: the .cob and its textures, zipped. */
   imported?: { name: string; blob: Blob };
 }
@@ -77,6 +80,7 @@ export interface AppState {
   grid: boolean;
   background: Background;
   playing: boolean;
+  projection: Projection;
 }
 
 type Listener = (state: AppState, previous: AppState) => void;
@@ -131,4 +135,5 @@ export const initialState: AppState = {
   grid: true,
   background: 'theme',
   playing: false,
+  projection: 'perspective',
 };

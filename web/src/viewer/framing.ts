@@ -19,12 +19,14 @@ export function boundsOf(object: THREE.Object3D | null): Bounds {
   return { center: sphere.center, radius: Math.max(sphere.radius, 1e-3), min: box.min.clone() };
 }
 
-export function frameCamera(camera: THREE.PerspectiveCamera, target: THREE.Vector3, bounds: Bounds): void {
+/** A three-quarter view from the front, right and above reads shapes best. */
+export const THREE_QUARTER = new THREE.Vector3(0.6, 0.45, 1).normalize();
+
+/** Puts `camera` where `bounds` fills the view, looking along -`direction` (a unit vector from the target). */
+export function frameCamera(camera: THREE.PerspectiveCamera, target: THREE.Vector3, bounds: Bounds, direction = THREE_QUARTER): void {
   const fov = THREE.MathUtils.degToRad(camera.fov);
   const fit = Math.min(fov, 2 * Math.atan(Math.tan(fov / 2) * camera.aspect));
   const distance = (bounds.radius / Math.sin(fit / 2)) * 1.1;
-  // A three-quarter view from the front, right and above reads shapes best.
-  const direction = new THREE.Vector3(0.6, 0.45, 1).normalize();
   camera.position.copy(bounds.center).addScaledVector(direction, distance);
   camera.near = Math.max(distance / 1000, bounds.radius / 1000);
   camera.far = distance + bounds.radius * 20;

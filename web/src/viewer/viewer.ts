@@ -7,7 +7,8 @@ import { disposeObject } from './dispose';
 import { parseGlb } from './glb';
 import { StagedUploads } from './upload';
 import { chooseLighting, roomEnvironment, simpleLights, softwareRendering, type Lighting } from './lighting';
-import { boundsOf, frameCamera, gridFor, type Bounds } from './framing';
+import { boundsOf, frameCamera, gridFor, THREE_QUARTER, type Bounds } from './framing';
+import { orthoHalfHeight, setOrthoFrustum, visibleHalfHeight, VIEW_DIRECTIONS, type Projection, type StandardView } from './views';
 import { pickTag, tagOf, watchTaps } from './picking';
 
 export const BACKGROUNDS = ['theme', 'light', 'dark', 'environment'] as const;
@@ -38,7 +39,14 @@ export class Viewer {
   readonly canvas: HTMLCanvasElement;
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
-  private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.01, 1000);
+  private readonly perspective = new THREE.PerspectiveCamera(45, 1, 0.01, 1000);
+  private readonly orthographic = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 1000);
+  /** The camera in use: one of the two above. */
+  private camera: THREE.PerspectiveCamera | THREE.OrthographicCamera = this.perspective;
+  /** The lights the camera carries with the simple lighting (they move to the other camera with it). */
+  private cameraLights: THREE.Object3D | null = null;
+  /** The standard view last chosen, until the user orbits away from it. */
+  private view: StandardView | null = null;
   private readonly controls: OrbitControls;
   private readonly environment: THREE.Texture | null = null;
   readonly lighting: Lighting;
@@ -81,10 +89,12 @@ export class Viewer {
       this.scene.environment = this.environment;
     } else {
       // The camera carries the lights; the camera must be in the scene for them to count.
-      this.camera.add(simpleLights());
+      this.cameraLights = simpleLights();
+      this.camera.add(this.cameraLights);
       this.scene.add(this.camera);
     }
     this.canvas.dataset.lighting = this.lighting;
+    this.canvas.dataset.projection = 'perspective';
     this.canvas.dataset.antialias = String(this.renderer.getContext().getContextAttributes()?.antialias ?? false);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
@@ -92,6 +102,10 @@ export class Viewer {
     // page neither scrolls nor zooms under a gesture on the view.
     this.controls.touches = { ONE: THREE.TOUCH.ROTATE, TWO: THREE.TOUCH.DOLLY_PAN };
     this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('start', () => {
+      this.view = null;
+      this.canvas.dataset.view = '';
+    });
     this.scene.add(this.helpers);
     this.camera.position.set(3, 2, 5);
 
@@ -176,21 +190,99 @@ export class Viewer {
   /** Puts the whole model in view, or the object made from chunk `chunk` if there is one. */
   frame(chunk: number | null = null): void {
     const object = chunk === null ? null : this.objectOf(chunk);
-    frameCamera(this.camera, this.controls.target, object ? boundsOf(object) : this.bounds);
+    const bounds = object ? boundsOf(object) : this.bounds;
+    // The perspective camera is framed in either projection; the orthographic one then takes its
+    // place and direction and sizes its frustum to the same bounds.
+    frameCamera(this.perspective, this.controls.target, bounds, this.view ? VIEW_DIRECTIONS[this.view] : THREE_QUARTER);
     if (object) {
       // Close to one object, the rest of the model must still be in front of the far plane.
-      this.camera.far = Math.max(this.camera.far, this.camera.position.distanceTo(this.bounds.center) + this.bounds.radius * 20);
-      this.camera.updateProjectionMatrix();
+      this.perspective.far = Math.max(this.perspective.far, this.perspective.position.distanceTo(this.bounds.center) + this.bounds.radius * 20);
+      this.perspective.updateProjectionMatrix();
+    }
+    if (this.camera === this.orthographic) {
+      this.followPerspective();
+      setOrthoFrustum(this.orthographic, orthoHalfHeight(bounds, this.perspective.aspect), this.perspective.aspect);
     }
     this.controls.update();
     this.requestRender();
   }
 
+  get projection(): Projection {
+    return this.camera === this.orthographic ? 'orthographic' : 'perspective';
+  }
+
+  /** Switches the projection, keeping what is in view: the target, the direction and the size of the model on screen. */
+  setProjection(projection: Projection): void {
+    if (projection === this.projection) return;
+    const target = this.controls.target;
+    if (projection === 'orthographic') {
+      const halfHeight = visibleHalfHeight(this.perspective, this.perspective.position.distanceTo(target));
+      this.followPerspective();
+      setOrthoFrustum(this.orthographic, halfHeight, this.perspective.aspect);
+      this.useCamera(this.orthographic);
+    } else {
+      const halfHeight = this.orthographic.top / this.orthographic.zoom;
+      const distance = halfHeight / Math.tan(THREE.MathUtils.degToRad(this.perspective.fov) / 2);
+      const direction = this.orthographic.position.clone().sub(target).normalize();
+      this.perspective.position.copy(target).addScaledVector(direction, distance);
+      this.perspective.near = Math.max(distance / 1000, this.bounds.radius / 1000);
+      this.perspective.far = distance + this.bounds.radius * 20;
+      this.perspective.updateProjectionMatrix();
+      this.useCamera(this.perspective);
+    }
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /** Looks at the target from a standard side, at the same distance (the zoom stays). */
+  setView(view: StandardView): void {
+    this.view = view;
+    this.canvas.dataset.view = view;
+    const target = this.controls.target;
+    const distance = this.camera.position.distanceTo(target);
+    this.camera.position.copy(target).addScaledVector(VIEW_DIRECTIONS[view], distance);
+    this.camera.lookAt(target);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /** The orthographic camera where the perspective one is (zoom 1). */
+  private followPerspective(): void {
+    const ortho = this.orthographic;
+    ortho.position.copy(this.perspective.position);
+    ortho.quaternion.copy(this.perspective.quaternion);
+    // Orthographic depth does not shrink with distance: the whole model from in front of it to behind.
+    ortho.near = 0;
+    ortho.far = this.perspective.far;
+    ortho.zoom = 1;
+  }
+
+  private useCamera(camera: THREE.PerspectiveCamera | THREE.OrthographicCamera): void {
+    if (this.cameraLights) {
+      this.scene.remove(this.camera);
+      camera.add(this.cameraLights);
+      this.scene.add(camera);
+    }
+    this.camera = camera;
+    this.controls.object = camera;
+    this.canvas.dataset.projection = this.projection;
+  }
+
   /** Where the camera is, the point it orbits and its distance to it (a copy: read only). */
-  get orbit(): { distance: number; position: [number, number, number]; target: [number, number, number] } {
+  get orbit(): {
+    distance: number; position: [number, number, number]; target: [number, number, number];
+    projection: Projection; view: StandardView | null; zoom: number; halfHeight: number;
+  } {
     const { position } = this.camera;
     const target = this.controls.target;
-    return { distance: position.distanceTo(target), position: position.toArray(), target: target.toArray() };
+    const distance = position.distanceTo(target);
+    const halfHeight = this.camera === this.orthographic
+      ? this.orthographic.top / this.orthographic.zoom
+      : visibleHalfHeight(this.perspective, distance);
+    return {
+      distance, position: position.toArray(), target: target.toArray(),
+      projection: this.projection, view: this.view, zoom: this.camera.zoom, halfHeight,
+    };
   }
 
   setWireframe(on: boolean): void {
@@ -293,8 +385,9 @@ export class Viewer {
     const width = Math.max(1, this.container.clientWidth);
     const height = Math.max(1, this.container.clientHeight);
     this.renderer.setSize(width, height, true);
-    this.camera.aspect = width / height;
-    this.camera.updateProjectionMatrix();
+    this.perspective.aspect = width / height;
+    this.perspective.updateProjectionMatrix();
+    setOrthoFrustum(this.orthographic, this.orthographic.top, width / height);
     this.requestRender();
   }
 
