@@ -41,6 +41,7 @@ const viewer = new Viewer(element('#viewport'), {
   lighting: params.get('lighting'),
   antialias: params.has('aa') ? params.get('aa') !== '0' : null,
   stagedUploads: params.get('upload') !== 'plain',
+  bvh: params.get('picking') !== 'plain',
 });
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
 const details = new ChunkDetails(element('#details'));

@@ -64,6 +64,8 @@ export function pickTag(
 ): CobwebTag | null {
   const raycaster = new THREE.Raycaster();
   raycaster.setFromCamera(ndc, camera);
+  // A mesh with a BVH (bvh.ts) reports only its nearest hit: all picking needs.
+  raycaster.firstHitOnly = true;
   for (const hit of raycaster.intersectObject(root, true)) {
     if (!(hit.object as THREE.Mesh).isMesh || !hit.object.visible) continue;
     const found = tagOf(hit.object);

@@ -10,6 +10,7 @@ import { chooseLighting, roomEnvironment, simpleLights, softwareRendering, type 
 import { boundsOf, frameCamera, gridFor, THREE_QUARTER, type Bounds } from './framing';
 import { orthoHalfHeight, setOrthoFrustum, visibleHalfHeight, VIEW_DIRECTIONS, type Projection, type StandardView } from './views';
 import { pickTag, tagOf, watchTaps } from './picking';
+import { buildPickingIndex } from './bvh';
 
 export const BACKGROUNDS = ['theme', 'light', 'dark', 'environment'] as const;
 /** `environment` only means something with the room lighting. */
@@ -25,6 +26,8 @@ export interface ViewerOptions {
   antialias?: boolean | null;
   /** false: three.js uploads geometry in the first frame, as it does by itself (for comparison). */
   stagedUploads?: boolean;
+  /** false: picking tests every triangle, as three.js does by itself (for comparison). */
+  bvh?: boolean;
 }
 
 export interface SceneCounts {
@@ -71,7 +74,7 @@ export class Viewer {
   /** Called with the chunk index of a tapped object, or null for a tap on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
-  constructor(private readonly container: HTMLElement, options: ViewerOptions = {}) {
+  constructor(private readonly container: HTMLElement, private readonly options: ViewerOptions = {}) {
     const software = softwareRendering();
     this.renderer = new THREE.WebGLRenderer({ antialias: options.antialias ?? !software, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
@@ -109,7 +112,14 @@ export class Viewer {
     this.scene.add(this.helpers);
     this.camera.position.set(3, 2, 5);
 
-    const pick = (ndc: THREE.Vector2) => (this.model ? pickTag(ndc, this.camera, this.model)?.chunk ?? null : null);
+    const pick = (ndc: THREE.Vector2) => {
+      if (!this.model) return null;
+      // Measured for the picking benchmark (e2e/bench/picking.mjs).
+      const start = performance.now();
+      const chunk = pickTag(ndc, this.camera, this.model)?.chunk ?? null;
+      performance.measure('cobweb:pick', { start, end: performance.now() });
+      return chunk;
+    };
     watchTaps(this.canvas, {
       tap: (ndc) => {
         if (this.model) this.onPick(pick(ndc));
@@ -159,7 +169,30 @@ export class Viewer {
     this.rebuildHelpers();
     this.firstFrame = true;
     this.frame();
+    if (this.options.bvh !== false) this.indexForPicking(gltf.scene, generation);
+    else this.canvas.dataset.picking = 'plain';
     return countsOf(gltf);
+  }
+
+  /** After the first frame, the big meshes get their BVHs (in a worker); until then, and if that
+   *  fails, picking tests every triangle as three.js does by itself. */
+  private indexForPicking(scene: THREE.Object3D, generation: number): void {
+    const current = () => generation === this.generation && this.model === scene;
+    this.canvas.dataset.picking = 'plain';
+    requestAnimationFrame(() => setTimeout(() => {
+      if (!current()) return;
+      this.canvas.dataset.picking = 'building';
+      buildPickingIndex(scene, current).then(
+        (state) => {
+          if (current()) this.canvas.dataset.picking = state;
+        },
+        (thrown: unknown) => {
+          if (!current()) return;
+          this.canvas.dataset.picking = 'plain';
+          this.canvas.dataset.pickingError = thrown instanceof Error ? thrown.message : String(thrown);
+        },
+      );
+    }));
   }
 
   /** Takes the model off screen and frees it (`replacing`: after the next model's first frame). */
