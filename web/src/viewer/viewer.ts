@@ -138,9 +138,11 @@ export class Viewer {
     this.applyBackground();
   }
 
-  /** Replaces the model with the one in `glb`; the old one's GPU resources are freed. */
-  async show(glb: ArrayBuffer): Promise<SceneCounts> {
+  /** Replaces the model with the one in `glb`; the old one's GPU resources are freed. Resolves
+   *  with null, leaving the view as it was, when `signal` is aborted or a newer show() began. */
+  async show(glb: ArrayBuffer, signal?: AbortSignal): Promise<SceneCounts | null> {
     const generation = ++this.generation;
+    const stale = () => generation !== this.generation || Boolean(signal?.aborted);
     const gltf: GLTF = await parseGlb(glb);
     // A file of lights or unknown chunks alone converts to a glTF without a scene.
     gltf.scene ??= new THREE.Group();
@@ -150,12 +152,12 @@ export class Viewer {
       await this.renderer.compileAsync(gltf.scene, this.camera, this.scene).catch(() => undefined);
     }
     // The geometry goes to the GPU in short tasks now, not in one long one inside the first frame.
-    await this.uploads?.stage(gltf.scene, () => generation === this.generation);
+    await this.uploads?.stage(gltf.scene, () => !stale());
     performance.mark('cobweb:staged');
-    if (generation !== this.generation) {
+    if (stale()) {
       this.uploads?.release(gltf.scene);
       disposeObject(gltf.scene);
-      throw new Error('superseded');
+      return null;
     }
     this.clear(true);
     this.model = gltf.scene;
