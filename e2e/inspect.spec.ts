@@ -170,3 +170,18 @@ test.describe('on a phone', () => {
     }
   });
 });
+
+test('a GLB over the size limit is validated when the button asks for it', async ({ page }) => {
+  // ?validatelimit lowers the limit (16 MB) so that a corpus file is over it.
+  await openViewer(page, '?validatelimit=1000');
+  await dropFiles(page, fromCorpus('molecule.cob'));
+  await settled(page);
+  await openTab(page, 'validation');
+  const panel = page.locator('[data-testid=validation]');
+  await expect(panel).toContainText('The GLB is big: the validator runs when asked.');
+  await expect(panel.locator('[data-testid=validator-summary]')).toHaveCount(0);
+  // The materials came all the same.
+  await expect(page.locator('[data-testid=materials] [data-testid=material]')).not.toHaveCount(0);
+  await panel.locator('[data-testid=validate-now]').click();
+  await expect(panel.locator('[data-testid=validator-summary]')).toHaveAttribute('data-errors', '0');
+});

@@ -44,7 +44,8 @@ const viewer = new Viewer(element('#viewport'), {
 const tree = new ChunkTree(element('[data-testid=chunk-tree]'));
 const details = new ChunkDetails(element('#details'));
 const tabs = new Tabs(element('#about-tabs'));
-const inspection = new InspectionPanels(store, bridge, element('[data-testid=validation]'), element('[data-testid=materials]'));
+const inspection = new InspectionPanels(store, bridge, element('[data-testid=validation]'), element('[data-testid=materials]'),
+  Number(params.get('validatelimit')) || undefined);
 const downloads = new Downloads({
   cob: element('[data-testid=download-cob]'),
   glb: element('[data-testid=download-glb]'),

@@ -60,16 +60,16 @@ interface GltfJson {
   bufferViews?: { byteOffset?: number; byteLength: number }[];
 }
 
-/** The GLB's JSON and where its binary chunk starts; null when it is not a GLB. */
-function readGlb(glb: Uint8Array): { json: GltfJson; bin: Uint8Array } | null {
-  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
-  if (glb.byteLength < 20 || view.getUint32(0, true) !== 0x46546c67) return null;
-  const jsonLength = view.getUint32(12, true);
-  if (20 + jsonLength > glb.byteLength) return null;
-  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength))) as GltfJson;
-  const at = 20 + jsonLength;
-  const binLength = at + 8 <= glb.byteLength ? Math.min(view.getUint32(at, true), glb.byteLength - at - 8) : 0;
-  return { json, bin: glb.subarray(at + 8, at + 8 + binLength) };
+/** The GLB's JSON and where its binary chunk's data starts; null when it is not a GLB. Only the
+ *  JSON is read: the pictures are sliced out of the Blob as they are needed. */
+async function readGlb(glb: Blob): Promise<{ json: GltfJson; binStart: number } | null> {
+  if (glb.size < 20) return null;
+  const head = new DataView(await glb.slice(0, 20).arrayBuffer());
+  if (head.getUint32(0, true) !== 0x46546c67) return null;
+  const jsonLength = head.getUint32(12, true);
+  if (20 + jsonLength > glb.size) return null;
+  const json = JSON.parse(await glb.slice(20, 20 + jsonLength).text()) as GltfJson;
+  return { json, binStart: 20 + jsonLength + 8 };
 }
 
 /** sRGB display value of a linear glTF factor. */
@@ -78,19 +78,19 @@ function srgb(c: number): number {
   return v <= 0.0031308 ? v * 12.92 : 1.055 * v ** (1 / 2.4) - 0.055;
 }
 
-function imageOf(json: GltfJson, bin: Uint8Array, texture: TextureInfoDef | undefined): Blob | null {
+function imageOf(json: GltfJson, glb: Blob, binStart: number, texture: TextureInfoDef | undefined): Blob | null {
   const image = json.images?.[json.textures?.[texture?.index ?? -1]?.source ?? -1];
   const view = json.bufferViews?.[image?.bufferView ?? -1];
   if (!image || !view) return null;
-  const start = view.byteOffset ?? 0;
-  if (start + view.byteLength > bin.byteLength) return null;
-  return new Blob([bin.slice(start, start + view.byteLength)], { type: image.mimeType ?? 'application/octet-stream' });
+  const start = binStart + (view.byteOffset ?? 0);
+  if (start + view.byteLength > glb.size) return null;
+  return glb.slice(start, start + view.byteLength, image.mimeType ?? 'application/octet-stream');
 }
 
-export function materialsOf(glb: Uint8Array): MaterialInfo[] {
-  const parsed = readGlb(glb);
+export async function materialsOf(glb: Blob): Promise<MaterialInfo[]> {
+  const parsed = await readGlb(glb);
   if (!parsed) return [];
-  const { json, bin } = parsed;
+  const { json, binStart } = parsed;
   const users = new Map<number, MaterialInfo['users']>();
   for (const node of json.nodes ?? []) {
     const mesh = node.mesh === undefined ? undefined : json.meshes?.[node.mesh];
@@ -107,7 +107,7 @@ export function materialsOf(glb: Uint8Array): MaterialInfo[] {
     const textures: MaterialTexture[] = [];
     if (tag.texture !== undefined) {
       const found = m.pbrMetallicRoughness?.baseColorTexture !== undefined;
-      textures.push({ role: 'colour', path: tag.texture, found, image: found ? imageOf(json, bin, m.pbrMetallicRoughness?.baseColorTexture) : null });
+      textures.push({ role: 'colour', path: tag.texture, found, image: found ? imageOf(json, glb, binStart, m.pbrMetallicRoughness?.baseColorTexture) : null });
     }
     if (tag.bump !== undefined) textures.push({ role: 'bump', path: tag.bump, found: m.normalTexture !== undefined, image: null });
     return {
@@ -126,18 +126,18 @@ export function materialsOf(glb: Uint8Array): MaterialInfo[] {
 export async function inspect(request: Extract<Request, { kind: 'inspect' }>, doc: Document): Promise<void> {
   const problems: CodecWarning[] = (JSON.parse(doc.problems_json()) as unknown[])
     .map((raw) => ({ ...normalizeWarning(raw), code: (raw as { code?: string }).code ?? 'structure' }));
-  const glb = request.glb ? new Uint8Array(await request.glb.arrayBuffer()) : null;
+  const { glb } = request;
   let validator: ValidatorReport | null = null;
   let validatorNote: string | null = null;
   if (!glb) validatorNote = 'There is no GLB to validate: the file did not convert.';
   else if (!request.validate) validatorNote = 'The GLB is big: the validator runs when asked.';
   else {
     try {
-      validator = await validate(glb);
+      validator = await validate(new Uint8Array(await glb.arrayBuffer()));
     } catch (thrown) {
       validatorNote = `The validator could not run (${thrown instanceof Error ? thrown.message : String(thrown)}).`;
     }
   }
-  const result: Inspection = { validator, validatorNote, problems, materials: glb ? materialsOf(glb) : [] };
+  const result: Inspection = { validator, validatorNote, problems, materials: glb ? await materialsOf(glb) : [] };
   post({ kind: 'inspected', job: request.job, result });
 }

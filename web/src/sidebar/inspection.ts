@@ -19,6 +19,8 @@ export class InspectionPanels {
     private readonly bridge: CodecBridge,
     private readonly validation: HTMLElement,
     materials: HTMLElement,
+    /** GLBs bigger than this wait for a click before the validator runs. */
+    private readonly validateUnasked = VALIDATE_UNASKED_BYTES,
   ) {
     this.materials = new MaterialsList(materials);
     store.subscribe((state, previous) => {
@@ -37,7 +39,7 @@ export class InspectionPanels {
     if (!result || (this.asked.has(model.key) && !validate)) return;
     this.asked.add(model.key);
     const glb = result.glbBlob;
-    const run = validate || (glb !== null && glb.size <= VALIDATE_UNASKED_BYTES);
+    const run = validate || (glb !== null && glb.size <= this.validateUnasked);
     try {
       const inspection = await this.bridge.inspect({ key: model.key, model: model.source, textures: model.textures }, glb, run);
       this.store.updateModel(model.key, { inspection });
