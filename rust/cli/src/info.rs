@@ -1,9 +1,9 @@
 //! `cobweb info`: the chunk tree of each file, as text or as one JSON document per line (the
-//! shape is the codec's `info::Info`, which the wasm face shares).
+//! shape is cobweb-info's `Info`, which the wasm face shares).
 
 use std::io::Write;
 
-use cobweb_codec::info::Info;
+use cobweb_info::Info;
 use cobweb_codec::{tree, Flavour};
 
 use crate::files::{display_name, read_input};
@@ -19,7 +19,7 @@ pub fn run(files: &[String], json: bool, reporter: Reporter) -> bool {
             let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
             drop(bytes);
             let (parents, tree_warnings) = tree::parents(&decoded.file);
-            let info = cobweb_codec::info::info(&name, &decoded);
+            let info = cobweb_info::info(&name, &decoded);
             let mut warnings = decoded.warnings;
             warnings.extend(tree_warnings);
             Ok((info, parents, warnings))

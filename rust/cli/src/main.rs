@@ -59,7 +59,7 @@ fn run_convert(args: &ConvertArgs, reporter: Reporter) -> bool {
 
 fn run_synth(args: &SynthArgs, reporter: Reporter) -> bool {
     let result = guarded(|| {
-        let file = cobweb_codec::synth::uv_sphere(args.segments, args.rings);
+        let file = cobweb_scenes::synth::uv_sphere(args.segments, args.rings);
         let written = cobweb_codec::write(&file, args.flavour.flavour()).map_err(Failure::Convert)?;
         reporter.warnings(&args.output, &written.warnings);
         files::write_output(&args.output, &written.bytes)

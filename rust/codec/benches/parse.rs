@@ -24,7 +24,7 @@ fn sphere_size() -> u32 {
 fn parse(c: &mut Criterion) {
     tune_allocator();
     let n = sphere_size();
-    let model = cobweb_codec::synth::uv_sphere(n, n);
+    let model = cobweb_scenes::synth::uv_sphere(n, n);
     let mut group = c.benchmark_group(format!("parse sphere {n}x{n}"));
     group.sample_size(20).measurement_time(Duration::from_secs(8)).warm_up_time(Duration::from_secs(2));
     for flavour in [cobweb_codec::Flavour::Binary, cobweb_codec::Flavour::Ascii] {

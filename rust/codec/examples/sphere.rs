@@ -24,7 +24,7 @@ fn main() {
         ["write", path, flavour, ..] => {
             let n = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(700);
             let flavour = if flavour == "ascii" { cobweb_codec::Flavour::Ascii } else { cobweb_codec::Flavour::Binary };
-            let written = match cobweb_codec::write(&cobweb_codec::synth::uv_sphere(n, n), flavour) {
+            let written = match cobweb_codec::write(&cobweb_scenes::synth::uv_sphere(n, n), flavour) {
                 Ok(w) => w,
                 Err(e) => return eprintln!("error: {e}"),
             };

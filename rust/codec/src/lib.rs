@@ -8,17 +8,17 @@
 //! let ascii = cobweb_codec::write(&decoded.file, cobweb_codec::Flavour::Ascii).unwrap();
 //! std::fs::write("dwarf_ascii.cob", &ascii.bytes).unwrap();
 //!
-//! // Parent links (ids repeat, so they are resolved by position) and a summary of the chunks.
+//! // Parent links: ids repeat, so they are resolved by position.
 //! let (parents, _orphans) = cobweb_codec::tree::parents(&decoded.file);
-//! let info = cobweb_codec::info::info("dwarf.cob", &decoded);
-//! println!("{}", serde_json::to_string(&info).unwrap());
 //! # let _ = parents;
 //! ```
+//!
+//! What is not the format lives in crates of its own: `cobweb-info` (the `info` summary and a
+//! chunk's fields, as JSON) and `cobweb-scenes` (the sample scene, the benchmark sphere).
 
 pub mod error;
 pub mod model;
 mod progress;
-pub mod sample;
 
 pub use error::{Code, Error, ErrorKind, Place, Warning, WarningCode};
 pub use model::*;
@@ -40,9 +40,7 @@ pub struct Written {
 pub mod ascii;
 pub mod binary;
 pub mod crossing;
-pub mod info;
 pub mod registry;
-pub mod synth;
 pub mod thumbnail;
 pub mod tree;
 pub mod validate;

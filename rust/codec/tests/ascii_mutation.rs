@@ -8,23 +8,8 @@ mod common;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use cobweb_codec::ascii;
+use cobweb_testkit::Rng;
 use common::{corpus_file, ASCII_FILES};
-
-/// splitmix64: tiny, seeded, the same on every machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 const NASTY: &[&[u8]] = &[b"\n", b"\r\n", b" ", b"-", b"99999999999", b"2147483648", b"nan", b"<", b",", b">", b"\"", b"PolH V0.08 Id 1 Parent 0 Size 00000001\n"];
 

@@ -234,7 +234,7 @@ fn names_are_kept_byte_for_byte_in_any_code_page() {
 
 #[test]
 fn the_synthetic_sphere_has_the_benchmark_shape() {
-    let f = synth::uv_sphere(16, 8);
+    let f = cobweb_scenes::synth::uv_sphere(16, 8);
     let back = round_trip(&f);
     let Body::PolH(m) = &back.file.chunks[0].body else { panic!() };
     assert_eq!(m.faces.len(), 16 * 8);

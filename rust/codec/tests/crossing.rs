@@ -1,5 +1,6 @@
 //! The ASCII/binary toggle's property: whatever either reader accepts, both writers write, or
-//! the reader says at open time (a `flavour-bound` warning naming the chunk, and `info`) that
+//! the reader says at open time (a `flavour-bound` warning naming the chunk; cobweb-info's tests
+//! check that `info` marks the file) that
 //! the other flavour cannot hold it. The drift cases that broke it are pinned here.
 
 mod common;
@@ -26,7 +27,6 @@ fn an_ascii_light_of_a_version_binary_does_not_know_is_kept_as_text_and_marked()
     assert_eq!(bound.len(), 1);
     assert_eq!(bound[0].place.chunk, Some((ChunkType::LGHT, 5)));
     assert_eq!(bound[0].place.line, 2);
-    assert!(info::info("lamp.scn", &d).flavour_bound.is_some());
     assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes(), "its own flavour is unchanged");
 }
 
@@ -39,8 +39,6 @@ fn an_ascii_light_with_a_shadow_field_its_version_lacks_is_marked_before_export(
     let bound: Vec<_> = d.warnings.iter().filter(|w| w.code == WarningCode::FlavourBound).collect();
     assert_eq!(bound.len(), 1, "{:?}", d.warnings);
     assert!(bound[0].message.contains("shadow"), "{}", bound[0].message);
-    let reason = info::info("lamp.scn", &d).flavour_bound.expect("info marks the file");
-    assert!(reason.contains("Lght V0.03 id 5"), "{reason}");
     let e = write(&d.file, Flavour::Binary).unwrap_err();
     assert_eq!(e.kind, ErrorKind::CannotWrite);
     assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes());

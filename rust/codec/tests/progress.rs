@@ -2,7 +2,8 @@
 //! reporting inside one big mesh (the viewer's bar would otherwise stand still through the
 //! benchmark sphere, which is a single PolH).
 
-use cobweb_codec::{read, read_with_progress, synth, write, Flavour};
+use cobweb_codec::{read, read_with_progress, write, Flavour};
+use cobweb_scenes::synth;
 
 fn reports(bytes: &[u8]) -> Vec<(u64, u64)> {
     let mut seen = Vec::new();

@@ -12,7 +12,7 @@ fn cpu() -> Option<f64> {
 fn main() {
     let mut args = std::env::args().skip(1).map(|a| a.parse::<u32>().unwrap_or(700));
     let (segments, rings) = (args.next().unwrap_or(700), args.next().unwrap_or(700));
-    let file = cobweb_codec::synth::uv_sphere(segments, rings);
+    let file = cobweb_scenes::synth::uv_sphere(segments, rings);
     let binary = cobweb_codec::write(&file, cobweb_codec::Flavour::Binary).expect("write binary").bytes;
     let ascii = cobweb_codec::write(&file, cobweb_codec::Flavour::Ascii).expect("write ASCII").bytes;
     if let Ok(path) = std::env::var("COBWEB_SAVE_GLB") {

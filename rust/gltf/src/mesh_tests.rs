@@ -149,7 +149,7 @@ fn a_face_with_a_hole_keeps_the_hole_open() {
 #[cfg(feature = "parallel")]
 #[test]
 fn threaded_face_pass_gives_the_serial_glb() {
-    let file = cobweb_codec::synth::uv_sphere(256, 160);
+    let file = cobweb_scenes::synth::uv_sphere(256, 160);
     assert!(256 * 160 >= normals::HALVES_AT && 256 * 160 >= emit::SPLIT_AT);
     let on = |threads: usize| {
         rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool").install(|| crate::to_glb(&file, &crate::NoTextures).expect("convert").bytes)
@@ -165,7 +165,7 @@ fn threaded_face_pass_gives_the_serial_glb() {
 /// kind of key crosses the split.
 #[test]
 fn pass_two_in_halves_gives_the_one_pass_mesh() {
-    let file = cobweb_codec::synth::uv_sphere(40, 30);
+    let file = cobweb_scenes::synth::uv_sphere(40, 30);
     let mut m = file
         .chunks
         .iter()

@@ -6,16 +6,7 @@ use cobweb_gltf::{to_glb, to_gltf, DirectoryResolver, NoTextures};
 use common::*;
 use serde_json::Value;
 
-const FILES: [&str; 8] = [
-    "dwarf.cob",
-    "dwarf_ascii.cob",
-    "molecule.cob",
-    "molecule_ascii.cob",
-    "spider_4_3.cob",
-    "spider_4_3_ascii.cob",
-    "spider_6_6.cob",
-    "spider_6_6_ascii.cob",
-];
+const FILES: [&str; 8] = TRUESPACE;
 
 fn textures() -> DirectoryResolver {
     DirectoryResolver::new(corpus().join("assimp").join("textures"))

@@ -230,7 +230,7 @@ fn holes_stay_open_in_the_glb() {
 
 #[test]
 fn the_sample_scene_converts() {
-    let out = to_glb(&cobweb_codec::sample::scene(), &NoTextures).expect("converts");
+    let out = to_glb(&cobweb_scenes::sample::scene(), &NoTextures).expect("converts");
     save("fixture-sample.glb", &out.bytes);
     assert_eq!(out.stats.meshes, 3);
     assert!(out.warnings.is_empty(), "{:?}", out.warnings);

@@ -1,4 +1,4 @@
-//! The thin wasm-bindgen face over cobweb-codec and cobweb-gltf: an opaque `Document` handle
+//! The thin wasm-bindgen face over cobweb-codec, cobweb-info and cobweb-gltf: an opaque `Document` handle
 //! crosses the boundary, bytes and JSON strings go in and out. No format logic lives here.
 //!
 //! Errors are thrown as JS `Error`s whose message is a JSON object
@@ -41,9 +41,9 @@ impl Document {
         Ok(Document::new(name.to_string(), bytes, decoded))
     }
 
-    /// The built-in sample scene, made by the codec itself (shown on first visit).
+    /// The built-in sample scene, made from the model by cobweb-scenes (shown on first visit).
     pub fn sample() -> Result<Document, JsError> {
-        let file = cobweb_codec::sample::scene();
+        let file = cobweb_scenes::sample::scene();
         let bytes = cobweb_codec::write(&file, Flavour::Binary).map_err(|e| error("sample.cob", &e))?.bytes;
         Document::open("sample.cob", bytes)
     }
@@ -63,14 +63,14 @@ impl Document {
 
     /// The chunk list, as `cobweb info --json` prints it.
     pub fn info_json(&self) -> String {
-        let info = cobweb_codec::info::info(&self.name, &self.decoded);
+        let info = cobweb_info::info(&self.name, &self.decoded);
         serde_json::to_string(&info).unwrap_or_else(|e| json!({ "error": e.to_string() }).to_string())
     }
 
     /// The decoded fields of one chunk.
     pub fn chunk_json(&self, index: usize) -> String {
         match self.decoded.file.chunks.get(index) {
-            Some(chunk) => cobweb_codec::info::chunk_details(chunk).to_string(),
+            Some(chunk) => cobweb_info::chunk_details(chunk).to_string(),
             None => Value::Null.to_string(),
         }
     }

@@ -2,19 +2,13 @@
 #![allow(dead_code)]
 
 use std::io::Write;
-use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
-/// The real trueSpace files; a missing corpus fails the test rather than skipping it.
-pub fn corpus() -> PathBuf {
-    let dir = std::env::var_os("COBWEB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus")));
-    let assimp = dir.join("assimp");
-    assert!(assimp.join("dwarf.cob").is_file(), "the corpus is missing at {}", assimp.display());
-    assimp
-}
+/// `corpus/assimp`, and its file lists (the binary files and their ASCII twins, the damaged one).
+#[allow(unused_imports)]
+pub use cobweb_testkit::{assimp as corpus, ASCII as ASCII_FILES, BINARY as BINARY_FILES, BROKEN};
 
+/// The path of a file of `corpus/assimp`, as the CLI takes it.
 pub fn corpus_file(name: &str) -> String {
     corpus().join(name).display().to_string()
 }
@@ -62,17 +56,6 @@ pub fn cobweb_with_stdin(args: &[&str], stdin: Option<&[u8]>) -> Run {
     run
 }
 
-/// The binary files of the corpus and their ASCII twins.
-pub const BINARY_FILES: [&str; 4] = ["dwarf.cob", "molecule.cob", "spider_4_3.cob", "spider_6_6.cob"];
-pub const ASCII_FILES: [&str; 5] = [
-    "dwarf_ascii.cob",
-    "molecule_ascii.cob",
-    "spider_4_3_ascii.cob",
-    "spider_6_6_ascii.cob",
-    "history/molecule_ascii.pre-5819.cob",
-];
-
-pub const BROKEN: &str = "history/dwarf.broken-pre-a50b94d.cob";
 
 /// Checks a GLB container: magic, version 2, the total length, and returns its JSON chunk.
 pub fn glb_json(bytes: &[u8]) -> serde_json::Value {

@@ -8,9 +8,9 @@ fuzz_target!(|data: &[u8]| {
     let _ = cobweb_codec::flavour_of(data);
     if let Ok(decoded) = cobweb_codec::read(data) {
         cobweb_codec::write(&decoded.file, decoded.file.flavour).expect("an accepted file writes back in its own flavour");
-        let _ = cobweb_codec::info::info("fuzz.cob", &decoded);
+        let _ = cobweb_info::info("fuzz.cob", &decoded);
         for i in 0..decoded.file.chunks.len().min(64) {
-            let _ = cobweb_codec::info::chunk_details(&decoded.file.chunks[i]);
+            let _ = cobweb_info::chunk_details(&decoded.file.chunks[i]);
         }
     }
 });

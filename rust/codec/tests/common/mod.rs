@@ -1,23 +1,11 @@
-//! Shared by the integration tests: where the real files are.
+//! Shared by the codec's integration tests: the file lists and fixtures of this suite; the
+//! corpus locator and the builders all suites use are cobweb-testkit's.
 #![allow(dead_code)]
-
-use std::path::PathBuf;
 
 pub mod ts5;
 
-/// `<repo>/../shared/corpus`, or `$COBWEB_CORPUS`. A missing corpus fails the test.
-pub fn corpus() -> PathBuf {
-    let dir = std::env::var_os("COBWEB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus")));
-    assert!(dir.is_dir(), "the corpus is missing: expected it at {} (set COBWEB_CORPUS)", dir.display());
-    dir
-}
-
-pub fn corpus_file(name: &str) -> Vec<u8> {
-    let path = corpus().join(name);
-    std::fs::read(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
-}
+#[allow(unused_imports)]
+pub use cobweb_testkit::{chunk, corpus, corpus_file, end, file, node, IDENTITY};
 
 /// The binary files of the corpus (the damaged one under history/ excluded).
 pub const BINARY_FILES: &[&str] =
@@ -32,28 +20,6 @@ pub const ASCII_FILES: &[&str] = &[
 ];
 
 use cobweb_codec::*;
-
-pub fn chunk(kind: &[u8; 4], major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind: ChunkType(*kind), major, minor, id, parent }, span: Span::default(), body, original: None }
-}
-
-pub fn end() -> Chunk {
-    chunk(b"END ", 1, 0, 0, 0, Body::End)
-}
-
-pub fn file(chunks: Vec<Chunk>) -> File {
-    File { flavour: Flavour::Binary, chunks, extras: Default::default() }
-}
-
-pub const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
-
-pub fn node(name: &str, dupecount: i16) -> NodePrefix {
-    NodePrefix {
-        name: Name { text: name.into(), dupecount },
-        axes: LocalAxes { center: [0.5, 0.0, 0.0], x: [1.0, 0.0, 0.0], y: [0.0, 1.0, 0.0], z: [0.0, 0.0, 1.0] },
-        transform: [[2.0, 0.0, 0.0, 1.0], [0.0, 2.0, 0.0, 2.0], [0.0, 0.0, 2.0, 3.0], [0.0, 0.0, 0.0, 1.0]],
-    }
-}
 
 /// A square face with a square hole in it: entry 0 is the face, entry 1 the hole.
 pub fn square_with_hole(minor: u16) -> PolyMesh {

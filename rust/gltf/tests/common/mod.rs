@@ -4,19 +4,8 @@
 
 use std::path::PathBuf;
 
-pub fn corpus() -> PathBuf {
-    let dir = std::env::var_os("COBWEB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus")));
-    assert!(dir.join("assimp").is_dir(), "the corpus is missing at {} (set COBWEB_CORPUS)", dir.display());
-    dir
-}
-
-pub fn read(name: &str) -> cobweb_codec::File {
-    let path = corpus().join("assimp").join(name);
-    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    cobweb_codec::read(&bytes).unwrap_or_else(|e| panic!("{name}: {e}")).file
-}
+#[allow(unused_imports)]
+pub use cobweb_testkit::{corpus, read_assimp as read, TRUESPACE};
 
 /// Where GLBs made by the tests are written: $COBWEB_GLB_OUT, or target/gltf-test-output.
 pub fn out_dir() -> PathBuf {

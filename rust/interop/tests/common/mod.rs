@@ -2,35 +2,13 @@
 //! outside reader of what we write. A missing assimp fails the test: it is part of the set-up.
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-pub fn corpus() -> PathBuf {
-    let dir = std::env::var_os("COBWEB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus")));
-    let assimp = dir.join("assimp");
-    assert!(assimp.join("dwarf.cob").is_file(), "the corpus is missing at {} (set COBWEB_CORPUS)", assimp.display());
-    assimp
-}
-
-/// The corpus files trueSpace wrote (the damaged history/ copies are not among them).
-pub const CORPUS: [&str; 8] = [
-    "dwarf.cob",
-    "dwarf_ascii.cob",
-    "molecule.cob",
-    "molecule_ascii.cob",
-    "spider_4_3.cob",
-    "spider_4_3_ascii.cob",
-    "spider_6_6.cob",
-    "spider_6_6_ascii.cob",
-];
-
-pub fn read(name: &str) -> cobweb_codec::File {
-    let path = corpus().join(name);
-    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    cobweb_codec::read(&bytes).unwrap_or_else(|e| panic!("{name}: {e}")).file
-}
+/// `corpus/assimp`, the files trueSpace wrote (`CORPUS`: the damaged history/ copies are not
+/// among them), and a corpus file read by the codec.
+#[allow(unused_imports)]
+pub use cobweb_testkit::{assimp as corpus, read_assimp as read, TRUESPACE as CORPUS};
 
 /// What `assimp info` found: one (vertices, faces, primitive types) per mesh.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -1,7 +1,9 @@
 //! The built-in sample scene the viewer opens with: made here, from the model types, so that it
 //! exercises what the corpus lacks (a face with a hole, a procedural marble, a group hierarchy).
 
-use crate::model::*;
+use cobweb_codec::model::*;
+
+use crate::chunk;
 
 /// A small scene: a group holding a phong cube, a marble sphere and a metal plate with a hole.
 pub fn scene() -> File {
@@ -36,10 +38,6 @@ pub fn scene() -> File {
 
     chunks.push(chunk(ChunkType::END, 1, 0, 0, 0, Body::End));
     File { flavour: Flavour::Binary, chunks, extras: FileExtras::default() }
-}
-
-fn chunk(kind: ChunkType, major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind, major, minor, id, parent }, span: Span::default(), body, original: None }
 }
 
 fn push_object(chunks: &mut Vec<Chunk>, id: u32, parent: u32, mesh: PolyMesh, mat: Material) {

@@ -2,7 +2,8 @@
 //! from outside, so its signed volume as listed is negative, as in every corpus mesh): the glTF
 //! converter reverses that, and a sphere wound the other way would come out inside-out.
 
-use cobweb_codec::{synth, Body};
+use cobweb_codec::Body;
+use cobweb_scenes::synth;
 
 fn signed_volume(mesh: &cobweb_codec::PolyMesh) -> f64 {
     let mut volume = 0.0;

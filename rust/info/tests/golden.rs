@@ -1,11 +1,11 @@
 //! Golden `info` dumps of every corpus file: the chunk tree, warnings and flavour marks as a
 //! reader sees them, one JSON line per chunk, checked in under tests/golden/ so that a change
-//! to what the readers make of real files shows in a diff. `COBWEB_UPDATE_GOLDEN=1 cargo test`
-//! writes them anew.
+//! to what the readers make of real files shows in a diff.
+//! `COBWEB_UPDATE_GOLDEN=1 cargo test -p cobweb-info --test golden` writes them anew.
 
-mod common;
-use cobweb_codec::{info, read};
-use common::corpus_file;
+use cobweb_codec::read;
+use cobweb_info as info;
+use cobweb_testkit::corpus_file;
 use std::fmt::Write;
 use std::path::PathBuf;
 

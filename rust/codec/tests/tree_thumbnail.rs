@@ -1,4 +1,4 @@
-//! Parent resolution, the `info` summary and the thumbnail decoder, on real files and fixtures.
+//! Parent resolution and the thumbnail decoder, on real files and fixtures.
 
 mod common;
 
@@ -49,59 +49,6 @@ fn every_parent_in_the_binary_corpus_resolves_to_an_earlier_owner() {
             }
         }
     }
-}
-
-#[test]
-fn info_lists_every_chunk_in_file_order_with_names_and_versions() {
-    let d = read(&corpus_file("assimp/molecule.cob")).unwrap();
-    let info = info::info("molecule.cob", &d);
-    let json: serde_json::Value = serde_json::to_value(&info).unwrap();
-    assert_eq!(json["file"], "molecule.cob");
-    assert_eq!(json["flavour"], "binary");
-    assert_eq!(json["version"], "V00.01");
-    let chunks = json["chunks"].as_array().unwrap();
-    assert_eq!(chunks.len(), d.file.chunks.len());
-    assert_eq!(chunks.last().unwrap()["type"], "END ");
-    assert_eq!(chunks[0], serde_json::json!({"type": "BitM", "version": "0.01", "id": 0, "parent": 0, "parent_index": null, "offset": 32, "size": 5116}));
-    assert_eq!(chunks[1]["name"], "Nitrogen");
-    assert_eq!(chunks[2]["type"], "Unit");
-    assert_eq!(chunks[2]["parent_index"], 1, "the group's Unit is owned by the group");
-    let names: Vec<&str> = chunks.iter().filter(|c| c["type"] == "PolH").map(|c| c["name"].as_str().unwrap()).collect();
-    assert_eq!(names, ["Sphere", "Sphere,1", "Sphere,3", "Sphere,2"]);
-    assert_eq!(json["warnings"], serde_json::json!([]));
-}
-
-#[test]
-fn info_names_channels_and_reports_orphans_as_warnings() {
-    let d = read(&corpus_file("assimp/dwarf.cob")).unwrap();
-    let info = info::info("dwarf.cob", &d);
-    assert_eq!(info.chunks.iter().filter(|c| c.name.as_deref() == Some("AnimationSet0")).count(), 1481);
-    let orphan = Decoded { file: file(vec![chunk(b"Unit", 0, 1, 2, 77, Body::Unit(Unit { units: 1 })), end()]), warnings: vec![] };
-    let info = info::info("x.cob", &orphan);
-    assert_eq!(info.warnings.len(), 1);
-    assert_eq!(info.warnings[0].code, "orphan-parent");
-    assert_eq!(info.warnings[0].kind.as_deref(), Some("Unit"));
-}
-
-#[test]
-fn chunk_details_show_decoded_fields_and_say_when_a_body_is_raw() {
-    let d = read(&corpus_file("assimp/dwarf.cob")).unwrap();
-    let mat = d.file.chunks.iter().find(|c| c.header.kind == ChunkType::MAT1).unwrap();
-    let v = info::chunk_details(mat);
-    assert_eq!(v["type"], "Mat1");
-    assert_eq!(v["fields"]["texture"]["path"], "dwarf.jpg");
-    assert_eq!(v["fields"]["shader"], "Phong");
-    let shbx = d.file.chunks.iter().find(|c| c.header.kind == ChunkType::SHBX).unwrap();
-    let v = info::chunk_details(shbx);
-    assert_eq!(v["fields"]["records"][0]["name"], "caligari texture");
-    assert_eq!(v["fields"]["records"][0]["params"][0]["value"]["String"], "dwarf.jpg");
-    let mesh = d.file.chunks.iter().find(|c| c.header.kind == ChunkType::POLH).unwrap();
-    let v = info::chunk_details(mesh);
-    assert_eq!((v["fields"]["vertices"].as_u64(), v["fields"]["faces"].as_u64()), (Some(1485), Some(1896)));
-    let raw = chunk(b"Scen", 0, 1, 5, 0, Body::Raw(Raw { flavour: Flavour::Binary, data: vec![1, 2, 3] }));
-    let v = info::chunk_details(&raw);
-    assert_eq!(v["fields"]["raw"], true);
-    assert!(v["fields"]["note"].as_str().unwrap().contains("uninterpreted"));
 }
 
 #[test]

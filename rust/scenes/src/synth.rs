@@ -1,13 +1,11 @@
 //! A generated UV sphere in the style of a trueSpace 6 object (PolH V0.08, Unit, Mat1 V0.08,
 //! END): the benchmark's input, big enough to measure (700 x 700 gives about 28 MB binary).
 
-use crate::model::*;
+use cobweb_codec::model::*;
+
+use crate::chunk;
 
 const POLH_ID: u32 = 1;
-
-fn chunk(kind: ChunkType, major: u16, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind, major, minor, id, parent }, span: Span::default(), body, original: None }
-}
 
 const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 

@@ -1,0 +1,56 @@
+//! The corpus: `<repo>/../shared/corpus`, or `$COBWEB_CORPUS`.
+
+use std::path::PathBuf;
+
+/// The corpus folder. Panics (failing the test) when it is missing.
+pub fn corpus() -> PathBuf {
+    let dir = std::env::var_os("COBWEB_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/corpus")));
+    assert!(dir.join("assimp").join("dwarf.cob").is_file(), "the corpus is missing at {} (set COBWEB_CORPUS)", dir.display());
+    dir
+}
+
+/// `corpus/assimp`, where the trueSpace files assimp's test suite ships are.
+pub fn assimp() -> PathBuf {
+    corpus().join("assimp")
+}
+
+/// The bytes of a corpus file, named from the corpus folder (`assimp/dwarf.cob`).
+pub fn corpus_file(name: &str) -> Vec<u8> {
+    let path = corpus().join(name);
+    std::fs::read(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+}
+
+/// A file of `corpus/assimp` (`dwarf.cob`), read by the codec; panics naming it when it cannot.
+pub fn read_assimp(name: &str) -> cobweb_codec::File {
+    let bytes = corpus_file(&format!("assimp/{name}"));
+    cobweb_codec::read(&bytes).unwrap_or_else(|e| panic!("{name}: {e}")).file
+}
+
+/// The binary files trueSpace wrote, under `assimp/` (the damaged one under history/ excluded).
+pub const BINARY: [&str; 4] = ["dwarf.cob", "molecule.cob", "spider_4_3.cob", "spider_6_6.cob"];
+
+/// The ASCII files, under `assimp/`: the binary files' twins and an older molecule.
+pub const ASCII: [&str; 5] = [
+    "dwarf_ascii.cob",
+    "molecule_ascii.cob",
+    "spider_4_3_ascii.cob",
+    "spider_6_6_ascii.cob",
+    "history/molecule_ascii.pre-5819.cob",
+];
+
+/// The files trueSpace wrote, under `assimp/`, each binary one beside its ASCII twin.
+pub const TRUESPACE: [&str; 8] = [
+    "dwarf.cob",
+    "dwarf_ascii.cob",
+    "molecule.cob",
+    "molecule_ascii.cob",
+    "spider_4_3.cob",
+    "spider_4_3_ascii.cob",
+    "spider_6_6.cob",
+    "spider_6_6_ascii.cob",
+];
+
+/// The damaged copy of the dwarf kept under `assimp/history/`.
+pub const BROKEN: &str = "history/dwarf.broken-pre-a50b94d.cob";
