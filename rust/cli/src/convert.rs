@@ -104,7 +104,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem
             } else {
                 cobweb_gltf::to_gltf(&file, resolver.as_ref())
             }
-            .map_err(Failure::Convert)?;
+            .map_err(Failure::Gltf)?;
             warnings.extend(converted.warnings.into_iter().map(Warning::erased));
             converted.bytes
         }

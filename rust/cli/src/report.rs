@@ -13,6 +13,8 @@ pub enum Failure {
     Read(Error),
     /// The model could not be written or converted as asked.
     Convert(Error),
+    /// The model could not become glTF.
+    Gltf(cobweb_gltf::Error),
     /// The operating system refused (missing file, unwritable folder...).
     Io { action: &'static str, path: String, error: std::io::Error },
     /// Anything else worth a line (an output that would overwrite its input, ...).
@@ -27,6 +29,8 @@ impl fmt::Display for Failure {
             Failure::Read(e) => write!(f, "{e}"),
             Failure::Convert(e) if is_nowhere(&e.place) => write!(f, "cannot convert: {}", e.message),
             Failure::Convert(e) => write!(f, "cannot convert: {e}"),
+            Failure::Gltf(cobweb_gltf::Error::Codec(e)) => Failure::Convert(e.clone()).fmt(f),
+            Failure::Gltf(e) => write!(f, "cannot convert: {e}"),
             Failure::Io { action, path, error } => write!(f, "cannot {action} {path}: {error}"),
             Failure::Other(text) => f.write_str(text),
             Failure::Panic(text) => write!(f, "internal error (a bug in cobweb, please report it): {text}"),

@@ -20,7 +20,7 @@ pub mod error;
 pub mod model;
 mod progress;
 
-pub use error::{Code, Error, ErrorKind, Place, Warning, WarningCode};
+pub use error::{Cause, Code, Error, ErrorKind, FormatError, LimitsError, Place, Warning, WarningCode, WriteError};
 pub use model::*;
 
 /// A file read from bytes, with what the reader noticed on the way.

@@ -19,7 +19,7 @@ fn text_that_is_not_a_chunk_header_is_an_error_naming_its_line_and_column() {
         .collect::<Vec<u8>>();
     assert!(ascii::read(&bytes).is_ok());
     let e = ascii::read(&doc("hello world\nUnit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\n")).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!((e.place.line, e.place.column), (2, 1));
     assert!(e.to_string().contains("line 2 column 1"), "{e}");
     assert!(e.message.contains("hello world"), "{e}");
@@ -27,9 +27,9 @@ fn text_that_is_not_a_chunk_header_is_an_error_naming_its_line_and_column() {
 
 #[test]
 fn headers_that_are_not_ascii_truespace_are_refused_clearly() {
-    assert_eq!(ascii::read(b"PK\x03\x04 not a cob").unwrap_err().kind, ErrorKind::NotCaligari);
-    assert_eq!(ascii::read(b"Caligari V00.01AHL             \n").unwrap_err().kind, ErrorKind::Unsupported);
-    assert_eq!(ascii::read(b"Caligari V00.01A").unwrap_err().kind, ErrorKind::Truncated);
+    assert_eq!(ascii::read(b"PK\x03\x04 not a cob").unwrap_err().kind(), ErrorKind::NotCaligari);
+    assert_eq!(ascii::read(b"Caligari V00.01AHL             \n").unwrap_err().kind(), ErrorKind::Unsupported);
+    assert_eq!(ascii::read(b"Caligari V00.01A").unwrap_err().kind(), ErrorKind::Truncated);
 }
 
 #[test]

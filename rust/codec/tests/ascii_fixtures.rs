@@ -316,6 +316,6 @@ fn kept_text_that_would_read_as_a_chunk_header_is_refused_by_the_writer() {
     let data = b"Fog 1\nPolH V0.08 Id 1 Parent 0 Size 00000010\n".to_vec();
     let f = file(vec![chunk(b"Zzzz", 0, 1, 9, 0, Body::Raw(Raw { flavour: Flavour::Ascii, data })), end()]);
     let e = ascii::write(&f).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::CannotWrite);
+    assert_eq!(e.kind(), ErrorKind::CannotWrite);
     assert_eq!(e.place.chunk, Some((ChunkType(*b"Zzzz"), 9)));
 }

@@ -30,35 +30,35 @@ const END: &[u8] = b"END \x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x0
 #[test]
 fn a_file_that_is_not_caligari_is_refused_as_such() {
     let e = read(b"PK\x03\x04 this is a zip file, not a trueSpace one").unwrap_err();
-    assert_eq!(e.kind, ErrorKind::NotCaligari);
+    assert_eq!(e.kind(), ErrorKind::NotCaligari);
     assert_eq!(e.place.offset, 0);
-    assert_eq!(read(b"").unwrap_err().kind, ErrorKind::NotCaligari);
+    assert_eq!(read(b"").unwrap_err().kind(), ErrorKind::NotCaligari);
 }
 
 #[test]
 fn a_truncated_header_is_refused_as_truncated() {
     let e = read(b"Caligari V00.01BLH  ").unwrap_err();
-    assert_eq!(e.kind, ErrorKind::Truncated);
+    assert_eq!(e.kind(), ErrorKind::Truncated);
     assert_eq!(e.place.offset, 20);
 }
 
 #[test]
 fn big_endian_and_unknown_flavours_are_refused_as_unsupported() {
     let e = read(&header(b'B', b"HL")).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::Unsupported);
+    assert_eq!(e.kind(), ErrorKind::Unsupported);
     assert!(e.message.contains("big-endian"), "{}", e.message);
     let e = read(&header(b'X', b"LH")).unwrap_err();
-    assert_eq!((e.kind, e.place.offset), (ErrorKind::Unsupported, 15));
+    assert_eq!((e.kind(), e.place.offset), (ErrorKind::Unsupported, 15));
     let mut v2 = header(b'B', b"LH");
     v2[14] = b'2';
-    assert_eq!(read(&v2).unwrap_err().kind, ErrorKind::Unsupported);
+    assert_eq!(read(&v2).unwrap_err().kind(), ErrorKind::Unsupported);
 }
 
 #[test]
 fn the_crlf_damaged_dwarf_is_refused_at_its_first_bad_chunk_header() {
     let bytes = corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob");
     let e = read(&bytes).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!(e.place.offset, 332390);
     // The chunk whose body ran into the damaged header.
     assert_eq!(e.place.chunk, Some((ChunkType::CHAN, 245783648)));
@@ -80,7 +80,7 @@ fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
     f.extend(raw_chunk(b"PolH", 8, 7, body.len() as u32, &body));
     f.extend_from_slice(END);
     let e = read(&f).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::CountTooLarge);
+    assert_eq!(e.kind(), ErrorKind::CountTooLarge);
     assert_eq!(e.place.chunk, Some((ChunkType::POLH, 7)));
     assert_eq!(e.place.offset, 32 + 20 + 108);
     assert!(e.message.contains("2147483648"), "{}", e.message);
@@ -91,7 +91,7 @@ fn a_size_beyond_the_end_of_the_file_is_a_bad_chunk_header() {
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"Unit", 1, 3, 5000, &[2, 0]));
     let e = read(&f).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!((e.place.chunk, e.place.offset), (Some((ChunkType::UNIT, 3)), 32));
 }
 
@@ -101,7 +101,7 @@ fn a_file_ending_inside_a_chunk_header_is_truncated() {
     f.extend(raw_chunk(b"Unit", 1, 3, 2, &[2, 0]));
     f.extend_from_slice(&END[..9]);
     let e = read(&f).unwrap_err();
-    assert_eq!((e.kind, e.place.offset), (ErrorKind::Truncated, 32 + 22));
+    assert_eq!((e.kind(), e.place.offset), (ErrorKind::Truncated, 32 + 22));
 }
 
 #[test]
@@ -109,7 +109,7 @@ fn garbage_chunk_type_bytes_are_a_bad_chunk_header() {
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"\x01\x02\x03\x04", 1, 3, 0, &[]));
     let e = read(&f).unwrap_err();
-    assert_eq!((e.kind, e.place.offset), (ErrorKind::BadChunkHeader, 32));
+    assert_eq!((e.kind(), e.place.offset), (ErrorKind::BadChunkHeader, 32));
 }
 
 #[test]
@@ -153,7 +153,7 @@ fn an_unknown_chunk_with_size_minus_one_cannot_be_skipped_and_is_an_error() {
     f.extend(raw_chunk(b"Scen", 1, 5, u32::MAX, b"whatever"));
     f.extend_from_slice(END);
     let e = read(&f).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::BadChunkHeader);
+    assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!(e.place.chunk, Some((ChunkType(*b"Scen"), 5)));
 }
 
@@ -184,7 +184,7 @@ fn the_ascii_only_raw_chunks_are_dropped_from_binary_output_with_a_warning() {
 fn the_writer_refuses_a_body_under_the_wrong_chunk_type() {
     let f = file(vec![chunk(b"PolH", 0, 8, 1, 0, Body::Unit(Unit { units: 1 })), end()]);
     let e = binary::write(&f).unwrap_err();
-    assert_eq!((e.kind, e.place.chunk), (ErrorKind::CannotWrite, Some((ChunkType::POLH, 1))));
+    assert_eq!((e.kind(), e.place.chunk), (ErrorKind::CannotWrite, Some((ChunkType::POLH, 1))));
 }
 
 #[test]
@@ -192,5 +192,5 @@ fn the_top_level_read_refuses_what_the_header_does_not_announce() {
     assert_eq!(flavour_of(&header(b'A', b"LH")).unwrap(), Flavour::Ascii);
     assert_eq!(flavour_of(&header(b'B', b"LH")).unwrap(), Flavour::Binary);
     let e = binary::read(&header(b'A', b"LH")).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::Unsupported);
+    assert_eq!(e.kind(), ErrorKind::Unsupported);
 }

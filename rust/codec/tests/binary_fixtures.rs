@@ -46,7 +46,7 @@ fn polh_versions_2_to_8_keep_their_own_tail_fields() {
 #[test]
 fn the_writer_refuses_tail_fields_the_polh_version_does_not_store() {
     let f = file(vec![chunk(b"PolH", 0, 4, 1, 0, Body::PolH(square_with_hole(8))), end()]);
-    assert_eq!(binary::write(&f).unwrap_err().kind, ErrorKind::CannotWrite);
+    assert_eq!(binary::write(&f).unwrap_err().kind(), ErrorKind::CannotWrite);
 }
 
 fn all_sections(mut m: Material) -> Material {
@@ -93,7 +93,7 @@ fn the_writer_refuses_kd_before_version_8() {
     let mut m = material(0);
     m.kd = Some(0.5);
     let f = file(vec![chunk(b"Mat1", 0, 6, 2, 0, Body::Material(m)), end()]);
-    assert_eq!(binary::write(&f).unwrap_err().kind, ErrorKind::CannotWrite);
+    assert_eq!(binary::write(&f).unwrap_err().kind(), ErrorKind::CannotWrite);
 }
 
 fn procedural(p: Procedural) -> Material {
@@ -229,7 +229,7 @@ fn names_are_kept_byte_for_byte_in_any_code_page() {
     let mut g = node("", 0);
     g.name.text = "\u{263a}".into();
     let f = file(vec![chunk(b"Grou", 0, 1, 1, 0, Body::Group(Group { node: g })), end()]);
-    assert_eq!(binary::write(&f).unwrap_err().kind, ErrorKind::CannotWrite);
+    assert_eq!(binary::write(&f).unwrap_err().kind(), ErrorKind::CannotWrite);
 }
 
 #[test]

@@ -40,7 +40,7 @@ fn an_ascii_light_with_a_shadow_field_its_version_lacks_is_marked_before_export(
     assert_eq!(bound.len(), 1, "{:?}", d.warnings);
     assert!(bound[0].message.contains("shadow"), "{}", bound[0].message);
     let e = write(&d.file, Flavour::Binary).unwrap_err();
-    assert_eq!(e.kind, ErrorKind::CannotWrite);
+    assert_eq!(e.kind(), ErrorKind::CannotWrite);
     assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes());
 }
 

@@ -7,7 +7,7 @@ use cobweb_codec::*;
 fn a_fourteen_byte_file_that_starts_like_caligari_is_refused_with_its_version() {
     // Panicked in release: the version was sliced as bytes 9..15 of a 14-byte file.
     let e = read(b"Caligari V0.1x").unwrap_err();
-    assert_eq!(e.kind, ErrorKind::Unsupported);
+    assert_eq!(e.kind(), ErrorKind::Unsupported);
     assert!(e.message.contains("V0.1x"), "{}", e.message);
     for n in 0..15 {
         let _ = read(&b"Caligari V0.1xB"[..n]);

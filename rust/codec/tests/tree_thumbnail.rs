@@ -92,7 +92,7 @@ fn a_thumbnail_is_flipped_to_top_row_first_and_bgr_becomes_rgb() {
 fn a_thumbnail_that_inflates_beyond_its_declared_size_is_refused() {
     let big = vec![7u8; 1 << 20];
     let t = Thumbnail { header: bmp_header(1, 2), raw_size: 8, zipped: zlib(&big) };
-    assert_eq!(thumbnail::decode(&t).unwrap_err().kind, ErrorKind::BadBody);
+    assert_eq!(thumbnail::decode(&t).unwrap_err().kind(), ErrorKind::BadBody);
     let t = Thumbnail { header: bmp_header(1, 2), raw_size: 12, zipped: zlib(&[0; 12]) };
     assert!(thumbnail::decode(&t).unwrap_err().message.contains("declares"));
     let t = Thumbnail { header: bmp_header(100_000, 100_000), raw_size: 8, zipped: vec![] };

@@ -6,12 +6,13 @@
 //! [`TextureResolver`]) → one glTF document.
 
 use base64::Engine as _;
-use cobweb_codec::{Error, ErrorKind, File, Place};
+use cobweb_codec::File;
 use gltf_json as json;
 
 mod animation;
 mod buffer;
 mod document;
+mod error;
 mod gltf_material;
 pub mod material;
 pub mod math;
@@ -25,6 +26,7 @@ pub mod texture;
 pub mod triangulate;
 pub mod warning;
 
+pub use error::Error;
 pub use resolve::{DirectoryResolver, TextureSet};
 pub use warning::{Warning, WarningCode};
 
@@ -103,10 +105,6 @@ pub fn to_gltf(file: &File, textures: &dyn TextureResolver) -> Result<Converted,
     to_gltf_with(file, textures, &Options::default())
 }
 
-fn write_error(message: String) -> Error {
-    Error::new(ErrorKind::CannotWrite, Place::default(), message)
-}
-
 pub fn to_glb_with(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<Converted, Error> {
     let document::Document { mut root, mut bin, images, warnings, stats } = document::build(file, textures, options);
     // Images go after the geometry, each in its own 4-byte-aligned view.
@@ -134,12 +132,12 @@ pub fn to_glb_with(file: &File, textures: &dyn TextureResolver, options: &Option
     if !bin.is_empty() {
         root.buffers.push(json::Buffer { byte_length: json::validation::USize64(bin.len() as u64), name: None, uri: None, extensions: None, extras: None });
     }
-    let mut json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    let mut json = json::serialize::to_vec(&root).map_err(|e| Error::encoding("glTF JSON", e))?;
     while json.len() % 4 != 0 {
         json.push(b' ');
     }
     let length = 12 + 8 + json.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
-    let length = u32::try_from(length).map_err(|_| write_error(format!("the GLB would be {length} bytes, more than GLB's 4 GiB limit")))?;
+    let length = u32::try_from(length).map_err(|_| Error::TooLarge { bytes: length as u64, max: u32::MAX.into() })?;
     // The GLB container by hand (12-byte header, JSON chunk, BIN chunk): the gltf crate's
     // writer copies the whole buffer once more, which is most of a big model's output time.
     // Here the header and JSON are spliced in front of the buffer in its own allocation.
@@ -175,7 +173,7 @@ pub fn to_gltf_with(file: &File, textures: &dyn TextureResolver, options: &Optio
             extras: None,
         });
     }
-    let bytes = json::serialize::to_vec_pretty(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    let bytes = json::serialize::to_vec_pretty(&root).map_err(|e| Error::encoding("glTF JSON", e))?;
     Ok(Converted { bytes, warnings, stats })
 }
 
@@ -188,8 +186,9 @@ pub fn thumbnail_png(file: &File) -> Result<Option<Vec<u8>>, Error> {
         return Ok(None);
     };
     let rgb = cobweb_codec::thumbnail::decode(t)?;
-    let img = image::RgbImage::from_raw(rgb.width, rgb.height, rgb.pixels).ok_or_else(|| write_error("the thumbnail's pixel count does not match its size".into()))?;
+    let (width, height, bytes) = (rgb.width, rgb.height, rgb.pixels.len());
+    let img = image::RgbImage::from_raw(width, height, rgb.pixels).ok_or(Error::BadThumbnail { width, height, bytes })?;
     let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| write_error(format!("thumbnail PNG: {e}")))?;
+    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| Error::encoding("thumbnail PNG", e))?;
     Ok(Some(out.into_inner()))
 }

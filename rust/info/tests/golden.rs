@@ -25,7 +25,7 @@ const FILES: &[&str] = &[
 fn dump(name: &str) -> String {
     let mut out = String::new();
     match read(&corpus_file(name)) {
-        Err(e) => writeln!(out, "error {} {}: {}", e.kind.code(), e.place, e.message).unwrap(),
+        Err(e) => writeln!(out, "error {} {}: {}", e.code(), e.place, e.message).unwrap(),
         Ok(decoded) => {
             let i = info::info(name, &decoded);
             writeln!(out, "file {} flavour {:?} version {}", i.file, i.flavour, i.version).unwrap();

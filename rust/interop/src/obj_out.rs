@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use cobweb_codec::{Error, ErrorKind, File, Place, Shader};
+use cobweb_codec::{Error, File, Place, Shader};
 use cobweb_gltf::{Warning, WarningCode};
 use cobweb_gltf::TextureResolver;
 
@@ -20,7 +20,7 @@ pub fn to_obj(file: &File, stem: &str, textures: &dyn TextureResolver) -> Result
     let mut warnings = Vec::new();
     let objects = triangles::objects(file, Space::YUpMetres, true, &mut warnings);
     if objects.is_empty() {
-        return Err(Error::new(ErrorKind::CannotWrite, Place::default(), "the file has no mesh with a face to write"));
+        return Err(Error::cannot_write(Place::default(), "the file has no mesh with a face to write"));
     }
     let mtl_name = format!("{stem}.mtl");
     let mut obj = String::new();

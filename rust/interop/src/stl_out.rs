@@ -1,7 +1,7 @@
 //! A trueSpace file → one binary STL solid: every object's triangles in trueSpace's world
 //! space (Z up, as slicers expect), the numbers as stored, which slicers read as millimetres.
 
-use cobweb_codec::{Error, ErrorKind, File, Place};
+use cobweb_codec::{Error, File, Place};
 
 use crate::triangles::{self, Space};
 use crate::{Counts, Exported, OutFile};
@@ -12,9 +12,9 @@ pub fn to_stl(file: &File, stem: &str) -> Result<Exported, Error> {
     let objects = triangles::objects(file, Space::ZUpAsStored, false, &mut warnings);
     let triangles: usize = objects.iter().flat_map(|o| &o.parts).map(|p| p.indices.len() / 3).sum();
     if triangles == 0 {
-        return Err(Error::new(ErrorKind::CannotWrite, Place::default(), "the file has no mesh with a face to write"));
+        return Err(Error::cannot_write(Place::default(), "the file has no mesh with a face to write"));
     }
-    let count = u32::try_from(triangles).map_err(|_| Error::new(ErrorKind::CannotWrite, Place::default(), format!("{triangles} triangles are more than binary STL can count (2^32 - 1)")))?;
+    let count = u32::try_from(triangles).map_err(|_| Error::too_large(Place::default(), "triangle count", triangles as u64, u32::MAX.into(), format!("{triangles} triangles are more than binary STL can count (2^32 - 1)")))?;
     let mut bytes = Vec::with_capacity(84 + triangles * 50);
     let mut header = [b' '; 80];
     let text = b"cobweb STL from a trueSpace file; units as stored (millimetres)";

@@ -2,8 +2,11 @@
 //! crosses the boundary, bytes and JSON strings go in and out. No format logic lives here.
 //!
 //! Errors are thrown as JS `Error`s whose message is a JSON object
-//! `{"code", "message", "file", "chunk": {"type", "id"} | null, "offset", "line", "column"}`,
-//! so the UI branches on `code` and shows `message` with the place.
+//! `{"code", "cause", "fields", "message", "text", "file", "chunk": {"type", "id"} | null,
+//! "offset", "line", "column"}`: `cause` is the group (`format`, `limits`, `cannot-write`),
+//! `fields` its facts (`kind`, and `expected`/`found`, `count`/`available`, `field`... where the
+//! cause has them), `message` the whole line and `text` the sentence alone, so the UI branches on
+//! `code` and shows `text` with the place it builds from the fields, reading no message.
 
 use cobweb_codec::{Decoded, Error, Flavour, Warning};
 use cobweb_gltf::{Image, Stats, TextureSet};
@@ -118,7 +121,7 @@ impl Document {
     /// Binary glTF of the model.
     pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_glb(&self.decoded.file, &self.textures())
-            .map_err(|e| error(&self.name, &e))?;
+            .map_err(|e| gltf_error(&self.name, &e))?;
         self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         self.last_stats = converted.stats;
         Ok(converted.bytes)
@@ -127,7 +130,7 @@ impl Document {
     /// `.gltf` JSON with its buffer and images embedded.
     pub fn gltf(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_gltf(&self.decoded.file, &self.textures())
-            .map_err(|e| error(&self.name, &e))?;
+            .map_err(|e| gltf_error(&self.name, &e))?;
         self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         Ok(converted.bytes)
     }
@@ -153,6 +156,7 @@ impl Document {
                 .map(|p| {
                     let mut v = place_json(&p.place);
                     v["message"] = json!(format!("{}: {p}", self.name));
+                    v["text"] = json!(p.what);
                     v
                 })
                 .collect(),
@@ -240,8 +244,26 @@ fn place_json(place: &cobweb_codec::Place) -> Value {
 
 fn error(file: &str, e: &Error) -> JsError {
     let mut v = place_json(&e.place);
-    v["code"] = json!(e.kind.code());
+    v["code"] = json!(e.code());
+    v["cause"] = json!(e.cause.name());
+    v["fields"] = serde_json::to_value(&e.cause).unwrap_or(Value::Null);
     v["message"] = json!(format!("{file}: {e}"));
+    v["text"] = json!(e.message);
+    v["file"] = json!(file);
+    JsError::new(&v.to_string())
+}
+
+/// A converter error as the codec's are shown: `cause` is `gltf` for the converter's own.
+fn gltf_error(file: &str, e: &cobweb_gltf::Error) -> JsError {
+    if let cobweb_gltf::Error::Codec(e) = e {
+        return error(file, e);
+    }
+    let place = e.place();
+    let mut v = place_json(&place);
+    v["code"] = json!(e.code());
+    v["cause"] = json!("gltf");
+    v["message"] = json!(format!("{file}: {place}: {e}"));
+    v["text"] = json!(e.to_string());
     v["file"] = json!(file);
     JsError::new(&v.to_string())
 }
@@ -250,5 +272,6 @@ fn warning<C: cobweb_codec::Code>(file: &str, w: &Warning<C>) -> Value {
     let mut v = place_json(&w.place);
     v["code"] = json!(w.code.as_str());
     v["message"] = json!(format!("{file}: {w}"));
+    v["text"] = json!(w.message);
     v
 }

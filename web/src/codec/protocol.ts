@@ -6,6 +6,12 @@ export interface CodecError {
   /** Stable code: the codec's own, or `worker-crash`, `worker-timeout`, `worker-panic`, `cancelled`, `wasm-load`, `fetch`. */
   code: string;
   message: string;
+  /** The sentence alone, without file and place (codec errors): shown beside the place the UI builds from the fields. */
+  text?: string;
+  /** The group of a codec error: `format`, `limits`, `cannot-write` (`gltf` for the converter's own). */
+  cause?: string;
+  /** The cause's facts: `kind`, and `expected`/`found`, `count`/`available`, `field`... where it has them. */
+  fields?: Record<string, unknown>;
   file: string | null;
   chunk: { type: string; id: number } | null;
   offset: number | null;
@@ -16,6 +22,8 @@ export interface CodecError {
 export interface CodecWarning {
   code: string;
   message: string;
+  /** The sentence alone, when `message` also holds the file and the place. */
+  text?: string;
   chunk: { type: string; id: number } | null;
   offset: number | null;
   line: number | null;
@@ -206,6 +214,9 @@ export function toCodecError(thrown: unknown, file: string | null): { error: Cod
         error: {
           code: String(p.code),
           message: String(p.message),
+          ...(typeof p.text === 'string' ? { text: p.text } : {}),
+          ...(typeof p.cause === 'string' ? { cause: p.cause } : {}),
+          ...(p.fields && typeof p.fields === 'object' ? { fields: p.fields } : {}),
           file: p.file ?? file,
           chunk: p.chunk ?? null,
           offset: p.offset ?? null,
@@ -243,6 +254,7 @@ export function normalizeWarning(raw: unknown): CodecWarning {
   return {
     code: String(w.code ?? 'warning'),
     message: String(w.message ?? ''),
+    ...(typeof w.text === 'string' ? { text: w.text } : {}),
     chunk,
     offset: number(w.offset),
     line: number(w.line),

@@ -1,6 +1,6 @@
 // The error banner: names the file and the place; the model on screen stays.
 import type { CodecError } from '../codec/protocol';
-import { placeUnlessSaid } from './place';
+import { sentenceAndPlace } from './place';
 
 export function showError(banner: HTMLElement, error: CodecError | null): void {
   banner.hidden = error === null;
@@ -11,9 +11,9 @@ export function showError(banner: HTMLElement, error: CodecError | null): void {
   banner.dataset.code = error.code;
   const message = document.createElement('span');
   message.className = 'message';
-  // The codec's message starts with the file name already.
-  message.textContent = error.file && !error.message.startsWith(error.file) ? `${error.file}: ${error.message}` : error.message;
-  const place = placeUnlessSaid(message.textContent, error);
+  const { sentence, place } = sentenceAndPlace(error);
+  // A message without `text` may start with the file name already.
+  message.textContent = error.file && (error.text !== undefined || !sentence.startsWith(error.file)) ? `${error.file}: ${sentence}` : sentence;
   const where = document.createElement('span');
   where.className = 'place';
   where.textContent = place ? ` — at ${place}` : '';

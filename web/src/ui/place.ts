@@ -18,9 +18,17 @@ export function describePlace(place: Placed): string {
   return parts.join(', ');
 }
 
-/** The place, unless the message already says it (the codec's messages often do). */
-export function placeUnlessSaid(message: string, place: Placed): string {
-  if (place.offset !== null && place.offset !== undefined && new RegExp(`\\bbyte ${place.offset}\\b`).test(message)) return '';
-  if (place.line && new RegExp(`\\bline ${place.line}\\b`).test(message)) return '';
-  return describePlace(place);
+/** A place that points nowhere: the writers' errors are about the model, not a position in the file. */
+function nowhere(place: Placed): boolean {
+  return !place.chunk && !place.line && !place.offset;
+}
+
+/**
+ * The sentence and the place of an error or warning, from its fields. A codec error or an export
+ * warning brings its sentence alone as `text` (its `message` holds the place too); without `text`
+ * the message holds no place (`info` warnings, the bridge's own errors) and is shown whole.
+ */
+export function sentenceAndPlace(item: { message: string; text?: string } & Placed): { sentence: string; place: string } {
+  const sentence = item.text ?? item.message;
+  return { sentence, place: item.text !== undefined && nowhere(item) ? '' : describePlace(item) };
 }

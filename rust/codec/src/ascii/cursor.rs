@@ -53,8 +53,12 @@ impl<'a> Cursor<'a> {
         } else {
             format!("expected {what}, found `{}`", show(found))
         };
-        let kind = if found.is_empty() { ErrorKind::Truncated } else { ErrorKind::BadBody };
-        self.err(kind, message)
+        let place = self.place_at(self.pos);
+        if found.is_empty() {
+            Error::truncated(place, what, None, Some(0), message)
+        } else {
+            Error::mismatch(place, what, show(found), message)
+        }
     }
 
     pub fn bytes(&self) -> &'a [u8] {
@@ -340,13 +344,10 @@ impl<'a> Cursor<'a> {
             at += 1;
         }
         if count.saturating_mul(min_bytes) > room {
-            return Err(Error::new(
-                ErrorKind::CountTooLarge,
-                self.place_at(at),
-                format!("{what} count {count} cannot be right: the rest of the chunk ({room} bytes) holds at most {}", room / min_bytes.max(1)),
-            ));
+            let message = format!("{what} count {count} cannot be right: the rest of the chunk ({room} bytes) holds at most {}", room / min_bytes.max(1));
+            return Err(Error::count(self.place_at(at), what, count, min_bytes, Some(room), message));
         }
-        usize::try_from(count).map_err(|_| self.err(ErrorKind::CountTooLarge, format!("{what} count {count} is too large")))
+        usize::try_from(count).map_err(|_| Error::count(self.place_at(self.pos), what, count, min_bytes, None, format!("{what} count {count} is too large")))
     }
 
     /// Hex bytes `28 00 5e ...` up to the end of the line.

@@ -306,7 +306,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             _ => body(&mut o, &chunk.body),
         };
         if let Err(why) = res {
-            return Err(Error::new(ErrorKind::CannotWrite, place, why));
+            return Err(Error::cannot_write(place, why));
         }
         // The next header must start a line.
         if i + 1 < n && o.buf.last().is_some_and(|&c| c != b'\n') {

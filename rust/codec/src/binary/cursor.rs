@@ -53,10 +53,8 @@ impl<'a> Cursor<'a> {
 
     pub fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], Error> {
         if n > self.remaining() {
-            return Err(self.error(
-                ErrorKind::Truncated,
-                format!("{what} needs {n} bytes but only {} remain in the chunk", self.remaining()),
-            ));
+            let message = format!("{what} needs {n} bytes but only {} remain in the chunk", self.remaining());
+            return Err(Error::truncated(self.place(), what, Some(n as u64), Some(self.remaining() as u64), message));
         }
         let s = &self.data[self.pos..self.pos + n];
         self.pos += n;
@@ -114,13 +112,9 @@ impl<'a> Cursor<'a> {
     pub fn check_count(&self, count: u64, item_size: u64, what: &str) -> Result<usize, Error> {
         let need = count.saturating_mul(item_size);
         if need > self.remaining() as u64 {
-            return Err(self.error(
-                ErrorKind::CountTooLarge,
-                format!(
-                    "{what} count {count} needs at least {need} bytes but only {} remain in the chunk",
-                    self.remaining()
-                ),
-            ));
+            let room = self.remaining() as u64;
+            let message = format!("{what} count {count} needs at least {need} bytes but only {room} remain in the chunk");
+            return Err(Error::count(self.place(), what, count, item_size, Some(room), message));
         }
         Ok(count as usize)
     }

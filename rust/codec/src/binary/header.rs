@@ -39,11 +39,8 @@ pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
         if bytes.len() >= 9 && &bytes[..9] == MAGIC {
             // The file may end inside the version (`Caligari V0`): show what there is.
             let version = String::from_utf8_lossy(&bytes[9..bytes.len().min(15)]);
-            return Err(Error::new(
-                ErrorKind::Unsupported,
-                at(9),
-                format!("this is a Caligari file of version {version:?}; only V00.01 is known"),
-            ));
+            let message = format!("this is a Caligari file of version {version:?}; only V00.01 is known");
+            return Err(Error::unsupported(at(9), version, message));
         }
         return Err(Error::new(
             ErrorKind::NotCaligari,
@@ -52,38 +49,25 @@ pub fn check(bytes: &[u8]) -> Result<(Flavour, Vec<Warning>), Error> {
         ));
     }
     if bytes.len() < LEN {
-        return Err(Error::new(
-            ErrorKind::Truncated,
-            at(bytes.len()),
-            format!("the file ends after {} bytes, inside the 32-byte Caligari header", bytes.len()),
-        ));
+        let message = format!("the file ends after {} bytes, inside the 32-byte Caligari header", bytes.len());
+        return Err(Error::truncated(at(bytes.len()), "the header", Some(LEN as u64), Some(bytes.len() as u64), message));
     }
     let flavour = match bytes[15] {
         b'A' => Flavour::Ascii,
         b'B' => Flavour::Binary,
         other => {
-            return Err(Error::new(
-                ErrorKind::Unsupported,
-                at(15),
-                format!("unknown flavour {:?} in the header (expected A for ASCII or B for binary)", char::from(other)),
-            ))
+            let message = format!("unknown flavour {:?} in the header (expected A for ASCII or B for binary)", char::from(other));
+            return Err(Error::unsupported(at(15), char::from(other), message));
         }
     };
     match &bytes[16..18] {
         b"LH" => {}
         b"HL" => {
-            return Err(Error::new(
-                ErrorKind::Unsupported,
-                at(16),
-                "big-endian (HL) trueSpace files are not supported; no known program writes them",
-            ))
+            return Err(Error::unsupported(at(16), "HL", "big-endian (HL) trueSpace files are not supported; no known program writes them"))
         }
         other => {
-            return Err(Error::new(
-                ErrorKind::Unsupported,
-                at(16),
-                format!("unknown byte order {:?} in the header (expected LH)", String::from_utf8_lossy(other)),
-            ))
+            let found = String::from_utf8_lossy(other);
+            return Err(Error::unsupported(at(16), found.clone(), format!("unknown byte order {found:?} in the header (expected LH)")));
         }
     }
     let mut warnings = Vec::new();

@@ -2,7 +2,7 @@
 //! checks that a model's value fits the field it goes into.
 
 use crate::model::{ChunkType, LocalAxes, Name, Transform, Vec2, Vec3};
-use crate::{Error, ErrorKind, Place};
+use crate::{Error, Place};
 
 pub struct Out<'a> {
     pub buf: &'a mut Vec<u8>,
@@ -11,8 +11,11 @@ pub struct Out<'a> {
 
 impl Out<'_> {
     pub fn error(&self, message: impl Into<String>) -> Error {
-        let place = Place { chunk: Some(self.chunk), offset: self.buf.len() as u64, line: 0, column: 0 };
-        Error::new(ErrorKind::CannotWrite, place, message)
+        Error::cannot_write(self.place(), message)
+    }
+
+    fn place(&self) -> Place {
+        Place { chunk: Some(self.chunk), offset: self.buf.len() as u64, line: 0, column: 0 }
     }
 
     pub fn bytes(&mut self, b: &[u8]) {
@@ -53,14 +56,15 @@ impl Out<'_> {
 
     /// A count stored as u32.
     pub fn count(&mut self, n: usize, what: &str) -> Result<(), Error> {
-        let n = u32::try_from(n).map_err(|_| self.error(format!("{what}: {n} is more than a u32 count holds")))?;
+        let n = u32::try_from(n)
+            .map_err(|_| Error::too_large(self.place(), what, n as u64, u32::MAX.into(), format!("{what}: {n} is more than a u32 count holds")))?;
         self.u32(n);
         Ok(())
     }
 
     pub fn str(&mut self, s: &[u8], what: &str) -> Result<(), Error> {
         let n = u16::try_from(s.len())
-            .map_err(|_| self.error(format!("{what} is {} bytes long; a string holds at most 65535", s.len())))?;
+            .map_err(|_| Error::too_large(self.place(), what, s.len() as u64, u16::MAX.into(), format!("{what} is {} bytes long; a string holds at most 65535", s.len())))?;
         self.u16(n);
         self.bytes(s);
         Ok(())

@@ -5,7 +5,7 @@ use super::cursor::{i32_at, Cursor};
 use super::node::{read_prefix, write_prefix};
 use super::out::Out;
 use crate::model::*;
-use crate::{Error, ErrorKind};
+use crate::Error;
 
 /// What follows the face list in each version.
 pub fn tail(minor: u16) -> (bool, bool) {
@@ -40,11 +40,8 @@ fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner
     let mut p = 0usize;
     for index in 0..nf {
         let short = |p: usize| {
-            Error::new(
-                ErrorKind::Truncated,
-                crate::Place { offset: (start + p) as u64, ..cur.place() },
-                format!("face {index} of {nf} runs past the end of the chunk"),
-            )
+            let place = crate::Place { offset: (start + p) as u64, ..cur.place() };
+            Error::truncated(place, "face", None, Some((data.len() - p) as u64), format!("face {index} of {nf} runs past the end of the chunk"))
         };
         let Some(&flags) = data.get(p) else { return Err(short(p)) };
         let hole = flags & FaceEntry::HOLE != 0;

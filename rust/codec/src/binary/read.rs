@@ -182,7 +182,7 @@ fn decode(
             });
             Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end))
         }
-        (Err(e), Some(end)) if e.kind != ErrorKind::CountTooLarge => {
+        (Err(e), Some(end)) if e.kind() != ErrorKind::CountTooLarge => {
             warnings.push(Warning {
                 code: WarningCode::UndecodedChunk,
                 place: e.place,

@@ -4,7 +4,7 @@
 use super::out::Out;
 use super::{chan, header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
-use crate::{Error, ErrorKind, Place, Warning, WarningCode, Written};
+use crate::{Error, Place, Warning, WarningCode, Written};
 
 pub fn write(file: &File) -> Result<Written, Error> {
     let mut buf = Vec::with_capacity(estimate(file));
@@ -27,7 +27,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             });
             continue;
         }
-        check_body_matches(h, &chunk.body).map_err(|m| Error::new(ErrorKind::CannotWrite, place(buf.len()), m))?;
+        check_body_matches(h, &chunk.body).map_err(|m| Error::cannot_write(place(buf.len()), m))?;
         if let Some(original) = &chunk.original {
             let what = if original.normalised.is_empty() { "its text was irregular".to_string() } else { original.normalised.join("; ") };
             warnings.push(Warning {
@@ -56,7 +56,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
         let size = u32::try_from(len)
             .ok()
             .filter(|&s| s != UNKNOWN_SIZE)
-            .ok_or_else(|| Error::new(ErrorKind::CannotWrite, place(start), format!("its body is {len} bytes; a chunk holds less than 4 GiB")))?;
+            .ok_or_else(|| Error::too_large(place(start), "body size", len as u64, u64::from(UNKNOWN_SIZE - 1), format!("its body is {len} bytes; a chunk holds less than 4 GiB")))?;
         let size = if chunk.span.declared_size == -1 && unsized_ok(&chunk.body) { UNKNOWN_SIZE } else { size };
         buf[start + 16..start + 20].copy_from_slice(&size.to_le_bytes());
     }
