@@ -69,13 +69,7 @@ fn the_crlf_damaged_dwarf_is_refused_at_its_first_bad_chunk_header() {
 
 #[test]
 fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
-    let mut body = Vec::new();
-    body.extend_from_slice(&0i16.to_le_bytes());
-    body.extend_from_slice(&4u16.to_le_bytes());
-    body.extend_from_slice(b"Huge");
-    body.extend_from_slice(&[0u8; 96]);
-    body.extend_from_slice(&(1u32 << 31).to_le_bytes());
-    body.resize(1000, 0);
+    let body = huge_polh_body();
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"PolH", 8, 7, body.len() as u32, &body));
     f.extend_from_slice(END);

@@ -40,29 +40,7 @@ fn node() -> BoxedStrategy<NodePrefix> {
 fn mesh(minor: u16) -> BoxedStrategy<PolyMesh> {
     let face = (any::<u8>(), any::<u16>(), vec((any::<i32>(), any::<i32>()), 0..6));
     (node(), vec(v3(), 0..12), vec(v2(), 0..8), vec(face, 0..8), any::<u32>(), any::<i16>()).prop_map(
-        move |(node, vertices, uvs, entries, draw, radiosity)| {
-            let mut faces = Vec::new();
-            let mut corners = Vec::new();
-            for (flags, material, cs) in entries {
-                let hole = flags & FaceEntry::HOLE != 0;
-                faces.push(FaceEntry {
-                    flags,
-                    material: if hole { 0 } else { material },
-                    first_corner: corners.len() as u32,
-                    corner_count: cs.len() as u16,
-                });
-                corners.extend(cs.into_iter().map(|(vertex, uv)| Corner { vertex, uv }));
-            }
-            PolyMesh {
-                node,
-                vertices,
-                uvs,
-                faces,
-                corners,
-                draw_flags: (minor >= 5).then_some(draw),
-                radiosity_quality: (minor == 6 || minor == 7).then_some(radiosity),
-            }
-        },
+        move |(node, vertices, uvs, entries, draw, radiosity)| cobweb_testkit::mesh_of(minor, node, vertices, uvs, entries, draw, radiosity),
     ).boxed()
 }
 

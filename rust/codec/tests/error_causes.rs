@@ -23,13 +23,7 @@ fn binary_file(kind: &[u8; 4], minor: u16, body: &[u8]) -> Vec<u8> {
 
 #[test]
 fn a_count_the_chunk_cannot_hold_is_a_limits_error_with_the_count_and_the_room() {
-    let mut body = Vec::new();
-    body.extend_from_slice(&0i16.to_le_bytes());
-    body.extend_from_slice(&4u16.to_le_bytes());
-    body.extend_from_slice(b"Huge");
-    body.extend_from_slice(&[0u8; 96]);
-    body.extend_from_slice(&(1u32 << 31).to_le_bytes());
-    body.resize(1000, 0);
+    let body = huge_polh_body();
     let e = read(&binary_file(b"PolH", 8, &body)).unwrap_err();
     let Cause::Limits(limits) = &e.cause else { panic!("{:?}", e.cause) };
     assert_eq!(limits.count, 1 << 31);

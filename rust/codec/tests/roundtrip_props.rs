@@ -48,23 +48,9 @@ fn node() -> BoxedStrategy<NodePrefix> {
 fn mesh(minor: u16) -> BoxedStrategy<PolyMesh> {
     let faces = vec((any::<u8>(), any::<u16>(), vec((any::<i32>(), any::<i32>()), 0..6), any::<bool>()), 0..6);
     (node(), vec(v3(), 0..8), vec([f(), f()], 0..5), faces, any::<u32>(), any::<i16>()).prop_map(move |(node, vertices, uvs, fs, df, rq)| {
-        let mut faces = Vec::new();
-        let mut corners = Vec::new();
-        for (flags, material, cs, hole) in fs {
-            let flags = if hole { flags | FaceEntry::HOLE } else { flags & !FaceEntry::HOLE };
-            let material = if hole { 0 } else { material };
-            faces.push(FaceEntry { flags, material, first_corner: corners.len() as u32, corner_count: cs.len() as u16 });
-            corners.extend(cs.into_iter().map(|(vertex, uv)| Corner { vertex, uv }));
-        }
-        PolyMesh {
-            node,
-            vertices,
-            uvs,
-            faces,
-            corners,
-            draw_flags: (minor >= 5).then_some(df),
-            radiosity_quality: (minor == 6 || minor == 7).then_some(rq),
-        }
+        // A face is a hole when its drawn bool says so, whatever its random flags say.
+        let entries = fs.into_iter().map(|(flags, material, cs, hole)| (if hole { flags | FaceEntry::HOLE } else { flags & !FaceEntry::HOLE }, material, cs)).collect();
+        cobweb_testkit::mesh_of(minor, node, vertices, uvs, entries, df, rq)
     })
     .boxed()
 }

@@ -14,17 +14,10 @@ use serde_json::Value;
 const INTERPRETED: &[&[u8; 4]] =
     &[b"Grou", b"PolH", b"Mat1", b"PrTx", b"Unit", b"OLay", b"ObRQ", b"Axes", b"ShBx", b"BitM", b"Chan", b"PhAn", b"RSOb", b"Lght", b"Came", b"Bone"];
 
-const CORPUS: &[&str] = &[
-    "dwarf.cob",
-    "dwarf_ascii.cob",
-    "molecule.cob",
-    "molecule_ascii.cob",
-    "spider_4_3.cob",
-    "spider_4_3_ascii.cob",
-    "spider_6_6.cob",
-    "spider_6_6_ascii.cob",
-    "history/molecule_ascii.pre-5819.cob",
-];
+/// The files trueSpace wrote, and the older ASCII molecule.
+fn corpus_files() -> impl Iterator<Item = &'static str> {
+    TRUESPACE.into_iter().chain(["history/molecule_ascii.pre-5819.cob"])
+}
 
 /// The trueSpace 5 fixture as written, and as hand edits leave it (each edit one quirk of
 /// ../shared/FORMAT-NOTES.md or a mutation of one), with the texture names they hold.
@@ -53,7 +46,7 @@ fn uninterpreted(file: &File) -> Vec<String> {
 
 #[test]
 fn no_chunk_of_an_interpreted_type_is_left_as_text_in_the_corpus_or_the_fixtures() {
-    for name in CORPUS {
+    for name in corpus_files() {
         let file = read(name);
         assert_eq!(uninterpreted(&file), Vec::<String>::new(), "{name}");
     }
@@ -112,7 +105,7 @@ fn glb_json(glb: &[u8]) -> Value {
 fn every_material_naming_a_present_texture_comes_out_textured() {
     let textures = DirectoryResolver::new(corpus().join("assimp").join("textures"));
     let mut checked = 0;
-    for name in CORPUS {
+    for name in corpus_files() {
         checked += assert_present_textures_used(name, &read(name), &textures);
     }
     assert!(checked >= 4, "the dwarf's materials in both flavours were checked ({checked})");

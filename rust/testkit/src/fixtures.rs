@@ -25,3 +25,25 @@ pub fn node(name: &str, dupecount: i16) -> NodePrefix {
         transform: [[2.0, 0.0, 0.0, 1.0], [0.0, 2.0, 0.0, 2.0], [0.0, 0.0, 2.0, 3.0], [0.0, 0.0, 0.0, 1.0]],
     }
 }
+
+/// A PolH in the layout of version `minor` from face entries `(flags, material, corners as
+/// (vertex, uv))`: a hole keeps material 0, and the fields that version lacks stay `None`. The
+/// property suites build their meshes through it.
+pub fn mesh_of(minor: u16, node: NodePrefix, vertices: Vec<Vec3>, uvs: Vec<Vec2>, entries: Vec<(u8, u16, Vec<(i32, i32)>)>, draw_flags: u32, radiosity_quality: i16) -> PolyMesh {
+    let mut faces = Vec::new();
+    let mut corners = Vec::new();
+    for (flags, material, cs) in entries {
+        let hole = flags & FaceEntry::HOLE != 0;
+        faces.push(FaceEntry { flags, material: if hole { 0 } else { material }, first_corner: corners.len() as u32, corner_count: cs.len() as u16 });
+        corners.extend(cs.into_iter().map(|(vertex, uv)| Corner { vertex, uv }));
+    }
+    PolyMesh {
+        node,
+        vertices,
+        uvs,
+        faces,
+        corners,
+        draw_flags: (minor >= 5).then_some(draw_flags),
+        radiosity_quality: (minor == 6 || minor == 7).then_some(radiosity_quality),
+    }
+}

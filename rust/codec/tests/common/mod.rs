@@ -83,3 +83,16 @@ pub fn round_trip(f: &File) -> Decoded {
     assert_eq!(write_binary(&back.file), bytes);
     back
 }
+
+/// A 1000-byte PolH V0.08 body named `Huge` whose vertex count (right after the node prefix, at
+/// byte 104) claims 2^31: what a reader must refuse before allocating.
+pub fn huge_polh_body() -> Vec<u8> {
+    let mut body = Vec::new();
+    body.extend_from_slice(&0i16.to_le_bytes());
+    body.extend_from_slice(&4u16.to_le_bytes());
+    body.extend_from_slice(b"Huge");
+    body.extend_from_slice(&[0u8; 96]);
+    body.extend_from_slice(&(1u32 << 31).to_le_bytes());
+    body.resize(1000, 0);
+    body
+}
