@@ -40,6 +40,8 @@ fn a_header_we_do_not_support_says_what_it_holds() {
     assert_eq!(e.code(), "unsupported");
     let e = read(b"Caligari V00.01BHL             \n").unwrap_err();
     assert_eq!(e.cause, Cause::Format(FormatError::Unsupported { found: Some("HL".into()) }));
+    let e = ascii::read(b"Caligari V00.01AXY             \n").unwrap_err();
+    assert_eq!(e.cause, Cause::Format(FormatError::Unsupported { found: Some("XY".into()) }), "the ASCII reader's own check says the same");
 }
 
 #[test]

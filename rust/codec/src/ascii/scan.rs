@@ -30,8 +30,8 @@ pub fn file_header(bytes: &[u8]) -> Result<usize, Error> {
     }
     match &bytes[16..18] {
         b"LH" => {}
-        b"HL" => return Err(Error::new(ErrorKind::Unsupported, at(16), "big-endian (`HL`) trueSpace files are not supported; no real file uses them")),
-        other => return Err(Error::new(ErrorKind::Unsupported, at(16), format!("unknown byte order `{}` in the header (expected `LH`)", super::cursor::show(other)))),
+        b"HL" => return Err(Error::unsupported(at(16), "HL", "big-endian (`HL`) trueSpace files are not supported; no real file uses them")),
+        other => return Err(Error::unsupported(at(16), super::cursor::show(other), format!("unknown byte order `{}` in the header (expected `LH`)", super::cursor::show(other)))),
     }
     // The rest of the line is padding; a CRLF conversion turns its `\n` into `\r\n`.
     let rest = &bytes[18..];
