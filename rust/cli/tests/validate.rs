@@ -32,7 +32,7 @@ fn the_damaged_file_is_invalid() {
 
 fn chunk(kind: ChunkType, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {
     let major = if kind == ChunkType::END { 1 } else { 0 };
-    Chunk { header: ChunkHeader { kind, major, minor, id, parent }, span: Span::default(), body, original: None }
+    cobweb_testkit::chunk(&kind.0, major, minor, id, parent, body)
 }
 
 /// A triangle mesh whose second face points past its vertices and UVs and uses a material that

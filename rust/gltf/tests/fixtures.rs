@@ -8,10 +8,11 @@ use cobweb_codec::*;
 use cobweb_gltf::{to_glb, Image, NoTextures, TextureSet};
 use common::*;
 
-const IDENTITY: Transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+use cobweb_testkit::IDENTITY;
 
+/// A chunk of version 0.08 (the layout of every type these fixtures use).
 fn chunk(kind: ChunkType, id: u32, parent: u32, body: Body) -> Chunk {
-    Chunk { header: ChunkHeader { kind, major: 0, minor: 8, id, parent }, span: Span::default(), body, original: None }
+    cobweb_testkit::chunk(&kind.0, 0, 8, id, parent, body)
 }
 
 fn prefix(name: &str, dupecount: i16, transform: Transform) -> NodePrefix {
