@@ -1,9 +1,12 @@
-//! The thin wasm-bindgen face over cobweb-codec and cobweb-gltf: an opaque `Document` handle
+//! The thin wasm-bindgen face over cobweb-codec, cobweb-info and cobweb-gltf: an opaque `Document` handle
 //! crosses the boundary, bytes and JSON strings go in and out. No format logic lives here.
 //!
 //! Errors are thrown as JS `Error`s whose message is a JSON object
-//! `{"code", "message", "file", "chunk": {"type", "id"} | null, "offset", "line", "column"}`,
-//! so the UI branches on `code` and shows `message` with the place.
+//! `{"code", "cause", "fields", "message", "text", "file", "chunk": {"type", "id"} | null,
+//! "offset", "line", "column"}`: `cause` is the group (`format`, `limits`, `cannot-write`),
+//! `fields` its facts (`kind`, and `expected`/`found`, `count`/`available`, `field`... where the
+//! cause has them), `message` the whole line and `text` the sentence alone, so the UI branches on
+//! `code` and shows `text` with the place it builds from the fields, reading no message.
 
 use cobweb_codec::{Decoded, Error, Flavour, Warning};
 use cobweb_gltf::{Image, Stats, TextureSet};
@@ -41,9 +44,9 @@ impl Document {
         Ok(Document::new(name.to_string(), bytes, decoded))
     }
 
-    /// The built-in sample scene, made by the codec itself (shown on first visit).
+    /// The built-in sample scene, made from the model by cobweb-scenes (shown on first visit).
     pub fn sample() -> Result<Document, JsError> {
-        let file = cobweb_codec::sample::scene();
+        let file = cobweb_scenes::sample::scene();
         let bytes = cobweb_codec::write(&file, Flavour::Binary).map_err(|e| error("sample.cob", &e))?.bytes;
         Document::open("sample.cob", bytes)
     }
@@ -63,14 +66,14 @@ impl Document {
 
     /// The chunk list, as `cobweb info --json` prints it.
     pub fn info_json(&self) -> String {
-        let info = cobweb_codec::info::info(&self.name, &self.decoded);
+        let info = cobweb_info::info(&self.name, &self.decoded);
         serde_json::to_string(&info).unwrap_or_else(|e| json!({ "error": e.to_string() }).to_string())
     }
 
     /// The decoded fields of one chunk.
     pub fn chunk_json(&self, index: usize) -> String {
         match self.decoded.file.chunks.get(index) {
-            Some(chunk) => cobweb_codec::info::chunk_details(chunk).to_string(),
+            Some(chunk) => cobweb_info::chunk_details(chunk).to_string(),
             None => Value::Null.to_string(),
         }
     }
@@ -118,7 +121,7 @@ impl Document {
     /// Binary glTF of the model.
     pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_glb(&self.decoded.file, &self.textures())
-            .map_err(|e| error(&self.name, &e))?;
+            .map_err(|e| gltf_error(&self.name, &e))?;
         self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         self.last_stats = converted.stats;
         Ok(converted.bytes)
@@ -127,7 +130,7 @@ impl Document {
     /// `.gltf` JSON with its buffer and images embedded.
     pub fn gltf(&mut self) -> Result<Vec<u8>, JsError> {
         let converted = cobweb_gltf::to_gltf(&self.decoded.file, &self.textures())
-            .map_err(|e| error(&self.name, &e))?;
+            .map_err(|e| gltf_error(&self.name, &e))?;
         self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
         Ok(converted.bytes)
     }
@@ -153,6 +156,7 @@ impl Document {
                 .map(|p| {
                     let mut v = place_json(&p.place);
                     v["message"] = json!(format!("{}: {p}", self.name));
+                    v["text"] = json!(p.what);
                     v
                 })
                 .collect(),
@@ -240,8 +244,26 @@ fn place_json(place: &cobweb_codec::Place) -> Value {
 
 fn error(file: &str, e: &Error) -> JsError {
     let mut v = place_json(&e.place);
-    v["code"] = json!(e.kind.code());
+    v["code"] = json!(e.code());
+    v["cause"] = json!(e.cause.name());
+    v["fields"] = serde_json::to_value(&e.cause).unwrap_or(Value::Null);
     v["message"] = json!(format!("{file}: {e}"));
+    v["text"] = json!(e.message);
+    v["file"] = json!(file);
+    JsError::new(&v.to_string())
+}
+
+/// A converter error as the codec's are shown: `cause` is `gltf` for the converter's own.
+fn gltf_error(file: &str, e: &cobweb_gltf::Error) -> JsError {
+    if let cobweb_gltf::Error::Codec(e) = e {
+        return error(file, e);
+    }
+    let place = e.place();
+    let mut v = place_json(&place);
+    v["code"] = json!(e.code());
+    v["cause"] = json!("gltf");
+    v["message"] = json!(format!("{file}: {place}: {e}"));
+    v["text"] = json!(e.to_string());
     v["file"] = json!(file);
     JsError::new(&v.to_string())
 }
@@ -250,5 +272,6 @@ fn warning<C: cobweb_codec::Code>(file: &str, w: &Warning<C>) -> Value {
     let mut v = place_json(&w.place);
     v["code"] = json!(w.code.as_str());
     v["message"] = json!(format!("{file}: {w}"));
+    v["text"] = json!(w.message);
     v
 }
