@@ -1,6 +1,6 @@
 //! The ASCII reader and writer on every ASCII file of the real corpus.
 
-use cobweb_codec::{read, write, Body, Flavour};
+use cobweb_codec::{read, write, Body, Chunk, ChunkType, Flavour, LineBreaks};
 use std::path::PathBuf;
 
 fn corpus() -> PathBuf {
@@ -50,11 +50,14 @@ fn hand_edited_molecule_gets_stale_size_warnings_for_exactly_its_three_edited_ma
 #[test]
 fn ascii_file_to_model_to_ascii_to_model_is_equal() {
     for f in ASCII_FILES {
-        let first = read(&load(f)).unwrap().file;
+        let read_first = read(&load(f)).unwrap();
+        let first = read_first.file;
         let text = write(&first, Flavour::Ascii).unwrap();
         assert!(text.warnings.is_empty(), "{f}: {:?}", text.warnings);
         let second = read(&text.bytes).unwrap_or_else(|e| panic!("{f}: rewritten file does not read: {e}"));
-        assert!(second.warnings.is_empty(), "{f}: rewritten file warns {:?}", second.warnings);
+        // What the file had (the hand-edited molecule's stale sizes) it has again, nothing more.
+        let codes = |w: &[cobweb_codec::Warning]| w.iter().map(|w| (w.code, w.place.chunk)).collect::<Vec<_>>();
+        assert_eq!(codes(&second.warnings), codes(&read_first.warnings), "{f}: rewritten file warns {:?}", second.warnings);
         assert_eq!(first, second.file, "{f}");
         // Our own output is a fixed point: writing it again gives the same bytes.
         assert_eq!(write(&second.file, Flavour::Ascii).unwrap().bytes, text.bytes, "{f}");
@@ -90,7 +93,15 @@ fn every_ascii_corpus_file_converted_to_crlf_reads_to_the_same_model() {
         let crlf: Vec<u8> = load(f).iter().flat_map(|&b| if b == b'\n' { vec![b'\r', b'\n'] } else { vec![b] }).collect();
         let d = read(&crlf).unwrap_or_else(|e| panic!("{f} as CRLF: {e}"));
         assert!(d.warnings.iter().any(|w| w.code == "crlf"), "{f}");
-        assert_eq!(d.file, lf, "{f}");
+        // Text kept as written (the hand-edited molecule's materials) keeps its CRs too.
+        assert_eq!(d.file.chunks.len(), lf.chunks.len(), "{f}");
+        for (a, b) in d.file.chunks.iter().zip(&lf.chunks) {
+            assert_eq!((a.header, &a.body, a.original.is_some()), (b.header, &b.body, b.original.is_some()), "{f}");
+        }
+        assert_eq!(d.file.extras.after_end, lf.extras.after_end, "{f}");
+        // The line breaks are kept, so that the copy is written back as CRLF, byte for byte.
+        assert_eq!(d.file.extras.line_breaks, LineBreaks::Crlf { sizes_count_cr: false }, "{f}");
+        assert!(write(&d.file, Flavour::Ascii).unwrap().bytes == crlf, "{f}: the CRLF copy is not written back byte for byte");
     }
 }
 
@@ -102,12 +113,14 @@ fn truespaces_own_ascii_files_are_rewritten_byte_for_byte() {
         let out = write(&read(&original).unwrap().file, Flavour::Ascii).unwrap().bytes;
         assert!(out == original, "{f}: rewritten file differs");
     }
-    // The hand-edited molecule differs only where a person typed `rgb 1.0,1.0,1.0`.
+    // The hand-edited molecule too: where a person typed `rgb 1.0,1.0,1.0` (and left the size
+    // stale), the material's text is kept as written; a conversion says what it normalises.
     let original = load("assimp/molecule_ascii.cob");
-    let out = write(&read(&original).unwrap().file, Flavour::Ascii).unwrap().bytes;
-    let a: Vec<&[u8]> = original.split(|&c| c == b'\n').collect();
-    let b: Vec<&[u8]> = out.split(|&c| c == b'\n').collect();
-    assert_eq!(a.len(), b.len());
-    let differing: Vec<(&[u8], &[u8])> = a.iter().zip(&b).filter(|(x, y)| x != y).map(|(x, y)| (*x, *y)).collect();
-    assert_eq!(differing, vec![(&b"rgb 1.0,1.0,1.0"[..], &b"rgb 1,1,1"[..]); 3]);
+    let d = read(&original).unwrap();
+    assert!(write(&d.file, Flavour::Ascii).unwrap().bytes == original, "the hand-edited molecule is not written back byte for byte");
+    let kept: Vec<&Chunk> = d.file.chunks.iter().filter(|c| c.original.is_some()).collect();
+    assert_eq!(kept.len(), 3);
+    assert!(kept.iter().all(|c| c.header.kind == ChunkType::MAT1 && matches!(&c.body, Body::Material(m) if m.color == [1.0; 3])));
+    let bin = write(&d.file, Flavour::Binary).unwrap();
+    assert_eq!(bin.warnings.iter().filter(|w| w.code == "normalised-chunk").count(), 3, "{:?}", bin.warnings);
 }

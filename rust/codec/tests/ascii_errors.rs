@@ -32,18 +32,21 @@ fn headers_that_are_not_ascii_truespace_are_refused_clearly() {
     assert_eq!(ascii::read(b"Caligari V00.01A").unwrap_err().kind, ErrorKind::Truncated);
 }
 
+/// A count no text could hold is not believed (nothing is allocated for it): the mesh keeps
+/// the vertices that are there, and the warning names the count, chunk, line and column.
 #[test]
-fn a_vertex_count_the_text_cannot_hold_fails_at_once_naming_chunk_line_and_column() {
+fn a_vertex_count_the_text_cannot_hold_keeps_the_vertices_there_naming_chunk_line_and_column() {
     let text = "PolH V0.08 Id 7 Parent 0 Size 00000000\nName Big\ncenter 0 0 0\nx axis 1 0 0\ny axis 0 1 0\nz axis 0 0 1\n\
 Transform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\nWorld Vertices 2147483648\n0 0 0\nEND  V1.00 Id 0 Parent 0 Size        0";
     let d = ascii::read(&doc(text)).unwrap();
-    let w = d.warnings.iter().find(|w| w.code == WarningCode::UndecodedChunk).expect("a bad-body warning");
+    let w = d.warnings.iter().find(|w| w.code == WarningCode::SalvagedField && w.message.contains("2147483648")).expect("a salvaged-field warning");
     assert_eq!(w.place.chunk, Some((ChunkType::POLH, 7)));
     assert_eq!((w.place.line, w.place.column), (13, 16));
-    assert!(w.message.contains("2147483648"), "{}", w.message);
+    let Body::PolH(m) = &d.file.chunks[0].body else { panic!("{:?}", d.warnings) };
+    assert_eq!(m.vertices, [[0.0; 3]]);
     // Nothing is lost: the text is kept and written back as it was.
-    assert!(matches!(&d.file.chunks[0].body, Body::Raw(r) if r.flavour == Flavour::Ascii));
     let again = ascii::write(&d.file).unwrap().bytes;
+    assert!(again == doc(text));
     assert_eq!(ascii::read(&again).unwrap().file.chunks, d.file.chunks);
 }
 

@@ -196,7 +196,12 @@ fn a_scene_with_an_unknown_chunk_keeps_it_verbatim_and_warns_about_sizes_not_dat
     let again = ascii::write(&d.file).unwrap();
     let back = ascii::read(&again.bytes).unwrap();
     assert_eq!(back.file.chunks, d.file.chunks);
-    assert_eq!(back.warnings.iter().map(|w| w.code).collect::<Vec<_>>(), ["unknown-chunk"]);
+    // The meshes' text (`0 0 0`, not trueSpace's `0.000000 0.000000 0.000000`) goes back as
+    // written, with the size it was given; the other chunks get their true sizes.
+    let kept: Vec<_> = d.file.chunks.iter().filter(|c| c.original.is_some()).map(|c| (c.header.kind, c.header.id)).collect();
+    assert_eq!(kept, [(ChunkType::POLH, 3), (ChunkType::POLH, 4)]);
+    let warned: Vec<_> = back.warnings.iter().map(|w| (w.code, w.place.chunk)).collect();
+    assert_eq!(warned, [(WarningCode::UnknownChunk, Some((ChunkType(*b"Scne"), 2))), (WarningCode::StaleSize, Some(kept[0])), (WarningCode::StaleSize, Some(kept[1]))]);
     assert!(matches!(back.file.chunks[4].body, Body::Light(_)));
     // ASCII text cannot become binary: converting says which chunk it dropped.
     let b = binary::write(&d.file).unwrap();
@@ -210,10 +215,11 @@ fn crlf_input_reads_to_the_same_model_as_lf_input() {
     let crlf_text = SCENE.replace('\n', "\r\n");
     let crlf = ascii::read(crlf_text.as_bytes()).unwrap();
     assert!(crlf.warnings.iter().any(|w| w.code == "crlf"));
-    // Raw text is kept as it was (with its CRs); every typed chunk is identical.
+    // Raw text, and text kept beside a typed body, is kept as it was (with its CRs); every
+    // typed body is identical.
     for (a, b) in lf.file.chunks.iter().zip(&crlf.file.chunks) {
         if !matches!(a.body, Body::Raw(_)) {
-            assert_eq!(a, b);
+            assert_eq!((a.header, &a.body, a.original.is_some()), (b.header, &b.body, b.original.is_some()));
         }
     }
     assert_eq!(lf.file.chunks.len(), crlf.file.chunks.len());

@@ -28,7 +28,11 @@ fn ascii_file_to_binary_to_ascii_to_binary_gives_the_same_binary_twice() {
     for name in ASCII_FILES {
         let model = read(&corpus_file(name)).unwrap_or_else(|e| panic!("{name}: {e}")).file;
         let bin1 = binary::write(&model).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert!(bin1.warnings.is_empty(), "{name}: {:?}", bin1.warnings);
+        // Only the hand-edited molecule's materials (`rgb 1.0,1.0,1.0`, kept as written) are
+        // normalised on the way to binary.
+        let kept = model.chunks.iter().filter(|c| c.original.is_some()).count();
+        assert_eq!(kept, if *name == "assimp/molecule_ascii.cob" { 3 } else { 0 }, "{name}");
+        assert!(bin1.warnings.len() == kept && bin1.warnings.iter().all(|w| w.code == "normalised-chunk"), "{name}: {:?}", bin1.warnings);
         let text = ascii::write(&binary::read(&bin1.bytes).unwrap().file).unwrap();
         let bin2 = binary::write(&ascii::read(&text.bytes).unwrap().file).unwrap();
         assert!(bin1.bytes == bin2.bytes, "{name}: the two binaries differ");

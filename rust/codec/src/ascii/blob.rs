@@ -97,3 +97,20 @@ pub fn write_stream(o: &mut Out, s: &Stream) {
     o.s("RosettaObjStreamSize:").hex(&(s.data.len() as u64).to_le_bytes()).nl();
     o.s("RosettaObjStream:").hex(&s.data).nl();
 }
+
+/// Whatever is irregular: hex wrapped over lines, a size that disagrees with the bytes (the
+/// bytes are kept; the size is written from them).
+pub fn read_stream_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Stream, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, LABELS);
+    let tolerant = "a tolerant read does not fail";
+    let version = f.field(b"RosettaVersion", "the stream version", 0, |c| c.u32("RosettaVersion")).expect(tolerant);
+    let at = f.c.pos;
+    let size = hex(&mut f, b"RosettaObjStreamSize:", "the stream size").expect(tolerant);
+    let data = hex(&mut f, b"RosettaObjStream:", "the stream").expect(tolerant);
+    let size = <[u8; 8]>::try_from(size.as_slice()).ok().map(u64::from_le_bytes);
+    if size != Some(data.len() as u64) {
+        let said = size.map_or_else(|| "RosettaObjStreamSize is not 8 hex bytes".to_string(), |n| format!("RosettaObjStreamSize says {n} bytes"));
+        f.warn(WarningCode::SalvagedField, at, format!("{said}, but RosettaObjStream holds {}; the bytes were kept", data.len()));
+    }
+    (Stream { version, data }, f)
+}

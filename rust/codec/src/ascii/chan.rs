@@ -3,10 +3,11 @@
 //! `time 0 acc 0 orientation 1  0 0 0` (w x y z), `time 0 acc 0 t 0 c 0 b 0 position x y z`, or
 //! `time 0 acc 0 position x y z`.
 
-use super::cursor::Cursor;
+use super::cursor::{show, Cursor};
+use super::fields::{Fields, Mode};
 use super::out::Out;
 use super::text::{read_field, write_field};
-use crate::error::{Error, ErrorKind};
+use crate::error::{Error, ErrorKind, WarningCode};
 use crate::model::{Channel, ChannelKind, Key};
 
 pub fn read(c: &mut Cursor) -> Result<Channel, Error> {
@@ -103,4 +104,78 @@ pub fn write(o: &mut Out, ch: &Channel) -> Result<(), String> {
         o.nl();
     }
     Ok(())
+}
+
+const LABELS: &[&[u8]] = &[b"Name", b"type", b"vertex", b"flags", b"frames", b"time", b"acc", b"orientation", b"t", b"c", b"b", b"position"];
+
+/// Field by field and key by key (see [`Fields`]): a stray line is skipped, a value that does
+/// not read takes a default, `frames` may be stale (the keys read are kept). A type in another
+/// case is read as that type; an unknown type is told by its keys' labels. `None` when neither
+/// tells the key layout (the chunk is kept as text).
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> Option<(Channel, Fields<'c, 'a>)> {
+    let mut f = Fields::new(c, Mode::Tolerant, LABELS);
+    let tolerant = "a tolerant read does not fail";
+    let name = f.field(b"Name", "the name", Vec::new(), |c| Ok(read_field(c.rest_of_line()))).expect(tolerant);
+    let at = f.c.pos;
+    let type_name = f.field(b"type", "the channel type", Vec::new(), |c| Ok(read_field(c.rest_of_line()))).expect(tolerant);
+    let kind = match KINDS.iter().find(|(w, _)| w.eq_ignore_ascii_case(&type_name)) {
+        Some(&(w, k)) => {
+            if type_name != w {
+                f.warn(WarningCode::SalvagedField, at, format!("channel type `{}` read as `{}`", show(&type_name), show(w)));
+            }
+            k
+        }
+        None => {
+            let k = kind_from_keys(f.c.bytes())?;
+            f.warn(WarningCode::SalvagedField, at, format!("unknown channel type `{}`; its keys are those of a {k:?} channel, so read as one", show(&type_name)));
+            k
+        }
+    };
+    let vertex = (kind == ChannelKind::Vertex).then(|| f.field(b"vertex", "the vertex index", 0, |c| c.i32("the vertex index")).expect(tolerant));
+    let flags = f.field(b"flags", "the channel flags", 0, |c| c.u16("channel flags")).expect(tolerant);
+    let frames_at = f.c.pos;
+    let frames = f.field(b"frames", "the key count", 0, |c| c.u16("the frame count")).expect(tolerant);
+    let mut keys = Vec::new();
+    while !f.c.at_end() {
+        if !f.eat(b"time") {
+            f.skip_line("a key");
+            continue;
+        }
+        let number = |f: &mut Fields, label: &'static [u8], what: &str| f.field(label, what, 0.0, |c| c.f32()).expect(tolerant);
+        let time = f.value(b"time", "a key's time", 0.0, |c| c.f32()).expect(tolerant);
+        let acc = number(&mut f, b"acc", "a key's acceleration");
+        let (tcb, value) = match kind {
+            ChannelKind::Rotate => (None, f.field(b"orientation", "a key's orientation", [1.0, 0.0, 0.0, 0.0], |c| Ok([c.f32()?, c.f32()?, c.f32()?, c.f32()?])).expect(tolerant)),
+            ChannelKind::Move | ChannelKind::Vertex => {
+                let tcb = (kind == ChannelKind::Move).then(|| [number(&mut f, b"t", "a key's tension"), number(&mut f, b"c", "a key's continuity"), number(&mut f, b"b", "a key's bias")]);
+                let p = f.field(b"position", "a key's position", [0.0; 3], |c| c.vec3()).expect(tolerant);
+                (tcb, [p[0], p[1], p[2], 0.0])
+            }
+        };
+        keys.push(Key { time, acc, tcb, value });
+    }
+    if usize::from(frames) != keys.len() {
+        f.warn(WarningCode::SalvagedField, frames_at, format!("`frames` says {frames}, but {} key(s) were read; the keys read are kept", keys.len()));
+    }
+    Some((Channel { name, type_name, kind: Some(kind), vertex, flags, keys }, f))
+}
+
+const KINDS: [(&[u8], ChannelKind); 3] = [(b"Rotate", ChannelKind::Rotate), (b"Move", ChannelKind::Move), (b"Vertex", ChannelKind::Vertex)];
+
+/// The layout the first key line shows: `orientation` (rotate), `t .. c .. b` (move), or a
+/// `vertex` line before the keys and `position` alone (vertex).
+fn kind_from_keys(text: &[u8]) -> Option<ChannelKind> {
+    let key = text.split(|&b| b == b'\n').find(|l| l.trim_ascii_start().starts_with(b"time"))?;
+    let words: Vec<&[u8]> = key.split(|b| b.is_ascii_whitespace()).filter(|w| !w.is_empty()).collect();
+    let has = |w: &[u8]| words.iter().any(|x| x.eq_ignore_ascii_case(w));
+    let vertex_line = text.split(|&b| b == b'\n').any(|l| l.trim_ascii_start().starts_with(b"vertex"));
+    if has(b"orientation") {
+        Some(ChannelKind::Rotate)
+    } else if has(b"t") && has(b"position") {
+        Some(ChannelKind::Move)
+    } else if has(b"position") && vertex_line {
+        Some(ChannelKind::Vertex)
+    } else {
+        None
+    }
 }

@@ -204,6 +204,23 @@ impl<'a> Cursor<'a> {
         Ok(if neg { -v } else { v })
     }
 
+    /// A number that is a whole word on this line; `None` (cursor unmoved) at the line's end or
+    /// before a word that is not one (`3cm`, `three`).
+    pub fn number_token(&mut self) -> Option<f32> {
+        self.skip_blanks();
+        let at = self.pos;
+        if self.bytes().first().is_none_or(u8::is_ascii_whitespace) {
+            return None;
+        }
+        match self.f32() {
+            Ok(v) if self.bytes().first().is_none_or(u8::is_ascii_whitespace) => Some(v),
+            _ => {
+                self.pos = at;
+                None
+            }
+        }
+    }
+
     /// `Face verts N flags F mat M` exactly as trueSpace writes it, on the fast path; `None`
     /// (cursor unmoved) otherwise, and the caller reads the line token by token.
     #[inline]

@@ -69,7 +69,7 @@ impl<'c, 'a> Fields<'c, 'a> {
     /// `label value` that may be absent (`kd`, `reserved`, `Flags:`): `None` when the label is
     /// not next. A value that does not read is an error (strict) or `None` with a warning.
     pub fn optional<T>(&mut self, label: &[u8], what: &str, read: impl FnOnce(&mut Cursor<'a>) -> Result<T, Error>) -> Result<Option<T>, Error> {
-        if !self.c.eat(label) {
+        if !self.eat(label) {
             return Ok(None);
         }
         if self.mode == Mode::Strict {
@@ -113,6 +113,50 @@ impl<'c, 'a> Fields<'c, 'a> {
         }
     }
 
+    /// A block of numbers after its label (a `Transform`'s 16): `slots` holds the defaults and
+    /// gets the values; `name(k)` names slot `k` for messages. Tolerant: a line that starts with
+    /// no number (a note) is skipped; a word where a number belongs keeps that slot's default; a
+    /// block cut short by the next label keeps the defaults of the rest.
+    pub fn numbers(&mut self, what: &str, slots: &mut [f32], name: impl Fn(usize) -> String) -> Result<(), Error> {
+        if self.mode == Mode::Strict {
+            for v in slots.iter_mut() {
+                *v = self.c.f32()?;
+            }
+            return Ok(());
+        }
+        let mut k = 0;
+        while k < slots.len() {
+            self.c.skip_ws();
+            if self.c.pos >= self.c.end || self.at_label() {
+                break;
+            }
+            let at = self.c.pos;
+            if let Some(v) = self.c.number_token() {
+                slots[k] = v;
+                k += 1;
+                self.read += 1;
+                continue;
+            }
+            let file = self.c.file();
+            let line_start = file[..at].iter().rev().find(|b| !matches!(b, b' ' | b'\t' | b'\r')).is_none_or(|&b| b == b'\n');
+            if line_start {
+                self.skip_line(&format!("part of {what}"));
+                continue;
+            }
+            while self.c.pos < self.c.end && !file[self.c.pos].is_ascii_whitespace() {
+                self.c.pos += 1;
+            }
+            let message = format!("{}: `{}` is not a number; assumed {:?}", name(k), show(&file[at..self.c.pos]), slots[k]);
+            self.warn(WarningCode::SalvagedField, at, message);
+            k += 1;
+        }
+        if k < slots.len() {
+            let at = self.c.pos;
+            self.warn(WarningCode::SalvagedField, at, format!("{what} ends after {k} of its {} numbers; {} on assumed {:?}", slots.len(), name(k), &slots[k..]));
+        }
+        Ok(())
+    }
+
     /// Tolerant: the line at the cursor matched nothing expected; it is skipped with a warning.
     pub fn skip_line(&mut self, expected: &str) {
         self.c.skip_ws();
@@ -130,10 +174,16 @@ impl<'c, 'a> Fields<'c, 'a> {
         at
     }
 
-    /// Whether a label of this chunk type starts at `p` (and ends at a word boundary).
+    /// Whether a label of this chunk type starts at `p` (and ends at a word boundary). A
+    /// tolerant read takes it in any case (`World vertices`, `RGB`).
     fn label_at(&self, p: usize, label: &[u8]) -> bool {
-        let s = &self.c.file()[p..self.c.end];
-        if !s.starts_with(label) {
+        let s = &self.c.file()[p.min(self.c.end)..self.c.end];
+        let same = match s.get(..label.len()) {
+            Some(head) if self.mode == Mode::Tolerant => head.eq_ignore_ascii_case(label),
+            Some(head) => head == label,
+            None => false,
+        };
+        if !same {
             return false;
         }
         let ends_word = matches!(label.last(), Some(b':' | b'#'));
@@ -157,6 +207,7 @@ impl<'c, 'a> Fields<'c, 'a> {
                     p += 1;
                 }
             } else if self.label_at(p, label) {
+                self.note_case(p, label);
                 if p > first {
                     let skipped = show(&file[first..p.min(first + 60)]);
                     self.warn(WarningCode::SkippedText, first, format!("`{}` before {what} (`{}`) is not part of it; skipped", skipped.trim_end(), show(label)));
@@ -177,6 +228,49 @@ impl<'c, 'a> Fields<'c, 'a> {
         }
         self.c.pos = save;
         false
+    }
+
+    /// Tolerant: a label written in another case than trueSpace's is read, and said.
+    fn note_case(&mut self, p: usize, label: &[u8]) {
+        let written = &self.c.file()[p..p + label.len()];
+        if written != label {
+            let message = format!("`{}` read as `{}`", show(written), show(label));
+            self.warn(WarningCode::SalvagedField, p, message);
+        }
+    }
+
+    /// `label` next (after white space), in any case when tolerant: consumed, true.
+    pub fn eat(&mut self, label: &[u8]) -> bool {
+        if self.mode == Mode::Strict {
+            return self.c.eat(label);
+        }
+        let save = self.c.pos;
+        self.c.skip_ws();
+        let p = self.c.pos;
+        if self.c.bytes().get(..label.len()).is_some_and(|head| head.eq_ignore_ascii_case(label)) {
+            self.note_case(p, label);
+            self.c.pos = p + label.len();
+            return true;
+        }
+        self.c.pos = save;
+        false
+    }
+
+    /// Whether a label of this chunk type comes next (after white space); nothing is consumed.
+    pub fn at_label(&mut self) -> bool {
+        let save = self.c.pos;
+        self.c.skip_ws();
+        let p = self.c.pos;
+        self.c.pos = save;
+        self.labels.iter().any(|l| self.label_at(p, l))
+    }
+
+    /// Public form of the tolerant search for a label: see [`Fields::field`].
+    pub fn find_label(&mut self, label: &[u8], what: &str) -> bool {
+        if self.mode == Mode::Strict {
+            return self.c.eat(label);
+        }
+        self.find(label, what)
     }
 
     /// After a value that did not read: past its tokens, up to the next label or the line's end.

@@ -44,22 +44,22 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
     let kd = f.optional(b"kd", "the diffuse factor", |c| c.f32())?;
     let mut m = Material { is_procedural_chunk, number, shader, facet, auto_angle, color, alpha, ka, ks, exp, ior, kd, ..d };
     loop {
-        if f.c.eat(b"environment:") {
+        if f.eat(b"environment:") {
             let path = path(f, "the environment map's path")?;
             let flags = f.field(b"flags", "the environment map's flags", 0, |c| c.u8("environment flags"))?;
             m.environment = Some(EnvironmentMap { flags, path });
-        } else if f.c.eat(b"texture:") {
+        } else if f.eat(b"texture:") {
             let path = path(f, "the texture's path")?;
             let (offset, repeat) = offset_repeats(f, "texture")?;
             let flags = f.field(b"flags", "the texture's flags", 2, |c| c.u8("texture flags"))?;
             m.texture = Some(TextureMap { flags, path, offset, repeat });
-        } else if f.c.eat(b"bump:") {
+        } else if f.eat(b"bump:") {
             let path = path(f, "the bump map's path")?;
             let (offset, repeat) = offset_repeats(f, "bump map")?;
             let amplitude = f.field(b"amp", "the bump amplitude", 1.0, |c| c.f32())?;
             let flags = f.field(b"flags", "the bump map's flags", 2, |c| c.u8("bump flags"))?;
             m.bump = Some(BumpMap { map: TextureMap { flags, path, offset, repeat }, amplitude });
-        } else if f.c.eat(b"granite:") {
+        } else if f.eat(b"granite:") {
             let reserved = reserved(f)?;
             let mut colors = [[0.0; 4]; 4];
             for (i, col) in colors.iter_mut().enumerate() {
@@ -73,7 +73,7 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
             let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
             let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Granite(Granite { reserved, colors, amounts, sharpness, scale, seed }));
-        } else if f.c.eat(b"marble:") {
+        } else if f.eat(b"marble:") {
             let reserved = reserved(f)?;
             let stone = f.field(b"stonergba", "the stone colour", [0.9, 0.9, 0.9, 1.0], |c| c.f32_list::<4>())?;
             let vein = f.field(b"veinrgba", "the vein colour", [0.3, 0.3, 0.3, 1.0], |c| c.f32_list::<4>())?;
@@ -83,7 +83,7 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
             let grain = f.field(b"grain", "the grain", 0, |c| c.i16("the grain"))?;
             let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Marble(Marble { reserved, stone, vein, sharpness, scale, turbulence, grain, seed }));
-        } else if f.c.eat(b"wood:") {
+        } else if f.eat(b"wood:") {
             let reserved = reserved(f)?;
             let spring = f.field(b"springrgba", "the spring-wood colour", [0.8, 0.6, 0.4, 1.0], |c| c.f32_list::<4>())?;
             let summer = f.field(b"summerrgba", "the summer-wood colour", [0.5, 0.3, 0.2, 1.0], |c| c.f32_list::<4>())?;

@@ -36,6 +36,7 @@ mod node;
 mod out;
 mod polh;
 mod polh_par;
+mod polh_salvage;
 mod salvage;
 mod scan;
 mod scene;
@@ -60,12 +61,17 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
 
 pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, Error> {
     let mut pos = scan::file_header(bytes)?;
+    // A text conversion turns every `\n` into `\r\n`, the header's first: typed chunks are then
+    // compared with (and written in) that form.
+    let crlf = pos >= 2 && bytes[pos - 2] == b'\r';
+    let mut sizes_count_cr = None;
+    // Chunks read exactly, and where their text is: checked against the writer's layout below.
+    let mut typed = Vec::new();
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
     let mut after_end = Vec::new();
     let mut line: u32 = 2;
-    let crlf = bytes.windows(2).take(4096).any(|w| w == b"\r\n");
-    if crlf {
+    if bytes.windows(2).take(4096).any(|w| w == b"\r\n") {
         warnings.push(warn(WarningCode::Crlf, Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
     }
     loop {
@@ -113,7 +119,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
 
         let (mut end, mut trusted) = scan::body_end(bytes, &h);
         let body_line = line + 1;
-        let mut read = read_body(bytes, &h, end, body_line, ticker);
+        let mut read = read_body(bytes, &h, end, body_line, ticker, crlf);
         // A size that lands on a later header may have jumped over one: text kept verbatim must
         // not hold a header line (it would read back as a chunk of its own), so such a body ends
         // at the first header inside it. A typed body could not have read past one.
@@ -121,8 +127,11 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             if let Some(inner) = scan::header_inside(bytes, h.body_start, end) {
                 end = inner;
                 trusted = false;
-                read = read_body(bytes, &h, end, body_line, ticker);
+                read = read_body(bytes, &h, end, body_line, ticker, crlf);
             }
+        }
+        if crlf && sizes_count_cr.is_none() && h.declared_size > 0 {
+            sizes_count_cr = sizes_count_cr_in(bytes, &h, end);
         }
         // Size -1 means "unknown", which the document allows.
         if !trusted && h.declared_size != -1 && !size_fits_without_cr(bytes, &h, end) {
@@ -135,12 +144,30 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         warnings.extend(read.warnings);
         let (body, original) = (read.body, read.original);
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
+        if original.is_none() && !matches!(body, Body::Raw(_)) {
+            typed.push((chunks.len(), h.body_start.min(end)..end));
+        }
         chunks.push(Chunk { header: h.header, span, body, original });
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
         ticker.at(pos);
     }
-    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end } }, warnings })
+    keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
+    let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
+    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } }, warnings })
+}
+
+/// Whether this chunk's size counts the `\r`s of its body; `None` when it cannot tell (no `\r`,
+/// or a size that fits neither way).
+fn sizes_count_cr_in(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> Option<bool> {
+    let crs = bytecount::count(&bytes[h.newline..end], b'\r') as i64;
+    let len = (end - h.newline) as i64;
+    match () {
+        _ if crs == 0 => None,
+        _ if len == h.declared_size => Some(true),
+        _ if len - crs == h.declared_size => Some(false),
+        _ => None,
+    }
 }
 
 /// One chunk's body as the reader makes it: typed, salvaged field by field (with the original
@@ -160,14 +187,19 @@ impl BodyRead {
     }
 }
 
-fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, ticker: &mut Ticker) -> BodyRead {
+fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, ticker: &mut Ticker, crlf: bool) -> BodyRead {
     let who = Some((h.header.kind, h.header.id));
     let header_place = Place { chunk: who, offset: h.start as u64, line: body_line - 1, column: 1 };
     let mut warnings = Vec::new();
     let mut original = None;
     let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
     let body = match decode(&h.header, &mut c, ticker) {
-        Decoded1::Body(b) => b,
+        Decoded1::Body(mut b) => {
+            if crlf {
+                lf_rest(&mut b);
+            }
+            b
+        }
         Decoded1::Unknown(code, why) => {
             warnings.push(warn(code, header_place, why));
             raw(bytes, h.body_start, end)
@@ -175,7 +207,10 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
         Decoded1::Failed(e) => {
             let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
             match salvage::read(&h.header, &mut c) {
-                Some(s) => {
+                Some(mut s) => {
+                    if crlf {
+                        lf_rest(&mut s.body);
+                    }
                     warnings.extend(s.warnings);
                     original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
                     s.body
@@ -188,6 +223,80 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
         }
     };
     BodyRead { body, original, warnings }
+}
+
+/// In a CRLF file, the text a camera or bone keeps past its prefix is held with `\n` line
+/// breaks, as the same chunk of an LF file (the writer puts the `\r`s back).
+fn lf_rest(b: &mut Body) {
+    if let Body::Camera(Camera { rest, rest_flavour: Flavour::Ascii, .. }) | Body::Bone(Bone { rest, rest_flavour: Flavour::Ascii, .. }) = b {
+        if rest.windows(2).any(|w| w == b"\r\n") {
+            let mut out = Vec::with_capacity(rest.len());
+            let mut i = 0;
+            while i < rest.len() {
+                if !(rest[i] == b'\r' && rest.get(i + 1) == Some(&b'\n')) {
+                    out.push(rest[i]);
+                }
+                i += 1;
+            }
+            *rest = out;
+        }
+    }
+}
+
+/// A chunk read exactly but laid out otherwise than the writer lays it out (extra blanks, a
+/// wrapped line, `1.0` for `1`) keeps its text, so that it goes back as it was. Checking means
+/// writing every typed chunk once more; with the `parallel` feature the chunks are shared out.
+fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std::ops::Range<usize>)], bytes: &[u8], crlf: bool) {
+    let check = |(k, range): &(usize, std::ops::Range<usize>)| {
+        let c = &chunks[*k];
+        layout_differs(&c.body, &bytes[range.clone()], crlf, c.span.line + 1).map(|note| (*k, range.clone(), note))
+    };
+    #[cfg(feature = "parallel")]
+    let notes: Vec<_> = {
+        use rayon::prelude::*;
+        typed.par_iter().filter_map(check).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let notes: Vec<_> = typed.iter().filter_map(check).collect();
+    for (k, range, note) in notes {
+        chunks[k].original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[range.clone()].to_vec() }, normalised: vec![note] }));
+    }
+}
+
+/// `None` when the writer writes `body` back as exactly `text`; otherwise a note of the first
+/// line where they part, for the conversion's warning.
+fn layout_differs(body: &Body, text: &[u8], crlf: bool, body_line: u32) -> Option<String> {
+    let written = render(body, crlf);
+    let written = match &written {
+        Ok(w) if w.as_slice() == text => return None,
+        Ok(w) => w.as_slice(),
+        Err(_) => &[][..],
+    };
+    let same = written.iter().zip(text).take_while(|(a, b)| a == b).count();
+    let line = body_line + bytecount::count(&text[..same], b'\n') as u32;
+    Some(format!("line {line}: blanks, line breaks or number forms as written (not as trueSpace lays them out)"))
+}
+
+/// A typed body as the writer writes it in a file (with the line break that ends it).
+fn render(body: &Body, crlf: bool) -> Result<Vec<u8>, String> {
+    let mut o = Out::default();
+    self::body(&mut o, body)?;
+    if o.buf.last().is_some_and(|&c| c != b'\n') {
+        o.buf.push(b'\n');
+    }
+    Ok(if crlf { to_crlf(o.buf) } else { o.buf })
+}
+
+/// Every `\n` not already after a `\r` becomes `\r\n`.
+fn to_crlf(text: Vec<u8>) -> Vec<u8> {
+    let mut out = Vec::with_capacity(text.len() + text.len() / 16);
+    for (i, &c) in text.iter().enumerate() {
+        if c == b'\n' && (i == 0 || text[i - 1] != b'\r') {
+            out.push(b'\r');
+        }
+        out.push(c);
+    }
+    out
 }
 
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
@@ -273,7 +382,13 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
 }
 
 pub fn write(file: &File) -> Result<Written, Error> {
-    let mut bytes = FILE_HEADER.to_vec();
+    let (crlf, sizes_count_cr) = match file.extras.line_breaks {
+        LineBreaks::Lf => (false, false),
+        LineBreaks::Crlf { sizes_count_cr } => (true, sizes_count_cr),
+    };
+    let nl: &[u8] = if crlf { b"\r\n" } else { b"\n" };
+    let mut bytes = FILE_HEADER[..31].to_vec();
+    bytes.extend_from_slice(nl);
     let mut warnings = Vec::new();
     let n = file.chunks.len();
     for (i, chunk) in file.chunks.iter().enumerate() {
@@ -303,17 +418,30 @@ pub fn write(file: &File) -> Result<Written, Error> {
         let res = match &chunk.original {
             // A salvaged chunk's text is what the user gave: it goes back as it was.
             Some(original) if original.raw.flavour == Flavour::Ascii => verbatim(&mut o, &original.raw.data),
-            _ => body(&mut o, &chunk.body),
+            _ => body(&mut o, &chunk.body).map(|()| {
+                if crlf && !matches!(chunk.body, Body::Raw(_)) {
+                    o.buf = to_crlf(std::mem::take(&mut o.buf));
+                }
+            }),
         };
         if let Err(why) = res {
             return Err(Error::new(ErrorKind::CannotWrite, place, why));
         }
         // The next header must start a line.
         if i + 1 < n && o.buf.last().is_some_and(|&c| c != b'\n') {
-            o.buf.push(b'\n');
+            o.buf.extend_from_slice(nl);
+        }
+        // A text conversion left the sizes counting one byte per line break.
+        let crs = if crlf && !sizes_count_cr { bytecount::count(&o.buf, b'\r') } else { 0 };
+        let mut size = (o.buf.len() + 1 - crs) as i64;
+        // Text kept as it was keeps the size it was given, stale or not: the chunk goes back as
+        // the user had it (the reader finds its end by content all the same).
+        if chunk.original.as_ref().is_some_and(|o| o.raw.flavour == Flavour::Ascii) && (0..100_000_000).contains(&chunk.span.declared_size) && i + 1 < n {
+            size = chunk.span.declared_size;
         }
         push_header(&mut bytes, h);
-        bytes.extend_from_slice(format!("{:08}\n", o.buf.len() + 1).as_bytes());
+        bytes.extend_from_slice(format!("{size:08}").as_bytes());
+        bytes.extend_from_slice(nl);
         bytes.extend_from_slice(&o.buf);
     }
     let after = &file.extras.after_end;

@@ -21,28 +21,34 @@ pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
     Ok(NodePrefix { name, axes, transform })
 }
 
-const NODE_LABELS: &[&[u8]] = &[b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform"];
+pub const NODE_LABELS: &[&[u8]] = &[b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform"];
 
 /// The prefix field by field, whatever is irregular (see [`Fields`]); for `Grou`, whose body is
 /// only this.
 pub fn read_node_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Fields<'c, 'a>) {
     let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
+    let node = node_fields(&mut f);
+    (node, f)
+}
+
+/// The prefix, tolerantly, within a chunk whose labels `f` knows (they include [`NODE_LABELS`]).
+pub fn node_fields(f: &mut Fields) -> NodePrefix {
     let tolerant = "a tolerant read does not fail";
     let name = f.field(b"Name", "the name", Name::default(), |c| Ok(parse_name(c.rest_of_line()))).expect(tolerant);
     let vec = |f: &mut Fields, label: &'static [u8], what: &str, d: [f32; 3]| f.field(label, what, d, |c| c.vec3()).expect(tolerant);
-    let center = vec(&mut f, b"center", "the centre", [0.0; 3]);
-    let x = vec(&mut f, b"x axis", "the x axis", [1.0, 0.0, 0.0]);
-    let y = vec(&mut f, b"y axis", "the y axis", [0.0, 1.0, 0.0]);
-    let z = vec(&mut f, b"z axis", "the z axis", [0.0, 0.0, 1.0]);
+    let center = vec(f, b"center", "the centre", [0.0; 3]);
+    let x = vec(f, b"x axis", "the x axis", [1.0, 0.0, 0.0]);
+    let y = vec(f, b"y axis", "the y axis", [0.0, 1.0, 0.0]);
+    let z = vec(f, b"z axis", "the z axis", [0.0, 0.0, 1.0]);
     let mut transform = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
     if f.field(b"Transform", "the transform", false, |_| Ok(true)).expect(tolerant) {
-        for (r, row) in transform.iter_mut().enumerate() {
-            for (k, v) in row.iter_mut().enumerate() {
-                *v = f.value(b"Transform", &format!("the transform's row {} column {}", r + 1, k + 1), *v, |c| c.f32()).expect(tolerant);
-            }
+        let mut flat: Vec<f32> = transform.iter().flatten().copied().collect();
+        f.numbers("the transform", &mut flat, |k| format!("the transform's row {} column {}", k / 4 + 1, k % 4 + 1)).expect(tolerant);
+        for (k, v) in flat.into_iter().enumerate() {
+            transform[k / 4][k % 4] = v;
         }
     }
-    (NodePrefix { name, axes: LocalAxes { center, x, y, z }, transform }, f)
+    NodePrefix { name, axes: LocalAxes { center, x, y, z }, transform }
 }
 
 pub fn write_node(o: &mut Out, n: &NodePrefix) -> Result<(), String> {

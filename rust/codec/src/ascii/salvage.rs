@@ -1,10 +1,13 @@
-//! The second read of a chunk whose strict read failed: field by field (see [`Fields`]), for
-//! the types whose fields are labelled (Grou, Mat1, PrTx, ShBx, Axes, BitM, Unit, OLay, ObRQ). What could be read becomes the typed body; the chunk's
-//! text is kept beside it by the caller, so it is still written back byte for byte.
+//! The second read of a chunk whose strict read failed: field by field (see [`Fields`]) and
+//! line by line, for every type the strict reader interprets (Grou, PolH, Mat1, PrTx, Unit,
+//! OLay, ObRQ, Axes, ShBx, BitM, Chan, PhAn, RSOb, Lght, Came, Bone). What could be read becomes
+//! the typed body; the chunk's text is kept beside it by the caller, so it is still written
+//! back byte for byte.
 
 use super::cursor::Cursor;
 use super::fields::Fields;
-use super::{blob, material, node, shbx, small};
+use super::{blob, chan, material, node, polh_salvage, scene, shbx, small};
+use crate::registry;
 use crate::error::Warning;
 use crate::model::*;
 
@@ -18,7 +21,39 @@ pub struct Salvaged {
 /// chunk is kept as text only, with the strict read's error).
 pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
     let v = (h.major, h.minor);
+    // Only versions whose layout we have: the others never reach the strict reader.
+    if !registry::knows(h.kind, h.major, h.minor) {
+        return None;
+    }
     match &h.kind.0 {
+        b"PolH" => {
+            let (m, f) = polh_salvage::read_tolerant(c, h.minor);
+            finish(Body::PolH(m), f)
+        }
+        b"Chan" => {
+            let (ch, f) = chan::read_tolerant(c)?;
+            finish(Body::Channel(ch), f)
+        }
+        b"PhAn" => {
+            let (p, f) = small::read_physics_tolerant(c);
+            finish(Body::Physics(p), f)
+        }
+        b"RSOb" => {
+            let (s, f) = blob::read_stream_tolerant(c);
+            finish(Body::Stream(s), f)
+        }
+        b"Lght" => {
+            let (l, f) = scene::read_light_tolerant(c, h.minor);
+            finish(Body::Light(l), f)
+        }
+        b"Came" => {
+            let (cam, f) = scene::read_camera_tolerant(c);
+            finish(Body::Camera(cam), f)
+        }
+        b"Bone" => {
+            let (b, f) = scene::read_bone_tolerant(c);
+            finish(Body::Bone(b), f)
+        }
         b"Grou" if v == (0, 1) => {
             let (node, f) = node::read_node_tolerant(c);
             finish(Body::Group(Group { node }), f)

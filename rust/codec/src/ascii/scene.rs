@@ -4,9 +4,11 @@
 //! verbatim, binary bytes as one `BinaryData:` hex line (so binary → ASCII → binary loses nothing).
 
 use super::cursor::Cursor;
-use super::node::{read_node, write_node};
+use super::fields::{Fields, Mode};
+use super::node::{node_fields, read_node, write_node, NODE_LABELS};
 use super::out::Out;
-use crate::error::Error;
+use crate::error::{Error, WarningCode};
+use crate::registry::fields::light_shadow_fields;
 use crate::model::{Bone, Camera, Flavour, Light, LightKind, NodePrefix};
 
 pub fn read_light(c: &mut Cursor) -> Result<Light, Error> {
@@ -109,4 +111,97 @@ pub fn read_bone(c: &mut Cursor) -> Result<Bone, Error> {
 
 pub fn write_bone(o: &mut Out, b: &Bone) -> Result<(), String> {
     write_prefixed(o, &b.node, &b.rest, b.rest_flavour)
+}
+
+const LIGHT_LABELS: &[&[u8]] = &[
+    b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform", b"Light type", b"Shadows", b"shadow type", b"resolution", b"sharpness", b"rgb",
+    b"angle", b"hotspot", b"falloff",
+];
+
+/// Field by field (see [`Fields`]). The shadow fields are then made what this version stores
+/// for the shadows read (as the binary layout has them), each change a warning.
+pub fn read_light_tolerant<'c, 'a>(c: &'c mut Cursor<'a>, minor: u16) -> (Light, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, LIGHT_LABELS);
+    let tolerant = "a tolerant read does not fail";
+    let node = node_fields(&mut f);
+    let kind = f.field(b"Light type", "the light type", LightKind::Local, |c| {
+        for (word, kind) in [(&b"infinite"[..], LightKind::Infinite), (b"local", LightKind::Local), (b"spot", LightKind::Spot)] {
+            c.skip_blanks();
+            if c.bytes().get(..word.len()).is_some_and(|w| w.eq_ignore_ascii_case(word)) {
+                c.pos += word.len();
+                return Ok(kind);
+            }
+        }
+        Ok(LightKind::Other(c.i16("the light type")?))
+    });
+    let kind = kind.expect(tolerant);
+    let shadows = f.field(b"Shadows", "the shadow switch", 0, |c| c.i16("the shadow switch")).expect(tolerant);
+    let at = f.c.pos;
+    let shadow_type = f.optional(b"shadow type", "the shadow type", |c| c.i16("the shadow type")).expect(tolerant);
+    let resolution = f.optional(b"resolution", "the shadow resolution", |c| c.i16("the shadow resolution")).expect(tolerant);
+    let sharpness = f.optional(b"sharpness", "the shadow sharpness", |c| c.i16("the shadow sharpness")).expect(tolerant);
+    let (shadow_type, shadow_resolution, shadow_sharpness) = shadow_fields(&mut f, at, minor, shadows, [shadow_type, resolution, sharpness]);
+    let color = f.field(b"rgb", "the colour", [1.0; 3], |c| c.f32_list::<3>()).expect(tolerant);
+    let angle = f.field(b"angle", "the cone angle", 0.0, |c| c.f32()).expect(tolerant);
+    let hotspot = f.field(b"hotspot", "the hotspot", 0.0, |c| c.f32()).expect(tolerant);
+    let falloff = f.field(b"falloff", "the falloff", 0, |c| c.i16("the falloff")).expect(tolerant);
+    (Light { node, kind, shadows, shadow_type, shadow_resolution, shadow_sharpness, color, angle, hotspot, falloff }, f)
+}
+
+type Shadow = (Option<i16>, Option<i16>, Option<i16>);
+
+fn shadow_fields(f: &mut Fields, at: usize, minor: u16, shadows: i16, read: [Option<i16>; 3]) -> Shadow {
+    let names = ["shadow type", "resolution", "sharpness"];
+    let kept = if shadows == 0 {
+        [false; 3]
+    } else {
+        let (res, sharp) = light_shadow_fields(minor, shadows, read[0].unwrap_or(0));
+        [true, res, sharp]
+    };
+    let mut out = [None; 3];
+    for k in 0..3 {
+        out[k] = match (kept[k], read[k]) {
+            (true, Some(v)) => Some(v),
+            (true, None) => {
+                f.warn(WarningCode::SalvagedField, at, format!("Lght V0.{minor:02} with shadows {shadows} stores a {}, and none was read; assumed 0", names[k]));
+                Some(0)
+            }
+            (false, Some(_)) => {
+                f.warn(WarningCode::SalvagedField, at, format!("Lght V0.{minor:02} with shadows {shadows} stores no {}; it stays in the text, a conversion leaves it out", names[k]));
+                None
+            }
+            (false, None) => None,
+        };
+    }
+    (out[0], out[1], out[2])
+}
+
+/// The node prefix field by field; whatever follows it is kept as it is (see [`read_camera`]).
+fn read_prefixed_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Vec<u8>, Flavour, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
+    let node = node_fields(&mut f);
+    let _ = f.c.rest_of_line();
+    if f.c.looking_at(b"BinaryData:") {
+        let save = f.c.pos;
+        f.c.eat(b"BinaryData:");
+        if let Ok((data, _)) = f.c.hex_dump() {
+            if f.c.at_end() {
+                return (node, data, Flavour::Binary, f);
+            }
+        }
+        f.c.pos = save;
+    }
+    let rest = f.c.bytes().to_vec();
+    f.c.pos = f.c.end;
+    (node, rest, Flavour::Ascii, f)
+}
+
+pub fn read_camera_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Camera, Fields<'c, 'a>) {
+    let (node, rest, rest_flavour, f) = read_prefixed_tolerant(c);
+    (Camera { node, rest, rest_flavour }, f)
+}
+
+pub fn read_bone_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Bone, Fields<'c, 'a>) {
+    let (node, rest, rest_flavour, f) = read_prefixed_tolerant(c);
+    (Bone { node, rest, rest_flavour }, f)
 }

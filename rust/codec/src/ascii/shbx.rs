@@ -42,7 +42,7 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (ShaderBox, Fields<'c, 'a
 fn read_fields(f: &mut Fields) -> Result<ShaderBox, Error> {
     let mut records = Vec::new();
     loop {
-        if !f.c.eat(b"Shader class:") {
+        if !f.eat(b"Shader class:") {
             if f.tolerant() && !f.c.at_end() {
                 f.skip_line("part of a shader record");
                 continue;
@@ -55,6 +55,11 @@ fn read_fields(f: &mut Fields) -> Result<ShaderBox, Error> {
         let word = if f.tolerant() { written.trim_ascii_end() } else { written };
         let class = match CLASSES.iter().position(|w| w.as_bytes() == word) {
             Some(i) => i as u8,
+            None if f.tolerant() && CLASSES.iter().any(|w| w.as_bytes().eq_ignore_ascii_case(word)) => {
+                let i = CLASSES.iter().position(|w| w.as_bytes().eq_ignore_ascii_case(word)).unwrap_or(0);
+                f.warn(WarningCode::SalvagedField, at, format!("shader class `{}` read as `{}`", show(word), CLASSES[i]));
+                i as u8
+            }
             None => match std::str::from_utf8(word).ok().and_then(|s| s.parse::<u8>().ok()) {
                 Some(n) => n,
                 None if f.tolerant() => {
@@ -128,6 +133,13 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
                 }
                 params.push(p);
             }
+            Err(_) if wrapped_param(f, line).is_some() => {
+                let (p, _) = wrapped_param(f, line).expect("just read");
+                let _ = f.c.rest_of_line();
+                f.read += 1;
+                f.warn(WarningCode::SalvagedField, at, format!("shader parameter `{}` runs over two lines; read as one", show(&p.name)));
+                params.push(p);
+            }
             Err((off, msg)) => match parse_param_loose(line) {
                 Some((p, assumed)) => {
                     f.read += 1;
@@ -142,6 +154,30 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
         f.warn(WarningCode::SalvagedField, count_at, format!("`Number of parameters: {n}`, but {} parameter lines follow; all of them were read", params.len()));
     }
     params
+}
+
+/// A parameter an editor wrapped: this line and the next read as one. The cursor is left at
+/// the next line (the caller moves past it).
+fn wrapped_param(f: &mut Fields, line: &[u8]) -> Option<(ShaderParam, String)> {
+    // Only a line cut after the name (`ambient factor:`) or the type (`ambient factor: float`).
+    let t = line.trim_ascii_end();
+    if !(t.ends_with(b":") || split_param_name(t).is_some_and(|(_, after)| TYPES.contains(&after))) {
+        return None;
+    }
+    f.c.skip_ws();
+    if f.c.looking_at(b"Flags:") || f.c.looking_at(b"Shader class:") {
+        return None;
+    }
+    let save = f.c.pos;
+    let next = f.c.rest_of_line();
+    f.c.pos = save;
+    let mut joined = line.trim_ascii_end().to_vec();
+    joined.push(b' ');
+    joined.extend_from_slice(next.trim_ascii_start());
+    match parse_param(&joined) {
+        Ok(p) => Some((p, String::new())),
+        Err(_) => parse_param_loose(&joined).filter(|(p, _)| !matches!(p.value, ShaderValue::String(_))),
+    }
 }
 
 /// A parameter line as hand edits leave it: a string without its quotes (`file name: string

@@ -98,16 +98,11 @@ pub fn read_axes_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (LocalAxes, Fields<'
     let mut f = Fields::new(c, Mode::Tolerant, AXES_LABELS);
     let d = LocalAxes { center: [0.0; 3], x: [1.0, 0.0, 0.0], y: [0.0, 1.0, 0.0], z: [0.0, 0.0, 1.0] };
     let field = |f: &mut Fields, label: &'static [u8], what: &str, default: Vec3| f.field(label, what, default, |c| c.vec3()).expect("tolerant");
-    if f.c.looking_at(b"Transform") {
-        let at = f.c.pos;
-        f.c.eat(b"Transform");
-        let mut m = [[0.0f32; 4]; 4];
-        for (r, row) in m.iter_mut().enumerate() {
-            for (k, v) in row.iter_mut().enumerate() {
-                let identity = if r == k { 1.0 } else { 0.0 };
-                *v = f.value(b"Transform", "a Transform number", identity, |c| c.f32()).expect("tolerant");
-            }
-        }
+    let at = f.c.pos;
+    if f.eat(b"Transform") {
+        let mut flat: Vec<f32> = (0..16).map(|k| if k / 4 == k % 4 { 1.0 } else { 0.0 }).collect();
+        f.numbers("the axes' Transform", &mut flat, |k| format!("the Transform's row {} column {}", k / 4 + 1, k % 4 + 1)).expect("tolerant");
+        let m: Vec<&[f32]> = flat.chunks(4).collect();
         f.quiet(at, "the axes written as a Transform block become centre and x/y/z axes (its translation and first three columns)");
         let column = |k: usize| [m[0][k], m[1][k], m[2][k]];
         return (LocalAxes { center: column(3), x: column(0), y: column(1), z: column(2) }, f);
@@ -149,4 +144,24 @@ pub fn write_physics(o: &mut Out, p: &Physics) {
         };
         o.nl();
     }
+}
+
+/// `PhAn`'s labels, from the one layout both flavours use.
+static PHYSICS_LABELS: std::sync::LazyLock<Vec<&'static [u8]>> = std::sync::LazyLock::new(|| PHYSICS_V07_LAYOUT.iter().map(|(l, _)| l.as_bytes()).collect());
+
+/// Field by field (see [`Fields`]); a value that does not read takes 0.
+pub fn read_physics_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Physics, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, PHYSICS_LABELS.as_slice());
+    let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
+    for &(label, kind) in PHYSICS_V07_LAYOUT {
+        let l = label.as_bytes();
+        let v = match kind {
+            PhysicsKind::F32 => f.field(l, label, 0.0, |c| c.f32()).map(PhysicsValue::F32),
+            PhysicsKind::Vec3 => f.field(l, label, [0.0; 3], |c| c.vec3()).map(PhysicsValue::Vec3),
+            PhysicsKind::I32 => f.field(l, label, 0, |c| c.i32(label)).map(PhysicsValue::I32),
+            PhysicsKind::I16 => f.field(l, label, 0, |c| c.i16(label)).map(PhysicsValue::I16),
+        };
+        fields.push((label, v.expect("a tolerant read does not fail")));
+    }
+    (Physics { fields }, f)
 }

@@ -37,6 +37,21 @@ pub struct FileExtras {
     /// text after `Size        0` (a final newline an editor added, say).
     #[serde(serialize_with = "serde_text::byte_count")]
     pub after_end: Vec<u8>,
+    /// How an ASCII file ends its lines, so that the ASCII writer ends them the same way.
+    pub line_breaks: LineBreaks,
+}
+
+/// An ASCII file's line endings: trueSpace writes `\n`; a text conversion makes them `\r\n`,
+/// usually leaving the sizes counting one byte per line break (as before the conversion).
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum LineBreaks {
+    #[default]
+    Lf,
+    Crlf {
+        /// The chunk sizes count the `\r`s (a program that writes CRLF itself, not a conversion).
+        sizes_count_cr: bool,
+    },
 }
 
 /// A four-character chunk type such as `PolH`.
@@ -124,8 +139,10 @@ pub struct Chunk {
     pub span: Span,
     pub body: Body,
     /// Set when the typed read of an ASCII chunk met something irregular (a stale count, a wrapped
-    /// hex dump, an unquoted string, a line it did not expect): `body` holds every field that could
-    /// be read, and this the chunk's text, which the ASCII writer writes back instead of `body`.
+    /// hex dump, an unquoted string, a line it did not expect), or read a text laid out otherwise
+    /// than the ASCII writer lays it out (extra blanks, a wrapped line): `body` holds every field
+    /// that could be read, and this the chunk's text, which the ASCII writer writes back instead
+    /// of `body`.
     #[serde(skip)]
     pub original: Option<Box<Original>>,
 }
