@@ -1,18 +1,18 @@
 //! What a file says reaches the GLB: over the corpus and the trueSpace 5 fixtures (with their
-//! hand-edit mutations), no chunk of a type the reader interprets is left as text only, and
-//! every material that names a texture which is present comes out textured.
+//! hand-edit mutations, and a scene holding a chunk of every interpreted type, each chunk
+//! mutated in turn), no chunk of a type the reader interprets is left as text only, and every
+//! material that names a texture which is present comes out textured.
 
 mod common;
 #[path = "../../codec/tests/common/ts5.rs"]
 mod ts5;
+#[path = "../../codec/tests/common/edits.rs"]
+mod edits;
 
-use cobweb_codec::{Body, ChunkType, File};
+use cobweb_codec::{registry, Body, ChunkType, File};
 use cobweb_gltf::{material, scene, to_glb, DirectoryResolver, TextureResolver};
 use common::*;
 use serde_json::Value;
-
-const INTERPRETED: &[&[u8; 4]] =
-    &[b"Grou", b"PolH", b"Mat1", b"PrTx", b"Unit", b"OLay", b"ObRQ", b"Axes", b"ShBx", b"BitM", b"Chan", b"PhAn", b"RSOb", b"Lght", b"Came", b"Bone"];
 
 const CORPUS: &[&str] = &[
     "dwarf.cob",
@@ -38,15 +38,33 @@ fn fixtures() -> Vec<(String, Vec<u8>)> {
         ("unquoted string".into(), ts5::with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"))),
         ("wrapped hex".into(), ts5::with("BitM", wrap)),
     ];
-    let crlf = out[0].1.iter().flat_map(|&b| if b == b'\n' { vec![b'\r', b'\n'] } else { vec![b] }).collect();
-    out.push(("crlf".into(), crlf));
+    out.push(("crlf".into(), ts5::crlf(&out[0].1)));
+    out.extend(scene_fixtures());
+    out
+}
+
+/// The trueSpace 5 file with a chunk of every other interpreted type around it, as written, as
+/// a CRLF copy, and with each chunk edited in each of the ways of `edits::MUTATIONS`.
+fn scene_fixtures() -> Vec<(String, Vec<u8>)> {
+    let chunks = ts5::scene_chunks();
+    let mut out = vec![("scene".to_string(), ts5::assemble(&chunks)), ("scene crlf".into(), ts5::crlf(&ts5::assemble(&chunks)))];
+    for (k, (header, body)) in chunks.iter().enumerate() {
+        for (name, edit) in edits::MUTATIONS {
+            if let Some(edited) = edit(body) {
+                let mut mutated = chunks.clone();
+                mutated[k].1 = edited;
+                out.push((format!("scene, {header} with {name}"), ts5::assemble(&mutated)));
+            }
+        }
+    }
     out
 }
 
 fn uninterpreted(file: &File) -> Vec<String> {
     file.chunks
         .iter()
-        .filter(|c| matches!(c.body, Body::Raw(_)) && INTERPRETED.contains(&&c.header.kind.0))
+        // Every type the registry lists is one the reader interprets (in the versions it knows).
+        .filter(|c| matches!(c.body, Body::Raw(_)) && registry::knows(c.header.kind, c.header.major, c.header.minor))
         .map(|c| format!("{} V{}.{:02} id {}", c.header.kind, c.header.major, c.header.minor, c.header.id))
         .collect()
 }

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+pub mod edits;
 pub mod ts5;
 
 /// `<repo>/../shared/corpus`, or `$COBWEB_CORPUS`. A missing corpus fails the test.
