@@ -59,6 +59,26 @@ test('a trueSpace 5 file renders in the colour of its own thumbnail', async ({ p
   await expect(missing).toContainText(/drop the folder/i);
 });
 
+test('a trueSpace 5 mesh edited by hand, in a CRLF copy, still renders whole in the colour of its thumbnail', async ({ page }) => {
+  await openViewer(page, '?autoplay=0');
+  await hideGrid(page);
+  // A note among the vertices, a stale face count, a face line that lost its material, a corner
+  // with blanks inside, a label in capitals: the strict reader refuses each, the mesh survives all.
+  const edit = (head: string, body: string) => !head.startsWith('PolH') ? body : body
+    .replace('World Vertices 8\n', 'World Vertices 8\n; cube corners, moved by hand\n')
+    .replace('Faces 6', 'Faces 9')
+    .replace('Face verts 4 flags 0 mat 0\n<4,0>', 'Face verts 4 flags 0\n< 4 , 0 >')
+    .replace('Texture Vertices', 'TEXTURE VERTICES');
+  await dropFiles(page, [{ name: 'edited.cob', bytes: ts5File(ORANGE, ORANGE, edit, true) }]);
+  await settled(page);
+  const thumb = await thumbnailColour(page);
+  const model = await modelColour(page);
+  expect(coloursAgree(model, thumb), `model ${shown(model)} vs thumbnail ${shown(thumb)}`).toBe(true);
+  // Every face came through: the cube is whole (12 triangles), and the warnings name the lines.
+  await expect(page.locator('[data-stat=triangles]')).toHaveText('12');
+  await expect(page.locator('#warnings')).toContainText(/moved by hand/);
+});
+
 test('a grey model under a coloured thumbnail fails the comparison, and its texture, once dropped, passes it', async ({ page }) => {
   await openViewer(page, '?autoplay=0');
   await hideGrid(page);

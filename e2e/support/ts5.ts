@@ -52,8 +52,12 @@ function cube(): string {
   return s + 'DrawFlags 0\nRadiosity Quality: 0\n';
 }
 
-/** The file; `material` is the Mat1 colour (0..255), the texture it names is `tech01.bmp`. */
-export function ts5File(thumbnail: Rgb, material: Rgb): Uint8Array {
+/**
+ * The file; `material` is the Mat1 colour (0..255), the texture it names is `tech01.bmp`.
+ * `edit` changes a chunk's body (given its header) as a hand edit would; `crlf` makes it the copy
+ * a text conversion leaves.
+ */
+export function ts5File(thumbnail: Rgb, material: Rgb, edit: (head: string, body: string) => string = (_, b) => b, crlf = false): Uint8Array {
   const rgb = material.map((c) => String(Number((c / 255).toPrecision(6)))).join(',');
   const path = 'D:\\Source\\T3dcodeII\\tech01.bmp';
   const chunks: [string, string][] = [
@@ -65,9 +69,12 @@ export function ts5File(thumbnail: Rgb, material: Rgb): Uint8Array {
       + `texture: ${path.length}${path} \noffset 0,0 repeats 1,1 flags 2\n`],
   ];
   let text = 'Caligari V00.01ALH             \n';
-  for (const [head, body] of chunks) text += `${head} Size ${String(body.length + 1).padStart(8, '0')}\n${body}`;
+  for (const [head, original] of chunks) {
+    const body = edit(head, original);
+    text += `${head} Size ${String(body.length + 1).padStart(8, '0')}\n${body}`;
+  }
   text += 'END  V1.00 Id 0 Parent 0 Size        0';
-  return new TextEncoder().encode(text);
+  return new TextEncoder().encode(crlf ? text.replace(/\n/g, '\r\n') : text);
 }
 
 /** A 24-bit BMP of one colour (bottom-up rows padded to 4 bytes). */

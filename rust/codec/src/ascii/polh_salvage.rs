@@ -54,7 +54,7 @@ fn section(f: &mut Fields, (label, word, what): (&[u8], &[u8], &str)) -> Declare
         if rest.get(..word.len()).is_some_and(|w| w.eq_ignore_ascii_case(word)) {
             // `Texture Verts 4`: the label as a hand edit left it.
             let line = f.c.rest_of_line();
-            let count = line.split(|b| b.is_ascii_whitespace()).filter(|t| !t.is_empty()).last().and_then(|t| std::str::from_utf8(t).ok()?.parse().ok());
+            let count = line.rsplit(|b| b.is_ascii_whitespace()).find(|t| !t.is_empty()).and_then(|t| std::str::from_utf8(t).ok()?.parse().ok());
             f.warn(WarningCode::SalvagedField, at, format!("`{}` taken for `{}`", show(line), show(label)));
             return (count, at);
         }
@@ -122,7 +122,7 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
         let word_at = f.c.pos;
         let rest = f.c.rest_of_line();
         if !rest.is_empty() {
-            if !line.is_empty() && (pending.len() + line.len()) % K == 0 {
+            if !line.is_empty() && (pending.len() + line.len()).is_multiple_of(K) {
                 let shown = show(&rest[..rest.len().min(60)]);
                 f.warn(WarningCode::SkippedText, word_at, format!("`{shown}` after a {what} is not part of it; skipped"));
             } else {
