@@ -39,6 +39,7 @@ pub struct Written {
 
 pub mod ascii;
 pub mod binary;
+mod chunks;
 pub mod crossing;
 pub mod info;
 pub mod registry;

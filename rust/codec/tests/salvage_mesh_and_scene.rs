@@ -144,8 +144,8 @@ fn a_channel_type_in_other_case_or_unknown_is_told_by_its_keys() {
         let Body::Channel(ch) = &chunk(&d, 2004).body else { panic!("{to}: {:?}", d.warnings) };
         let clean = clean();
         let Body::Channel(want) = &chunk(&clean, 2004).body else { panic!() };
-        assert_eq!((ch.kind, &ch.keys), (Some(ChannelKind::Rotate), &want.keys), "{to}");
-        assert!(ascii::write(&d.file).unwrap().bytes == bytes);
+        assert_eq!((ch.kind, ch.type_name.as_slice(), &ch.keys), (Some(ChannelKind::Rotate), &b"Rotate"[..], &want.keys), "{to}");
+        assert_kept(&d, &bytes, 2004);
     }
 }
 

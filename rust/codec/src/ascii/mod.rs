@@ -28,12 +28,11 @@
 //! `dropped-chunk` warning.
 
 mod blob;
-mod chan;
-mod cursor;
-mod fields;
+pub(crate) mod cursor;
+pub(crate) mod fields;
 mod material;
 mod node;
-mod out;
+pub(crate) mod out;
 mod polh;
 mod polh_par;
 mod polh_salvage;
@@ -42,12 +41,13 @@ mod scan;
 mod scene;
 mod shbx;
 mod small;
-mod text;
+pub(crate) mod text;
 
 use crate::error::{Error, ErrorKind, Place, Warning, WarningCode};
 use crate::model::*;
 use crate::progress::Ticker;
 use crate::{Decoded, Written};
+use crate::chunks::chan::ascii as chan;
 use cursor::{place_in, Cursor};
 use out::Out;
 

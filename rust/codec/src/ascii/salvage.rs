@@ -6,7 +6,8 @@
 
 use super::cursor::Cursor;
 use super::fields::Fields;
-use super::{blob, chan, material, node, polh_salvage, scene, shbx, small};
+use super::{blob, material, node, polh_salvage, scene, shbx, small};
+use crate::chunks::chan::ascii as chan;
 use crate::registry;
 use crate::error::Warning;
 use crate::model::*;

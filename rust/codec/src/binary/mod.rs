@@ -2,12 +2,11 @@
 //! id, parent, size) and a body. [`read`] walks the chunks and decodes every body it knows;
 //! [`write`] mirrors it, so that a file read and written back is byte-identical.
 
-mod chan;
-mod cursor;
+pub(crate) mod cursor;
 pub mod header;
 mod material;
 mod node;
-mod out;
+pub(crate) mod out;
 mod polh;
 mod read;
 mod shbx;

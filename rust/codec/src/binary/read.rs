@@ -1,7 +1,8 @@
 //! Walks the chunk headers and decodes each body with its type's layout.
 
 use super::cursor::Cursor;
-use super::{chan, header, material, node, polh, shbx, small};
+use super::{header, material, node, polh, shbx, small};
+use crate::chunks::chan::binary as chan;
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::progress::Ticker;

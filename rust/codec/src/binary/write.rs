@@ -2,7 +2,8 @@
 //! every file read and written back is byte-identical.
 
 use super::out::Out;
-use super::{chan, header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::chunks::chan::binary as chan;
+use super::{header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::{Error, ErrorKind, Place, Warning, WarningCode, Written};
 

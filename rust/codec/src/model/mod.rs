@@ -6,6 +6,7 @@
 
 mod material;
 pub use material::*;
+pub use crate::chunks::chan::{Channel, ChannelKind, Key};
 
 /// The two encodings of the same container.
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -329,38 +330,6 @@ pub struct Thumbnail {
     /// The zlib stream, kept as written so it round-trips byte for byte.
     #[serde(serialize_with = "serde_text::byte_count")]
     pub zipped: Vec<u8>,
-}
-
-/// One key of an animation channel.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq)]
-pub struct Key {
-    pub time: f32,
-    pub acc: f32,
-    /// Move channels: tension, continuity, bias.
-    pub tcb: Option<Vec3>,
-    /// Rotate: quaternion `w x y z`; Move and Vertex: position in `[0..3]`, `[3]` unused (0).
-    pub value: [f32; 4],
-}
-
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ChannelKind {
-    Rotate,
-    Move,
-    Vertex,
-}
-
-/// `Chan` V0.11/V0.12: an animation channel of its parent object.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Channel {
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub name: Vec<u8>,
-    /// As stored (`Rotate`, `Move`, `Vertex`); `kind` is its meaning when known.
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub type_name: Vec<u8>,
-    pub kind: Option<ChannelKind>,
-    pub vertex: Option<i32>,
-    pub flags: u16,
-    pub keys: Vec<Key>,
 }
 
 /// `PhAn` V0.07: physics settings. Fields named as trueSpace's ASCII writes them.

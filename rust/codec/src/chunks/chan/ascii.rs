@@ -1,12 +1,13 @@
-//! `Chan` V0.11/V0.12, an animation channel: `Name`, `type` (Rotate, Move, Vertex), `vertex N`
+//! `Chan` in ASCII: `Name`, `type` (Rotate, Move, Vertex), `vertex N`
 //! for vertex channels, `flags F frames N`, then one line per key:
 //! `time 0 acc 0 orientation 1  0 0 0` (w x y z), `time 0 acc 0 t 0 c 0 b 0 position x y z`, or
 //! `time 0 acc 0 position x y z`.
 
-use super::cursor::{show, Cursor};
-use super::fields::{Fields, Mode};
-use super::out::Out;
-use super::text::{read_field, write_field};
+use super::{kind_of, KINDS};
+use crate::ascii::cursor::{show, Cursor};
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::out::Out;
+use crate::ascii::text::{read_field, write_field};
 use crate::error::{Error, ErrorKind, WarningCode};
 use crate::model::{Channel, ChannelKind, Key};
 
@@ -17,17 +18,8 @@ pub fn read(c: &mut Cursor) -> Result<Channel, Error> {
     c.skip_blanks();
     let at = c.pos;
     let type_name = read_field(c.rest_of_line());
-    let kind = match type_name.as_slice() {
-        b"Rotate" => ChannelKind::Rotate,
-        b"Move" => ChannelKind::Move,
-        b"Vertex" => ChannelKind::Vertex,
-        other => {
-            return Err(Error::new(
-                ErrorKind::BadBody,
-                c.place_at(at),
-                format!("unknown channel type `{}`: its key layout is not known", super::cursor::show(other)),
-            ))
-        }
+    let Some(kind) = kind_of(&type_name) else {
+        return Err(Error::new(ErrorKind::BadBody, c.place_at(at), format!("unknown channel type `{}`: its key layout is not known", show(&type_name))));
     };
     let vertex = if kind == ChannelKind::Vertex {
         c.expect(b"vertex")?;
@@ -117,18 +109,21 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> Option<(Channel, Fields<'
     let tolerant = "a tolerant read does not fail";
     let name = f.field(b"Name", "the name", Vec::new(), |c| Ok(read_field(c.rest_of_line()))).expect(tolerant);
     let at = f.c.pos;
-    let type_name = f.field(b"type", "the channel type", Vec::new(), |c| Ok(read_field(c.rest_of_line()))).expect(tolerant);
-    let kind = match KINDS.iter().find(|(w, _)| w.eq_ignore_ascii_case(&type_name)) {
+    let written = f.field(b"type", "the channel type", Vec::new(), |c| Ok(read_field(c.rest_of_line()))).expect(tolerant);
+    // The model holds the type's own name (the text keeps the one written), so that both
+    // flavours write the channel.
+    let (type_name, kind) = match KINDS.iter().find(|(w, _)| w.eq_ignore_ascii_case(&written)) {
         Some(&(w, k)) => {
-            if type_name != w {
-                f.warn(WarningCode::SalvagedField, at, format!("channel type `{}` read as `{}`", show(&type_name), show(w)));
+            if written != w {
+                f.warn(WarningCode::SalvagedField, at, format!("channel type `{}` read as `{}`", show(&written), show(w)));
             }
-            k
+            (w.to_vec(), k)
         }
         None => {
             let k = kind_from_keys(f.c.bytes())?;
-            f.warn(WarningCode::SalvagedField, at, format!("unknown channel type `{}`; its keys are those of a {k:?} channel, so read as one", show(&type_name)));
-            k
+            let w = KINDS.iter().find(|(_, x)| *x == k).map_or(&b""[..], |(w, _)| w);
+            f.warn(WarningCode::SalvagedField, at, format!("unknown channel type `{}`; its keys are those of a {k:?} channel, so read as `{}`", show(&written), show(w)));
+            (w.to_vec(), k)
         }
     };
     let vertex = (kind == ChannelKind::Vertex).then(|| f.field(b"vertex", "the vertex index", 0, |c| c.i32("the vertex index")).expect(tolerant));
@@ -159,8 +154,6 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> Option<(Channel, Fields<'
     }
     Some((Channel { name, type_name, kind: Some(kind), vertex, flags, keys }, f))
 }
-
-const KINDS: [(&[u8], ChannelKind); 3] = [(b"Rotate", ChannelKind::Rotate), (b"Move", ChannelKind::Move), (b"Vertex", ChannelKind::Vertex)];
 
 /// The layout the first key line shows: `orientation` (rotate), `t .. c .. b` (move), or a
 /// `vertex` line before the keys and `position` alone (vertex).

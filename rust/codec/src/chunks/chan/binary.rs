@@ -1,19 +1,11 @@
-//! `Chan` V0.11/V0.12: an animation channel. The key layout depends on the channel type, so a
+//! `Chan` in binary. The key layout depends on the channel type, so a
 //! channel of a type we do not know is kept raw.
 
-use super::cursor::{f32_at, Cursor};
-use super::out::Out;
+use super::kind_of;
+use crate::binary::cursor::{f32_at, Cursor};
+use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
-
-pub fn kind_of(type_name: &[u8]) -> Option<ChannelKind> {
-    match type_name {
-        b"Rotate" => Some(ChannelKind::Rotate),
-        b"Move" => Some(ChannelKind::Move),
-        b"Vertex" => Some(ChannelKind::Vertex),
-        _ => None,
-    }
-}
 
 /// Floats per key: time, acc, [tension, continuity, bias], value.
 fn key_floats(kind: ChannelKind) -> usize {

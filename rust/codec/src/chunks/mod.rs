@@ -1,0 +1,5 @@
+//! One module per chunk kind, holding its model and both flavours' readers and writers, and what
+//! the flavours share of its layout said once. Kinds not yet moved here live in `model`,
+//! `ascii` and `binary`.
+
+pub mod chan;
