@@ -48,6 +48,7 @@ use crate::model::*;
 use crate::progress::Ticker;
 use crate::{Decoded, Written};
 use crate::chunks::chan::ascii as chan;
+use crate::chunks::phan::ascii as phan;
 use cursor::{place_in, Cursor};
 use out::Out;
 
@@ -361,7 +362,7 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
         b"ShBx" => shbx::read(c).map(Body::ShaderBox),
         b"BitM" => blob::read_thumbnail(c).map(Body::Thumbnail),
         b"Chan" => chan::read(c).map(Body::Channel),
-        b"PhAn" => small::read_physics(c).map(Body::Physics),
+        b"PhAn" => phan::read_physics(c).map(Body::Physics),
         b"RSOb" => blob::read_stream(c).map(Body::Stream),
         b"Lght" => scene::read_light(c).map(Body::Light),
         b"Came" => scene::read_camera(c).map(Body::Camera),
@@ -476,7 +477,7 @@ fn body(o: &mut Out, body: &Body) -> Result<(), String> {
         Body::ShaderBox(s) => shbx::write(o, s),
         Body::Thumbnail(t) => blob::write_thumbnail(o, t),
         Body::Channel(ch) => chan::write(o, ch)?,
-        Body::Physics(p) => small::write_physics(o, p),
+        Body::Physics(p) => phan::write_physics(o, p),
         Body::Stream(s) => blob::write_stream(o, s),
         Body::Light(l) => scene::write_light(o, l)?,
         Body::Camera(cam) => scene::write_camera(o, cam)?,

@@ -8,6 +8,7 @@ use super::cursor::Cursor;
 use super::fields::Fields;
 use super::{blob, material, node, polh_salvage, scene, shbx, small};
 use crate::chunks::chan::ascii as chan;
+use crate::chunks::phan::ascii as phan;
 use crate::registry;
 use crate::error::Warning;
 use crate::model::*;
@@ -36,7 +37,7 @@ pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
             finish(Body::Channel(ch), f)
         }
         b"PhAn" => {
-            let (p, f) = small::read_physics_tolerant(c);
+            let (p, f) = phan::read_physics_tolerant(c);
             finish(Body::Physics(p), f)
         }
         b"RSOb" => {

@@ -3,6 +3,7 @@
 use super::cursor::Cursor;
 use super::{header, material, node, polh, shbx, small};
 use crate::chunks::chan::binary as chan;
+use crate::chunks::phan::binary as phan;
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::progress::Ticker;
@@ -215,7 +216,7 @@ fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Erro
         b"ShBx" => Body::ShaderBox(shbx::read(cur, minor, sized)?),
         b"BitM" => Body::Thumbnail(small::read_thumbnail(cur)?),
         b"Chan" => Body::Channel(chan::read(cur)?),
-        b"PhAn" => Body::Physics(small::read_physics(cur)?),
+        b"PhAn" => Body::Physics(phan::read_physics(cur)?),
         b"RSOb" => Body::Stream(small::read_stream(cur)?),
         b"Lght" => Body::Light(node::read_light(cur, minor)?),
         b"Came" | b"Bone" if !sized => {

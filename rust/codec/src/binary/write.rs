@@ -3,6 +3,7 @@
 
 use super::out::Out;
 use crate::chunks::chan::binary as chan;
+use crate::chunks::phan::binary as phan;
 use super::{header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::{Error, ErrorKind, Place, Warning, WarningCode, Written};
@@ -178,7 +179,7 @@ fn body(out: &mut Out, h: &ChunkHeader, body: &Body) -> Result<(), Error> {
         Body::ShaderBox(s) => shbx::write(out, s, minor)?,
         Body::Thumbnail(t) => small::write_thumbnail(out, t)?,
         Body::Channel(c) => chan::write(out, c)?,
-        Body::Physics(p) => small::write_physics(out, p)?,
+        Body::Physics(p) => phan::write_physics(out, p)?,
         Body::Stream(s) => small::write_stream(out, s),
         Body::Light(l) => node::write_light(out, l, minor)?,
         Body::Camera(c) => {

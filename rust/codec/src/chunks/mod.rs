@@ -3,3 +3,4 @@
 //! `ascii` and `binary`.
 
 pub mod chan;
+pub mod phan;
