@@ -1,4 +1,4 @@
-//! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ`, `Axes` and `PhAn`.
+//! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ` and `Axes`.
 
 use super::cursor::Cursor;
 use super::fields::{Fields, Mode};
@@ -98,16 +98,11 @@ pub fn read_axes_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (LocalAxes, Fields<'
     let mut f = Fields::new(c, Mode::Tolerant, AXES_LABELS);
     let d = LocalAxes { center: [0.0; 3], x: [1.0, 0.0, 0.0], y: [0.0, 1.0, 0.0], z: [0.0, 0.0, 1.0] };
     let field = |f: &mut Fields, label: &'static [u8], what: &str, default: Vec3| f.field(label, what, default, |c| c.vec3()).expect("tolerant");
-    if f.c.looking_at(b"Transform") {
-        let at = f.c.pos;
-        f.c.eat(b"Transform");
-        let mut m = [[0.0f32; 4]; 4];
-        for (r, row) in m.iter_mut().enumerate() {
-            for (k, v) in row.iter_mut().enumerate() {
-                let identity = if r == k { 1.0 } else { 0.0 };
-                *v = f.value(b"Transform", "a Transform number", identity, |c| c.f32()).expect("tolerant");
-            }
-        }
+    let at = f.c.pos;
+    if f.eat(b"Transform") {
+        let mut flat: Vec<f32> = (0..16).map(|k| if k / 4 == k % 4 { 1.0 } else { 0.0 }).collect();
+        f.numbers("the axes' Transform", &mut flat, |k| format!("the Transform's row {} column {}", k / 4 + 1, k % 4 + 1)).expect("tolerant");
+        let m: Vec<&[f32]> = flat.chunks(4).collect();
         f.quiet(at, "the axes written as a Transform block become centre and x/y/z axes (its translation and first three columns)");
         let column = |k: usize| [m[0][k], m[1][k], m[2][k]];
         return (LocalAxes { center: column(3), x: column(0), y: column(1), z: column(2) }, f);
@@ -121,32 +116,4 @@ pub fn read_axes_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (LocalAxes, Fields<'
 
 pub fn write_axes_chunk(o: &mut Out, a: &LocalAxes) {
     write_axes(o, a);
-}
-
-pub fn read_physics(c: &mut Cursor) -> Result<Physics, Error> {
-    let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
-    for &(label, kind) in PHYSICS_V07_LAYOUT {
-        c.expect(label.as_bytes())?;
-        let v = match kind {
-            PhysicsKind::F32 => PhysicsValue::F32(c.f32()?),
-            PhysicsKind::Vec3 => PhysicsValue::Vec3(c.vec3()?),
-            PhysicsKind::I32 => PhysicsValue::I32(c.i32(label)?),
-            PhysicsKind::I16 => PhysicsValue::I16(c.i16(label)?),
-        };
-        fields.push((label, v));
-    }
-    Ok(Physics { fields })
-}
-
-pub fn write_physics(o: &mut Out, p: &Physics) {
-    for (label, v) in &p.fields {
-        o.s(label).s(" ");
-        match v {
-            PhysicsValue::F32(x) => o.f(*x),
-            PhysicsValue::Vec3(x) => o.fs(x, " "),
-            PhysicsValue::I32(x) => o.i(i64::from(*x)),
-            PhysicsValue::I16(x) => o.i(i64::from(*x)),
-        };
-        o.nl();
-    }
 }

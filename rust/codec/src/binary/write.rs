@@ -2,7 +2,9 @@
 //! every file read and written back is byte-identical.
 
 use super::out::Out;
-use super::{chan, header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::chunks::chan::binary as chan;
+use crate::chunks::phan::binary as phan;
+use super::{header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::{Error, Place, Warning, WarningCode, Written};
 
@@ -177,7 +179,7 @@ fn body(out: &mut Out, h: &ChunkHeader, body: &Body) -> Result<(), Error> {
         Body::ShaderBox(s) => shbx::write(out, s, minor)?,
         Body::Thumbnail(t) => small::write_thumbnail(out, t)?,
         Body::Channel(c) => chan::write(out, c)?,
-        Body::Physics(p) => small::write_physics(out, p)?,
+        Body::Physics(p) => phan::write_physics(out, p)?,
         Body::Stream(s) => small::write_stream(out, s),
         Body::Light(l) => node::write_light(out, l, minor)?,
         Body::Camera(c) => {

@@ -6,6 +6,8 @@
 
 mod material;
 pub use material::*;
+pub use crate::chunks::chan::{Channel, ChannelKind, Key};
+pub use crate::chunks::phan::{Physics, PhysicsKind, PhysicsValue, PHYSICS_V07_LAYOUT};
 
 /// The two encodings of the same container.
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -37,6 +39,21 @@ pub struct FileExtras {
     /// text after `Size        0` (a final newline an editor added, say).
     #[serde(serialize_with = "serde_text::byte_count")]
     pub after_end: Vec<u8>,
+    /// How an ASCII file ends its lines, so that the ASCII writer ends them the same way.
+    pub line_breaks: LineBreaks,
+}
+
+/// An ASCII file's line endings: trueSpace writes `\n`; a text conversion makes them `\r\n`,
+/// usually leaving the sizes counting one byte per line break (as before the conversion).
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum LineBreaks {
+    #[default]
+    Lf,
+    Crlf {
+        /// The chunk sizes count the `\r`s (a program that writes CRLF itself, not a conversion).
+        sizes_count_cr: bool,
+    },
 }
 
 /// A four-character chunk type such as `PolH`.
@@ -124,8 +141,10 @@ pub struct Chunk {
     pub span: Span,
     pub body: Body,
     /// Set when the typed read of an ASCII chunk met something irregular (a stale count, a wrapped
-    /// hex dump, an unquoted string, a line it did not expect): `body` holds every field that could
-    /// be read, and this the chunk's text, which the ASCII writer writes back instead of `body`.
+    /// hex dump, an unquoted string, a line it did not expect), or read a text laid out otherwise
+    /// than the ASCII writer lays it out (extra blanks, a wrapped line): `body` holds every field
+    /// that could be read, and this the chunk's text, which the ASCII writer writes back instead
+    /// of `body`.
     #[serde(skip)]
     pub original: Option<Box<Original>>,
 }
@@ -313,86 +332,6 @@ pub struct Thumbnail {
     #[serde(serialize_with = "serde_text::byte_count")]
     pub zipped: Vec<u8>,
 }
-
-/// One key of an animation channel.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq)]
-pub struct Key {
-    pub time: f32,
-    pub acc: f32,
-    /// Move channels: tension, continuity, bias.
-    pub tcb: Option<Vec3>,
-    /// Rotate: quaternion `w x y z`; Move and Vertex: position in `[0..3]`, `[3]` unused (0).
-    pub value: [f32; 4],
-}
-
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ChannelKind {
-    Rotate,
-    Move,
-    Vertex,
-}
-
-/// `Chan` V0.11/V0.12: an animation channel of its parent object.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Channel {
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub name: Vec<u8>,
-    /// As stored (`Rotate`, `Move`, `Vertex`); `kind` is its meaning when known.
-    #[serde(serialize_with = "serde_text::lossy")]
-    pub type_name: Vec<u8>,
-    pub kind: Option<ChannelKind>,
-    pub vertex: Option<i32>,
-    pub flags: u16,
-    pub keys: Vec<Key>,
-}
-
-/// `PhAn` V0.07: physics settings. Fields named as trueSpace's ASCII writes them.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Physics {
-    /// Each field in binary order with the label ASCII gives it.
-    pub fields: Vec<(&'static str, PhysicsValue)>,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub enum PhysicsValue {
-    F32(f32),
-    Vec3(Vec3),
-    I32(i32),
-    I16(i16),
-}
-
-/// The type of one `PhAn` field: how binary stores it and how ASCII prints it.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PhysicsKind {
-    F32,
-    Vec3,
-    I32,
-    I16,
-}
-
-/// `PhAn` V0.07, 124 bytes, in binary order, labelled as trueSpace's ASCII writes them
-/// (corpus/assimp/molecule*.cob; the misspelling "Roration" is trueSpace's). Both flavours use this
-/// table so that a model read from either is equal. The types of `Charge`, `Sticky` and
-/// `Adhesion_Power` are a guess (all zero in the corpus); any guess round-trips.
-pub const PHYSICS_V07_LAYOUT: &[(&str, PhysicsKind)] = &[
-    ("CentreOfGravity", PhysicsKind::Vec3),
-    ("InitMotion", PhysicsKind::Vec3),
-    ("InitRorationOrig", PhysicsKind::Vec3),
-    ("InitRorationVect", PhysicsKind::Vec3),
-    ("AccMotion", PhysicsKind::Vec3),
-    ("AccRotationOrig", PhysicsKind::Vec3),
-    ("AccRotationVect", PhysicsKind::Vec3),
-    ("Weight", PhysicsKind::F32),
-    ("Elasticity", PhysicsKind::F32),
-    ("EnviResist", PhysicsKind::F32),
-    ("Friction", PhysicsKind::F32),
-    ("Active", PhysicsKind::I32),
-    ("NumFxPoints", PhysicsKind::I32),
-    ("Coarseness", PhysicsKind::F32),
-    ("Charge", PhysicsKind::F32),
-    ("Sticky", PhysicsKind::I32),
-    ("Adhesion_Power", PhysicsKind::F32),
-];
 
 /// `RSOb` V0.01: trueSpace 7's opaque object stream.
 #[derive(serde::Serialize, Clone, Debug, PartialEq)]

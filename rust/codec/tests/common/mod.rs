@@ -2,6 +2,7 @@
 //! corpus locator and the builders all suites use are cobweb-testkit's.
 #![allow(dead_code)]
 
+pub mod edits;
 pub mod ts5;
 
 #[allow(unused_imports)]
