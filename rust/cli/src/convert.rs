@@ -22,8 +22,24 @@ pub enum Format {
 /// What a conversion writes: the output file, and files that travel with it (an OBJ's .mtl and
 /// textures), named relative to the output's folder.
 pub struct Output {
-    pub main: Vec<u8>,
+    pub main: Main,
     pub beside: Vec<cobweb_interop::OutFile>,
+}
+
+/// The output file's contents: a GLB stays in the converter's pieces, written without being
+/// copied into one buffer first (24 MB, and its page faults, on the benchmark sphere).
+pub enum Main {
+    Bytes(Vec<u8>),
+    Glb(cobweb_gltf::Glb),
+}
+
+impl crate::files::Payload for Main {
+    fn write_to(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        match self {
+            Main::Bytes(b) => out.write_all(b),
+            Main::Glb(g) => g.write_to(out),
+        }
+    }
 }
 
 impl Format {
@@ -82,7 +98,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem
         Format::Caligari(flavour) => {
             let written = cobweb_codec::write(&file, flavour.unwrap_or(file.flavour)).map_err(Failure::Convert)?;
             warnings.extend(written.warnings.into_iter().map(Warning::erased));
-            written.bytes
+            Main::Bytes(written.bytes)
         }
         Format::Obj | Format::Stl => {
             let exported = if format == Format::Obj {
@@ -95,18 +111,19 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem
             let mut files = exported.files.into_iter();
             let main = files.next().map(|f| f.bytes).unwrap_or_default();
             clock.mark(if format == Format::Obj { "OBJ" } else { "STL" });
-            return Ok((Output { main, beside: files.collect() }, warnings));
+            return Ok((Output { main: Main::Bytes(main), beside: files.collect() }, warnings));
         }
         Format::Glb | Format::Gltf => {
             let resolver = resolver(textures);
-            let converted = if format == Format::Glb {
-                cobweb_gltf::to_glb(&file, resolver.as_ref())
+            if format == Format::Glb {
+                let parts = cobweb_gltf::to_glb_parts(&file, resolver.as_ref(), &cobweb_gltf::Options::default()).map_err(Failure::Convert)?;
+                warnings.extend(parts.warnings.into_iter().map(Warning::erased));
+                Main::Glb(parts.glb)
             } else {
-                cobweb_gltf::to_gltf(&file, resolver.as_ref())
+                let converted = cobweb_gltf::to_gltf(&file, resolver.as_ref()).map_err(Failure::Convert)?;
+                warnings.extend(converted.warnings.into_iter().map(Warning::erased));
+                Main::Bytes(converted.bytes)
             }
-            .map_err(Failure::Convert)?;
-            warnings.extend(converted.warnings.into_iter().map(Warning::erased));
-            converted.bytes
         }
     };
     clock.mark(if matches!(format, Format::Caligari(_)) { "encode" } else { "glTF" });
@@ -146,7 +163,7 @@ pub fn import_bytes(bytes: &[u8], input: &Path, source: cobweb_interop::Source, 
     let imported = cobweb_interop::to_cob(bytes, source, stem, &cobweb_interop::DirectoryFiles(dir), flavour).map_err(|e| Failure::Other(e.to_string()))?;
     let mut files = imported.files.into_iter();
     let main = files.next().map(|f| f.bytes).unwrap_or_default();
-    Ok((Output { main, beside: files.collect() }, imported.warnings))
+    Ok((Output { main: Main::Bytes(main), beside: files.collect() }, imported.warnings))
 }
 
 /// `cobweb convert INPUT OUTPUT`; true on success.

@@ -69,10 +69,33 @@ pub fn read_file(path: &Path) -> Result<Input, Failure> {
     Ok(Input::Owned(bytes))
 }
 
-pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), Failure> {
+/// What can be written to an output: bytes, or a GLB still in pieces.
+pub trait Payload {
+    fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()>;
+}
+
+impl Payload for [u8] {
+    fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        out.write_all(self)
+    }
+}
+
+impl Payload for Vec<u8> {
+    fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        out.write_all(self)
+    }
+}
+
+impl Payload for cobweb_gltf::Glb {
+    fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        cobweb_gltf::Glb::write_to(self, out)
+    }
+}
+
+pub fn write_output(path: &str, bytes: &(impl Payload + ?Sized)) -> Result<(), Failure> {
     if path == STDIO {
         let mut out = std::io::stdout().lock();
-        out.write_all(bytes).and_then(|_| out.flush()).map_err(|error| Failure::Io {
+        bytes.write_to(&mut out).and_then(|_| out.flush()).map_err(|error| Failure::Io {
             action: "write",
             path: "standard output".to_string(),
             error,
@@ -83,12 +106,13 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), Failure> {
 }
 
 /// Writes a file, creating the folders it needs.
-pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+pub fn write_file(path: &Path, bytes: &(impl Payload + ?Sized)) -> Result<(), Failure> {
     let io = |error| Failure::Io { action: "write", path: path.display().to_string(), error };
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(io)?;
     }
-    std::fs::write(path, bytes).map_err(io)
+    let mut file = std::fs::File::create(path).map_err(io)?;
+    bytes.write_to(&mut file).map_err(io)
 }
 
 /// The folder textures are looked up in: the input's own. Standard input has none.

@@ -18,7 +18,7 @@ use crate::{Options, Stats, TextureResolver};
 
 pub struct Document {
     pub root: json::Root,
-    pub bin: Vec<u8>,
+    pub bin: Buffers,
     pub images: Vec<crate::texture::Embedded>,
     pub warnings: Vec<Warning>,
     pub stats: Stats,
@@ -263,20 +263,16 @@ impl<'a> Builder<'a> {
             .map(|(_, c)| c)
             .collect();
         let animate = self.options.animations && !vertex_channels.is_empty();
-        let built = mesh::build(m, &shading, with_uvs, animate, residual);
+        let mut built = mesh::build(m, &shading, with_uvs, animate, residual);
         self.warnings.extend(built.warnings(&name.to_string(), place));
         let triangles: usize = built.groups.iter().map(|g| g.indices.len() / 3).sum();
         if triangles == 0 {
             return None;
         }
         let vcount = built.positions.len();
-        let per_vertex = 12 + if self.options.normals { 12 } else { 0 } + if built.uvs.is_some() { 8 } else { 0 };
-        self.buffers.reserve(vcount * per_vertex + triangles * 12 + 64 + Buffers::HEADROOM);
-        let position = self.buffers.vec3(&mut self.root, &built.positions, true);
-        let normal = self.options.normals.then(|| self.buffers.vec3(&mut self.root, &built.normals, false));
-        let uv = built.uvs.as_ref().map(|uvs| self.buffers.vec2(&mut self.root, uvs));
-        let color = if built.class.iter().any(|&c| c > 0) {
-            let colors: Vec<[f32; 3]> = built
+        // Everything that reads the vertex arrays first: then they move into the buffer.
+        let colors: Option<Vec<[f32; 3]>> = built.class.iter().any(|&c| c > 0).then(|| {
+            built
                 .class
                 .iter()
                 .zip(&built.source)
@@ -284,30 +280,31 @@ impl<'a> Builder<'a> {
                     Some(p) if class > 0 => linear3(crate::procedural::color_at(p, m.vertices[src as usize])),
                     _ => [1.0; 3],
                 })
-                .collect();
-            Some(self.buffers.vec3(&mut self.root, &colors, false))
-        } else {
-            None
-        };
+                .collect()
+        });
         // Tangents when a found bump map made a normal texture (and there are normals to go with).
         let bumped = self.options.normals && built.uvs.is_some() && mats.values().any(|(_, s)| s.bump.is_some());
-        let tangent = match (&built.uvs, bumped) {
+        let tangents = match (&built.uvs, bumped) {
             (Some(uvs), true) => {
                 let lists: Vec<&[u32]> = built.groups.iter().map(|g| g.indices.as_slice()).collect();
-                let t = crate::tangent::tangents(&built.positions, &built.normals, uvs, &lists);
-                Some(self.buffers.vec4(&mut self.root, &t))
+                Some(crate::tangent::tangents(&built.positions, &built.normals, uvs, &lists))
             }
             _ => None,
         };
         let morph = if animate { crate::morph::build(&vertex_channels, &built.source, &m.vertices, residual) } else { None };
+        let position = self.buffers.vec3(&mut self.root, std::mem::take(&mut built.positions), true);
+        let normal = self.options.normals.then(|| self.buffers.vec3(&mut self.root, std::mem::take(&mut built.normals), false));
+        let uv = built.uvs.take().map(|uvs| self.buffers.vec2(&mut self.root, uvs));
+        let color = colors.map(|c| self.buffers.vec3(&mut self.root, c, false));
+        let tangent = tangents.map(|t| self.buffers.vec4(&mut self.root, t));
         let targets: Option<Vec<json::mesh::MorphTarget>> = morph.as_ref().map(|mo| {
             mo.targets
                 .iter()
-                .map(|t| json::mesh::MorphTarget { positions: Some(self.buffers.vec3(&mut self.root, t, true)), normals: None, tangents: None })
+                .map(|t| json::mesh::MorphTarget { positions: Some(self.buffers.vec3(&mut self.root, t.clone(), true)), normals: None, tangents: None })
                 .collect()
         });
         let mut primitives = Vec::new();
-        for g in &built.groups {
+        for g in std::mem::take(&mut built.groups) {
             if g.indices.is_empty() {
                 continue;
             }
@@ -326,7 +323,7 @@ impl<'a> Builder<'a> {
             let baked = spec.procedural.is_some();
             let material = gltf_material::push(&mut self.root, &mut self.images, &mut self.used, self.resolver, format!("{name} material {}", g.material), &spec, baked, mat_place, &mut self.warnings);
             self.stats.materials += 1;
-            let indices = self.buffers.indices(&mut self.root, &g.indices, vcount);
+            let indices = self.buffers.indices(&mut self.root, g.indices, vcount);
             let mut attributes = BTreeMap::new();
             attributes.insert(Valid(json::mesh::Semantic::Positions), position);
             if let Some(n) = normal {
@@ -384,6 +381,6 @@ impl<'a> Builder<'a> {
         self.stats.nodes = self.root.nodes.len();
         self.stats.textures = self.root.textures.len();
         self.stats.missing_textures = std::mem::take(&mut self.images.missing);
-        Document { root: self.root, bin: self.buffers.bin, images: self.images.embedded, warnings: self.warnings, stats: self.stats }
+        Document { root: self.root, bin: self.buffers, images: self.images.embedded, warnings: self.warnings, stats: self.stats }
     }
 }

@@ -12,6 +12,7 @@ use gltf_json as json;
 mod animation;
 mod buffer;
 mod document;
+mod glb;
 mod gltf_material;
 pub mod material;
 pub mod math;
@@ -25,6 +26,7 @@ pub mod texture;
 pub mod triangulate;
 pub mod warning;
 
+pub use glb::Glb;
 pub use resolve::{DirectoryResolver, TextureSet};
 pub use warning::{Warning, WarningCode};
 
@@ -108,59 +110,38 @@ fn write_error(message: String) -> Error {
 }
 
 pub fn to_glb_with(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<Converted, Error> {
+    let parts = to_glb_parts(file, textures, options)?;
+    Ok(Converted { bytes: parts.glb.to_bytes(), warnings: parts.warnings, stats: parts.stats })
+}
+
+/// What [`to_glb_parts`] made: the GLB still in pieces, with the conversion's warnings and counts.
+pub struct GlbParts {
+    pub glb: Glb,
+    pub warnings: Vec<Warning>,
+    pub stats: Stats,
+}
+
+/// [`to_glb_with`] without laying the GLB out in one vector: the CLI writes it to its file from
+/// the pieces (the same bytes).
+pub fn to_glb_parts(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<GlbParts, Error> {
     let document::Document { mut root, mut bin, images, warnings, stats } = document::build(file, textures, options);
     // Images go after the geometry, each in its own 4-byte-aligned view.
-    for (i, image) in images.iter().enumerate() {
-        while bin.len() % 4 != 0 {
-            bin.push(0);
-        }
-        let offset = bin.len();
-        bin.extend_from_slice(&image.bytes);
-        let view = root.push(json::buffer::View {
-            buffer: json::Index::new(0),
-            byte_length: json::validation::USize64(image.bytes.len() as u64),
-            byte_offset: Some(json::validation::USize64(offset as u64)),
-            byte_stride: None,
-            name: None,
-            target: None,
-            extensions: None,
-            extras: None,
-        });
+    for (i, image) in images.into_iter().enumerate() {
+        let view = bin.view_owned(&mut root, image.bytes, None);
         root.images[i].buffer_view = Some(view);
     }
-    while bin.len() % 4 != 0 {
-        bin.push(0);
-    }
+    bin.pad4();
     if !bin.is_empty() {
         root.buffers.push(json::Buffer { byte_length: json::validation::USize64(bin.len() as u64), name: None, uri: None, extensions: None, extras: None });
     }
-    let mut json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
-    while json.len() % 4 != 0 {
-        json.push(b' ');
-    }
-    let length = 12 + 8 + json.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
-    let length = u32::try_from(length).map_err(|_| write_error(format!("the GLB would be {length} bytes, more than GLB's 4 GiB limit")))?;
-    // The GLB container by hand (12-byte header, JSON chunk, BIN chunk): the gltf crate's
-    // writer copies the whole buffer once more, which is most of a big model's output time.
-    // Here the header and JSON are spliced in front of the buffer in its own allocation.
-    let mut prefix = Vec::with_capacity(28 + json.len());
-    prefix.extend_from_slice(b"glTF");
-    prefix.extend_from_slice(&2u32.to_le_bytes());
-    prefix.extend_from_slice(&length.to_le_bytes());
-    prefix.extend_from_slice(&(json.len() as u32).to_le_bytes());
-    prefix.extend_from_slice(b"JSON");
-    prefix.extend_from_slice(&json);
-    if !bin.is_empty() {
-        prefix.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-        prefix.extend_from_slice(b"BIN\0");
-    }
-    let mut bytes = bin;
-    bytes.splice(0..0, prefix);
-    Ok(Converted { bytes, warnings, stats })
+    let json = json::serialize::to_vec(&root).map_err(|e| write_error(format!("glTF JSON: {e}")))?;
+    let glb = Glb::new(json, bin).map_err(write_error)?;
+    Ok(GlbParts { glb, warnings, stats })
 }
 
 pub fn to_gltf_with(file: &File, textures: &dyn TextureResolver, options: &Options) -> Result<Converted, Error> {
     let document::Document { mut root, bin, images, warnings, stats } = document::build(file, textures, options);
+    let bin = bin.to_bytes();
     let b64 = base64::engine::general_purpose::STANDARD;
     for (i, image) in images.iter().enumerate() {
         root.images[i].uri = Some(format!("data:{};base64,{}", image.mime, b64.encode(&image.bytes)));
