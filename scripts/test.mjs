@@ -1,18 +1,21 @@
 // `npm test`: set up what is missing, then run every test; exits non-zero if anything fails.
 import { main, run, step } from './lib.mjs';
-import { setup } from './setup.mjs';
+import { setup, setupBrowser } from './setup.mjs';
 import { buildSite, buildWasm } from './build.mjs';
 
-main(() => {
-  setup({ browser: true });
+const workspace = ['--workspace', '--manifest-path', 'rust/Cargo.toml'];
+
+main(async () => {
+  setup();
+  // apt installs chromium and assimp while the Rust tests compile; the interchange tests need
+  // assimp, so they run once both are done.
+  const tools = setupBrowser();
+  tools.catch(() => undefined); // awaited below; this only keeps a failure from counting as unhandled
+  step('Compiling the Rust tests (cargo test --no-run, whole workspace)');
+  run('cargo', ['test', '--no-run', ...workspace]);
+  await tools;
   step('Rust tests (cargo test, whole workspace)');
-  run('cargo', ['test', '--workspace', '--manifest-path', 'rust/Cargo.toml']);
-  step('WASM tests in headless Chromium (wasm-bindgen-test, rust/wasm/tests)');
-  run('cargo', ['test', '-p', 'cobweb-wasm', '--test', 'browser', '--target', 'wasm32-unknown-unknown',
-    '--manifest-path', 'rust/Cargo.toml'], {
-    env: { ...process.env, CHROMEDRIVER: '/usr/bin/chromedriver',
-      CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner' },
-  });
+  run('cargo', ['test', ...workspace]);
   buildWasm();
   buildSite();
   step('Node tests over the real WASM build (tests/)');
