@@ -44,10 +44,14 @@ impl Glb {
         self.len() == 0
     }
 
+    /// The GLB's bytes in order, in pieces that together are the whole file.
+    pub fn pieces(&self) -> impl Iterator<Item = &[u8]> {
+        std::iter::once(self.head.as_slice()).chain(self.bin.pieces())
+    }
+
     /// Writes the GLB, piece by piece (no copy of the buffer is made).
     pub fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
-        out.write_all(&self.head)?;
-        for piece in self.bin.pieces() {
+        for piece in self.pieces() {
             out.write_all(piece)?;
         }
         Ok(())
@@ -56,8 +60,7 @@ impl Glb {
     /// The GLB in one vector.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut bytes = Vec::with_capacity(self.len());
-        bytes.extend_from_slice(&self.head);
-        for piece in self.bin.pieces() {
+        for piece in self.pieces() {
             bytes.extend_from_slice(piece);
         }
         bytes

@@ -115,13 +115,22 @@ impl Document {
         TextureSet::beside(self.images.clone(), &self.folder)
     }
 
-    /// Binary glTF of the model.
-    pub fn glb(&mut self) -> Result<Vec<u8>, JsError> {
-        let converted = cobweb_gltf::to_glb(&self.decoded.file, &self.textures())
+    /// Binary glTF of the model. Its pieces are copied straight into the JS array: laying
+    /// them out in one WASM vector first would cost a second copy of the whole GLB and grow
+    /// the WASM memory by its size.
+    pub fn glb(&mut self) -> Result<js_sys::Uint8Array, JsError> {
+        let parts = cobweb_gltf::to_glb_parts(&self.decoded.file, &self.textures(), &cobweb_gltf::Options::default())
             .map_err(|e| error(&self.name, &e))?;
-        self.last_warnings = converted.warnings.into_iter().map(Warning::erased).collect();
-        self.last_stats = converted.stats;
-        Ok(converted.bytes)
+        self.last_warnings = parts.warnings.into_iter().map(Warning::erased).collect();
+        self.last_stats = parts.stats;
+        let out = js_sys::Uint8Array::new_with_length(parts.glb.len() as u32);
+        let mut at = 0u32;
+        for piece in parts.glb.pieces() {
+            let end = at + piece.len() as u32;
+            out.subarray(at, end).copy_from(piece);
+            at = end;
+        }
+        Ok(out)
     }
 
     /// `.gltf` JSON with its buffer and images embedded.
