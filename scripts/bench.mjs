@@ -10,7 +10,7 @@
 // round is a warm-up, the median of the rest is reported. Node tools are timed inside the child
 // from reading the input to writing the GLB (Node start and module instantiation excluded, and
 // recorded apart), so that both sides of each pair are timed on the same work.
-// Results: bench-results.json at the top, a markdown table on stdout and in docs/benchmarks.md,
+// Results: bench-results.json at the top, a markdown table on stdout, in README.md and docs/benchmarks.md,
 // raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
@@ -67,7 +67,8 @@ async function child(tool, input, output) {
   }
   const ready = performance.now();
   const cpu0 = process.cpuUsage();
-  const bytes = new Uint8Array(readFileSync(input));
+  // A Buffer is a Uint8Array already: both tools take it as it is read, without a copy.
+  const bytes = readFileSync(input);
   const glb = convert('sphere.cob', bytes);
   writeFileSync(output, glb);
   const cpu = process.cpuUsage(cpu0);
@@ -267,23 +268,27 @@ async function bench() {
   writeDiaryTable(table, process.argv.slice(2).join(' '));
 }
 
-/** Puts the run's table into docs/benchmarks.md between its markers, with the command and date. */
+/** Puts the run's table into README.md and docs/benchmarks.md between their markers, with the
+ *  command, the date, and the CPU it ran on. */
 function writeDiaryTable(table, args) {
-  const path = join(root, 'docs', 'benchmarks.md');
-  if (!existsSync(path)) return;
-  const text = readFileSync(path, 'utf8');
-  const start = '<!-- bench:start -->';
-  const end = '<!-- bench:end -->';
-  const a = text.indexOf(start);
-  const b = text.indexOf(end);
-  if (a < 0 || b < a) return;
   const when = new Date().toISOString().slice(0, 16).replace('T', ' ');
-  const body = `${start}\nThe last run (\`node scripts/bench.mjs${args ? ` ${args}` : ''}\`, ${when} UTC):\n\n${table}\n`;
-  writeFileSync(path, text.slice(0, a) + body + text.slice(b));
+  const body = `The last run (\`node scripts/bench.mjs${args ? ` ${args}` : ''}\`, ${when} UTC, ${os.cpus()[0]?.model ?? 'unknown CPU'}):\n\n${table}\n`;
+  for (const file of ['README.md', join('docs', 'benchmarks.md')]) {
+    const path = join(root, file);
+    if (!existsSync(path)) continue;
+    const text = readFileSync(path, 'utf8');
+    const start = '<!-- bench:start -->';
+    const end = '<!-- bench:end -->';
+    const a = text.indexOf(start);
+    const b = text.indexOf(end);
+    if (a < 0 || b < a) continue;
+    writeFileSync(path, `${text.slice(0, a)}${start}\n${body}${text.slice(b)}`);
+  }
 }
 
 const PEERS = { 'cobweb-cli': 'assimp', 'cobweb-wasm': 'assimpjs' };
-const TARGET = { 'cobweb-cli': { speed: 8, memory: 1 / 3 }, 'cobweb-wasm': { speed: 20 } };
+// Issue #14's goals, on whichever CPU the run has.
+const TARGET = { 'cobweb-cli': { speed: 12, memory: 0.2 }, 'cobweb-wasm': { speed: 40 } };
 
 function markdown(results, cpu, info, failures, { segments, rings, sizes }) {
   const find = (job, tool) => results.find((r) => r.job === job && r.tool === tool);
