@@ -26,6 +26,18 @@ function candidates(root: THREE.Object3D): THREE.Mesh[] {
   return found;
 }
 
+/** Elements copied per task. */
+const COPY_SLICE = 1 << 21;
+
+async function copied<T extends Float32Array | Uint32Array | Uint16Array>(array: T): Promise<T> {
+  const copy = new (array.constructor as new (length: number) => T)(array.length);
+  for (let at = 0; at < array.length; at += COPY_SLICE) {
+    if (at > 0) await new Promise((resolve) => setTimeout(resolve));
+    copy.set(array.subarray(at, at + COPY_SLICE), at);
+  }
+  return copy;
+}
+
 /**
  * Builds the BVHs of `root`'s big meshes; `current` says whether the model is still on screen.
  * Resolves with the state picking is in afterwards.
@@ -39,10 +51,12 @@ export async function buildPickingIndex(root: THREE.Object3D, current: () => boo
       if (!current()) return 'plain';
       const geometry = mesh.geometry;
       // The worker takes the arrays' buffers away while it works; ours are views into the GLB
-      // that every attribute shares, so it gets copies (a few ms for a million triangles).
+      // that every attribute shares, so it gets copies, made in slices (ten million triangles'
+      // arrays in one go blocked the page for over 100 ms).
       const copy = new THREE.BufferGeometry();
-      copy.setAttribute('position', new THREE.BufferAttribute((geometry.getAttribute('position').array as Float32Array).slice(), 3));
-      copy.setIndex(new THREE.BufferAttribute((geometry.index!.array as Uint32Array | Uint16Array).slice(), 1));
+      copy.setAttribute('position', new THREE.BufferAttribute(await copied(geometry.getAttribute('position').array as Float32Array), 3));
+      copy.setIndex(new THREE.BufferAttribute(await copied(geometry.index!.array as Uint32Array | Uint16Array), 1));
+      if (!current()) return 'plain';
       // Indirect: the BVH orders its own list of triangles and leaves the index (on the GPU) as it is.
       const built = await worker.generate(copy, { indirect: true });
       if (!current()) return 'plain';

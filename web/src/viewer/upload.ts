@@ -90,6 +90,9 @@ export class StagedUploads {
       const view = new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
       for (let at = 0; at < view.byteLength; at += SLICE_BYTES) {
         await nextTask();
+        // The GPU process may still be allocating the buffer or copying the last slice: the
+        // next call would block the page until it has (170 ms for a 300 MB file's index).
+        await this.drained(current);
         if (!current()) {
           this.gl.deleteBuffer(buffer);
           return;
@@ -100,6 +103,22 @@ export class StagedUploads {
         gl.bindBuffer(gl.COPY_WRITE_BUFFER, null);
       }
       this.staged.set(array, { buffer, bytes: array.byteLength, owner: root });
+    }
+  }
+
+  /** Resolves once the GPU has done everything asked of it so far (or `current()` turns false),
+   *  asking between tasks, never waiting inside one. */
+  private async drained(current: () => boolean): Promise<void> {
+    const gl = this.gl;
+    const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (!fence) return;
+    gl.flush();
+    try {
+      while (current() && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) {
+        await new Promise((resolve) => setTimeout(resolve));
+      }
+    } finally {
+      gl.deleteSync(fence);
     }
   }
 
