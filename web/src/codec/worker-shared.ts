@@ -2,13 +2,17 @@
 // the WASM face's buffers taken without a copy, and the BitM thumbnail as RGBA.
 import init, { type Document } from '../wasm/pkg/cobweb_wasm.js';
 import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
-import type { Reply, Thumbnail } from './protocol';
+import type { CodecError, Reply, Thumbnail } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 let ready: Promise<unknown> | null = null;
+let memory: WebAssembly.Memory | null = null;
 export function loadWasm(): Promise<unknown> {
-  const loading = ready ?? init({ module_or_path: wasmUrl }).catch((cause: unknown) => {
+  const loading = ready ?? init({ module_or_path: wasmUrl }).then((exports) => {
+    memory = exports.memory;
+    return exports;
+  }, (cause: unknown) => {
     ready = null;
     throw new Error(JSON.stringify({ code: 'wasm-load', message: `the codec could not be loaded (${String(cause)})` }));
   });
@@ -45,3 +49,27 @@ export function thumbnailOf(doc: Document): Thumbnail | null {
   return { width, height, rgba: owned(raw.slice(4, 4 + width * height * 4)) };
 }
 
+
+const PAGE = 65536;
+
+/** Whether `thrown` is the codec running out of memory: an ArrayBuffer the engine could not
+ *  allocate, or a trap (Rust aborts on a failed allocation) while the WASM memory cannot grow by
+ *  an eighth more. The instance is thrown away after a trap, so the test growth costs nothing. */
+function exhausted(thrown: unknown): boolean {
+  if (thrown instanceof RangeError) return /allocat|memory/i.test(thrown.message);
+  if (!(thrown instanceof WebAssembly.RuntimeError) || !memory) return false;
+  try {
+    memory.grow(Math.max(256, Math.ceil(memory.buffer.byteLength / PAGE / 8)));
+    return false;
+  } catch {
+    return true;
+  }
+}
+
+/** The error a file that exhausted the codec's memory gets (the page restarts the worker). */
+export function outOfMemory(thrown: unknown, file: string | null): CodecError | null {
+  if (!exhausted(thrown)) return null;
+  const used = memory ? ` at ${Math.round(memory.buffer.byteLength / 1024 / 1024)} MB` : '';
+  const message = `${file ?? 'the file'}: too big for this browser: the codec ran out of memory${used} and was restarted`;
+  return { code: 'out-of-memory', message, file, chunk: null, offset: null, line: null, column: null };
+}

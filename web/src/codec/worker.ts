@@ -7,7 +7,7 @@ import {
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
   type ExportResult, type FileInfo, type ImportResult, type OpenResult, type Request, type WorkerStage,
 } from './protocol';
-import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
+import { bytesOf, folderOf, loadWasm, outOfMemory, owned, post, thumbnailOf } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';
 import { inspect } from './worker-inspect';
 
@@ -240,7 +240,9 @@ self.addEventListener('message', (event: MessageEvent<Request>) => {
         : 'doc' in request && request.doc.model?.kind === 'file' ? request.doc.model.file.name
           : 'file' in request ? request.file.name : null;
       const { error, poisoned } = toCodecError(thrown, file);
-      post({ kind: 'failed', job: request.job, error, poisoned });
+      const oom = outOfMemory(thrown, file);
+      // A memory that cannot grow stays so: the page replaces the worker either way.
+      post({ kind: 'failed', job: request.job, error: oom ?? error, poisoned: poisoned || oom !== null });
     }
   });
 });
