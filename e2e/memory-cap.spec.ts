@@ -6,7 +6,7 @@ import config from './playwright.config';
 import { expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
 import { prepareDrop, responsive, synthSphere, watchLongTasks } from './support/stress';
 
-const launch = config.use?.launchOptions ?? {};
+const launch = config.projects?.find((p) => p.name === 'stress')?.use?.launchOptions ?? config.use?.launchOptions ?? {};
 test.use({ launchOptions: { ...launch, args: [...(launch.args ?? []), '--js-flags=--wasm-max-mem-pages=1600'] } });
 
 test('a file that runs the worker out of memory says so, and the next file opens', async ({ page }, info) => {

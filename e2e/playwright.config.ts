@@ -17,6 +17,13 @@ process.env.COBWEB_E2E_PORT ??= freePort();
 const port = process.env.COBWEB_E2E_PORT;
 const baseURL = `http://127.0.0.1:${port}/`;
 
+const LAUNCH = {
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+};
+const STRESS = ['**/stress.spec.ts', '**/memory-cap.spec.ts'];
+
 export default defineConfig({
   testDir: here,
   testMatch: '**/*.spec.ts',
@@ -27,17 +34,22 @@ export default defineConfig({
   timeout: 90_000,
   expect: { timeout: 30_000 },
   reporter: process.env.CI ? [['list'], ['github']] : [['list']],
+  // The stress tests measure the main thread's longest task: on a 2-core machine a test beside
+  // them would count in their tasks, so they run alone, one at a time, after the others.
+  projects: [
+    { name: 'e2e', testIgnore: STRESS },
+    // Shaders compile in the background (KHR_parallel_shader_compile), as with a GPU's driver:
+    // SwiftShader alone lacks it, and then each new material blocks a first frame for 100+ ms.
+    { name: 'stress', testMatch: STRESS, dependencies: ['e2e'], workers: 1,
+      use: { launchOptions: { ...LAUNCH, args: [...LAUNCH.args, '--enable-angle-features=enableParallelCompileAndLink'] } } },
+  ],
   use: {
     baseURL,
     viewport: { width: 1024, height: 700 },
     // Most tests must not be served by a cache; the offline test turns the service worker on.
     serviceWorkers: 'block',
     acceptDownloads: true,
-    launchOptions: {
-      executablePath: '/usr/bin/chromium',
-      args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--disable-component-update',
-        '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-    },
+    launchOptions: LAUNCH,
   },
   webServer: {
     command: `npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
