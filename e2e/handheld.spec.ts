@@ -7,7 +7,7 @@ import type { Browser, Locator, Page, TestInfo } from '@playwright/test';
 import { corpusFile, TEXTURES } from './support/codec';
 import { expect, openViewer, settled, test } from './support/fixtures';
 import { aspect, overlap, silhouetteOf, viewShot } from './support/silhouette';
-import { doubleTap, gesture, pinch, type Point } from './support/touch';
+import { doubleTap, gesture, pinch, tapOn, type Point } from './support/touch';
 
 interface Size {
   name: string;
@@ -44,10 +44,11 @@ function apart(a: readonly number[], b: readonly number[]): number {
 async function reach(page: Page, control: Locator): Promise<void> {
   const menu = page.locator('#btn-menu');
   if (!(await control.isVisible()) && (await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') {
-    // Right after a gesture on the view, a loaded machine may deliver the gesture's last pointer
-    // event after this tap, which closes the menu again (a tap outside): tap once more then.
+    // Right after a gesture on the view, a loaded machine sometimes leaves the menu closed after
+    // this tap (1 run in 60 with the taps stamped as a touchscreen does, e2e/support/touch.ts;
+    // the cause is not found yet): tap once more then.
     await expect(async () => {
-      if ((await menu.getAttribute('aria-expanded')) !== 'true') await menu.tap();
+      if ((await menu.getAttribute('aria-expanded')) !== 'true') await tapOn(page, menu);
       await expect(menu).toHaveAttribute('aria-expanded', 'true', { timeout: 2_000 });
     }).toPass({ timeout: 30_000 });
   }
@@ -136,13 +137,9 @@ for (const size of SIZES) {
         await gesture(page, [center], [{ x: center.x + 90, y: center.y + 30 }]);
         expect(apart((await orbit(page)).position, framed.position), 'one finger orbits').toBeGreaterThan(framed.distance * 0.05);
         const frame = page.locator('#btn-frame');
-        // As with the menu: on a loaded machine the tap right after the gesture is sometimes
-        // lost (cause not found yet; a human's next tap comes far later): tap again then.
-        await expect(async () => {
-          await reach(page, frame);
-          await frame.tap();
-          await expect.poll(async () => apart((await orbit(page)).position, framed.position), { timeout: 3_000 }).toBeLessThan(framed.distance * 1e-3);
-        }).toPass({ timeout: 30_000 });
+        await reach(page, frame);
+        await tapOn(page, frame);
+        await expect.poll(async () => apart((await orbit(page)).position, framed.position)).toBeLessThan(framed.distance * 1e-3);
 
         const shot = await tapToDownload(page, page.locator('#btn-screenshot'));
         expect(shot.name).toBe('sample.png');

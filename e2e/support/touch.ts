@@ -1,6 +1,6 @@
 // Touch gestures as a finger makes them: Chromium's own touch input through CDP (touch events
 // and the pointer events the page listens to), with touch emulation on (hasTouch).
-import type { CDPSession, Page } from '@playwright/test';
+import type { CDPSession, Locator, Page } from '@playwright/test';
 
 export interface Point {
   x: number;
@@ -18,12 +18,33 @@ async function session(page: Page): Promise<CDPSession> {
   return cdp;
 }
 
-async function touch(page: Page, type: 'touchStart' | 'touchMove' | 'touchEnd', points: Point[]): Promise<void> {
+/** Sends one touch event; `at` (seconds since the epoch) is when the finger did it. Without
+ *  `at`, Chromium stamps the event when CDP delivers it: each delivery waits for the page to
+ *  take the last one, so on a loaded machine two quick taps are stamped 400+ ms apart (no
+ *  longer a double tap) and a tap's press lasts long enough to be a long press (no click).
+ *  A touchscreen stamps its events when the finger moves, however busy the page is. */
+async function touch(page: Page, type: 'touchStart' | 'touchMove' | 'touchEnd', points: Point[], at?: number): Promise<void> {
   const cdp = await session(page);
   await cdp.send('Input.dispatchTouchEvent', {
     type,
     touchPoints: points.map((p, id) => ({ x: Math.round(p.x), y: Math.round(p.y), id, radiusX: 4, radiusY: 4, force: 1 })),
+    ...(at === undefined ? {} : { timestamp: at }),
   });
+}
+
+/** A finger's quick tap at `at`, stamped as a touchscreen does: down, and up 40 ms later. */
+export async function tapAt(page: Page, at: Point): Promise<void> {
+  const start = Date.now() / 1000;
+  await touch(page, 'touchStart', [at], start);
+  await touch(page, 'touchEnd', [], start + 0.04);
+}
+
+/** A tap on the middle of `control` (scrolled into view first, as Playwright's tap does). */
+export async function tapOn(page: Page, control: Locator): Promise<void> {
+  await control.scrollIntoViewIfNeeded();
+  const box = await control.boundingBox();
+  if (!box) throw new Error(`nothing to tap: ${String(control)}`);
+  await tapAt(page, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
 }
 
 /** Fingers go down at `from`, move in `steps` steps to `to` (one point each) and lift. */
@@ -44,10 +65,11 @@ export async function pinch(page: Page, center: Point, gap: number, gapAfter: nu
   await gesture(page, at(gap), at(gapAfter));
 }
 
-/** Two quick taps at one point (no round trip to the page between them). */
+/** Two quick taps at one point, 120 ms apart as the touchscreen stamps them. */
 export async function doubleTap(page: Page, at: Point): Promise<void> {
+  const start = Date.now() / 1000;
   for (let i = 0; i < 2; i++) {
-    await touch(page, 'touchStart', [at]);
-    await touch(page, 'touchEnd', []);
+    await touch(page, 'touchStart', [at], start + i * 0.12);
+    await touch(page, 'touchEnd', [], start + i * 0.12 + 0.04);
   }
 }
