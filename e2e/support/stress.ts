@@ -44,8 +44,10 @@ export async function prepareDrop(page: Page, files: { name: string; bytes: Uint
   return () => page.dispatchEvent('[data-testid=drop-zone]', 'drop', { dataTransfer });
 }
 
-/** The longest main-thread task a responsive page may have. */
-export const LONGEST_MS = 100;
+/** The longest main-thread task a responsive page may have (the issue's 100 ms). A long task is
+ *  wall time: on a machine whose cores other jobs hold, the page's tasks take longer than its
+ *  work, so a loaded runner may set COBWEB_LONGEST_MS, visibly, in its environment. */
+export const LONGEST_MS = Number(process.env.COBWEB_LONGEST_MS) || 100;
 
 /** Fails with the long tasks seen if one of them blocked the page for longer than LONGEST_MS. */
 export async function responsive(page: Page): Promise<void> {
