@@ -4,6 +4,8 @@
 //! Line and column are worked out only when an error is made (counting newlines back to the chunk
 //! start), so the hot path (vertex lists) pays nothing for them.
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use crate::error::{Error, ErrorKind, Place};
 use crate::model::ChunkType;
 
@@ -16,18 +18,23 @@ pub struct Cursor<'a> {
     /// Offset and 1-based line of `line_start_pos`, a position known to start a line.
     anchor_pos: usize,
     anchor_line: u32,
+    /// A later line start whose line is known (offset in the high half, line in the low), left
+    /// by the last place asked for: places are counted from it, so that warnings down a long
+    /// chunk do not each recount from its start. Atomic because list readers share cursors
+    /// across threads; any value it holds is a true (line start, line) pair.
+    hint: AtomicU64,
     pub chunk: Option<(ChunkType, u32)>,
 }
 
 impl<'a> Cursor<'a> {
     pub fn new(file: &'a [u8], start: usize, end: usize, line: u32, chunk: Option<(ChunkType, u32)>) -> Cursor<'a> {
-        Cursor { file, pos: start, end, anchor_pos: start, anchor_line: line, chunk }
+        Cursor { file, pos: start, end, anchor_pos: start, anchor_line: line, hint: AtomicU64::new(pack(start, line)), chunk }
     }
 
     /// A cursor over the same chunk at `pos`, for reading part of a list on another thread.
     #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
     pub fn at(&self, pos: usize) -> Cursor<'a> {
-        Cursor { pos, ..*self }
+        Cursor { pos, hint: AtomicU64::new(self.hint.load(Ordering::Relaxed)), ..*self }
     }
 
     /// The whole file (offsets into it are file-wide).
@@ -38,7 +45,17 @@ impl<'a> Cursor<'a> {
 
     /// The place of byte `pos`, for messages.
     pub fn place_at(&self, pos: usize) -> Place {
-        place_in(self.file, self.anchor_pos, self.anchor_line, pos, self.chunk)
+        let (hint_pos, hint_line) = unpack(self.hint.load(Ordering::Relaxed));
+        let (from, line) = if pos >= hint_pos && hint_pos > self.anchor_pos { (hint_pos, hint_line) } else { (self.anchor_pos, self.anchor_line) };
+        let place = place_in(self.file, from, line, pos, self.chunk);
+        let pos = pos.min(self.file.len());
+        if pos >= self.anchor_pos {
+            let line_start = pos - (place.column as usize - 1);
+            if line_start > hint_pos && line_start <= u32::MAX as usize {
+                self.hint.store(pack(line_start, place.line), Ordering::Relaxed);
+            }
+        }
+        place
     }
 
     pub fn err(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
@@ -494,6 +511,15 @@ fn hex_val(c: u8) -> Option<u8> {
         b'A'..=b'F' => Some(c - b'A' + 10),
         _ => None,
     }
+}
+
+fn pack(pos: usize, line: u32) -> u64 {
+    // A start beyond 4 GiB is not kept as a hint (the chunk's own anchor then serves).
+    (u64::try_from(pos).unwrap_or(0).min(u32::MAX as u64) << 32) | line as u64
+}
+
+fn unpack(v: u64) -> (usize, u32) {
+    ((v >> 32) as usize, v as u32)
 }
 
 /// The place of `pos`, counting lines from a known line start.
