@@ -4,8 +4,11 @@ import { readFileSync } from 'node:fs';
 import type { Worker } from '@playwright/test';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
 
+// Workers are told apart by the name the page gives them (the pictures and BVH workers have
+// "worker" in their URLs too, and the pictures worker rightly stays).
+const names = new Map<Worker, string>();
 function codecWorkers(workers: Worker[]): Worker[] {
-  return workers.filter((w) => /worker/i.test(w.url()));
+  return workers.filter((w) => names.get(w) === 'cobweb-codec');
 }
 
 test('an idle codec worker is stopped, and the next request starts a new one that knows the model', async ({ page }) => {
@@ -13,6 +16,7 @@ test('an idle codec worker is stopped, and the next request starts a new one tha
   const stopped: Worker[] = [];
   page.on('worker', (worker) => {
     started.push(worker);
+    worker.evaluate(() => (self as unknown as { name: string }).name).then((name) => names.set(worker, name), () => names.set(worker, ''));
     worker.on('close', () => stopped.push(worker));
   });
   await openViewer(page, '?idle=1500');
