@@ -4,8 +4,8 @@ import { readFileSync } from 'node:fs';
 import type { Worker } from '@playwright/test';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
 
-// Workers are told apart by the name the page gives them (the pictures and BVH workers have
-// "worker" in their URLs too, and the pictures worker rightly stays).
+// Workers are told apart by the name the page gives them: others (three-mesh-bvh's, a pictures
+// worker) have "worker" in their URLs too and need not stop when the codec's does.
 const names = new Map<Worker, string>();
 function codecWorkers(workers: Worker[]): Worker[] {
   return workers.filter((w) => names.get(w) === 'cobweb-codec');
