@@ -3,17 +3,11 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import validator from 'gltf-validator';
+import { validate as validateOnce } from './validator.mjs';
 import { corpusFiles, label, open, textures, Document } from './wasm.mjs';
 
 async function validate(bytes, name) {
-  const report = await validator.validateBytes(new Uint8Array(bytes), {
-    uri: name,
-    maxIssues: 50,
-    externalResourceFunction: () => Promise.reject(new Error('glTF must be self-contained')),
-  });
-  const issues = report.issues.messages.filter((m) => m.severity <= 1);
-  assert.deepEqual(issues, [], `${name}: ${JSON.stringify(issues, null, 1)}`);
+  const report = await validateOnce(bytes, name);
   assert.equal(report.issues.numErrors, 0);
   assert.equal(report.issues.numWarnings, 0);
   return report;

@@ -7,7 +7,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import validator from 'gltf-validator';
+import { validate } from './validator.mjs';
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -42,17 +42,6 @@ for (const path of corpusFiles()) {
     assert.equal(count, faces, 'STL and OBJ hold the same triangles');
     assert.equal(stl.length, 84 + 50 * count);
   });
-}
-
-async function validate(bytes, name) {
-  const report = await validator.validateBytes(new Uint8Array(bytes), {
-    uri: name,
-    maxIssues: 50,
-    externalResourceFunction: () => Promise.reject(new Error('glTF must be self-contained')),
-  });
-  const issues = report.issues.messages.filter((m) => m.severity <= 1);
-  assert.deepEqual(issues, [], `${name}: ${JSON.stringify(issues, null, 1)}`);
-  return report;
 }
 
 /** Two meshes, three materials, a hierarchy with a translation, rotation and scale. */
