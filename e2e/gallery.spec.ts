@@ -133,7 +133,7 @@ test('a card opens its model in the viewer and back returns to the gallery as it
   await expect(page.locator('[data-testid=card]')).toHaveCount(2);
 
   const spider = files.find((f) => f.name === 'spider_6_6.cob')!;
-  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-open').click();
   await expect(page.locator('[data-testid=gallery]')).toBeHidden();
   await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_6_6.cob');
   await settled(page);
@@ -147,7 +147,7 @@ test('a card opens its model in the viewer and back returns to the gallery as it
 
   // The browser's own back does the same.
   await page.locator('[data-testid=gallery-filter]').fill('');
-  await page.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"]').click();
+  await page.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"] .card-open').click();
   await expect(page.locator('[data-testid=gallery]')).toBeHidden();
   await expect(page.locator('[data-testid=sidebar-toggle]')).toContainText('spider_4_3_ascii.cob');
   await page.goBack();
@@ -238,7 +238,7 @@ test('cancelling convert all stops the job: nothing is downloaded and the galler
   await expect(cancel).toBeHidden();
   await expect(page.locator('[data-testid=convert-all]')).toBeEnabled();
   // The hung worker was replaced: a card still opens.
-  await page.locator('[data-testid=card][data-name="spider_6_6.cob"]').click();
+  await page.locator('[data-testid=card][data-name="spider_6_6.cob"] .card-open').click();
   await settled(page);
   await expect(page.locator('[data-testid=chunk]')).toHaveCount(infoOf(spider!.name, spider!.bytes).chunks.length);
   expect(downloads).toHaveLength(0);

@@ -3,11 +3,10 @@
 // there too and hands back one .zip. The viewer keeps working as before underneath.
 import { CodecFailure, type CodecBridge } from '../codec/bridge';
 import { ARCHIVE_FORMATS, type ArchiveFormat, type FilePayload, type ScanResult, type Thumbnail } from '../codec/protocol';
-import { thumbnailPng } from '../sidebar/thumbnail';
 import type { ArchiveEntry, ArchiveSort, CardState, Conversion, Store } from '../state/store';
 import { Cards } from './cards';
 import { showConversion, type ConversionElements } from './conversion';
-import { renderPicture } from './render';
+import { modelPicture, thumbnailPicture } from '../pictures/pictures';
 
 export interface GalleryElements extends ConversionElements {
   root: HTMLElement;
@@ -129,7 +128,7 @@ export class Gallery {
   }
 
   private async picture(entry: ArchiveEntry, thumbnail: Thumbnail | null, glb: ArrayBuffer | null, generation: number): Promise<void> {
-    const png = thumbnail ? await thumbnailPng(thumbnail) : glb ? await renderPicture(glb) : null;
+    const png = thumbnail ? await thumbnailPicture(thumbnail) : glb ? await modelPicture(glb) : null;
     if (!png || generation !== this.generation) return;
     this.patch(entry.key, { picture: URL.createObjectURL(png) });
   }

@@ -94,7 +94,19 @@ export class Cards {
     const order = visible.map((e) => e.key).join('\n');
     if (order !== this.order) {
       this.order = order;
-      this.list.replaceChildren(...visible.map((e) => this.made.get(e.key)!));
+      this.arrange(visible.map((e) => this.made.get(e.key)!));
+    }
+  }
+
+  /** Puts `wanted` in the list in order, moving only the cards out of place (a card read while
+   *  the others are shown is one insertion, not the whole list taken out and put back). */
+  private arrange(wanted: HTMLLIElement[]): void {
+    const keep = new Set<Element>(wanted);
+    for (const child of [...this.list.children]) if (!keep.has(child)) child.remove();
+    let at = this.list.firstElementChild;
+    for (const card of wanted) {
+      if (card === at) at = at.nextElementSibling;
+      else this.list.insertBefore(card, at);
     }
   }
 

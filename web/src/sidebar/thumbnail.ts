@@ -1,6 +1,7 @@
-// trueSpace's own picture of the file (the BitM chunk): drawn on an offscreen canvas and shown
-// as an image, so the page's only <canvas> is the 3D view.
+// trueSpace's own picture of the file (the BitM chunk): made a PNG in the pictures worker and
+// shown as an image, so the page's only <canvas> is the 3D view.
 import type { Thumbnail } from '../codec/protocol';
+import { thumbnailPicture } from '../pictures/pictures';
 
 let shownUrl: string | null = null;
 let generation = 0;
@@ -12,25 +13,13 @@ export async function showThumbnail(image: HTMLImageElement, thumbnail: Thumbnai
   image.hidden = true;
   image.removeAttribute('src');
   if (!thumbnail) return;
-  const canvas = new OffscreenCanvas(thumbnail.width, thumbnail.height);
-  const context = canvas.getContext('2d');
-  if (!context) return;
-  const pixels = new Uint8ClampedArray(thumbnail.rgba.slice(0));
-  context.putImageData(new ImageData(pixels, thumbnail.width, thumbnail.height), 0, 0);
-  const blob = await canvas.convertToBlob({ type: 'image/png' });
+  // The store keeps the pixels (switching back shows them again): the worker gets a copy.
+  const blob = await thumbnailPicture({ ...thumbnail, rgba: thumbnail.rgba.slice(0) });
+  if (!blob) return;
   if (mine !== generation) return;
   shownUrl = URL.createObjectURL(blob);
   image.width = thumbnail.width;
   image.height = thumbnail.height;
   image.src = shownUrl;
   image.hidden = false;
-}
-
-/** The thumbnail as a PNG (for the gallery's cards), or null when it cannot be drawn. */
-export async function thumbnailPng(thumbnail: Thumbnail): Promise<Blob | null> {
-  const canvas = new OffscreenCanvas(thumbnail.width, thumbnail.height);
-  const context = canvas.getContext('2d');
-  if (!context) return null;
-  context.putImageData(new ImageData(new Uint8ClampedArray(thumbnail.rgba), thumbnail.width, thumbnail.height), 0, 0);
-  return canvas.convertToBlob({ type: 'image/png' });
 }

@@ -1,6 +1,6 @@
 // Our own picture of a model that has no BitM thumbnail: its GLB drawn once, small, by one
-// shared offscreen renderer (not a page canvas), then freed. The first failure (no WebGL) ends
-// the attempts: those cards stay without a picture.
+// offscreen renderer in the pictures worker, then freed. The first failure (no WebGL there)
+// ends the attempts: those cards stay without a picture.
 import * as THREE from 'three';
 import { disposeObject } from '../viewer/dispose';
 import { boundsOf, frameCamera } from '../viewer/framing';
@@ -10,8 +10,6 @@ const SIZE = 96;
 let renderer: THREE.WebGLRenderer | null = null;
 let canvas: OffscreenCanvas | null = null;
 let unavailable = false;
-/** Pictures are drawn one after another on the one renderer. */
-let queue: Promise<unknown> = Promise.resolve();
 
 function rendererFor(): THREE.WebGLRenderer | null {
   if (renderer || unavailable) return renderer;
@@ -26,7 +24,7 @@ function rendererFor(): THREE.WebGLRenderer | null {
   return renderer;
 }
 
-async function draw(glb: ArrayBuffer): Promise<Blob | null> {
+export async function renderPicture(glb: ArrayBuffer): Promise<Blob | null> {
   const gl = rendererFor();
   if (!gl || !canvas) return null;
   const gltf = await parseGlb(glb);
@@ -44,10 +42,4 @@ async function draw(glb: ArrayBuffer): Promise<Blob | null> {
   } finally {
     disposeObject(gltf.scene);
   }
-}
-
-export function renderPicture(glb: ArrayBuffer): Promise<Blob | null> {
-  const drawn = queue.then(() => draw(glb)).catch(() => null);
-  queue = drawn;
-  return drawn;
 }
