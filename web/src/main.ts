@@ -125,6 +125,7 @@ document.addEventListener('drop', (event) => {
   filesFromDrop(event.dataTransfer).then((files) => opening.openFiles(files), (thrown: unknown) => opening.fail(failure(thrown, null)));
 });
 
+element('#btn-close').addEventListener('click', () => void opening.close());
 element<HTMLSelectElement>('#model-list').addEventListener('change', (event) => {
   void opening.switchTo((event.target as HTMLSelectElement).value);
 });

@@ -228,6 +228,30 @@ export class OpeningController {
     await this.present(model, signal);
   }
 
+  /** Closes a model: the worker lets its document go, the store its GLB, exports and inspection,
+   *  the view its scene. The next model in the list goes on screen, or the page is empty again. */
+  async close(key: string | null = this.store.state.current): Promise<void> {
+    const { store, bridge, viewer, tree } = this.parts;
+    const model = store.state.models.find((m) => m.key === key);
+    if (!model) return;
+    const at = store.state.models.indexOf(model);
+    const models = store.state.models.filter((m) => m !== model);
+    bridge.forget(model.key);
+    if (store.state.current !== model.key) {
+      store.update({ models });
+      return;
+    }
+    const signal = this.begin();
+    viewer.clear();
+    tree.clear();
+    // A worker whose memory grew for a big file keeps it until it stops: stopped now, it gives it
+    // back at once (the models still listed are reopened from their Blobs when next asked for).
+    bridge.release();
+    const next = models[Math.min(at, models.length - 1)];
+    store.update({ models, current: null, selected: null, error: null, progress: null, status: next ? 'loading' : 'empty', playing: false });
+    if (next && !signal.aborted) await this.switchTo(next.key);
+  }
+
   /** A gallery card: the drop's models are in the list already (by the same payload); a card opens its own. */
   async openCard(file: FilePayload, textures: FilePayload[]): Promise<void> {
     const listed = this.store.state.models.find((m) => m.source.kind === 'file' && m.source.file === file);

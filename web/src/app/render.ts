@@ -58,7 +58,15 @@ export function renderInto(parts: RenderParts): void {
 
   /** What the file itself says, beside the view: its thumbnail, warnings and missing textures. */
   function showOpened(model: Model | null): void {
-    const result = model?.result;
+    if (!model) {
+      // The last model was closed: nothing of it stays beside the empty view.
+      void showThumbnail(element('#thumbnail'), null);
+      showWarnings(element('#warnings'), []);
+      showMissingTextures(element('#missing-textures'), []);
+      element('#hint').hidden = false;
+      return;
+    }
+    const result = model.result;
     if (!result) return;
     void showThumbnail(element('#thumbnail'), result.thumbnail);
     showWarnings(element('#warnings'), [...result.info.warnings, ...result.warnings]);
@@ -83,6 +91,7 @@ export function renderInto(parts: RenderParts): void {
     const model = store.model;
     if (state.models !== previous.models || state.current !== previous.current) {
       renderModelList(state);
+      element<HTMLButtonElement>('#btn-close').disabled = !model;
       document.title = model ? `${model.name} — cobweb` : 'cobweb — trueSpace viewer';
       for (const label of document.querySelectorAll('[data-file-name]')) label.textContent = model?.name ?? 'cobweb';
       const before = previous.models.find((m) => m.key === previous.current);

@@ -124,6 +124,12 @@ export class CodecBridge {
     if (this.worker && this.held.delete(key)) this.send({ kind: 'forget', key });
   }
 
+  /** Stops an idle worker now rather than after `idleMs` (a model was closed: its memory goes
+   *  back); a busy one is left to its job. */
+  release(): void {
+    if (this.pending.size === 0) this.stop();
+  }
+
   /** Stops the running job (if any) and starts afresh; pending calls fail with `cancelled`. */
   restart(): void {
     this.fail(bridgeError('cancelled', 'cancelled by a newer request'));
