@@ -9,15 +9,9 @@
 // draw calls issued (the `cobweb:first-frame` mark), GPU done = the GPU has finished drawing it
 // (a fence after it signalled); from the `setInputFiles` call, and from the input's change event
 // (when the page has the file, as with a drop). Longest task: from the call to the first frame.
-import { spawn } from 'node:child_process';
 import { statSync } from 'node:fs';
-import { createServer } from 'node:net';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchBrowser, serveSite } from './site.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '../..');
 const [file, runsArg] = process.argv.slice(2);
 if (!file) {
   console.error('usage: node e2e/bench/first-frame.mjs <file.cob> [runs]');
@@ -25,28 +19,8 @@ if (!file) {
 }
 const runs = Number(runsArg ?? 3);
 
-const port = await new Promise((ok) => {
-  const s = createServer();
-  s.listen(0, '127.0.0.1', () => {
-    const { port: p } = s.address();
-    s.close(() => ok(p));
-  });
-});
-const server = spawn(resolve(repo, 'node_modules/.bin/vite'), ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
-  '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: repo, stdio: 'ignore' });
-// However this script ends (a closed pipe included), the server goes with it.
-process.on('exit', () => server.kill());
-// BENCH_QUERY adds to the page's query, e.g. `&upload=plain` (three.js's own one-call upload).
-const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000${process.env.BENCH_QUERY ?? ''}`;
-for (let i = 0; i < 100; i++) {
-  if (await fetch(url).then((r) => r.ok, () => false)) break;
-  await new Promise((ok) => setTimeout(ok, 200));
-}
-
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const url = await serveSite();
+const browser = await launchBrowser();
 const result = {
   file, bytes: statSync(file).size, runs, firstFrameMs: [], gpuDoneMs: [], longestTaskMs: [], fromChangeEvent: { firstFrameMs: [], gpuDoneMs: [] },
 };
@@ -119,6 +93,5 @@ try {
   }
 } finally {
   await browser.close();
-  server.kill();
 }
 console.log(JSON.stringify(result));

@@ -9,16 +9,12 @@
 // with the project's writer, `cobweb synth-sphere`. BENCH_QUERY=&picking=plain measures three.js's
 // own raycast instead. Prints one JSON line: {"file", "triangles", "picking", "bvhReadyMs",
 // "pickMs": [...], "medianMs", "maxMs", "hits"}.
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { join } from 'node:path';
+import { launchBrowser, repo, serveSite } from './site.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const repo = resolve(here, '../..');
 const [fileArg, clicksArg] = process.argv.slice(2);
 const clicks = Number(clicksArg ?? 24);
 
@@ -32,26 +28,8 @@ function sphere() {
 }
 const file = fileArg ?? sphere();
 
-const port = await new Promise((ok) => {
-  const s = createServer();
-  s.listen(0, '127.0.0.1', () => {
-    const { port: p } = s.address();
-    s.close(() => ok(p));
-  });
-});
-const server = spawn(resolve(repo, 'node_modules/.bin/vite'), ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
-  '--port', String(port), '--strictPort', '--bypass-lock'], { cwd: repo, stdio: 'ignore' });
-process.on('exit', () => server.kill());
-const url = `http://127.0.0.1:${port}/?autoplay=0&timeout=600000${process.env.BENCH_QUERY ?? ''}`;
-for (let i = 0; i < 100; i++) {
-  if (await fetch(url).then((r) => r.ok, () => false)) break;
-  await new Promise((ok) => setTimeout(ok, 200));
-}
-
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const url = await serveSite();
+const browser = await launchBrowser();
 let result;
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
@@ -89,6 +67,5 @@ try {
   };
 } finally {
   await browser.close();
-  server.kill();
 }
 console.log(JSON.stringify(result));
