@@ -45,6 +45,7 @@ pub mod registry;
 pub mod thumbnail;
 pub mod tree;
 pub mod validate;
+pub mod warnings;
 
 /// The 32-byte header every Caligari file starts with.
 pub const HEADER_LEN: usize = binary::header::LEN;
@@ -71,6 +72,7 @@ pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> R
     // Said at open time, so that the other flavour's export can be offered or refused up front.
     let bound = crossing::bound_chunks(&decoded.file, crossing::other(decoded.file.flavour));
     decoded.warnings.extend(bound);
+    decoded.warnings = warnings::fold_alike(std::mem::take(&mut decoded.warnings));
     ticker.at(bytes.len());
     Ok(decoded)
 }
