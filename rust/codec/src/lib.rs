@@ -42,7 +42,7 @@ pub mod binary;
 mod chunks;
 pub mod crossing;
 pub mod registry;
-pub mod thumbnail;
+pub use chunks::bitm::image as thumbnail;
 pub mod tree;
 pub mod validate;
 

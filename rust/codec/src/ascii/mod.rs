@@ -27,20 +27,12 @@
 //! Raw chunks from a binary file cannot be written as ASCII: they are dropped, each with a
 //! `dropped-chunk` warning.
 
-mod blob;
 pub(crate) mod cursor;
 pub(crate) mod fields;
-mod material;
-mod node;
+pub(crate) mod node;
 pub(crate) mod out;
-mod polh;
-mod polh_par;
-mod polh_salvage;
 mod salvage;
 mod scan;
-mod scene;
-mod shbx;
-mod small;
 pub(crate) mod text;
 
 use crate::error::{Error, ErrorKind, Place, Warning, WarningCode};
@@ -49,10 +41,11 @@ use crate::progress::Ticker;
 use crate::{Decoded, Written};
 use crate::chunks::chan::ascii as chan;
 use crate::chunks::phan::ascii as phan;
+use crate::chunks::{axes::ascii as small, bitm::ascii as blob, lght::ascii as scene, material::ascii as material, polh::ascii as polh, shbx::ascii as shbx};
 use cursor::{place_in, Cursor};
 use out::Out;
 
-pub use shbx::default_long_name;
+pub use crate::chunks::shbx::ascii::default_long_name;
 
 const FILE_HEADER: &[u8; 32] = b"Caligari V00.01ALH             \n";
 
@@ -500,7 +493,7 @@ pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
 
 /// Text kept from an ASCII file goes back as it was, unless a line of it would be taken for a
 /// chunk header on reading (only a model built by hand can hold such text).
-fn verbatim(o: &mut Out, data: &[u8]) -> Result<(), String> {
+pub(crate) fn verbatim(o: &mut Out, data: &[u8]) -> Result<(), String> {
     let mut p = 0;
     while p < data.len() {
         if scan::header_line(data, p).is_some() {

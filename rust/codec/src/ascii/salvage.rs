@@ -6,7 +6,8 @@
 
 use super::cursor::Cursor;
 use super::fields::Fields;
-use super::{blob, material, node, polh_salvage, scene, shbx, small};
+use super::node;
+use crate::chunks::{axes::ascii as small, bitm::ascii as blob, lght::ascii as scene, material::ascii as material, polh::ascii_salvage as polh_salvage, shbx::ascii as shbx};
 use crate::chunks::chan::ascii as chan;
 use crate::chunks::phan::ascii as phan;
 use crate::registry;

@@ -4,13 +4,9 @@
 
 pub(crate) mod cursor;
 pub mod header;
-mod material;
-mod node;
+pub(crate) mod node;
 pub(crate) mod out;
-mod polh;
 mod read;
-mod shbx;
-mod small;
 mod write;
 
 use crate::model::ChunkType;

@@ -1,9 +1,10 @@
 //! Walks the chunk headers and decodes each body with its type's layout.
 
 use super::cursor::Cursor;
-use super::{header, material, node, polh, shbx, small};
+use super::{header, node};
 use crate::chunks::chan::binary as chan;
 use crate::chunks::phan::binary as phan;
+use crate::chunks::{bitm::binary as small, material::binary as material, polh::binary as polh, shbx::binary as shbx};
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::progress::Ticker;

@@ -4,7 +4,8 @@
 use super::out::Out;
 use crate::chunks::chan::binary as chan;
 use crate::chunks::phan::binary as phan;
-use super::{header, known_version, material, node, polh, shbx, small, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::chunks::{bitm::binary as small, material::binary as material, polh::binary as polh, shbx::binary as shbx};
+use super::{header, known_version, node, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::{Error, Place, Warning, WarningCode, Written};
 

@@ -4,8 +4,9 @@
 //! byte-identical and binary → ASCII → binary loses nothing. Chunks we cannot interpret are kept
 //! as [`Raw`] bodies in the flavour they came in.
 
-mod material;
-pub use material::*;
+pub use crate::chunks::material::{
+    BumpMap, EnvironmentMap, Facet, Granite, Marble, Material, Procedural, Rgba, Shader, ShaderBox, ShaderParam, ShaderRecord, ShaderValue, TextureMap, Wood,
+};
 pub use crate::chunks::chan::{Channel, ChannelKind, Key};
 pub use crate::chunks::phan::{Physics, PhysicsKind, PhysicsValue, PHYSICS_V07_LAYOUT};
 

@@ -1,9 +1,9 @@
 //! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ` and `Axes`.
 
-use super::cursor::Cursor;
-use super::fields::{Fields, Mode};
-use super::node::{read_axes, write_axes};
-use super::out::Out;
+use crate::ascii::cursor::Cursor;
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::node::{read_axes, write_axes};
+use crate::ascii::out::Out;
 use crate::error::Error;
 use crate::model::*;
 

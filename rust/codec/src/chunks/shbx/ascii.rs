@@ -6,10 +6,10 @@
 //! written as floats with a decimal point (`color (0.8000001, 1.0, 1.0)`), which tells the two apart.
 
 use crate::WarningCode;
-use super::cursor::{show, Cursor};
-use super::fields::{Fields, Mode};
-use super::out::{push_f32, push_f32_g, Out};
-use super::text::{parse_quoted, push_quoted};
+use crate::ascii::cursor::{show, Cursor};
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::out::{push_f32, push_f32_g, Out};
+use crate::ascii::text::{parse_quoted, push_quoted};
 use crate::error::{Error, ErrorKind};
 use crate::model::{ShaderBox, ShaderParam, ShaderRecord, ShaderValue};
 

@@ -6,9 +6,9 @@
 //! and only what cannot be read (a stray line, a partial vertex, a face without corners) is
 //! left out, said so in its warning.
 
-use super::cursor::{show, Cursor};
-use super::fields::{Fields, Mode};
-use super::node::node_fields;
+use crate::ascii::cursor::{show, Cursor};
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::node::node_fields;
 use crate::error::WarningCode;
 use crate::model::{Corner, FaceEntry, PolyMesh};
 use crate::registry::fields::{polh_draw_flags, polh_radiosity};

@@ -1,9 +1,9 @@
 //! `PolH` V0.02–V0.08: the polygon mesh, the bulk of every file, so its arrays are read and
 //! written in one pass over the bytes.
 
-use super::cursor::{i32_at, Cursor};
-use super::node::{read_prefix, write_prefix};
-use super::out::Out;
+use crate::binary::cursor::{i32_at, Cursor};
+use crate::binary::node::{read_prefix, write_prefix};
+use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
 

@@ -3,10 +3,10 @@
 //! labelled line each. Camera and bone bodies past the prefix are kept as they came: ASCII text
 //! verbatim, binary bytes as one `BinaryData:` hex line (so binary → ASCII → binary loses nothing).
 
-use super::cursor::Cursor;
-use super::fields::{Fields, Mode};
-use super::node::{node_fields, read_node, write_node, NODE_LABELS};
-use super::out::Out;
+use crate::ascii::cursor::Cursor;
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::node::{node_fields, read_node, write_node, NODE_LABELS};
+use crate::ascii::out::Out;
 use crate::error::{Error, WarningCode};
 use crate::registry::fields::light_shadow_fields;
 use crate::model::{Bone, Camera, Flavour, Light, LightKind, NodePrefix};
@@ -90,7 +90,7 @@ fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour)
         Flavour::Binary => {
             o.s("BinaryData:").hex(rest).nl();
         }
-        Flavour::Ascii => super::verbatim(o, rest)?,
+        Flavour::Ascii => crate::ascii::verbatim(o, rest)?,
     }
     Ok(())
 }

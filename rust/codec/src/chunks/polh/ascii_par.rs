@@ -10,13 +10,13 @@
 //!
 //! Without the feature both functions return `None` at once.
 
-use super::cursor::Cursor;
+use crate::ascii::cursor::Cursor;
 use crate::model::{Corner, FaceEntry};
 
 #[cfg(feature = "parallel")]
 mod imp {
-    use super::super::cursor::Cursor;
-    use super::super::polh::{face_entry, FaceSink};
+    use crate::ascii::cursor::Cursor;
+    use crate::chunks::polh::ascii::{face_entry, FaceSink};
     use crate::model::{Corner, FaceEntry};
     use rayon::prelude::*;
 

@@ -1,8 +1,8 @@
 //! `ShBx` V0.02–V0.04: trueSpace's shader box, four shader records (colour, transparency,
 //! reflectance, displacement), each a class byte, a short name and typed parameters.
 
-use super::cursor::Cursor;
-use super::out::Out;
+use crate::binary::cursor::Cursor;
+use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
 

@@ -4,8 +4,8 @@
 //! V0.08 exists in two sizes (trueSpace 7 appends `kd` after `ior`) with nothing in the header to
 //! tell them apart, so the reader takes the reading that explains the whole body.
 
-use super::cursor::Cursor;
-use super::out::Out;
+use crate::binary::cursor::Cursor;
+use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
 
@@ -94,7 +94,7 @@ pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -
         m.texture = None;
         m.procedural = None;
         m.bump = None;
-    } else if is_tag(cur) || super::plausible_header(cur.file(), cur.pos()) {
+    } else if is_tag(cur) || crate::binary::plausible_header(cur.file(), cur.pos()) {
         read_sections(cur, &mut m, false)?;
         return Ok(m);
     }

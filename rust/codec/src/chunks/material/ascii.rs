@@ -3,9 +3,9 @@
 //! and `bump:` sections. Paths are length-prefixed (`texture: 9dwarf.jpg`), so any bytes survive.
 
 use crate::WarningCode;
-use super::cursor::{show, Cursor};
-use super::fields::{Fields, Mode};
-use super::out::Out;
+use crate::ascii::cursor::{show, Cursor};
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::out::Out;
 use crate::error::{Error, ErrorKind};
 use crate::model::*;
 

@@ -2,10 +2,10 @@
 //! `Hole` entries with their `<v,uv>` corners), then `DrawFlags` (V0.05+) and
 //! `Radiosity Quality:` (V0.06/V0.07).
 
-use super::cursor::Cursor;
-use super::polh_par::{par_faces, par_floats};
-use super::node::{read_node, write_node};
-use super::out::{push_f32_f, push_int, Out};
+use crate::ascii::cursor::Cursor;
+use super::ascii_par::{par_faces, par_floats};
+use crate::ascii::node::{read_node, write_node};
+use crate::ascii::out::{push_f32_f, push_int, Out};
 use crate::error::{Error, ErrorKind};
 use crate::progress::Ticker;
 use crate::model::{Corner, FaceEntry, PolyMesh};

@@ -2,9 +2,9 @@
 //! object stream).
 
 use crate::WarningCode;
-use super::cursor::Cursor;
-use super::fields::{Fields, Mode};
-use super::out::Out;
+use crate::ascii::cursor::Cursor;
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::out::Out;
 use crate::error::{Error, ErrorKind};
 use crate::model::{Stream, Thumbnail};
 

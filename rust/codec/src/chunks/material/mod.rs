@@ -1,7 +1,10 @@
 //! Materials: `Mat1` / `PrTx` bodies with their map and procedural sections, and the `ShBx`
 //! shader box that trueSpace 4+ hangs under a material.
 
-use super::{serde_text, Vec2, Vec3};
+pub(crate) mod ascii;
+pub(crate) mod binary;
+
+use crate::model::{serde_text, Vec2, Vec3};
 
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shader {

@@ -1,7 +1,7 @@
 //! The small fixed-layout chunks: `Unit`, `OLay`, `ObRQ`, `Axes`, `RSOb`, `BitM`.
 
-use super::cursor::Cursor;
-use super::out::Out;
+use crate::binary::cursor::Cursor;
+use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
 

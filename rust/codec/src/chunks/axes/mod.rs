@@ -1,0 +1,3 @@
+//! `Axes`: both flavours' readers and writers.
+
+pub(crate) mod ascii;

@@ -1,0 +1,3 @@
+//! `Lght`: both flavours' readers and writers.
+
+pub(crate) mod ascii;
