@@ -10,6 +10,7 @@
 
 use crate::WarningCode;
 use super::cursor::{show, Cursor};
+use crate::chunks::I16Field;
 use crate::error::{Error, Warning};
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -50,6 +51,29 @@ impl<'c, 'a> Fields<'c, 'a> {
     pub fn quiet(&mut self, at: usize, what: &str) {
         let line = self.c.place_at(at).line;
         self.normalised.push(format!("line {line}: {what}"));
+    }
+
+    /// `label` and hex bytes. Strict: one line of hex, as trueSpace writes it. Tolerant: wrapped
+    /// anywhere (a quiet note).
+    pub fn hex(&mut self, label: &[u8], what: &str) -> Result<Vec<u8>, Error> {
+        if !self.tolerant() {
+            return self.field(label, what, Vec::new(), |c| c.hex_line());
+        }
+        let at = self.c.pos;
+        let (bytes, wrapped) = self.field(label, what, (Vec::new(), false), |c| c.hex_dump())?;
+        if wrapped {
+            self.quiet(at, &format!("the line breaks inside {what}'s hex dump dropped"));
+        }
+        Ok(bytes)
+    }
+
+    /// One labelled line per i16 field, in order (`Units 2`).
+    pub fn i16s<const N: usize>(&mut self, fields: &[I16Field; N]) -> Result<[i16; N], Error> {
+        let mut v = [0; N];
+        for (field, slot) in fields.iter().zip(v.iter_mut()) {
+            *slot = self.field(field.label.as_bytes(), field.what, field.default, |c| c.i16(field.what))?;
+        }
+        Ok(v)
     }
 
     /// `label value`. Strict: the label must come next. Tolerant: see the module comment.

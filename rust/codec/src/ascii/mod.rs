@@ -39,9 +39,7 @@ use crate::error::{Error, ErrorKind, Place, Warning, WarningCode};
 use crate::model::*;
 use crate::progress::Ticker;
 use crate::{Decoded, Written};
-use crate::chunks::chan::ascii as chan;
-use crate::chunks::phan::ascii as phan;
-use crate::chunks::{axes::ascii as small, bitm::ascii as blob, lght::ascii as scene, material::ascii as material, polh::ascii as polh, shbx::ascii as shbx};
+use crate::chunks::{axes, bitm, bone, came, chan, grou, lght, material, obrq, olay, phan, polh, rsob, shbx, unit};
 use cursor::{place_in, Cursor};
 use out::Out;
 
@@ -344,22 +342,22 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
         );
     }
     let result: Result<Body, Error> = match &h.kind.0 {
-        b"Grou" => node::read_node(c).map(|node| Body::Group(Group { node })),
-        b"PolH" => polh::read(c, ticker).map(Body::PolH),
-        b"Mat1" => material::read(c, false).map(Body::Material),
-        b"PrTx" => material::read(c, true).map(Body::Material),
-        b"Unit" => small::read_unit(c).map(Body::Unit),
-        b"OLay" => small::read_layer(c).map(Body::Layer),
-        b"ObRQ" => small::read_radiosity(c).map(Body::RadiosityQuality),
-        b"Axes" => small::read_axes_chunk(c).map(Body::Axes),
-        b"ShBx" => shbx::read(c).map(Body::ShaderBox),
-        b"BitM" => blob::read_thumbnail(c).map(Body::Thumbnail),
-        b"Chan" => chan::read(c).map(Body::Channel),
-        b"PhAn" => phan::read_physics(c).map(Body::Physics),
-        b"RSOb" => blob::read_stream(c).map(Body::Stream),
-        b"Lght" => scene::read_light(c).map(Body::Light),
-        b"Came" => scene::read_camera(c).map(Body::Camera),
-        b"Bone" => scene::read_bone(c).map(Body::Bone),
+        b"Grou" => grou::ascii::read(c).map(Body::Group),
+        b"PolH" => polh::ascii::read(c, ticker).map(Body::PolH),
+        b"Mat1" => material::ascii::read(c, false).map(Body::Material),
+        b"PrTx" => material::ascii::read(c, true).map(Body::Material),
+        b"Unit" => unit::ascii::read(c).map(Body::Unit),
+        b"OLay" => olay::ascii::read(c).map(Body::Layer),
+        b"ObRQ" => obrq::ascii::read(c).map(Body::RadiosityQuality),
+        b"Axes" => axes::ascii::read(c).map(Body::Axes),
+        b"ShBx" => shbx::ascii::read(c).map(Body::ShaderBox),
+        b"BitM" => bitm::ascii::read(c).map(Body::Thumbnail),
+        b"Chan" => chan::ascii::read(c).map(Body::Channel),
+        b"PhAn" => phan::ascii::read(c).map(Body::Physics),
+        b"RSOb" => rsob::ascii::read(c).map(Body::Stream),
+        b"Lght" => lght::ascii::read(c).map(Body::Light),
+        b"Came" => came::ascii::read(c).map(Body::Camera),
+        b"Bone" => bone::ascii::read(c).map(Body::Bone),
         // `END ` is handled by the walk; a registry entry without an ASCII layout is kept.
         _ => return Decoded1::Unknown(WarningCode::UnknownVersion, format!("{} has no ASCII layout here; the chunk is kept as text", h.kind.display().trim_end())),
     };
@@ -460,21 +458,21 @@ pub(crate) fn after_end_fits(after: &[u8]) -> bool {
 fn body(o: &mut Out, body: &Body) -> Result<(), String> {
     match body {
         Body::End => {}
-        Body::Group(g) => node::write_node(o, &g.node)?,
-        Body::PolH(m) => polh::write(o, m)?,
-        Body::Material(m) => material::write(o, m)?,
-        Body::Unit(u) => small::write_unit(o, u),
-        Body::Layer(l) => small::write_layer(o, l),
-        Body::RadiosityQuality(r) => small::write_radiosity(o, r),
-        Body::Axes(a) => small::write_axes_chunk(o, a),
-        Body::ShaderBox(s) => shbx::write(o, s),
-        Body::Thumbnail(t) => blob::write_thumbnail(o, t),
-        Body::Channel(ch) => chan::write(o, ch)?,
-        Body::Physics(p) => phan::write_physics(o, p),
-        Body::Stream(s) => blob::write_stream(o, s),
-        Body::Light(l) => scene::write_light(o, l)?,
-        Body::Camera(cam) => scene::write_camera(o, cam)?,
-        Body::Bone(b) => scene::write_bone(o, b)?,
+        Body::Group(g) => grou::ascii::write(o, g)?,
+        Body::PolH(m) => polh::ascii::write(o, m)?,
+        Body::Material(m) => material::ascii::write(o, m)?,
+        Body::Unit(u) => unit::ascii::write(o, u),
+        Body::Layer(l) => olay::ascii::write(o, l),
+        Body::RadiosityQuality(r) => obrq::ascii::write(o, r),
+        Body::Axes(a) => axes::ascii::write(o, a),
+        Body::ShaderBox(s) => shbx::ascii::write(o, s),
+        Body::Thumbnail(t) => bitm::ascii::write(o, t),
+        Body::Channel(ch) => chan::ascii::write(o, ch)?,
+        Body::Physics(p) => phan::ascii::write(o, p),
+        Body::Stream(s) => rsob::ascii::write(o, s),
+        Body::Light(l) => lght::ascii::write(o, l)?,
+        Body::Camera(cam) => came::ascii::write(o, cam)?,
+        Body::Bone(b) => bone::ascii::write(o, b)?,
         Body::Raw(r) => verbatim(o, &r.data)?,
     }
     Ok(())
@@ -526,7 +524,7 @@ pub fn fields_fuzz(data: &[u8]) {
                 2 => c.f32_list::<3>().map(drop),
                 3 => c.count("fuzz", 1).map(drop),
                 4 => c.hex_line().map(drop),
-                5 => material::path_fuzz(&mut c).map(drop),
+                5 => material::ascii::path_fuzz(&mut c).map(drop),
                 6 => Ok(c.corner().map_or((), |_| ())),
                 7 => Ok(c.face_line().map_or((), |_| ())),
                 _ => {

@@ -1,11 +1,14 @@
-//! The records shared by Grou, PolH, Lght, Came and Bone: `Name`, local axes and `Transform`.
+//! The records shared by Grou, PolH, Lght, Came and Bone: `Name`, local axes and `Transform`; and
+//! for Came and Bone, known only as far as that prefix, what follows it kept as it came: ASCII
+//! text verbatim, binary bytes as one `BinaryData:` hex line (so binary → ASCII → binary loses
+//! nothing).
 
 use super::cursor::Cursor;
 use super::fields::{Fields, Mode};
 use super::out::Out;
 use super::text::{bytes_from_text, parse_quoted, push_quoted, text_from_bytes};
 use crate::error::Error;
-use crate::model::{LocalAxes, Name, NodePrefix};
+use crate::model::{Flavour, LocalAxes, Name, NodePrefix};
 
 pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
     c.expect(b"Name")?;
@@ -22,14 +25,6 @@ pub fn read_node(c: &mut Cursor) -> Result<NodePrefix, Error> {
 }
 
 pub const NODE_LABELS: &[&[u8]] = &[b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform"];
-
-/// The prefix field by field, whatever is irregular (see [`Fields`]); for `Grou`, whose body is
-/// only this.
-pub fn read_node_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Fields<'c, 'a>) {
-    let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
-    let node = node_fields(&mut f);
-    (node, f)
-}
 
 /// The prefix, tolerantly, within a chunk whose labels `f` knows (they include [`NODE_LABELS`]).
 pub fn node_fields(f: &mut Fields) -> NodePrefix {
@@ -61,6 +56,56 @@ pub fn write_node(o: &mut Out, n: &NodePrefix) -> Result<(), String> {
         o.fs(row, " ").nl();
     }
     Ok(())
+}
+
+/// The node prefix, then whatever follows it, kept.
+pub fn read_prefixed(c: &mut Cursor) -> Result<(NodePrefix, Vec<u8>, Flavour), Error> {
+    let node = read_node(c)?;
+    // The rest of the Transform's last line belongs to the prefix.
+    let _ = c.rest_of_line();
+    if c.looking_at(b"BinaryData:") {
+        let save = c.pos;
+        c.expect(b"BinaryData:")?;
+        let data = c.hex_line()?;
+        if c.at_end() {
+            return Ok((node, data, Flavour::Binary));
+        }
+        c.pos = save;
+    }
+    let rest = c.bytes().to_vec();
+    c.pos = c.end;
+    Ok((node, rest, Flavour::Ascii))
+}
+
+pub fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour) -> Result<(), String> {
+    write_node(o, node)?;
+    match flavour {
+        Flavour::Binary => {
+            o.s("BinaryData:").hex(rest).nl();
+        }
+        Flavour::Ascii => super::verbatim(o, rest)?,
+    }
+    Ok(())
+}
+
+/// The node prefix field by field; whatever follows it is kept as it is (see [`read_prefixed`]).
+pub fn read_prefixed_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Vec<u8>, Flavour, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
+    let node = node_fields(&mut f);
+    let _ = f.c.rest_of_line();
+    if f.c.looking_at(b"BinaryData:") {
+        let save = f.c.pos;
+        f.c.eat(b"BinaryData:");
+        if let Ok((data, _)) = f.c.hex_dump() {
+            if f.c.at_end() {
+                return (node, data, Flavour::Binary, f);
+            }
+        }
+        f.c.pos = save;
+    }
+    let rest = f.c.bytes().to_vec();
+    f.c.pos = f.c.end;
+    (node, rest, Flavour::Ascii, f)
 }
 
 pub fn read_axes(c: &mut Cursor) -> Result<LocalAxes, Error> {

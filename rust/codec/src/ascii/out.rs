@@ -1,6 +1,8 @@
 //! Text output: numbers printed the way trueSpace prints them (`1`, not `1.0`), but with as many
 //! digits as it takes for the value to read back as exactly the same f32 (ryu's shortest form).
 
+use crate::chunks::I16Field;
+
 /// A growing ASCII chunk body.
 #[derive(Default)]
 pub struct Out {
@@ -16,6 +18,13 @@ impl Out {
     pub fn b(&mut self, bytes: &[u8]) -> &mut Self {
         self.buf.extend_from_slice(bytes);
         self
+    }
+
+    /// One `label value` line per i16 field.
+    pub fn i16_lines(&mut self, fields: &[I16Field], values: &[i16]) {
+        for (field, v) in fields.iter().zip(values) {
+            self.s(field.label).s(" ").i(i64::from(*v)).nl();
+        }
     }
 
     pub fn nl(&mut self) -> &mut Self {

@@ -6,10 +6,7 @@
 
 use super::cursor::Cursor;
 use super::fields::Fields;
-use super::node;
-use crate::chunks::{axes::ascii as small, bitm::ascii as blob, lght::ascii as scene, material::ascii as material, polh::ascii_salvage as polh_salvage, shbx::ascii as shbx};
-use crate::chunks::chan::ascii as chan;
-use crate::chunks::phan::ascii as phan;
+use crate::chunks::{axes, bitm, bone, came, chan, grou, lght, material, obrq, olay, phan, polh, rsob, shbx, unit};
 use crate::registry;
 use crate::error::Warning;
 use crate::model::*;
@@ -30,67 +27,67 @@ pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
     }
     match &h.kind.0 {
         b"PolH" => {
-            let (m, f) = polh_salvage::read_tolerant(c, h.minor);
+            let (m, f) = polh::ascii_salvage::read_tolerant(c, h.minor);
             finish(Body::PolH(m), f)
         }
         b"Chan" => {
-            let (ch, f) = chan::read_tolerant(c)?;
+            let (ch, f) = chan::ascii::read_tolerant(c)?;
             finish(Body::Channel(ch), f)
         }
         b"PhAn" => {
-            let (p, f) = phan::read_physics_tolerant(c);
+            let (p, f) = phan::ascii::read_tolerant(c);
             finish(Body::Physics(p), f)
         }
         b"RSOb" => {
-            let (s, f) = blob::read_stream_tolerant(c);
+            let (s, f) = rsob::ascii::read_tolerant(c);
             finish(Body::Stream(s), f)
         }
         b"Lght" => {
-            let (l, f) = scene::read_light_tolerant(c, h.minor);
+            let (l, f) = lght::ascii::read_tolerant(c, h.minor);
             finish(Body::Light(l), f)
         }
         b"Came" => {
-            let (cam, f) = scene::read_camera_tolerant(c);
+            let (cam, f) = came::ascii::read_tolerant(c);
             finish(Body::Camera(cam), f)
         }
         b"Bone" => {
-            let (b, f) = scene::read_bone_tolerant(c);
+            let (b, f) = bone::ascii::read_tolerant(c);
             finish(Body::Bone(b), f)
         }
         b"Grou" if v == (0, 1) => {
-            let (node, f) = node::read_node_tolerant(c);
-            finish(Body::Group(Group { node }), f)
+            let (g, f) = grou::ascii::read_tolerant(c);
+            finish(Body::Group(g), f)
         }
         b"Mat1" if h.major == 0 && (5..=8).contains(&h.minor) => {
-            let (m, f) = material::read_tolerant(c, false);
+            let (m, f) = material::ascii::read_tolerant(c, false);
             finish(Body::Material(m), f)
         }
         b"PrTx" if h.major == 0 && (1..=8).contains(&h.minor) => {
-            let (m, f) = material::read_tolerant(c, true);
+            let (m, f) = material::ascii::read_tolerant(c, true);
             finish(Body::Material(m), f)
         }
         b"ShBx" if h.major == 0 && (2..=4).contains(&h.minor) => {
-            let (b, f) = shbx::read_tolerant(c);
+            let (b, f) = shbx::ascii::read_tolerant(c);
             finish(Body::ShaderBox(b), f)
         }
         b"Axes" if v == (0, 1) => {
-            let (a, f) = small::read_axes_tolerant(c);
+            let (a, f) = axes::ascii::read_tolerant(c);
             finish(Body::Axes(a), f)
         }
         b"Unit" if v == (0, 1) => {
-            let (u, f) = small::read_unit_tolerant(c);
+            let (u, f) = unit::ascii::read_tolerant(c);
             finish(Body::Unit(u), f)
         }
         b"OLay" if v == (0, 1) => {
-            let (l, f) = small::read_layer_tolerant(c);
+            let (l, f) = olay::ascii::read_tolerant(c);
             finish(Body::Layer(l), f)
         }
         b"ObRQ" if v == (0, 1) => {
-            let (r, f) = small::read_radiosity_tolerant(c);
+            let (r, f) = obrq::ascii::read_tolerant(c);
             finish(Body::RadiosityQuality(r), f)
         }
         b"BitM" if v == (0, 1) => {
-            let (t, f) = blob::read_thumbnail_tolerant(c);
+            let (t, f) = bitm::ascii::read_tolerant(c);
             finish(Body::Thumbnail(t), f)
         }
         _ => None,

@@ -1,6 +1,7 @@
 //! A bounds-checked reader over one chunk body. Every read either succeeds or returns an error
 //! that names the chunk and the byte offset, so no input can make the decoder panic.
 
+use crate::chunks::I16Field;
 use crate::model::{ChunkType, LocalAxes, Name, Transform, Vec2, Vec3};
 use crate::{Error, ErrorKind, Place};
 
@@ -92,6 +93,15 @@ impl<'a> Cursor<'a> {
     }
     pub fn f32(&mut self, what: &str) -> Result<f32, Error> {
         Ok(f32::from_le_bytes(self.array(what)?))
+    }
+
+    /// The i16 fields of a small fixed-layout chunk, in order.
+    pub fn i16s<const N: usize>(&mut self, fields: &[I16Field; N]) -> Result<[i16; N], Error> {
+        let mut v = [0; N];
+        for (field, slot) in fields.iter().zip(v.iter_mut()) {
+            *slot = self.i16(field.binary)?;
+        }
+        Ok(v)
     }
 
     pub fn vec3(&mut self, what: &str) -> Result<Vec3, Error> {

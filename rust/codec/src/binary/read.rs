@@ -1,10 +1,8 @@
 //! Walks the chunk headers and decodes each body with its type's layout.
 
 use super::cursor::Cursor;
-use super::{header, node};
-use crate::chunks::chan::binary as chan;
-use crate::chunks::phan::binary as phan;
-use crate::chunks::{bitm::binary as small, material::binary as material, polh::binary as polh, shbx::binary as shbx};
+use super::header;
+use crate::chunks::{axes, bitm, bone, came, chan, grou, lght, material, obrq, olay, phan, polh, rsob, shbx, unit};
 use super::{known_type, known_version, plausible_header, valid_type, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
 use crate::model::*;
 use crate::progress::Ticker;
@@ -206,20 +204,20 @@ fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Erro
     let minor = head.minor;
     Ok(match &head.kind.0 {
         b"END " => Body::End,
-        b"Grou" => Body::Group(node::read_group(cur)?),
-        b"PolH" => Body::PolH(polh::read(cur, minor)?),
-        b"Mat1" => Body::Material(material::read(cur, false, minor, sized)?),
-        b"PrTx" => Body::Material(material::read(cur, true, minor, sized)?),
-        b"Unit" => Body::Unit(small::read_unit(cur)?),
-        b"OLay" => Body::Layer(small::read_layer(cur)?),
-        b"ObRQ" => Body::RadiosityQuality(small::read_radiosity(cur)?),
-        b"Axes" => Body::Axes(cur.axes()?),
-        b"ShBx" => Body::ShaderBox(shbx::read(cur, minor, sized)?),
-        b"BitM" => Body::Thumbnail(small::read_thumbnail(cur)?),
-        b"Chan" => Body::Channel(chan::read(cur)?),
-        b"PhAn" => Body::Physics(phan::read_physics(cur)?),
-        b"RSOb" => Body::Stream(small::read_stream(cur)?),
-        b"Lght" => Body::Light(node::read_light(cur, minor)?),
+        b"Grou" => Body::Group(grou::binary::read(cur)?),
+        b"PolH" => Body::PolH(polh::binary::read(cur, minor)?),
+        b"Mat1" => Body::Material(material::binary::read(cur, false, minor, sized)?),
+        b"PrTx" => Body::Material(material::binary::read(cur, true, minor, sized)?),
+        b"Unit" => Body::Unit(unit::binary::read(cur)?),
+        b"OLay" => Body::Layer(olay::binary::read(cur)?),
+        b"ObRQ" => Body::RadiosityQuality(obrq::binary::read(cur)?),
+        b"Axes" => Body::Axes(axes::binary::read(cur)?),
+        b"ShBx" => Body::ShaderBox(shbx::binary::read(cur, minor, sized)?),
+        b"BitM" => Body::Thumbnail(bitm::binary::read(cur)?),
+        b"Chan" => Body::Channel(chan::binary::read(cur)?),
+        b"PhAn" => Body::Physics(phan::binary::read(cur)?),
+        b"RSOb" => Body::Stream(rsob::binary::read(cur)?),
+        b"Lght" => Body::Light(lght::binary::read(cur, minor)?),
         b"Came" | b"Bone" if !sized => {
             return Err(Error::new(
                 ErrorKind::BadChunkHeader,
@@ -227,14 +225,8 @@ fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Erro
                 format!("{} is only partly understood, so with size -1 its end cannot be found", head.kind),
             ))
         }
-        b"Came" => {
-            let (node, rest) = node::read_rest(cur)?;
-            Body::Camera(Camera { node, rest, rest_flavour: Flavour::Binary })
-        }
-        b"Bone" => {
-            let (node, rest) = node::read_rest(cur)?;
-            Body::Bone(Bone { node, rest, rest_flavour: Flavour::Binary })
-        }
+        b"Came" => Body::Camera(came::binary::read(cur)?),
+        b"Bone" => Body::Bone(bone::binary::read(cur)?),
         _ => return Err(cur.bad("no layout")),
     })
 }

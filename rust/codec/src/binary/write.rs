@@ -2,10 +2,8 @@
 //! every file read and written back is byte-identical.
 
 use super::out::Out;
-use crate::chunks::chan::binary as chan;
-use crate::chunks::phan::binary as phan;
-use crate::chunks::{bitm::binary as small, material::binary as material, polh::binary as polh, shbx::binary as shbx};
 use super::{header, known_version, node, CHUNK_HEADER_LEN, UNKNOWN_SIZE};
+use crate::chunks::{axes, bitm, bone, came, chan, grou, lght, material, obrq, olay, phan, polh, rsob, shbx, unit};
 use crate::model::*;
 use crate::{Error, Place, Warning, WarningCode, Written};
 
@@ -89,7 +87,7 @@ pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
     let mut scratch = Vec::new();
     let mut out = Out { buf: &mut scratch, chunk: (h.kind, h.id) };
     let done = match &chunk.body {
-        Body::PolH(m) => polh::check_tail(m, h.minor).map_err(|m| out.error(m)).and_then(|()| node::write_prefix(&mut out, &m.node)),
+        Body::PolH(m) => polh::binary::check_tail(m, h.minor).map_err(|m| out.error(m)).and_then(|()| node::write_prefix(&mut out, &m.node)),
         b => body(&mut out, h, b),
     };
     done.map_err(|e| e.message)
@@ -110,7 +108,7 @@ fn node_of(body: &Body) -> Option<&NodePrefix> {
 fn unsized_ok(body: &Body) -> bool {
     match body {
         Body::Raw(_) | Body::Camera(_) | Body::Bone(_) => false,
-        Body::ShaderBox(s) => shbx::unsized_ok(s),
+        Body::ShaderBox(s) => shbx::binary::unsized_ok(s),
         _ => true,
     }
 }
@@ -170,27 +168,21 @@ fn body(out: &mut Out, h: &ChunkHeader, body: &Body) -> Result<(), Error> {
     let minor = h.minor;
     match body {
         Body::End => {}
-        Body::Group(g) => node::write_prefix(out, &g.node)?,
-        Body::PolH(m) => polh::write(out, m, minor)?,
-        Body::Material(m) => material::write(out, m, minor)?,
-        Body::Unit(u) => small::write_unit(out, u),
-        Body::Layer(l) => small::write_layer(out, l),
-        Body::RadiosityQuality(r) => small::write_radiosity(out, r),
-        Body::Axes(a) => out.axes(a),
-        Body::ShaderBox(s) => shbx::write(out, s, minor)?,
-        Body::Thumbnail(t) => small::write_thumbnail(out, t)?,
-        Body::Channel(c) => chan::write(out, c)?,
-        Body::Physics(p) => phan::write_physics(out, p)?,
-        Body::Stream(s) => small::write_stream(out, s),
-        Body::Light(l) => node::write_light(out, l, minor)?,
-        Body::Camera(c) => {
-            node::write_prefix(out, &c.node)?;
-            out.bytes(&c.rest);
-        }
-        Body::Bone(b) => {
-            node::write_prefix(out, &b.node)?;
-            out.bytes(&b.rest);
-        }
+        Body::Group(g) => grou::binary::write(out, g)?,
+        Body::PolH(m) => polh::binary::write(out, m, minor)?,
+        Body::Material(m) => material::binary::write(out, m, minor)?,
+        Body::Unit(u) => unit::binary::write(out, u),
+        Body::Layer(l) => olay::binary::write(out, l),
+        Body::RadiosityQuality(r) => obrq::binary::write(out, r),
+        Body::Axes(a) => axes::binary::write(out, a),
+        Body::ShaderBox(s) => shbx::binary::write(out, s, minor)?,
+        Body::Thumbnail(t) => bitm::binary::write(out, t)?,
+        Body::Channel(c) => chan::binary::write(out, c)?,
+        Body::Physics(p) => phan::binary::write(out, p)?,
+        Body::Stream(s) => rsob::binary::write(out, s),
+        Body::Light(l) => lght::binary::write(out, l, minor)?,
+        Body::Camera(c) => came::binary::write(out, c)?,
+        Body::Bone(b) => bone::binary::write(out, b)?,
         Body::Raw(r) => out.bytes(&r.data),
     }
     Ok(())

@@ -4,11 +4,22 @@
 //! byte-identical and binary → ASCII → binary loses nothing. Chunks we cannot interpret are kept
 //! as [`Raw`] bodies in the flavour they came in.
 
-pub use crate::chunks::material::{
-    BumpMap, EnvironmentMap, Facet, Granite, Marble, Material, Procedural, Rgba, Shader, ShaderBox, ShaderParam, ShaderRecord, ShaderValue, TextureMap, Wood,
-};
+// Each interpreted kind's model lives with its readers and writers in `chunks`; these are its
+// public names.
+pub use crate::chunks::bitm::Thumbnail;
+pub use crate::chunks::bone::Bone;
+pub use crate::chunks::came::Camera;
 pub use crate::chunks::chan::{Channel, ChannelKind, Key};
+pub use crate::chunks::grou::Group;
+pub use crate::chunks::lght::{Light, LightKind};
+pub use crate::chunks::material::{BumpMap, EnvironmentMap, Facet, Granite, Marble, Material, Procedural, Rgba, Shader, TextureMap, Wood};
+pub use crate::chunks::obrq::RadiosityQuality;
+pub use crate::chunks::olay::Layer;
 pub use crate::chunks::phan::{Physics, PhysicsKind, PhysicsValue, PHYSICS_V07_LAYOUT};
+pub use crate::chunks::polh::{Corner, FaceEntry, PolyMesh};
+pub use crate::chunks::rsob::Stream;
+pub use crate::chunks::shbx::{ShaderBox, ShaderParam, ShaderRecord, ShaderValue};
+pub use crate::chunks::unit::Unit;
 
 /// The two encodings of the same container.
 #[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -233,155 +244,6 @@ pub struct NodePrefix {
     pub name: Name,
     pub axes: LocalAxes,
     pub transform: Transform,
-}
-
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Group {
-    pub node: NodePrefix,
-}
-
-/// One entry of a PolH face list: a face or a hole belonging to the face before it.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct FaceEntry {
-    /// Binary flags byte (0x08 = hole, 0x10 = backcull). For holes the hole bit is set.
-    pub flags: u8,
-    /// Material index (`mat#` of a child material). Holes store none; kept 0 for them.
-    pub material: u16,
-    /// Range into [`PolyMesh::corners`].
-    pub first_corner: u32,
-    pub corner_count: u16,
-}
-
-impl FaceEntry {
-    pub const HOLE: u8 = 0x08;
-    pub const BACKCULL: u8 = 0x10;
-    pub fn is_hole(&self) -> bool {
-        self.flags & Self::HOLE != 0
-    }
-}
-
-/// A face corner: an index into the vertex list and one into the UV list (signed on disk).
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub struct Corner {
-    pub vertex: i32,
-    pub uv: i32,
-}
-
-/// `PolH`: a polygon mesh, V0.02 to V0.08.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct PolyMesh {
-    pub node: NodePrefix,
-    /// Object-local positions ("World Vertices" in the file, despite the name).
-    pub vertices: Vec<Vec3>,
-    pub uvs: Vec<Vec2>,
-    /// Faces and holes in file order; a hole belongs to the nearest face before it.
-    pub faces: Vec<FaceEntry>,
-    /// All corners of all faces and holes, flattened.
-    pub corners: Vec<Corner>,
-    /// V0.05 and later.
-    pub draw_flags: Option<u32>,
-    /// V0.06 and V0.07 only.
-    pub radiosity_quality: Option<i16>,
-}
-
-impl PolyMesh {
-    /// The face an entry of [`PolyMesh::faces`] belongs to: itself for a face, the nearest face
-    /// before it for a hole (`None` for a hole with no face before it).
-    pub fn outline_of(&self, entry: usize) -> Option<usize> {
-        self.faces.get(..=entry)?.iter().rposition(|f| !f.is_hole())
-    }
-
-    /// The corners of one face or hole (empty if its range is out of bounds).
-    pub fn corners_of(&self, face: &FaceEntry) -> &[Corner] {
-        let start = face.first_corner as usize;
-        self.corners.get(start..start + face.corner_count as usize).unwrap_or(&[])
-    }
-}
-
-/// `Unit` V0.01: the unit the file's coordinates are in.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Unit {
-    pub units: i16,
-}
-
-/// `OLay` V0.01.
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Layer {
-    pub layer_index: i16,
-    pub show_notebook: i16,
-    pub object_mode_off: i16,
-}
-
-/// `ObRQ` V0.01: object radiosity settings (8 bytes in binary).
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq)]
-pub struct RadiosityQuality {
-    pub quality: i16,
-    pub max_area: i16,
-    pub min_area: i16,
-    pub mesh_accuracy: i16,
-}
-
-/// `BitM` V0.01: the file's thumbnail (a zlib-compressed BITMAPINFOHEADER image).
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Thumbnail {
-    /// The BITMAPINFOHEADER bytes (usually 40).
-    #[serde(serialize_with = "serde_text::hex")]
-    pub header: Vec<u8>,
-    /// Size of the unpacked pixel buffer as declared.
-    pub raw_size: u32,
-    /// The zlib stream, kept as written so it round-trips byte for byte.
-    #[serde(serialize_with = "serde_text::byte_count")]
-    pub zipped: Vec<u8>,
-}
-
-/// `RSOb` V0.01: trueSpace 7's opaque object stream.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Stream {
-    pub version: u32,
-    #[serde(serialize_with = "serde_text::byte_count")]
-    pub data: Vec<u8>,
-}
-
-#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LightKind {
-    Infinite,
-    Local,
-    Spot,
-    Other(i16),
-}
-
-/// `Lght`: a light (layout from another public reader; no real sample known).
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Light {
-    pub node: NodePrefix,
-    pub kind: LightKind,
-    pub shadows: i16,
-    pub shadow_type: Option<i16>,
-    pub shadow_resolution: Option<i16>,
-    pub shadow_sharpness: Option<i16>,
-    pub color: Vec3,
-    pub angle: f32,
-    pub hotspot: f32,
-    pub falloff: i16,
-}
-
-/// `Came`: a camera. Only the node prefix is known; the rest is kept verbatim.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Camera {
-    pub node: NodePrefix,
-    /// Bytes (binary) or text (ASCII) after the prefix, in `rest_flavour`.
-    #[serde(serialize_with = "serde_text::byte_count")]
-    pub rest: Vec<u8>,
-    pub rest_flavour: Flavour,
-}
-
-/// `Bone`: a skeleton bone. Only the node prefix is known; the rest is kept verbatim.
-#[derive(serde::Serialize, Clone, Debug, PartialEq)]
-pub struct Bone {
-    pub node: NodePrefix,
-    #[serde(serialize_with = "serde_text::byte_count")]
-    pub rest: Vec<u8>,
-    pub rest_flavour: Flavour,
 }
 
 /// How byte strings appear in JSON: paths and names as text, opaque blobs by their length.

@@ -1,29 +1,25 @@
-//! Scene chunks no real ASCII sample shows: `Lght`, `Came` and `Bone`. The node prefix is written
-//! as for any object; the light fields follow the binary layout from another public reader, one
-//! labelled line each. Camera and bone bodies past the prefix are kept as they came: ASCII text
-//! verbatim, binary bytes as one `BinaryData:` hex line (so binary → ASCII → binary loses nothing).
+//! `Lght` in ASCII (no real sample known): the node prefix as for any object, then the light
+//! fields of the binary layout from another public reader, one labelled line each.
 
+use super::{code, word, KINDS};
 use crate::ascii::cursor::Cursor;
 use crate::ascii::fields::{Fields, Mode};
-use crate::ascii::node::{node_fields, read_node, write_node, NODE_LABELS};
+use crate::ascii::node::{node_fields, read_node, write_node};
 use crate::ascii::out::Out;
 use crate::error::{Error, WarningCode};
+use crate::model::{Light, LightKind};
 use crate::registry::fields::light_shadow_fields;
-use crate::model::{Bone, Camera, Flavour, Light, LightKind, NodePrefix};
 
-pub fn read_light(c: &mut Cursor) -> Result<Light, Error> {
+pub fn read(c: &mut Cursor) -> Result<Light, Error> {
     let node = read_node(c)?;
     c.expect(b"Light type")?;
     let at = c.pos;
-    let kind = if c.eat(b"infinite") {
-        LightKind::Infinite
-    } else if c.eat(b"local") {
-        LightKind::Local
-    } else if c.eat(b"spot") {
-        LightKind::Spot
-    } else {
-        c.pos = at;
-        LightKind::Other(c.i16("the light type")?)
+    let kind = match KINDS.iter().find(|(_, word, _)| c.eat(word.as_bytes())) {
+        Some(&(kind, _, _)) => kind,
+        None => {
+            c.pos = at;
+            LightKind::Other(c.i16("the light type")?)
+        }
     };
     c.expect(b"Shadows")?;
     let shadows = c.i16("the shadow switch")?;
@@ -41,14 +37,12 @@ pub fn read_light(c: &mut Cursor) -> Result<Light, Error> {
     Ok(Light { node, kind, shadows, shadow_type, shadow_resolution, shadow_sharpness, color, angle, hotspot, falloff })
 }
 
-pub fn write_light(o: &mut Out, l: &Light) -> Result<(), String> {
+pub fn write(o: &mut Out, l: &Light) -> Result<(), String> {
     write_node(o, &l.node)?;
     o.s("Light type ");
-    match l.kind {
-        LightKind::Infinite => o.s("infinite"),
-        LightKind::Local => o.s("local"),
-        LightKind::Spot => o.s("spot"),
-        LightKind::Other(n) => o.i(i64::from(n)),
+    match word(l.kind) {
+        Some(w) => o.s(w),
+        None => o.i(i64::from(code(l.kind))),
     };
     o.nl().s("Shadows ").i(i64::from(l.shadows));
     if let Some(t) = l.shadow_type {
@@ -65,54 +59,6 @@ pub fn write_light(o: &mut Out, l: &Light) -> Result<(), String> {
     Ok(())
 }
 
-/// The node prefix, then whatever follows it, kept.
-fn read_prefixed(c: &mut Cursor) -> Result<(NodePrefix, Vec<u8>, Flavour), Error> {
-    let node = read_node(c)?;
-    // The rest of the Transform's last line belongs to the prefix.
-    let _ = c.rest_of_line();
-    if c.looking_at(b"BinaryData:") {
-        let save = c.pos;
-        c.expect(b"BinaryData:")?;
-        let data = c.hex_line()?;
-        if c.at_end() {
-            return Ok((node, data, Flavour::Binary));
-        }
-        c.pos = save;
-    }
-    let rest = c.bytes().to_vec();
-    c.pos = c.end;
-    Ok((node, rest, Flavour::Ascii))
-}
-
-fn write_prefixed(o: &mut Out, node: &NodePrefix, rest: &[u8], flavour: Flavour) -> Result<(), String> {
-    write_node(o, node)?;
-    match flavour {
-        Flavour::Binary => {
-            o.s("BinaryData:").hex(rest).nl();
-        }
-        Flavour::Ascii => crate::ascii::verbatim(o, rest)?,
-    }
-    Ok(())
-}
-
-pub fn read_camera(c: &mut Cursor) -> Result<Camera, Error> {
-    let (node, rest, rest_flavour) = read_prefixed(c)?;
-    Ok(Camera { node, rest, rest_flavour })
-}
-
-pub fn write_camera(o: &mut Out, cam: &Camera) -> Result<(), String> {
-    write_prefixed(o, &cam.node, &cam.rest, cam.rest_flavour)
-}
-
-pub fn read_bone(c: &mut Cursor) -> Result<Bone, Error> {
-    let (node, rest, rest_flavour) = read_prefixed(c)?;
-    Ok(Bone { node, rest, rest_flavour })
-}
-
-pub fn write_bone(o: &mut Out, b: &Bone) -> Result<(), String> {
-    write_prefixed(o, &b.node, &b.rest, b.rest_flavour)
-}
-
 const LIGHT_LABELS: &[&[u8]] = &[
     b"Name", b"center", b"x axis", b"y axis", b"z axis", b"Transform", b"Light type", b"Shadows", b"shadow type", b"resolution", b"sharpness", b"rgb",
     b"angle", b"hotspot", b"falloff",
@@ -120,12 +66,13 @@ const LIGHT_LABELS: &[&[u8]] = &[
 
 /// Field by field (see [`Fields`]). The shadow fields are then made what this version stores
 /// for the shadows read (as the binary layout has them), each change a warning.
-pub fn read_light_tolerant<'c, 'a>(c: &'c mut Cursor<'a>, minor: u16) -> (Light, Fields<'c, 'a>) {
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>, minor: u16) -> (Light, Fields<'c, 'a>) {
     let mut f = Fields::new(c, Mode::Tolerant, LIGHT_LABELS);
     let tolerant = "a tolerant read does not fail";
     let node = node_fields(&mut f);
     let kind = f.field(b"Light type", "the light type", LightKind::Local, |c| {
-        for (word, kind) in [(&b"infinite"[..], LightKind::Infinite), (b"local", LightKind::Local), (b"spot", LightKind::Spot)] {
+        for &(kind, word, _) in &KINDS {
+            let word = word.as_bytes();
             c.skip_blanks();
             if c.bytes().get(..word.len()).is_some_and(|w| w.eq_ignore_ascii_case(word)) {
                 c.pos += word.len();
@@ -174,34 +121,4 @@ fn shadow_fields(f: &mut Fields, at: usize, minor: u16, shadows: i16, read: [Opt
         };
     }
     (out[0], out[1], out[2])
-}
-
-/// The node prefix field by field; whatever follows it is kept as it is (see [`read_camera`]).
-fn read_prefixed_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (NodePrefix, Vec<u8>, Flavour, Fields<'c, 'a>) {
-    let mut f = Fields::new(c, Mode::Tolerant, NODE_LABELS);
-    let node = node_fields(&mut f);
-    let _ = f.c.rest_of_line();
-    if f.c.looking_at(b"BinaryData:") {
-        let save = f.c.pos;
-        f.c.eat(b"BinaryData:");
-        if let Ok((data, _)) = f.c.hex_dump() {
-            if f.c.at_end() {
-                return (node, data, Flavour::Binary, f);
-            }
-        }
-        f.c.pos = save;
-    }
-    let rest = f.c.bytes().to_vec();
-    f.c.pos = f.c.end;
-    (node, rest, Flavour::Ascii, f)
-}
-
-pub fn read_camera_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Camera, Fields<'c, 'a>) {
-    let (node, rest, rest_flavour, f) = read_prefixed_tolerant(c);
-    (Camera { node, rest, rest_flavour }, f)
-}
-
-pub fn read_bone_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Bone, Fields<'c, 'a>) {
-    let (node, rest, rest_flavour, f) = read_prefixed_tolerant(c);
-    (Bone { node, rest, rest_flavour }, f)
 }

@@ -6,7 +6,7 @@ use crate::ascii::out::Out;
 use crate::error::Error;
 use crate::model::*;
 
-pub fn read_physics(c: &mut Cursor) -> Result<Physics, Error> {
+pub fn read(c: &mut Cursor) -> Result<Physics, Error> {
     let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
     for &(label, kind) in PHYSICS_V07_LAYOUT {
         c.expect(label.as_bytes())?;
@@ -21,7 +21,7 @@ pub fn read_physics(c: &mut Cursor) -> Result<Physics, Error> {
     Ok(Physics { fields })
 }
 
-pub fn write_physics(o: &mut Out, p: &Physics) {
+pub fn write(o: &mut Out, p: &Physics) {
     for (label, v) in &p.fields {
         o.s(label).s(" ");
         match v {
@@ -38,7 +38,7 @@ pub fn write_physics(o: &mut Out, p: &Physics) {
 static PHYSICS_LABELS: std::sync::LazyLock<Vec<&'static [u8]>> = std::sync::LazyLock::new(|| PHYSICS_V07_LAYOUT.iter().map(|(l, _)| l.as_bytes()).collect());
 
 /// Field by field (see [`Fields`]); a value that does not read takes 0.
-pub fn read_physics_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Physics, Fields<'c, 'a>) {
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Physics, Fields<'c, 'a>) {
     let mut f = Fields::new(c, Mode::Tolerant, PHYSICS_LABELS.as_slice());
     let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
     for &(label, kind) in PHYSICS_V07_LAYOUT {

@@ -5,7 +5,7 @@ use crate::binary::out::Out;
 use crate::model::*;
 use crate::Error;
 
-pub fn read_physics(cur: &mut Cursor) -> Result<Physics, Error> {
+pub fn read(cur: &mut Cursor) -> Result<Physics, Error> {
     let mut fields = Vec::with_capacity(PHYSICS_V07_LAYOUT.len());
     for &(label, kind) in PHYSICS_V07_LAYOUT {
         let v = match kind {
@@ -19,7 +19,7 @@ pub fn read_physics(cur: &mut Cursor) -> Result<Physics, Error> {
     Ok(Physics { fields })
 }
 
-pub fn write_physics(out: &mut Out, p: &Physics) -> Result<(), Error> {
+pub fn write(out: &mut Out, p: &Physics) -> Result<(), Error> {
     let matches = p.fields.len() == PHYSICS_V07_LAYOUT.len()
         && p.fields.iter().zip(PHYSICS_V07_LAYOUT).all(|((l, v), (label, kind))| {
             l == label

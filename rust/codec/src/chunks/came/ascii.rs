@@ -1,0 +1,23 @@
+//! `Came` in ASCII: the node prefix, then the rest of the body as it came (see
+//! [`read_prefixed`]).
+
+use crate::ascii::cursor::Cursor;
+use crate::ascii::fields::Fields;
+use crate::ascii::node::{read_prefixed, read_prefixed_tolerant, write_prefixed};
+use crate::ascii::out::Out;
+use crate::error::Error;
+use crate::model::Camera;
+
+pub fn read(c: &mut Cursor) -> Result<Camera, Error> {
+    let (node, rest, rest_flavour) = read_prefixed(c)?;
+    Ok(Camera { node, rest, rest_flavour })
+}
+
+pub fn write(o: &mut Out, cam: &Camera) -> Result<(), String> {
+    write_prefixed(o, &cam.node, &cam.rest, cam.rest_flavour)
+}
+
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Camera, Fields<'c, 'a>) {
+    let (node, rest, rest_flavour, f) = read_prefixed_tolerant(c);
+    (Camera { node, rest, rest_flavour }, f)
+}

@@ -1,0 +1,17 @@
+//! `Came`, a camera: known as far as its node prefix; the rest is kept as it came, in both
+//! flavours (`ascii`, `binary`).
+
+pub(crate) mod ascii;
+pub(crate) mod binary;
+
+use crate::model::{serde_text, Flavour, NodePrefix};
+
+/// `Came`: a camera. Only the node prefix is known; the rest is kept verbatim.
+#[derive(serde::Serialize, Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub node: NodePrefix,
+    /// Bytes (binary) or text (ASCII) after the prefix, in `rest_flavour`.
+    #[serde(serialize_with = "serde_text::byte_count")]
+    pub rest: Vec<u8>,
+    pub rest_flavour: Flavour,
+}

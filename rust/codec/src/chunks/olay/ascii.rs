@@ -1,0 +1,24 @@
+//! `OLay` in ASCII: one labelled line per field of [`FIELDS`] (`Layer Index 0`).
+
+use super::FIELDS;
+use crate::ascii::cursor::Cursor;
+use crate::ascii::fields::{Fields, Mode};
+use crate::ascii::out::Out;
+use crate::chunks::I16_LABELS;
+use crate::error::Error;
+use crate::model::Layer;
+
+pub fn read(c: &mut Cursor) -> Result<Layer, Error> {
+    Fields::new(c, Mode::Strict, I16_LABELS.as_slice()).i16s(&FIELDS).map(Layer::from_fields)
+}
+
+/// Field by field (see [`Fields`]); a field that does not read takes its default.
+pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> (Layer, Fields<'c, 'a>) {
+    let mut f = Fields::new(c, Mode::Tolerant, I16_LABELS.as_slice());
+    let v = f.i16s(&FIELDS).map(Layer::from_fields).expect("a tolerant read does not fail");
+    (v, f)
+}
+
+pub fn write(o: &mut Out, v: &Layer) {
+    o.i16_lines(&FIELDS, &v.fields());
+}

@@ -1,0 +1,17 @@
+//! `Unit` in binary: the i16s of [`FIELDS`] in order.
+
+use super::FIELDS;
+use crate::binary::cursor::Cursor;
+use crate::binary::out::Out;
+use crate::model::Unit;
+use crate::Error;
+
+pub fn read(cur: &mut Cursor) -> Result<Unit, Error> {
+    cur.i16s(&FIELDS).map(Unit::from_fields)
+}
+
+pub fn write(out: &mut Out, v: &Unit) {
+    for x in v.fields() {
+        out.i16(x);
+    }
+}
