@@ -1,6 +1,6 @@
 //! Every (type, version) in the registry goes through both writers and both readers: a body of
-//! that type, shaped for that version, writes and reads back equal in each flavour, and binary →
-//! ASCII → binary gives the same bytes. A version the registry lists but a reader or writer does
+//! that type, shaped for that version, writes and reads back equal in each flavour (each kind's
+//! `chunks/<kind>/` ascii and binary modules), and binary → ASCII → binary gives the same bytes. A version the registry lists but a reader or writer does
 //! not handle fails here.
 
 mod common;
@@ -107,6 +107,7 @@ fn every_registry_version_writes_and_reads_back_in_both_flavours() {
             let text = ascii::write(&f).unwrap_or_else(|e| panic!("{what}: ASCII write: {e}")).bytes;
             let from_text = ascii::read(&text).unwrap_or_else(|e| panic!("{what}: ASCII read: {e}"));
             assert!(from_text.warnings.is_empty(), "{what}: {:?}", from_text.warnings);
+            assert_eq!(from_text.file.chunks, f.chunks, "{what}: ASCII");
             assert_eq!(binary::write(&from_text.file).unwrap().bytes, bin, "{what}: binary → ASCII → binary");
             checked += 1;
         }
