@@ -137,9 +137,13 @@ for (const size of SIZES) {
         await gesture(page, [center], [{ x: center.x + 90, y: center.y + 30 }]);
         expect(apart((await orbit(page)).position, framed.position), 'one finger orbits').toBeGreaterThan(framed.distance * 0.05);
         const frame = page.locator('#btn-frame');
-        await reach(page, frame);
-        await tapOn(page, frame);
-        await expect.poll(async () => apart((await orbit(page)).position, framed.position)).toBeLessThan(framed.distance * 1e-3);
+        // As with the menu (see reach): right after a gesture a loaded machine sometimes loses
+        // this tap (a clean-clone CI run, 2026-12-15, tablet 1024×768); tap once more then.
+        await expect(async () => {
+          await reach(page, frame);
+          await tapOn(page, frame);
+          await expect.poll(async () => apart((await orbit(page)).position, framed.position), { timeout: 5_000 }).toBeLessThan(framed.distance * 1e-3);
+        }).toPass({ timeout: 30_000 });
 
         const shot = await tapToDownload(page, page.locator('#btn-screenshot'));
         expect(shot.name).toBe('sample.png');
