@@ -185,6 +185,10 @@ pub fn push_f32_f(buf: &mut Vec<u8>, v: f32) {
         }
         return;
     }
+    if let Some(text) = six_decimals(v) {
+        buf.extend_from_slice(&text.0[..text.1]);
+        return;
+    }
     let mut b = ryu::Buffer::new();
     let s = b.format_finite(v).as_bytes();
     if !s.contains(&b'e') {
@@ -198,6 +202,47 @@ pub fn push_f32_f(buf: &mut Vec<u8>, v: f32) {
         }
     }
     push_f32(buf, v, false)
+}
+
+/// What [`push_f32_f`] prints for `|v| < 16`, found without ryu when `v` has a 6-decimal text
+/// at all: the multiple of 1e-6 nearest `v` (exact in f64 here), kept if it reads back as `v`.
+/// It is then what the ryu path prints: ryu's shortest form lies on the coarsest decimal grid
+/// that has a point reading back as `v`, so it has at most 6 decimals (and no exponent, from
+/// 1e-6 up), and padded it is a 6-decimal text reading back as `v`; below 16 an f32's rounding
+/// interval is narrower than 1e-6, so there is only one such text. `None`: the ryu path decides.
+fn six_decimals(v: f32) -> Option<([u8; 12], usize)> {
+    let scaled = f64::from(v).abs() * 1e6;
+    let m = scaled.round();
+    // Most values (the benchmark sphere's all) are nowhere near a multiple of 1e-6: a text
+    // reading back as `v` is within half a step of the f32 above |v| (the wider side), and the
+    // f64 arithmetic here is off by far less than the 1e-8 allowed for it.
+    let step = f64::from(f32::from_bits(v.abs().to_bits() + 1)) - f64::from(v.abs());
+    if (scaled - m).abs() > step * 0.5e6 + 1e-8 {
+        return None;
+    }
+    let m = m as u32;
+    let mut text = [0u8; 12];
+    let mut n = 0;
+    if v.is_sign_negative() {
+        text[0] = b'-';
+        n = 1;
+    }
+    let whole = m / 1_000_000;
+    if whole >= 10 {
+        text[n] = b'0' + (whole / 10) as u8;
+        n += 1;
+    }
+    text[n] = b'0' + (whole % 10) as u8;
+    text[n + 1] = b'.';
+    n += 2;
+    let mut frac = m % 1_000_000;
+    for k in (0..6).rev() {
+        text[n + k] = b'0' + (frac % 10) as u8;
+        frac /= 10;
+    }
+    n += 6;
+    let back: f32 = fast_float2::parse(&text[..n]).ok()?;
+    (back.to_bits() == v.to_bits()).then_some((text, n))
 }
 
 #[cfg(test)]
@@ -241,6 +286,46 @@ mod tests {
         assert_eq!(fixed(1.0), "1.000000");
         assert_eq!(fixed(0.0038107545), "0.0038107545");
         assert_eq!(fixed(1e-7), "1e-7");
+    }
+
+    /// `push_f32_f` as it was before the 6-decimal shortcut: ryu's form, padded.
+    fn fixed_by_ryu(v: f32) -> String {
+        let s = ryu::Buffer::new().format_finite(v).to_string();
+        match s.find('.') {
+            Some(p) if !s.contains('e') && s.len() - p - 1 <= 6 => format!("{s}{}", "0".repeat(6 - (s.len() - p - 1))),
+            _ => s.strip_suffix(".0").unwrap_or(&s).to_string(),
+        }
+    }
+
+    #[test]
+    fn the_six_decimal_shortcut_prints_what_ryu_padded_prints() {
+        let mut check = |v: f32| {
+            if v.is_finite() && v.abs() < 16.0 {
+                assert_eq!(fixed(v), fixed_by_ryu(v), "{v:e} ({:08x})", v.to_bits());
+            }
+        };
+        // Every f32 around the edges where the shortcut could go wrong: the 1e-6 steps near
+        // zero, binade edges, 10 and 16, and values of exactly six decimals.
+        for edge in [0.0f32, 1e-6, 5e-7, 1e-5, 0.5, 1.0, 2.0, 4.0, 8.0, 9.999999, 10.0, 15.999999, 16.0] {
+            let bits = edge.to_bits();
+            for d in 0..4096u32 {
+                for b in [bits.wrapping_add(d), bits.wrapping_sub(d)] {
+                    check(f32::from_bits(b));
+                    check(-f32::from_bits(b));
+                }
+            }
+        }
+        for m in (0..16_000_000u32).step_by(997) {
+            check(m as f32 / 1e6);
+            check(-(m as f32) / 1e6);
+        }
+        let mut x: u32 = 0x9e37_79b9;
+        for _ in 0..400_000 {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            // Exponents from 2^-24 to 2^3: where |v| < 16 lives.
+            let e = 103 + (x >> 8) % 28;
+            check(f32::from_bits((x & 0x8000_0000) | (e << 23) | (x.rotate_left(7) & 0x7f_ffff)));
+        }
     }
 
     #[test]

@@ -145,10 +145,45 @@ fn corner(c: &mut Cursor) -> Result<Corner, Error> {
 }
 
 pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
-    write_node(o, &m.node)?;
-    o.s("World Vertices ").i(m.vertices.len() as i64).nl();
     o.buf.reserve(m.vertices.len() * 30 + m.uvs.len() * 20 + m.corners.len() * 12 + m.faces.len() * 30);
-    for v in &m.vertices {
+    write_in_pieces(o, m, &mut |_| true).map(drop)
+}
+
+/// Bytes [`write_in_pieces`] lets `o` hold before it hands them over.
+pub const PIECE: usize = 1 << 16;
+
+/// [`write`], handing `o` to `piece` whenever it holds [`PIECE`] bytes or more (a line is never
+/// cut); `piece` may empty it, and returns false to stop the writing (then `Ok(false)`). The
+/// layout check compares a 71 MB mesh with its text this way, without writing all of it out.
+pub fn write_in_pieces(o: &mut Out, m: &PolyMesh, piece: &mut impl FnMut(&mut Out) -> bool) -> Result<bool, String> {
+    write_part(o, m, Part::Whole, piece)
+}
+
+/// Which lines of a mesh [`write_part`] writes: all, or those before `Faces`, or the rest.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    Whole,
+    Head,
+    Faces,
+}
+
+/// [`write_in_pieces`] of a part of the mesh's text (the two parts together are the whole).
+pub fn write_part(o: &mut Out, m: &PolyMesh, part: Part, piece: &mut impl FnMut(&mut Out) -> bool) -> Result<bool, String> {
+    macro_rules! handed {
+        () => {
+            if o.buf.len() >= PIECE && !piece(o) {
+                return Ok(false);
+            }
+        };
+    }
+    // The faces part skips the head's lists.
+    let (vertices, uvs) = if part == Part::Faces { (&[][..], &[][..]) } else { (&m.vertices[..], &m.uvs[..]) };
+    if part != Part::Faces {
+        write_node(o, &m.node)?;
+        o.s("World Vertices ").i(m.vertices.len() as i64).nl();
+    }
+    for v in vertices {
+        handed!();
         push_f32_f(&mut o.buf, v[0]);
         o.buf.push(b' ');
         push_f32_f(&mut o.buf, v[1]);
@@ -156,15 +191,22 @@ pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
         push_f32_f(&mut o.buf, v[2]);
         o.buf.push(b'\n');
     }
-    o.s("Texture Vertices ").i(m.uvs.len() as i64).nl();
-    for v in &m.uvs {
+    if part != Part::Faces {
+        o.s("Texture Vertices ").i(m.uvs.len() as i64).nl();
+    }
+    for v in uvs {
+        handed!();
         push_f32_f(&mut o.buf, v[0]);
         o.buf.push(b' ');
         push_f32_f(&mut o.buf, v[1]);
         o.buf.push(b'\n');
     }
+    if part == Part::Head {
+        return Ok(true);
+    }
     o.s("Faces ").i(m.faces.len() as i64).nl();
     for f in &m.faces {
+        handed!();
         if f.is_hole() && f.material == 0 {
             o.s("Hole verts ").i(i64::from(f.corner_count));
             if f.flags != FaceEntry::HOLE {
@@ -194,5 +236,5 @@ pub fn write(o: &mut Out, m: &PolyMesh) -> Result<(), String> {
     if let Some(r) = m.radiosity_quality {
         o.s("Radiosity Quality: ").i(i64::from(r)).nl();
     }
-    Ok(())
+    Ok(true)
 }
