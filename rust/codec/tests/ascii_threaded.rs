@@ -64,3 +64,31 @@ fn damage_mid_list_gives_the_serial_error() {
         assert!(show(&a) == show(&b), "inserting {:?} at {pos}", String::from_utf8_lossy(insert));
     }
 }
+
+/// A big mesh read exactly but laid out otherwise than the writer lays it out (a doubled blank
+/// in its head's lists, or in its faces) keeps its text, and the note names the same line on
+/// two threads (where head and faces are checked apart) as on one.
+#[test]
+fn layout_check_on_two_threads_names_the_serial_line() {
+    let bytes = sphere();
+    let text = String::from_utf8(bytes.clone()).expect("ascii");
+    let at = |label: &str| text.find(label).expect("label");
+    let (v, t, f) = (at("World Vertices"), at("Texture Vertices"), at("\nFaces"));
+    let blank_after = |from: usize, what: char| from + text[from..].find(what).expect("blank");
+    for pos in [blank_after(v + (t - v) / 2, ' '), blank_after(t + (f - t) / 3, ' '), blank_after(f + (text.len() - f) / 2, '>') + 1] {
+        let mut odd = bytes.clone();
+        odd.insert(pos, b' ');
+        let line = 1 + odd[..pos].iter().filter(|&&c| c == b'\n').count();
+        let a = serial(|| read(&odd)).expect("serial");
+        let b = two(|| read(&odd)).expect("threaded");
+        assert_eq!(format!("{:?}", a.warnings), format!("{:?}", b.warnings));
+        assert_eq!(format!("{:?}", a.file), format!("{:?}", b.file));
+        let mesh = b.file.chunks.iter().find(|c| c.original.is_some()).expect("the mesh keeps its text");
+        let note = &mesh.original.as_ref().expect("original").normalised[0];
+        assert!(note.starts_with(&format!("line {line}:")), "{note} (expected line {line})");
+        assert_eq!(write(&b.file, Flavour::Ascii).expect("write").bytes, odd, "written back as it was");
+    }
+    // Untouched, the sphere is laid out as the writer lays it out: nothing kept.
+    let plain = two(|| read(&bytes)).expect("threaded");
+    assert!(plain.file.chunks.iter().all(|c| c.original.is_none()));
+}
