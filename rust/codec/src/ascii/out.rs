@@ -299,7 +299,7 @@ mod tests {
 
     #[test]
     fn the_six_decimal_shortcut_prints_what_ryu_padded_prints() {
-        let mut check = |v: f32| {
+        let check = |v: f32| {
             if v.is_finite() && v.abs() < 16.0 {
                 assert_eq!(fixed(v), fixed_by_ryu(v), "{v:e} ({:08x})", v.to_bits());
             }
