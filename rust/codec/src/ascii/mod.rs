@@ -285,19 +285,19 @@ fn polh_same_prefix(m: &PolyMesh, text: &[u8]) -> Option<usize> {
     if text.len() >= 1 << 20 && rayon::current_num_threads() > 1 {
         if let Some(cut) = memchr::memmem::find(text, b"\nFaces ").map(|i| i + 1) {
             let (head, faces) = text.split_at(cut);
-            let (a, b) = rayon::join(|| part_same_prefix(m, polh::Part::Head, head), || part_same_prefix(m, polh::Part::Faces, faces));
+            let (a, b) = rayon::join(|| part_same_prefix(m, polh::ascii::Part::Head, head), || part_same_prefix(m, polh::ascii::Part::Faces, faces));
             if a.is_none() && b.is_none() {
                 return None;
             }
         }
     }
-    part_same_prefix(m, polh::Part::Whole, text)
+    part_same_prefix(m, polh::ascii::Part::Whole, text)
 }
 
 /// [`polh_same_prefix`] of one part of the mesh's text.
-fn part_same_prefix(m: &PolyMesh, part: polh::Part, text: &[u8]) -> Option<usize> {
+fn part_same_prefix(m: &PolyMesh, part: polh::ascii::Part, text: &[u8]) -> Option<usize> {
     let mut o = Out::default();
-    o.buf.reserve(polh::PIECE + 4096);
+    o.buf.reserve(polh::ascii::PIECE + 4096);
     // Bytes matched so far, whether a piece differed, and the last byte written.
     let (at, differs, last) = (std::cell::Cell::new(0usize), std::cell::Cell::new(false), std::cell::Cell::new(None));
     let compare = |o: &mut Out| {
@@ -310,13 +310,13 @@ fn part_same_prefix(m: &PolyMesh, part: polh::Part, text: &[u8]) -> Option<usize
         o.buf.clear();
         !differs.get()
     };
-    let whole = match polh::write_part(&mut o, m, part, &mut &compare) {
+    let whole = match polh::ascii::write_part(&mut o, m, part, &mut &compare) {
         Ok(true) => compare(&mut o),
         Ok(false) => false,
         Err(_) => return Some(0),
     };
     // `render` ends the text with a line break when the writer did not.
-    if whole && part != polh::Part::Head && last.get().is_some_and(|c| c != b'\n') {
+    if whole && part != polh::ascii::Part::Head && last.get().is_some_and(|c| c != b'\n') {
         o.buf.push(b'\n');
         compare(&mut o);
     }
