@@ -3,7 +3,9 @@ import { main, run, step } from './lib.mjs';
 import { setup, setupBrowser } from './setup.mjs';
 import { buildSite, buildWasm } from './build.mjs';
 
-const workspace = ['--workspace', '--manifest-path', 'rust/Cargo.toml'];
+// The WASM face has no native tests (tests/ drives its real build) and the criterion benches are
+// not tests: leaving both out spares a cold run wasm-bindgen's macros and criterion's tree.
+const workspace = ['--workspace', '--exclude', 'cobweb-wasm', '--exclude', 'cobweb-bench', '--manifest-path', 'rust/Cargo.toml'];
 
 main(async () => {
   setup();

@@ -1,5 +1,5 @@
 //! Parse throughput on the 700 x 700 UV sphere the codec generates (trueSpace 6 style: PolH
-//! V0.08 + Mat1 V0.08), in both flavours. Run: `cargo bench -p cobweb-codec --bench parse`.
+//! V0.08 + Mat1 V0.08), in both flavours. Run: `cargo bench -p cobweb-bench --bench parse`.
 //! `COBWEB_BENCH_SIZE=200` makes a smaller sphere for a quick look.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
