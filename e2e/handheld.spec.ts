@@ -328,8 +328,24 @@ async function render(page: Page, model: string, use: (page: Page, control: Loca
   return { theme, shots };
 }
 
+// The desktop render of a model in a scheme is the same whichever handheld size it is compared
+// with: each worker makes it once (16 renders of a page in a new context become at most 4).
+const desktopRenders = new Map<string, Promise<Render>>();
+
 /** The same model in the same scheme at the desktop size (the config's default viewport). */
-async function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light' | 'dark', model: string, problems: string[]): Promise<Render> {
+function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light' | 'dark', model: string, problems: string[]): Promise<Render> {
+  const key = `${colorScheme} ${model}`;
+  let render = desktopRenders.get(key);
+  if (!render) {
+    render = freshDesktopRender(browser, testInfo, colorScheme, model, problems);
+    desktopRenders.set(key, render);
+    // A failed render is not kept: the next test makes its own (and reports its own failure).
+    render.catch(() => desktopRenders.delete(key));
+  }
+  return render;
+}
+
+async function freshDesktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light' | 'dark', model: string, problems: string[]): Promise<Render> {
   const { baseURL } = testInfo.project.use;
   const context = await browser.newContext({ baseURL, serviceWorkers: 'block', viewport: { width: 1024, height: 700 }, colorScheme });
   try {

@@ -1,24 +1,35 @@
-// Builds the WASM face (cargo → wasm-bindgen → wasm-opt) and the static site in web/dist.
+// Builds the WASM face (cargo → cobweb-bindgen → wasm-opt) and the static site in web/dist.
 import { existsSync, mkdirSync, renameSync } from 'node:fs';
 import { join } from 'node:path';
-import { main, root, run, step } from './lib.mjs';
+import { background, finish, main, root, run, step } from './lib.mjs';
 import { setup } from './setup.mjs';
 
 export const pkgDir = join(root, 'web', 'src', 'wasm', 'pkg');
+const manifest = ['--manifest-path', 'rust/Cargo.toml'];
+const target = join(root, 'rust', 'target');
 
-export function buildWasm() {
-  step('Building the WASM codec');
-  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'cobweb-wasm',
-    '--manifest-path', 'rust/Cargo.toml']);
-  const wasm = join(root, 'rust', 'target', 'wasm32-unknown-unknown', 'release', 'cobweb_wasm.wasm');
+/**
+ * The WASM codec in web/src/wasm/pkg. The glue writer compiles in the background meanwhile: it
+ * builds in target/debug and the WASM in target/wasm*, whose locks are apart, so the two cargo
+ * runs do not wait on each other, and the glue writer's build shares the tests' dependencies.
+ */
+export async function buildWasm() {
+  const glueTool = background('building the glue writer (cobweb-bindgen)', 'cargo',
+    ['build', '-p', 'cobweb-bindgen', ...manifest], join(target, 'bindgen-build.log'));
+  step('Building the WASM codec (cargo build --profile wasm)');
+  run('cargo', ['build', '--profile', 'wasm', '--target', 'wasm32-unknown-unknown', '-p', 'cobweb-wasm', ...manifest]);
+  await finish('the glue writer (cobweb-bindgen)', glueTool);
+  const wasm = join(target, 'wasm32-unknown-unknown', 'wasm', 'cobweb_wasm.wasm');
   mkdirSync(pkgDir, { recursive: true });
-  run('wasm-bindgen', ['--target', 'web', '--out-dir', pkgDir, wasm]);
+  step('Writing the JS glue (cobweb-bindgen) and optimising the WASM (wasm-opt)');
+  run(join(target, 'debug', 'cobweb-bindgen'), [wasm, pkgDir]);
   const out = join(pkgDir, 'cobweb_wasm_bg.wasm');
   // npm binaryen (wasm-opt 132); Debian's wasm-opt 108 breaks current rustc output.
   run('wasm-opt', ['-O3', '--enable-bulk-memory', '--enable-nontrapping-float-to-int',
     '--enable-sign-ext', '--enable-mutable-globals', '--enable-reference-types',
     '--enable-multivalue', out, '-o', `${out}.opt`]);
   renameSync(`${out}.opt`, out);
+  if (!existsSync(join(pkgDir, 'cobweb_wasm.js'))) throw new Error('cobweb-bindgen wrote no JS');
 }
 
 export function buildSite() {
@@ -27,10 +38,9 @@ export function buildSite() {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  main(() => {
+  main(async () => {
     setup();
-    buildWasm();
+    await buildWasm();
     if (!process.argv.includes('--wasm-only')) buildSite();
-    if (!existsSync(join(pkgDir, 'cobweb_wasm.js'))) throw new Error('wasm-bindgen wrote no JS');
   });
 }

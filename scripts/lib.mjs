@@ -1,17 +1,60 @@
 // Shared helpers for the project's scripts. Node built-ins only: these run before `npm install`.
-import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { spawn, spawnSync } from 'node:child_process';
+import { closeSync, existsSync, mkdirSync, openSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { homedir } from 'node:os';
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const cargoBin = join(process.env.CARGO_HOME ?? join(homedir(), '.cargo'), 'bin');
-// Make freshly installed cargo binaries (wasm-bindgen) and npm's .bin visible to every child.
+// Make npm's .bin (vite, wasm-opt, playwright) and cargo's binaries visible to every child.
 process.env.PATH = [join(root, 'node_modules', '.bin'), cargoBin, process.env.PATH].join(':');
 
+const started = Date.now();
+const seconds = () => ((Date.now() - started) / 1000).toFixed(0);
+
+/** Prints a step's title with the seconds since the script began, so a run's log is its profile. */
 export function step(title) {
-  console.log(`\n\u25b6 ${title}`);
+  console.log(`\n\u25b6 [${seconds()} s] ${title}`);
+}
+
+/** The last lines of a log, for an error message. */
+function tail(path, lines = 40) {
+  try {
+    return readFileSync(path, 'utf8').trimEnd().split('\n').slice(-lines).join('\n');
+  } catch {
+    return '';
+  }
+}
+
+/**
+ * Runs a command in the background, its output in a log file, while the script goes on; resolves
+ * when it exits with 0, and rejects with the log's tail otherwise. The script's synchronous steps
+ * do not hold it up: it is a process of its own.
+ */
+export function background(what, cmd, args, logPath) {
+  mkdirSync(dirname(logPath), { recursive: true });
+  const log = openSync(logPath, 'w');
+  const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', log, log] });
+  const done = new Promise((resolve, reject) => {
+    child.on('error', (e) => reject(new Error(`${what}: ${cmd}: ${e.message}`)));
+    child.on('exit', (code, signal) => {
+      closeSync(log);
+      if (code === 0) resolve();
+      else reject(new Error(`${what} failed (${cmd} exited with ${code ?? signal}); the end of ${logPath}:\n${tail(logPath)}`));
+    });
+  });
+  done.catch(() => undefined); // awaited by the caller; this only keeps an early failure from counting as unhandled
+  return done;
+}
+
+/** Awaits a background step, saying so when it is not done yet. */
+export async function finish(what, promise) {
+  let done = false;
+  promise.then(() => { done = true; }, () => { done = true; });
+  await Promise.resolve();
+  if (!done) step(`Waiting for ${what}`);
+  await promise;
 }
 
 /** Runs a command with inherited output; throws on a non-zero exit. */
@@ -27,14 +70,6 @@ export function output(cmd, args) {
   return r.status === 0 ? r.stdout : null;
 }
 
-/** The exact wasm-bindgen version pinned in the workspace; the CLI must match it. */
-export function pinnedWasmBindgen() {
-  const toml = readFileSync(join(root, 'rust', 'Cargo.toml'), 'utf8');
-  const m = toml.match(/^wasm-bindgen\s*=\s*"=([0-9.]+)"/m);
-  if (!m) throw new Error('rust/Cargo.toml does not pin wasm-bindgen = "=X.Y.Z"');
-  return m[1];
-}
-
 export function newer(a, b) {
   return existsSync(a) && existsSync(b) && statSync(a).mtimeMs > statSync(b).mtimeMs;
 }
@@ -43,8 +78,9 @@ export function newer(a, b) {
 export async function main(fn) {
   try {
     await fn();
+    console.log(`\n\u2714 [${seconds()} s] done`);
   } catch (e) {
-    console.error(`\n\u2716 ${e.message}`);
+    console.error(`\n\u2716 [${seconds()} s] ${e.message}`);
     process.exit(1);
   }
 }

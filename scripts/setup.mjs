@@ -1,8 +1,7 @@
 // Installs what a fresh machine lacks, and nothing that is already there.
-import { spawn } from 'node:child_process';
-import { closeSync, existsSync, mkdirSync, openSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { cargoBin, newer, output, pinnedWasmBindgen, root, run, step } from './lib.mjs';
+import { background, newer, output, root, run, step } from './lib.mjs';
 
 export function setupRust() {
   const targets = output('rustup', ['target', 'list', '--installed']) ?? '';
@@ -10,13 +9,8 @@ export function setupRust() {
     step('Adding the wasm32-unknown-unknown target');
     run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
   }
-  const want = pinnedWasmBindgen();
-  const have = output(join(cargoBin, 'wasm-bindgen'), ['--version']) ?? '';
-  if (!have.includes(want)) {
-    step(`Installing wasm-bindgen-cli ${want} (matches the pinned wasm-bindgen crate)`);
-    // No --locked: with it the install fails on a dependency version.
-    run('cargo', ['install', 'wasm-bindgen-cli', '--version', want]);
-  }
+  // No wasm-bindgen CLI to install: the glue is written by rust/bindgen, wasm-bindgen's own
+  // library built in the workspace at the pinned version.
 }
 
 export function setupNode() {
@@ -49,20 +43,12 @@ export function setupBrowser() {
     run('sudo', ['apt-get', ...install]);
     return Promise.resolve();
   }
-  const logDir = join(root, 'rust', 'target');
-  mkdirSync(logDir, { recursive: true });
-  const logPath = join(logDir, 'apt-install.log');
+  const logPath = join(root, 'rust', 'target', 'apt-install.log');
   step(`Installing Debian's ${APT_PACKAGES.join(' and ')} in the background (log: ${logPath})`);
-  const log = openSync(logPath, 'w');
-  const child = spawn('sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], { stdio: ['ignore', log, log] });
-  return new Promise((resolve, reject) => {
-    child.on('error', (e) => reject(new Error(`apt-get: ${e.message}`)));
-    child.on('exit', (code) => {
-      closeSync(log);
-      if (code === 0 && haveBrowserTools()) resolve();
-      else reject(new Error(`installing ${APT_PACKAGES.join(', ')} failed (exit ${code}); see ${logPath}`));
+  return background(`installing ${APT_PACKAGES.join(', ')}`, 'sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], logPath)
+    .then(() => {
+      if (!haveBrowserTools()) throw new Error(`apt-get installed ${APT_PACKAGES.join(', ')} but /usr/bin/chromium or /usr/bin/assimp is missing; see ${logPath}`);
     });
-  });
 }
 
 export function setup() {

@@ -4,13 +4,13 @@ import { main, step } from './lib.mjs';
 import { setup } from './setup.mjs';
 import { buildSite, buildWasm } from './build.mjs';
 
-main(() => {
+main(async () => {
   setup();
-  buildWasm();
+  await buildWasm();
   buildSite();
   const port = process.env.PORT ?? '5173';
   step(`Serving the viewer at http://127.0.0.1:${port}/  (Ctrl+C to stop)`);
   const server = spawn('vite', ['preview', '--config', 'web/vite.config.ts', '--host', '127.0.0.1',
     '--port', port, '--strictPort'], { stdio: 'inherit' });
-  server.on('exit', (code) => process.exit(code ?? 0));
+  await new Promise(() => server.on('exit', (code) => process.exit(code ?? 0)));
 });

@@ -1,7 +1,8 @@
 // `npm test`: set up what is missing, then run every test; exits non-zero if anything fails.
-import { main, run, step } from './lib.mjs';
+import { join } from 'node:path';
+import { background, finish, main, root, run, step } from './lib.mjs';
 import { setup, setupBrowser } from './setup.mjs';
-import { buildSite, buildWasm } from './build.mjs';
+import { buildSite } from './build.mjs';
 
 // The WASM face has no native tests (tests/ drives its real build) and the criterion benches are
 // not tests: leaving both out spares a cold run wasm-bindgen's macros and criterion's tree.
@@ -9,16 +10,19 @@ const workspace = ['--workspace', '--exclude', 'cobweb-wasm', '--exclude', 'cobw
 
 main(async () => {
   setup();
-  // apt installs chromium and assimp while the Rust tests compile; the interchange tests need
-  // assimp, so they run once both are done.
+  // Three things at once on a cold machine: apt installs chromium and assimp (waiting on the
+  // network and dpkg), the release WASM builds (ending in one long single-threaded LTO step), and
+  // the tests compile. The interchange tests need assimp, so the tests run once apt is done.
   const tools = setupBrowser();
-  tools.catch(() => undefined); // awaited below; this only keeps a failure from counting as unhandled
+  const wasmLog = join(root, 'rust', 'target', 'wasm-build.log');
+  step(`Building the WASM codec in the background (log: ${wasmLog})`);
+  const wasm = background('the WASM build', process.execPath, ['scripts/build.mjs', '--wasm-only'], wasmLog);
   step('Compiling the Rust tests (cargo test --no-run, whole workspace)');
   run('cargo', ['test', '--no-run', ...workspace]);
-  await tools;
+  await finish("Debian's chromium and assimp", tools);
   step('Rust tests (cargo test, whole workspace)');
   run('cargo', ['test', ...workspace]);
-  buildWasm();
+  await finish('the WASM build', wasm);
   buildSite();
   step('Node tests over the real WASM build (tests/)');
   run('node', ['--test', '--test-reporter=spec', 'tests/']);
