@@ -24,8 +24,11 @@ export async function buildWasm() {
   step('Writing the JS glue (cobweb-bindgen) and optimising the WASM (wasm-opt)');
   run(join(target, 'debug', 'cobweb-bindgen'), [wasm, pkgDir]);
   const out = join(pkgDir, 'cobweb_wasm_bg.wasm');
-  // npm binaryen (wasm-opt 132); Debian's wasm-opt 108 breaks current rustc output.
-  run('wasm-opt', ['-O3', '--enable-bulk-memory', '--enable-nontrapping-float-to-int',
+  // npm binaryen (wasm-opt 132); Debian's wasm-opt 108 breaks current rustc output. -O1, not -O3:
+  // after rustc's own opt-level 3 and fat LTO, -O3 took 49 s (-O2 31 s, -O1 11 s, one thread) and
+  // converted the 71 MB sphere no faster (first conversion in a fresh Node, 4 runs each: -O1
+  // 0.73-0.95 s, -O3 0.92-1.23 s; binary 0.11 s either way).
+  run('wasm-opt', ['-O1', '--enable-bulk-memory', '--enable-nontrapping-float-to-int',
     '--enable-sign-ext', '--enable-mutable-globals', '--enable-reference-types',
     '--enable-multivalue', out, '-o', `${out}.opt`]);
   renameSync(`${out}.opt`, out);
