@@ -28,16 +28,18 @@ function tail(path, lines = 40) {
 }
 
 /**
- * Runs a command in the background, its output in a log file, while the script goes on; resolves
- * when it exits with 0, and rejects with the log's tail otherwise. The script's synchronous steps
- * do not hold it up: it is a process of its own.
+ * Runs a command in the background, its output appended to a log file, while the script goes on;
+ * resolves when it exits with 0, and rejects with the log's tail otherwise.
  */
 export function background(what, cmd, args, logPath) {
   mkdirSync(dirname(logPath), { recursive: true });
-  const log = openSync(logPath, 'w');
+  const log = openSync(logPath, 'a');
   const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', log, log] });
   const done = new Promise((resolve, reject) => {
-    child.on('error', (e) => reject(new Error(`${what}: ${cmd}: ${e.message}`)));
+    child.on('error', (e) => {
+      closeSync(log);
+      reject(new Error(`${what}: ${cmd}: ${e.message}`));
+    });
     child.on('exit', (code, signal) => {
       closeSync(log);
       if (code === 0) resolve();
@@ -46,6 +48,28 @@ export function background(what, cmd, args, logPath) {
   });
   done.catch(() => undefined); // awaited by the caller; this only keeps an early failure from counting as unhandled
   return done;
+}
+
+/** Starts a log afresh (background() appends, so that several steps can share one). */
+export function freshLog(logPath) {
+  mkdirSync(dirname(logPath), { recursive: true });
+  closeSync(openSync(logPath, 'w'));
+  return logPath;
+}
+
+/**
+ * Runs a command with inherited output without blocking the event loop, so that background
+ * steps awaiting each other (the WASM build's cargo → glue → wasm-opt) go on meanwhile.
+ */
+export function runAsync(cmd, args) {
+  const child = spawn(cmd, args, { cwd: root, stdio: 'inherit' });
+  return new Promise((resolve, reject) => {
+    child.on('error', (e) => reject(new Error(`${cmd}: ${e.message}`)));
+    child.on('exit', (code, signal) => {
+      if (code === 0) resolve();
+      else reject(new Error(`${cmd} ${args.join(' ')} exited with ${code ?? signal}`));
+    });
+  });
 }
 
 /** Awaits a background step, saying so when it is not done yet. */

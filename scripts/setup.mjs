@@ -1,7 +1,7 @@
 // Installs what a fresh machine lacks, and nothing that is already there.
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { background, newer, output, root, run, step } from './lib.mjs';
+import { background, freshLog, newer, output, root, run, step } from './lib.mjs';
 
 export function setupRust() {
   const targets = output('rustup', ['target', 'list', '--installed']) ?? '';
@@ -13,13 +13,30 @@ export function setupRust() {
   // library built in the workspace at the pinned version.
 }
 
-export function setupNode() {
+function nodeModulesStale() {
   const lock = join(root, 'package-lock.json');
   const stamp = join(root, 'node_modules', '.package-lock.json');
-  if (!existsSync(stamp) || newer(lock, stamp) || newer(join(root, 'package.json'), stamp)) {
+  return !existsSync(stamp) || newer(lock, stamp) || newer(join(root, 'package.json'), stamp);
+}
+
+const npmInstall = () => [existsSync(join(root, 'package-lock.json')) ? 'ci' : 'install', '--no-audit', '--no-fund'];
+
+export function setupNode() {
+  if (nodeModulesStale()) {
     step('Installing npm dependencies');
-    run('npm', [existsSync(lock) ? 'ci' : 'install', '--no-audit', '--no-fund']);
+    run('npm', npmInstall());
   }
+}
+
+/**
+ * npm's dependencies, installed in the background (log: rust/target/npm-install.log) when
+ * missing: a cold set-up downloads them while Rust compiles. Resolves when they are in place.
+ */
+export function setupNodeInBackground() {
+  if (!nodeModulesStale()) return Promise.resolve();
+  const logPath = freshLog(join(root, 'rust', 'target', 'npm-install.log'));
+  step(`Installing npm dependencies in the background (log: ${logPath})`);
+  return background('installing npm dependencies', 'npm', npmInstall(), logPath);
 }
 
 const APT_PACKAGES = ['chromium', 'assimp-utils'];
@@ -43,15 +60,10 @@ export function setupBrowser() {
     run('sudo', ['apt-get', ...install]);
     return Promise.resolve();
   }
-  const logPath = join(root, 'rust', 'target', 'apt-install.log');
+  const logPath = freshLog(join(root, 'rust', 'target', 'apt-install.log'));
   step(`Installing Debian's ${APT_PACKAGES.join(' and ')} in the background (log: ${logPath})`);
   return background(`installing ${APT_PACKAGES.join(', ')}`, 'sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], logPath)
     .then(() => {
       if (!haveBrowserTools()) throw new Error(`apt-get installed ${APT_PACKAGES.join(', ')} but /usr/bin/chromium or /usr/bin/assimp is missing; see ${logPath}`);
     });
-}
-
-export function setup() {
-  setupRust();
-  setupNode();
 }
