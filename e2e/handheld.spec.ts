@@ -213,7 +213,9 @@ for (const size of SIZES) {
         await closer.tap();
         await expect(toggle).toHaveAttribute('aria-expanded', 'false');
         await expect(tree).toBeHidden();
-        expect(await canvasShare(page, size), 'without the sidebar the view has the whole width').toBeGreaterThanOrEqual(0.75);
+        // The canvas takes the freed width on the next layout and frame, not in the same task
+        // (a warm run on a loaded machine read 0.62 right after the drawer closed).
+        await expect.poll(() => canvasShare(page, size), { message: 'without the sidebar the view has the whole width' }).toBeGreaterThanOrEqual(0.75);
       });
 
       test('the sample and the dwarf have the same silhouettes as on a desktop', async ({ page, browser, problems }, testInfo) => {
