@@ -67,7 +67,9 @@ test('500 files dropped at once: every card says its outcome and no task blocks 
   await responsive(page);
 
   // And a card still opens its model.
-  await cards.filter({ hasText: files[3]!.name }).click();
+  // The card's open button, as a user clicks it: the card's middle can be its warnings list,
+  // where a click is ignored by design (gallery.spec.ts does the same).
+  await cards.filter({ hasText: files[3]!.name }).locator('.card-open').click();
   await settled(page);
   await expect(page.locator('.file-name[data-file-name]')).toContainText(files[3]!.name);
 });
@@ -88,7 +90,7 @@ test('a crashing worker: the file says so, the worker is replaced and the next f
   await expect(card(crash.name).locator('.card-error')).toContainText('crashed');
   await expect(card('molecule.cob')).toHaveAttribute('data-state', /ready|warning/);
   await expect(card('spider_6_6.cob')).toHaveAttribute('data-state', /ready|warning/);
-  await card('spider_6_6.cob').click();
+  await card('spider_6_6.cob').locator('.card-open').click();
   await settled(page);
   await expect(banner).toBeHidden();
   await responsive(page);
