@@ -31,6 +31,7 @@ pub(crate) mod cursor;
 pub(crate) mod fields;
 pub(crate) mod node;
 pub(crate) mod out;
+mod layout;
 mod salvage;
 mod scan;
 pub(crate) mod text;
@@ -144,7 +145,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         pos = end;
         ticker.at(pos);
     }
-    keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
+    layout::keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
     Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } }, warnings })
 }
@@ -233,119 +234,6 @@ fn lf_rest(b: &mut Body) {
             *rest = out;
         }
     }
-}
-
-/// A chunk read exactly but laid out otherwise than the writer lays it out (extra blanks, a
-/// wrapped line, `1.0` for `1`) keeps its text, so that it goes back as it was. Checking means
-/// writing every typed chunk once more; with the `parallel` feature the chunks are shared out.
-fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std::ops::Range<usize>)], bytes: &[u8], crlf: bool) {
-    let check = |(k, range): &(usize, std::ops::Range<usize>)| {
-        let c = &chunks[*k];
-        layout_differs(&c.body, &bytes[range.clone()], crlf, c.span.line + 1).map(|note| (*k, range.clone(), note))
-    };
-    #[cfg(feature = "parallel")]
-    let notes: Vec<_> = {
-        use rayon::prelude::*;
-        typed.par_iter().filter_map(check).collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let notes: Vec<_> = typed.iter().filter_map(check).collect();
-    for (k, range, note) in notes {
-        chunks[k].original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[range.clone()].to_vec() }, normalised: vec![note] }));
-    }
-}
-
-/// `None` when the writer writes `body` back as exactly `text`; otherwise a note of the first
-/// line where they part, for the conversion's warning.
-fn layout_differs(body: &Body, text: &[u8], crlf: bool, body_line: u32) -> Option<String> {
-    let same = match body {
-        Body::PolH(m) if !crlf => polh_same_prefix(m, text)?,
-        _ => {
-            let written = render(body, crlf);
-            let written = match &written {
-                Ok(w) if w.as_slice() == text => return None,
-                Ok(w) => w.as_slice(),
-                Err(_) => &[][..],
-            };
-            written.iter().zip(text).take_while(|(a, b)| a == b).count()
-        }
-    };
-    let line = body_line + bytecount::count(&text[..same], b'\n') as u32;
-    Some(format!("line {line}: blanks, line breaks or number forms as written (not as trueSpace lays them out)"))
-}
-
-/// What [`render`] and a comparison give for a mesh of an LF file: `None` when its text is
-/// exactly what the writer writes, else the length of their common start. The mesh is written
-/// in pieces compared as they come, so that its text (71 MB on the benchmark sphere) is never
-/// written out whole, and a difference stops the writing. With the `parallel` feature a big
-/// mesh's head (up to `Faces`) and faces are compared on two threads; should either differ,
-/// the whole is compared again in one go, for the exact place.
-fn polh_same_prefix(m: &PolyMesh, text: &[u8]) -> Option<usize> {
-    #[cfg(feature = "parallel")]
-    if text.len() >= 1 << 20 && rayon::current_num_threads() > 1 {
-        if let Some(cut) = memchr::memmem::find(text, b"\nFaces ").map(|i| i + 1) {
-            let (head, faces) = text.split_at(cut);
-            let (a, b) = rayon::join(|| part_same_prefix(m, polh::ascii::Part::Head, head), || part_same_prefix(m, polh::ascii::Part::Faces, faces));
-            if a.is_none() && b.is_none() {
-                return None;
-            }
-        }
-    }
-    part_same_prefix(m, polh::ascii::Part::Whole, text)
-}
-
-/// [`polh_same_prefix`] of one part of the mesh's text.
-fn part_same_prefix(m: &PolyMesh, part: polh::ascii::Part, text: &[u8]) -> Option<usize> {
-    let mut o = Out::default();
-    o.buf.reserve(polh::ascii::PIECE + 4096);
-    // Bytes matched so far, whether a piece differed, and the last byte written.
-    let (at, differs, last) = (std::cell::Cell::new(0usize), std::cell::Cell::new(false), std::cell::Cell::new(None));
-    let compare = |o: &mut Out| {
-        let (piece, from) = (&o.buf[..], at.get());
-        let theirs = &text[from.min(text.len())..text.len().min(from + piece.len())];
-        let same = if piece == theirs { piece.len() } else { piece.iter().zip(theirs).take_while(|(a, b)| a == b).count() };
-        last.set(piece.last().copied().or(last.get()));
-        at.set(from + same);
-        differs.set(same < piece.len());
-        o.buf.clear();
-        !differs.get()
-    };
-    let whole = match polh::ascii::write_part(&mut o, m, part, &mut &compare) {
-        Ok(true) => compare(&mut o),
-        Ok(false) => false,
-        Err(_) => return Some(0),
-    };
-    // `render` ends the text with a line break when the writer did not.
-    if whole && part != polh::ascii::Part::Head && last.get().is_some_and(|c| c != b'\n') {
-        o.buf.push(b'\n');
-        compare(&mut o);
-    }
-    if !differs.get() && at.get() == text.len() {
-        return None;
-    }
-    Some(at.get())
-}
-
-/// A typed body as the writer writes it in a file (with the line break that ends it).
-fn render(body: &Body, crlf: bool) -> Result<Vec<u8>, String> {
-    let mut o = Out::default();
-    self::body(&mut o, body)?;
-    if o.buf.last().is_some_and(|&c| c != b'\n') {
-        o.buf.push(b'\n');
-    }
-    Ok(if crlf { to_crlf(o.buf) } else { o.buf })
-}
-
-/// Every `\n` not already after a `\r` becomes `\r\n`.
-fn to_crlf(text: Vec<u8>) -> Vec<u8> {
-    let mut out = Vec::with_capacity(text.len() + text.len() / 16);
-    for (i, &c) in text.iter().enumerate() {
-        if c == b'\n' && (i == 0 || text[i - 1] != b'\r') {
-            out.push(b'\r');
-        }
-        out.push(c);
-    }
-    out
 }
 
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
@@ -469,7 +357,7 @@ pub fn write(file: &File) -> Result<Written, Error> {
             Some(original) if original.raw.flavour == Flavour::Ascii => verbatim(&mut o, &original.raw.data),
             _ => body(&mut o, &chunk.body).map(|()| {
                 if crlf && !matches!(chunk.body, Body::Raw(_)) {
-                    o.buf = to_crlf(std::mem::take(&mut o.buf));
+                    o.buf = layout::to_crlf(std::mem::take(&mut o.buf));
                 }
             }),
         };
