@@ -21,13 +21,6 @@ function nodeModulesStale() {
 
 const npmInstall = () => [existsSync(join(root, 'package-lock.json')) ? 'ci' : 'install', '--no-audit', '--no-fund'];
 
-export function setupNode() {
-  if (nodeModulesStale()) {
-    step('Installing npm dependencies');
-    run('npm', npmInstall());
-  }
-}
-
 /**
  * npm's dependencies, installed in the background (log: rust/target/npm-install.log) when
  * missing: a cold set-up downloads them while Rust compiles. Resolves when they are in place.
