@@ -7,7 +7,7 @@
 // Node:   the WASM build (web/src/wasm/pkg, the code the browser runs) against assimpjs 0.0.10.
 // Both flavours of the sphere, made by the project's own writer (`cobweb synth-sphere`). Every
 // run is its own process, measured by /usr/bin/time (peak RSS); tools alternate, the first
-// round is a warm-up, the median of the rest is reported. Node tools are timed inside the child
+// round is a warm-up, the median of the rest is reported; the disk is synced before each run. Node tools are timed inside the child
 // from reading the input to writing the GLB (Node start and module instantiation excluded, and
 // recorded apart), so that both sides of each pair are timed on the same work.
 // Results: bench-results.json at the top, a markdown table on stdout, in README.md and docs/benchmarks.md,
@@ -222,6 +222,9 @@ async function bench() {
           if (failures[key]) continue;
           const output = join(outDir, 'out', `${tool}-${job}.glb`);
           rmSync(output, { force: true });
+          // The outputs of the runs before are still being written to disk: flushed here, out of
+          // the measured time, so that no tool pays for another's (or its own last) writeback.
+          spawnSync('sync');
           const m = tools[tool](input, output);
           const ok = m.status === 0 && m.seconds !== null && isGlb(output);
           const label = round === 0 ? 'warm-up' : `run ${round}/${runs}`;

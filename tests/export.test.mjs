@@ -19,3 +19,41 @@ for (const path of corpusFiles()) {
     assert.ok(Buffer.from(binaryAgain).equals(Buffer.from(binary)), 'ASCII → binary gives the same binary');
   });
 }
+
+// A file laid out by hand: a blank after the first line of every body but the thumbnail's (the
+// sizes grown to match). The viewer's read leaves the layout check for later; the export and
+// the chunk details must still see every chunk's own text.
+function handLaid(bytes) {
+  const lines = Buffer.from(bytes).toString('latin1').split(/(?<=\n)/);
+  const out = [lines[0]];
+  for (let i = 1; i < lines.length; i++) {
+    const header = /^(\w[\w ]{3}) V\d+\.\d+ Id \d+ Parent \d+ Size (-?\d+)/.exec(lines[i]);
+    if (!header || header[1] === 'BitM' || header[1] === 'END ') {
+      out.push(lines[i]);
+      continue;
+    }
+    out.push(lines[i].replace(/Size (-?\d+)/, (_, n) => `Size ${String(Number(n) + 1).padStart(n.length, '0')}`));
+    if (i + 1 < lines.length) out.push(lines[++i].replace(/\n$/, ' \n'));
+  }
+  return Buffer.from(out.join(''), 'latin1');
+}
+
+test('a hand-laid ASCII file, viewed first, exports byte for byte and shows its kept text', () => {
+  const path = corpusFiles().find((p) => p.endsWith('dwarf_ascii.cob'));
+  const bytes = handLaid(readFileSync(path));
+  const doc = Document.open('dwarf_hand.cob', bytes);
+  assert.ok(doc.glb().length > 1000, 'converted for the view first');
+  // A layer chunk: its first line, `Layer Index 0 `, reads the same with the blank (a name's
+  // line would not: a trailing blank belongs to the name).
+  const layer = JSON.parse(doc.info_json()).chunks.findIndex((c) => c.type === 'OLay');
+  assert.ok(layer >= 0, 'the dwarf has a layer chunk');
+  const details = JSON.parse(doc.chunk_json(layer));
+  assert.match(details.salvaged?.normalised?.[0] ?? '', /as written/, 'the layer chunk is shown as keeping its text');
+  assert.ok(Buffer.from(doc.export('ascii')).equals(bytes), 'ASCII export gives the file back as it was');
+  // A second document, exported to binary straight after the view: the export checks too.
+  const fresh = Document.open('dwarf_hand.cob', bytes);
+  fresh.glb();
+  fresh.export('binary');
+  const notes = JSON.parse(fresh.last_warnings_json()).filter((w) => w.code === 'normalised-chunk');
+  assert.ok(notes.some((w) => /OLay/.test(w.message)), `the binary export names the chunks it lays out anew (${notes.length})`);
+});

@@ -89,7 +89,12 @@ fn resolver(textures: Option<&Path>) -> Box<dyn cobweb_gltf::TextureResolver> {
 /// most of the peak memory.
 pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem: &str) -> Result<(Output, Vec<Warning<&'static str>>), Failure> {
     let mut clock = Phases::start();
-    let decoded = cobweb_codec::read(&bytes[..]).map_err(Failure::Read)?;
+    // Only a trueSpace output needs the layout check (how each chunk is written back).
+    let decoded = match format {
+        Format::Caligari(_) => cobweb_codec::read(&bytes[..]),
+        _ => cobweb_codec::read_for_conversion(&bytes[..], &mut |_, _| {}),
+    }
+    .map_err(Failure::Read)?;
     drop(bytes);
     clock.mark("decode");
     let mut warnings: Vec<_> = decoded.warnings.into_iter().map(Warning::erased).collect();

@@ -64,9 +64,31 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
 /// [`read`], calling `progress(bytes done, bytes total)` now and then: after each chunk and, inside
 /// a big mesh, every few thousand faces. The last call has `done == total`.
 pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
+    read_as(bytes, progress, ascii::Layout::Check)
+}
+
+/// [`read_with_progress`] for a file that is read to be converted to another format (glTF, OBJ,
+/// STL) and may never be written back as a trueSpace file. Only what decides how a chunk is
+/// written back is left out: the ASCII reader's layout check, which writes every chunk read
+/// exactly once more to see whether it keeps its own text (half the read of a big ASCII mesh).
+/// The model, the warnings and every field are those of [`read`]; should the file be written
+/// back after all, [`check_layout`] first.
+pub fn read_for_conversion(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
+    read_as(bytes, progress, ascii::Layout::Defer)
+}
+
+/// The layout check [`read`] makes, for the chunks `which` (indices into `file.chunks`) of a
+/// file [`read_for_conversion`] read from `bytes`: afterwards those chunks are what [`read`]
+/// gives, and written back keep their text. Checking a chunk twice changes nothing; a binary
+/// file has nothing to check.
+pub fn check_layout(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>) {
+    ascii::layout::check(file, bytes, which);
+}
+
+fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout) -> Result<Decoded, Error> {
     let mut ticker = progress::Ticker::new(progress, bytes.len());
     let mut decoded = match flavour_of(bytes)? {
-        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker),
+        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker, layout),
         Flavour::Binary => binary::read_ticked(bytes, &mut ticker),
     }?;
     // Said at open time, so that the other flavour's export can be offered or refused up front.

@@ -18,6 +18,8 @@ pub struct Document {
     name: String,
     source: Vec<u8>,
     decoded: Decoded,
+    /// Chunks whose layout is checked (see [`Document::open`]); all once the file was exported.
+    checked: Vec<bool>,
     images: Vec<Image>,
     /// The model's folder inside a dropped folder ("" when dropped alone).
     folder: String,
@@ -27,9 +29,12 @@ pub struct Document {
 
 #[wasm_bindgen]
 impl Document {
-    /// Reads a `.cob`/`.scn` file of either flavour.
+    /// Reads a `.cob`/`.scn` file of either flavour. The read is the one for a conversion: the
+    /// layout check, which only decides how a chunk is written back, is made on the chunks
+    /// shown in detail and on the whole file before it is exported (half the read of a big
+    /// ASCII mesh, spared when the model is only viewed).
     pub fn open(name: &str, bytes: Vec<u8>) -> Result<Document, JsError> {
-        let decoded = cobweb_codec::read(&bytes).map_err(|e| error(name, &e))?;
+        let decoded = cobweb_codec::read_for_conversion(&bytes, &mut |_, _| {}).map_err(|e| error(name, &e))?;
         Ok(Document::new(name.to_string(), bytes, decoded))
     }
 
@@ -40,7 +45,7 @@ impl Document {
             // A throwing callback must not stop the read: progress is only a courtesy.
             let _ = progress.call2(&JsValue::NULL, &JsValue::from_f64(done as f64), &JsValue::from_f64(total as f64));
         };
-        let decoded = cobweb_codec::read_with_progress(&bytes, &mut report).map_err(|e| error(name, &e))?;
+        let decoded = cobweb_codec::read_for_conversion(&bytes, &mut report).map_err(|e| error(name, &e))?;
         Ok(Document::new(name.to_string(), bytes, decoded))
     }
 
@@ -52,7 +57,8 @@ impl Document {
     }
 
     fn new(name: String, source: Vec<u8>, decoded: Decoded) -> Document {
-        Document { name, source, decoded, images: Vec::new(), folder: String::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
+        let checked = vec![false; decoded.file.chunks.len()];
+        Document { name, source, decoded, checked, images: Vec::new(), folder: String::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
     }
 
     pub fn name(&self) -> String {
@@ -70,8 +76,19 @@ impl Document {
         serde_json::to_string(&info).unwrap_or_else(|e| json!({ "error": e.to_string() }).to_string())
     }
 
-    /// The decoded fields of one chunk.
-    pub fn chunk_json(&self, index: usize) -> String {
+    /// The layout check of the chunks `which`, each made once.
+    fn check_layout(&mut self, which: std::ops::Range<usize>) {
+        let which = which.start.min(self.checked.len())..which.end.min(self.checked.len());
+        if self.checked[which.clone()].iter().all(|&c| c) {
+            return;
+        }
+        cobweb_codec::check_layout(&mut self.decoded.file, &self.source, which.clone());
+        self.checked[which].fill(true);
+    }
+
+    /// The decoded fields of one chunk (with whether it keeps its text, so checked first).
+    pub fn chunk_json(&mut self, index: usize) -> String {
+        self.check_layout(index..index.saturating_add(1));
         match self.decoded.file.chunks.get(index) {
             Some(chunk) => cobweb_info::chunk_details(chunk).to_string(),
             None => Value::Null.to_string(),
@@ -151,6 +168,7 @@ impl Document {
             "binary" => Flavour::Binary,
             other => return Err(JsError::new(&json!({ "code": "usage", "message": format!("unknown flavour {other:?}") }).to_string())),
         };
+        self.check_layout(0..self.checked.len());
         let written = cobweb_codec::write(&self.decoded.file, flavour).map_err(|e| error(&self.name, &e))?;
         self.last_warnings = written.warnings.into_iter().map(Warning::erased).collect();
         Ok(written.bytes)

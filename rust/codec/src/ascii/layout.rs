@@ -26,6 +26,33 @@ pub(super) fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std:
     }
 }
 
+/// The check [`keep_irregular_layouts`] makes while reading, made afterwards on the chunks
+/// `which` of a file read from `bytes` with it deferred. Each chunk's text is found again from
+/// its span: its body starts after the header's line break and runs to the span's end. Chunks
+/// that already keep their text (salvaged, or checked before) are left as they are, so a
+/// second call changes nothing.
+pub(crate) fn check(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>) {
+    if file.flavour != Flavour::Ascii {
+        return;
+    }
+    let crlf = matches!(file.extras.line_breaks, LineBreaks::Crlf { .. });
+    let which = which.start.min(file.chunks.len())..which.end.min(file.chunks.len());
+    let typed: Vec<_> = which
+        .filter_map(|k| {
+            let c = &file.chunks[k];
+            if c.original.is_some() || matches!(c.body, Body::Raw(_) | Body::End) {
+                return None;
+            }
+            let start = usize::try_from(c.span.offset).ok()?;
+            let end = start.checked_add(usize::try_from(c.span.len).ok()?)?;
+            let header = bytes.get(start..end)?;
+            let body_start = start + header.iter().position(|&b| b == b'\n').map_or(header.len(), |i| i + 1);
+            Some((k, body_start..end))
+        })
+        .collect();
+    keep_irregular_layouts(&mut file.chunks, &typed, bytes, crlf);
+}
+
 /// `None` when the writer writes `body` back as exactly `text`; otherwise a note of the first
 /// line where they part, for the conversion's warning.
 fn layout_differs(body: &Body, text: &[u8], crlf: bool, body_line: u32) -> Option<String> {

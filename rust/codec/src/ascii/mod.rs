@@ -31,7 +31,7 @@ pub(crate) mod cursor;
 pub(crate) mod fields;
 pub(crate) mod node;
 pub(crate) mod out;
-mod layout;
+pub(crate) mod layout;
 mod salvage;
 mod scan;
 pub(crate) mod text;
@@ -49,10 +49,18 @@ pub use crate::chunks::shbx::ascii::default_long_name;
 const FILE_HEADER: &[u8; 32] = b"Caligari V00.01ALH             \n";
 
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
-    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()))
+    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()), Layout::Check)
 }
 
-pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, Error> {
+/// Whether [`read_ticked`] checks the layout of the chunks it reads exactly (see
+/// [`layout`]), or leaves that to [`layout::check`] for a file that may never be written back.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Layout {
+    Check,
+    Defer,
+}
+
+pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> Result<Decoded, Error> {
     let mut pos = scan::file_header(bytes)?;
     // A text conversion turns every `\n` into `\r\n`, the header's first: typed chunks are then
     // compared with (and written in) that form.
@@ -145,7 +153,9 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         pos = end;
         ticker.at(pos);
     }
-    layout::keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
+    if layout == Layout::Check {
+        layout::keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
+    }
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
     Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } }, warnings })
 }
