@@ -6,10 +6,11 @@
 // Native: `cobweb convert x.cob x.glb` against `assimp export x.cob x.glb -fglb2`.
 // Node:   the WASM build (web/src/wasm/pkg, the code the browser runs) against assimpjs 0.0.10.
 // Both flavours of the sphere, made by the project's own writer (`cobweb synth-sphere`). Every
-// run is its own process, measured by /usr/bin/time (peak RSS); tools alternate, the first
-// round is a warm-up, the median of the rest is reported; the disk is synced before each run. Node tools are timed inside the child
-// from reading the input to writing the GLB (Node start and module instantiation excluded, and
-// recorded apart), so that both sides of each pair are timed on the same work.
+// run is its own process, measured by /usr/bin/time (peak RSS); tools alternate, the disk is
+// synced before each run, the first round is a warm-up, the median of the rest is reported.
+// Node tools are timed inside the child from reading the input to writing the GLB (Node start
+// and module instantiation excluded, and recorded apart), so that both sides of each pair are
+// timed on the same work.
 // Results: bench-results.json at the top, a markdown table on stdout, in README.md and docs/benchmarks.md,
 // raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
