@@ -19,9 +19,6 @@ use convert::Format;
 use files::STDIO;
 use report::{guarded, Failure, Reporter};
 
-#[global_allocator]
-static ALLOCATOR: alloc::Allocator = alloc::Allocator;
-
 fn usage_error(message: String) -> ! {
     let mut command = Cli::command();
     let convert = command.find_subcommand_mut("convert").cloned().unwrap_or(command);

@@ -12,8 +12,10 @@ import * as THREE from 'three';
 
 /** Arrays smaller than this go the ordinary way: one call costs less than the bookkeeping. */
 const STAGE_FROM_BYTES = 1 << 20;
-/** Bytes written per task. */
-const SLICE_BYTES = 1 << 20;
+/** Bytes written per task: 4 MiB, not 1, since each slice waits for the GPU process to drain
+ *  (a fence polled across timers, some ms each): on the 71 MB sphere staging took 186–195 ms in
+ *  1 MiB slices and 110–137 ms in 4 MiB ones (8 MiB no quicker), with no task of 50 ms either way. */
+const SLICE_BYTES = 1 << 22;
 
 interface Staged {
   buffer: WebGLBuffer;
