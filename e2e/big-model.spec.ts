@@ -32,7 +32,10 @@ async function uploads(page: Page): Promise<{ sliced: number; copies: number }> 
 async function openGrid(page: Page, query = ''): Promise<string[]> {
   const glWarnings: string[] = [];
   page.on('console', (message) => {
-    if (/GL_|WebGL/i.test(message.text())) glWarnings.push(message.text());
+    // Performance notes are not errors: with software compositing (the config's, as in a
+    // Chromium without a usable GPU) the compositor reads each frame back ("GPU stall due to
+    // ReadPixels"). Everything else WebGL or the driver says counts.
+    if (/GL_|WebGL/i.test(message.text()) && !/GL Driver Message \(OpenGL, Performance,/.test(message.text())) glWarnings.push(message.text());
   });
   await openViewer(page, query);
   await page.setInputFiles('input[type=file]', { name: 'grid.cob', mimeType: 'application/octet-stream', buffer: Buffer.from(grid.bytes) });

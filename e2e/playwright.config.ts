@@ -37,7 +37,13 @@ export default defineConfig({
   // The stress tests measure the main thread's longest task: on a 2-core machine a test beside
   // them would count in their tasks, so they run alone, one at a time, after the others.
   projects: [
-    { name: 'e2e', testIgnore: STRESS },
+    // Software compositing, as Chromium does where no GPU is usable, while WebGL still draws
+    // through SwiftShader: compositing every frame through SwiftShader's GL as well cost the
+    // suite a fifth of its time (two specs, 24 tests: 60-64 s against 52 s; all 103: 4.6 min
+    // against 5.3-5.9). The stress tests keep GPU compositing: with software compositing each
+    // frame is read back, and the main thread waits for SwiftShader to finish drawing it (a
+    // 1.2 s task for the 300 MB file).
+    { name: 'e2e', testIgnore: STRESS, use: { launchOptions: { ...LAUNCH, args: [...LAUNCH.args, '--disable-gpu-compositing'] } } },
     // Shaders compile in the background (KHR_parallel_shader_compile), as with a GPU's driver:
     // SwiftShader alone lacks it, and then each new material blocks a first frame for 100+ ms.
     { name: 'stress', testMatch: STRESS, dependencies: ['e2e'], workers: 1,
