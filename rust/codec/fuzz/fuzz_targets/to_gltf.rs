@@ -1,12 +1,12 @@
-//! What a user reaches in the viewer and the CLI: bytes → read → GLB, .gltf and the thumbnail
-//! PNG. Nothing panics, whatever the bytes.
+//! What a user reaches in the viewer and the CLI: bytes → read (as a conversion reads) → GLB,
+//! .gltf and the thumbnail PNG. Nothing panics, whatever the bytes.
 #![no_main]
 
 use cobweb_gltf::NoTextures;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(decoded) = cobweb_codec::read(data) else { return };
+    let Ok(decoded) = cobweb_codec::read_for_conversion(data, &mut |_, _| {}) else { return };
     let _ = cobweb_gltf::to_glb(&decoded.file, &NoTextures);
     let _ = cobweb_gltf::to_gltf(&decoded.file, &NoTextures);
     let _ = cobweb_gltf::thumbnail_png(&decoded.file);
