@@ -9,7 +9,7 @@ use crate::model::*;
 /// A chunk read exactly but laid out otherwise than the writer lays it out (extra blanks, a
 /// wrapped line, `1.0` for `1`) keeps its text, so that it goes back as it was. Checking means
 /// writing every typed chunk once more; with the `parallel` feature the chunks are shared out.
-pub(super) fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std::ops::Range<usize>)], bytes: &[u8], crlf: bool) {
+fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std::ops::Range<usize>)], bytes: &[u8], crlf: bool) {
     let check = |(k, range): &(usize, std::ops::Range<usize>)| {
         let c = &chunks[*k];
         layout_differs(&c.body, &bytes[range.clone()], crlf, c.span.line + 1).map(|note| (*k, range.clone(), note))
@@ -26,11 +26,11 @@ pub(super) fn keep_irregular_layouts(chunks: &mut [Chunk], typed: &[(usize, std:
     }
 }
 
-/// The check [`keep_irregular_layouts`] makes while reading, made afterwards on the chunks
-/// `which` of a file read from `bytes` with it deferred. Each chunk's text is found again from
-/// its span: its body starts after the header's line break and runs to the span's end. Chunks
-/// that already keep their text (salvaged, or checked before) are left as they are, so a
-/// second call changes nothing.
+/// The layout check of the chunks `which` of a file read from `bytes`: made by the reader at
+/// the end of a read, or afterwards for a file read with it deferred. Each chunk's text is found
+/// again from its span: its body starts after the header's line break and runs to the span's
+/// end. Chunks that already keep their text (salvaged, or checked before) are left as they
+/// are, so a second call changes nothing.
 pub(crate) fn check(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>) {
     if file.flavour != Flavour::Ascii {
         return;

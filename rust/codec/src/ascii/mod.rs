@@ -66,8 +66,6 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
     // compared with (and written in) that form.
     let crlf = pos >= 2 && bytes[pos - 2] == b'\r';
     let mut sizes_count_cr = None;
-    // Chunks read exactly, and where their text is: checked against the writer's layout below.
-    let mut typed = Vec::new();
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
     let mut after_end = Vec::new();
@@ -145,19 +143,20 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
         warnings.extend(read.warnings);
         let (body, original) = (read.body, read.original);
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
-        if original.is_none() && !matches!(body, Body::Raw(_)) {
-            typed.push((chunks.len(), h.body_start.min(end)..end));
-        }
         chunks.push(Chunk { header: h.header, span, body, original });
         line += count_newlines(&bytes[h.start..end]);
         pos = end;
         ticker.at(pos);
     }
-    if layout == Layout::Check {
-        layout::keep_irregular_layouts(&mut chunks, &typed, bytes, crlf);
-    }
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
-    Ok(Decoded { file: File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } }, warnings })
+    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } };
+    // Chunks read exactly against the writer's layout: the same check `check_layout` makes later
+    // for a file read with it deferred, so that both give one result.
+    if layout == Layout::Check {
+        let n = file.chunks.len();
+        layout::check(&mut file, bytes, 0..n);
+    }
+    Ok(Decoded { file, warnings })
 }
 
 /// Whether this chunk's size counts the `\r`s of its body; `None` when it cannot tell (no `\r`,
