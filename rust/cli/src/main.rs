@@ -4,6 +4,9 @@
 //! `error: FILE: chunk TYPE id N at byte OFFSET: WHAT`), 2 for usage errors (clap's own code).
 
 mod alloc;
+
+#[global_allocator]
+static ALLOCATOR: alloc::WriteFirst = alloc::WriteFirst;
 mod args;
 mod batch;
 mod convert;
