@@ -150,6 +150,8 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
             continue;
         }
         let shade = s.shades[s.shade_index[fi] as usize];
+        // The face's unit normal, worked out at its first corner that needs it.
+        let mut unit = None;
         out_of_slot.clear();
         for &c in &slots {
             let corner = mesh.corners[c as usize];
@@ -159,10 +161,10 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
                 NormalMode::Smooth | NormalMode::Auto(_) if s.uniform[v] => (v as u32, None),
                 NormalMode::Smooth | NormalMode::Auto(_) if s.creases => (
                     NONE,
-                    Some(smooth(&s.incident[s.start[v] as usize..s.start[v + 1] as usize], s.geo, s.shades, s.shade_index, s.geo[fi].unit, shade.min_cos)),
+                    Some(smooth(&s.incident[s.start[v] as usize..s.start[v + 1] as usize], s.geo, s.shades, s.shade_index, *unit.get_or_insert_with(|| s.geo[fi].unit()), shade.min_cos)),
                 ),
                 // Flat normals compare by value: coplanar faceted faces still share corners.
-                _ => (NONE, Some(s.geo[fi].unit)),
+                _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
             };
             let normal = normal.unwrap_or(s.vertex_normal[v]);
             let o = match p.find(v, uv_key, normal_id, normal, shade.class, s.track) {

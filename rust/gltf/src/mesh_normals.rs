@@ -79,7 +79,7 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo]
         let mut marks = vec![false; nv];
         for fi in range {
             if smoothed(fi) && geo[fi].normal != [0.0; 3] {
-                let (u, need) = (geo[fi].unit, shades[shade_index[fi] as usize].half_cos);
+                let (u, need) = (geo[fi].unit(), shades[shade_index[fi] as usize].half_cos);
                 for_corners(mesh, &faces[fi], |c| {
                     let v = mesh.corners[c].vertex as usize;
                     let m = normal[v];
