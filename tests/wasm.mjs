@@ -9,7 +9,7 @@ const pkg = join(root, 'web', 'src', 'wasm', 'pkg');
 
 const wasm = await import(join(pkg, 'cobweb_wasm.js'));
 wasm.initSync({ module: readFileSync(join(pkg, 'cobweb_wasm_bg.wasm')) });
-export const { Document } = wasm;
+export const { Document, Incoming } = wasm;
 
 export const corpus = process.env.COBWEB_CORPUS ?? join(root, '..', 'shared', 'corpus');
 export const damaged = join(corpus, 'assimp', 'history', 'dwarf.broken-pre-a50b94d.cob');

@@ -27,6 +27,47 @@ pub struct Document {
     last_stats: Stats,
 }
 
+/// A file's bytes, written by the worker straight into the codec's memory as the file is read.
+///
+/// Passing a file's bytes to [`Document::open`] copies them from a JS buffer of their own into
+/// the codec's memory: for the 71 MB benchmark sphere a second 71 MB buffer, its fresh pages
+/// and a copy. Here the worker reads the file in slices and copies each into place, so the
+/// file is held once.
+#[wasm_bindgen]
+pub struct Incoming {
+    bytes: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl Incoming {
+    /// Room for a file of `length` bytes; an error (code `out-of-memory`) when the codec's
+    /// memory cannot hold it, instead of the trap a failed allocation would be.
+    #[wasm_bindgen(constructor)]
+    pub fn new(name: &str, length: usize) -> Result<Incoming, JsError> {
+        let mut bytes = Vec::new();
+        if bytes.try_reserve_exact(length).is_err() {
+            let text = format!("too big for this browser: the codec ran out of memory for the file's {length} bytes");
+            let message = format!("{name}: {text}");
+            return Err(JsError::new(&json!({ "code": "out-of-memory", "message": message, "text": text, "file": name }).to_string()));
+        }
+        bytes.resize(length, 0);
+        Ok(Incoming { bytes })
+    }
+
+    /// A view of the bytes to write into. Valid until the codec's memory next grows (any call
+    /// into the codec may grow it), so it is asked for anew before each write and not kept.
+    pub fn view(&mut self) -> js_sys::Uint8Array {
+        // SAFETY: the view covers exactly the vector's initialised bytes, which stay where they
+        // are while `self` lives (the vector is never resized); JS only writes plain bytes into
+        // it, and Rust reads them only once `self` is given to `open_incoming`.
+        unsafe { js_sys::Uint8Array::view_mut_raw(self.bytes.as_mut_ptr(), self.bytes.len()) }
+    }
+
+    pub fn length(&self) -> usize {
+        self.bytes.len()
+    }
+}
+
 #[wasm_bindgen]
 impl Document {
     /// Reads a `.cob`/`.scn` file of either flavour. The read is the one for a conversion: the
@@ -47,6 +88,12 @@ impl Document {
         };
         let decoded = cobweb_codec::read_for_conversion(&bytes, &mut report).map_err(|e| error(name, &e))?;
         Ok(Document::new(name.to_string(), bytes, decoded))
+    }
+
+    /// [`Document::open_with_progress`] over bytes the worker wrote into the codec's memory
+    /// itself ([`Incoming`]), so that they are not copied in once more.
+    pub fn open_incoming(name: &str, incoming: Incoming, progress: &js_sys::Function) -> Result<Document, JsError> {
+        Document::open_with_progress(name, incoming.bytes, progress)
     }
 
     /// The built-in sample scene, made from the model by cobweb-scenes (shown on first visit).

@@ -1,6 +1,6 @@
 // What every job of the codec worker needs: the WASM loaded once, replies posted, files read,
 // the WASM face's buffers taken without a copy, and the BitM thumbnail as RGBA.
-import init, { type Document } from '../wasm/pkg/cobweb_wasm.js';
+import init, { Incoming, type Document } from '../wasm/pkg/cobweb_wasm.js';
 import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
 import type { CodecError, Reply, Thumbnail } from './protocol';
 
@@ -26,6 +26,39 @@ export function post(reply: Reply, transfer: Transferable[] = []): void {
 
 export async function bytesOf(blob: Blob): Promise<Uint8Array> {
   return new Uint8Array(await blob.arrayBuffer());
+}
+
+/** Bytes read per slice: big enough that the reads' own cost stays small (a slice is one
+ *  request to the browser process), small enough that one is no big buffer of its own. */
+const READ_SLICE = 8 << 20;
+
+/**
+ * Reads `blob` (the file `name`) straight into the codec's memory, for `Document.open_incoming`:
+ * a slice at a time, the next slice asked for while the last is copied in. The first is asked
+ * for at once, while `codec` (the WASM loading) may still be on its way.
+ */
+export async function readIntoCodec(blob: Blob, name: string, codec: Promise<unknown>): Promise<Incoming> {
+  const read = (at: number): Promise<ArrayBuffer> => {
+    const slice = blob.slice(at, Math.min(blob.size, at + READ_SLICE)).arrayBuffer();
+    slice.catch(() => undefined); // awaited below; this only keeps a failed read from counting as unhandled
+    return slice;
+  };
+  let next = blob.size > 0 ? read(0) : null;
+  await codec;
+  const incoming = new Incoming(name, blob.size);
+  try {
+    for (let at = 0; next; at += READ_SLICE) {
+      const bytes = new Uint8Array(await next);
+      next = at + READ_SLICE < blob.size ? read(at + READ_SLICE) : null;
+      // A file that changed size under the read would leave bytes unwritten or overflow.
+      if (bytes.length !== Math.min(READ_SLICE, blob.size - at)) throw new Error(`${name}: the file changed while it was read`);
+      incoming.view().set(bytes, at);
+    }
+    return incoming;
+  } catch (e) {
+    incoming.free();
+    throw e;
+  }
 }
 
 export function folderOf(path: string): string {

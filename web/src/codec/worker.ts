@@ -1,13 +1,13 @@
 // The codec worker: holds the WASM Documents and answers the page's requests. Results go back
 // as transferred ArrayBuffers, never copied. One job at a time (the WASM calls are synchronous).
 import { zipSync } from 'fflate';
-import { Document, import_to_cob } from '../wasm/pkg/cobweb_wasm.js';
+import { Document, import_to_cob, type Incoming } from '../wasm/pkg/cobweb_wasm.js';
 import {
   TEST_CRASH_NAME, TEST_HANG_NAME, normalizeWarning, toCodecError,
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
   type ExportResult, type FileInfo, type ImportResult, type OpenResult, type Request, type WorkerStage,
 } from './protocol';
-import { bytesOf, folderOf, loadWasm, outOfMemory, owned, post, thumbnailOf } from './worker-shared';
+import { bytesOf, folderOf, loadWasm, outOfMemory, owned, post, readIntoCodec, thumbnailOf } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';
 import { inspect } from './worker-inspect';
 
@@ -51,7 +51,7 @@ function remember(key: string, doc: Document): void {
  *  being read. */
 interface Opening {
   job: number;
-  reading: Promise<Uint8Array> | null;
+  reading: Promise<Incoming> | null;
 }
 
 /** The document `ref` names: held, or opened now. */
@@ -68,9 +68,9 @@ async function documentFor(ref: DocumentRef, opening?: Opening): Promise<Documen
   else if (!opening) doc = Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
   else {
     progress(opening.job, 'reading file');
-    const bytes = await (opening.reading ?? bytesOf(ref.model.file.blob));
+    const incoming = await (opening.reading ?? readIntoCodec(ref.model.file.blob, ref.model.file.name, loadWasm()));
     progress(opening.job, 'parsing');
-    doc = Document.open_with_progress(ref.model.file.name, bytes, parseProgress(opening.job));
+    doc = Document.open_incoming(ref.model.file.name, incoming, parseProgress(opening.job));
   }
   // Of two same-named images in a dropped folder, the one beside the model is its texture.
   if (ref.model.kind === 'file' && ref.model.file.path) doc.set_folder(folderOf(ref.model.file.path));
@@ -105,7 +105,7 @@ async function open(request: Extract<Request, { kind: 'open' }>): Promise<void> 
   }
   progress(job, 'loading codec');
   // The file is read while the codec loads (a new worker compiles it first).
-  const reading = ref.model.kind === 'file' ? bytesOf(ref.model.file.blob) : null;
+  const reading = ref.model.kind === 'file' ? readIntoCodec(ref.model.file.blob, name, loadWasm()) : null;
   reading?.catch(() => undefined); // awaited below; this only keeps a failed read from counting as unhandled
   await loadWasm();
   documents.get(ref.key)?.free();

@@ -1,0 +1,93 @@
+// What the last green `npm test` ran on, so that a run on exactly the same inputs can say so
+// instead of spending five minutes to learn it again (issue #14's warm run, "nothing changed").
+//
+// The inputs are everything a test can read: every file git would commit (tracked and untracked,
+// not ignored, by content), the corpus the tests read, the tools that build and run them (rustc,
+// cargo, Node, the installed npm packages, chromium, assimp) and the COBWEB_* settings. Whatever
+// is derived from those (rust/target, the WASM package, web/dist) is made again by the run
+// anyway. CI never replays (`CI` set), nor does `npm test -- --rerun`; both still remember.
+import { createHash } from 'node:crypto';
+import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative } from 'node:path';
+import { output, root } from './lib.mjs';
+
+/** The checkout, its corpus (found as rust/testkit finds it) and where the record is kept. */
+function places(at = {}) {
+  const tree = at.tree ?? root;
+  return {
+    tree,
+    corpus: at.corpus ?? (process.env.COBWEB_CORPUS || join(tree, '..', 'shared', 'corpus')),
+    record: at.record ?? join(tree, 'node_modules', '.cache', 'cobweb', 'last-green.json'),
+  };
+}
+
+function hashTree(hash, dir) {
+  if (!existsSync(dir)) {
+    hash.update(`missing ${dir}\n`);
+    return;
+  }
+  const walk = (at) => {
+    for (const entry of readdirSync(at, { withFileTypes: true }).sort((a, b) => (a.name < b.name ? -1 : 1))) {
+      const path = join(at, entry.name);
+      if (entry.isDirectory()) walk(path);
+      else if (statSync(path, { throwIfNoEntry: false })?.isFile()) {
+        hash.update(`${relative(dir, path)}\0`).update(readFileSync(path)).update('\0');
+      }
+    }
+  };
+  walk(dir);
+}
+
+/** A digest of every input of the test run, or null when it cannot be known (no git). `at`
+ *  (tests only) names another tree, corpus and record. */
+export function inputsKey(at) {
+  const { tree, corpus } = places(at);
+  const listed = output('git', ['-C', tree, 'ls-files', '-z', '--cached', '--others', '--exclude-standard']);
+  if (listed === null) return null;
+  const hash = createHash('sha256');
+  for (const file of [...new Set(listed.split('\0').filter(Boolean))].sort()) {
+    const path = join(tree, file);
+    // A tracked file deleted from the tree is an input too: its absence.
+    const bytes = existsSync(path) && statSync(path).isFile() ? readFileSync(path) : null;
+    hash.update(`${file}\0`).update(bytes ?? 'deleted').update('\0');
+  }
+  hash.update('corpus\0');
+  hashTree(hash, corpus);
+  const tools = [
+    ['rustc', ['-vV']],
+    ['cargo', ['-V']],
+    ['rustup', ['target', 'list', '--installed']],
+    ['/usr/bin/chromium', ['--version']],
+    ['dpkg-query', ['-W', 'assimp-utils', 'chromium', 'chromium-driver']],
+  ];
+  for (const [cmd, args] of tools) hash.update(`${cmd} ${args.join(' ')}\0${output(cmd, args) ?? 'missing'}\0`);
+  hash.update(`node ${process.version}\0`);
+  const installed = join(tree, 'node_modules', '.package-lock.json');
+  hash.update(existsSync(installed) ? readFileSync(installed) : 'no node_modules').update('\0');
+  for (const name of Object.keys(process.env).filter((n) => n.startsWith('COBWEB_')).sort()) {
+    hash.update(`${name}=${process.env[name]}\0`);
+  }
+  return hash.digest('hex');
+}
+
+/** The last green run's record when it ran on `key`, else null. */
+export function greenOn(key, at) {
+  const { record } = places(at);
+  if (!key || !existsSync(record)) return null;
+  try {
+    const last = JSON.parse(readFileSync(record, 'utf8'));
+    return last.key === key ? last : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Remembers a green run on `key` (taken before it started) that took `seconds`. */
+export function rememberGreen(key, seconds, at) {
+  const { record } = places(at);
+  // Inputs edited while the tests ran: what passed is not what is there now.
+  if (!key || inputsKey(at) !== key) return false;
+  mkdirSync(dirname(record), { recursive: true });
+  writeFileSync(record, JSON.stringify({ key, at: new Date().toISOString(), seconds: Math.round(seconds) }, null, 2) + '\n');
+  return true;
+}
