@@ -2,8 +2,9 @@
 # Measures the set-up as a newcomer meets it (README's set-up table): a fresh clone of this
 # repository in DIR, with ../shared beside it, an empty CARGO_HOME and npm cache, and no wasm32
 # target; with --fresh-apt (as root) also without Debian's chromium and assimp-utils. Runs a cold
-# `npm test`, then the same again (warm), then a cold `npm start` in a second clone until the page
-# is served. Times in DIR/times.txt, logs beside it. It changes the machine: the wasm32 target
+# `npm test`, then the same again (warm: nothing changed, so it replays the cold run's result),
+# then again with `--rerun` (warm, every test run), then a cold `npm start` in a second clone
+# until the page is served. Times in DIR/times.txt, logs beside it. It changes the machine: the wasm32 target
 # (and with --fresh-apt the apt packages) are removed, and put back by the runs themselves.
 #   bash scripts/cold-setup.sh /tmp/cold [--fresh-apt]
 set -u
@@ -18,9 +19,14 @@ rustup target remove wasm32-unknown-unknown > "$dir/prep.log" 2>&1
 if [ "${2:-}" = --fresh-apt ]; then apt-get remove -y chromium chromium-common chromium-driver assimp-utils >> "$dir/prep.log" 2>&1; fi
 note "$(git -C "$dir/main" log --oneline -1) on$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2), $(nproc) threads"
 cd "$dir/main"
-for run in cold warm; do
+for run in cold warm rerun; do
   start=$(date +%s); note "$run npm test: start $(date -u +%T), load $(load)"
-  CARGO_HOME="$dir/cargo-home" npm_config_cache="$dir/npm-cache" CI=true npm test > "$dir/test-$run.log" 2>&1
+  # CI=true runs everything, as CI does; the warm run is a developer's plain `npm test`.
+  case $run in
+    cold) CARGO_HOME="$dir/cargo-home" npm_config_cache="$dir/npm-cache" CI=true npm test > "$dir/test-$run.log" 2>&1 ;;
+    warm) env -u CI CARGO_HOME="$dir/cargo-home" npm_config_cache="$dir/npm-cache" npm test > "$dir/test-$run.log" 2>&1 ;;
+    rerun) env -u CI CARGO_HOME="$dir/cargo-home" npm_config_cache="$dir/npm-cache" npm test -- --rerun > "$dir/test-$run.log" 2>&1 ;;
+  esac
   note "$run npm test: exit $?, $(( $(date +%s) - start )) s, load $(load)"
 done
 rustup target remove wasm32-unknown-unknown >> "$dir/prep.log" 2>&1
