@@ -14,7 +14,7 @@
 // Results: bench-results.json at the top, a markdown table on stdout, in README.md and docs/benchmarks.md,
 // raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { closeSync, copyFileSync, existsSync, fstatSync, mkdirSync, openSync, readFileSync, readSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import os from 'node:os';
 import { join } from 'node:path';
@@ -42,11 +42,31 @@ const flag = (name) => process.argv.includes(`--${name}`);
 async function child(tool, input, output) {
   const started = performance.now();
   let convert;
+  // A Buffer is a Uint8Array already: assimpjs takes it as it is read, without a copy.
+  let readInput = (path) => readFileSync(path);
   if (tool === 'cobweb-wasm') {
     const pkg = await import(pathToFileURL(join(pkgDir, 'cobweb_wasm.js')).href);
     pkg.initSync({ module: readFileSync(join(pkgDir, 'cobweb_wasm_bg.wasm')) });
-    convert = (name, bytes) => {
-      const doc = pkg.Document.open(name, bytes);
+    // As the viewer's worker does: the file read straight into the codec's memory (Incoming),
+    // not into a buffer of its own that is then copied in.
+    readInput = (path) => {
+      const fd = openSync(path, 'r');
+      try {
+        const size = fstatSync(fd).size;
+        const incoming = new pkg.Incoming('sphere.cob', size);
+        const view = incoming.view();
+        for (let at = 0; at < size;) {
+          const n = readSync(fd, view, at, size - at, at);
+          if (n <= 0) throw new Error(`${path}: the file ended at byte ${at} of ${size}`);
+          at += n;
+        }
+        return incoming;
+      } finally {
+        closeSync(fd);
+      }
+    };
+    convert = (name, incoming) => {
+      const doc = pkg.Document.open_incoming(name, incoming, () => {});
       try {
         return doc.glb();
       } finally {
@@ -68,9 +88,7 @@ async function child(tool, input, output) {
   }
   const ready = performance.now();
   const cpu0 = process.cpuUsage();
-  // A Buffer is a Uint8Array already: both tools take it as it is read, without a copy.
-  const bytes = readFileSync(input);
-  const glb = convert('sphere.cob', bytes);
+  const glb = convert('sphere.cob', readInput(input));
   writeFileSync(output, glb);
   const cpu = process.cpuUsage(cpu0);
   const done = performance.now();
