@@ -157,7 +157,9 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
             let corner = mesh.corners[c as usize];
             let v = corner.vertex as usize;
             let uv_key = if s.has_uvs { corner.uv } else { 0 };
-            let (normal_id, normal) = match shade.mode {
+            // A uniform smooth corner is found by its source vertex alone (its normal is that
+            // vertex's, loaded only for a new output vertex); flat and crease ones by value.
+            let (normal_id, by_value) = match shade.mode {
                 NormalMode::Smooth | NormalMode::Auto(_) if s.uniform[v] => (v as u32, None),
                 NormalMode::Smooth | NormalMode::Auto(_) if s.creases => (
                     NONE,
@@ -166,8 +168,7 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
                 // Flat normals compare by value: coplanar faceted faces still share corners.
                 _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
             };
-            let normal = normal.unwrap_or(s.vertex_normal[v]);
-            let o = match p.find(v, uv_key, normal_id, normal, shade.class, s.track) {
+            let o = match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
                 Some(o) => o,
                 None => {
                     let uv = s.has_uvs.then(|| match mesh.uvs.get(corner.uv as u32 as usize) {
@@ -177,7 +178,7 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
                             [0.0, 1.0]
                         }
                     });
-                    p.push(v as u32, uv_key, normal_id, mesh.vertices[v], normal, shade.class, uv, s.track)
+                    p.push(v as u32, uv_key, normal_id, mesh.vertices[v], by_value.unwrap_or(s.vertex_normal[v]), shade.class, uv, s.track)
                 }
             };
             out_of_slot.push(o);
@@ -206,7 +207,8 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
 }
 
 impl Part {
-    /// The output vertex with this key, if this part has made it.
+    /// The output vertex with this key, if this part has made it. `normal` is compared only
+    /// when `normal_id` is `NONE` (flat and crease normals; a smooth one is known by its id).
     #[inline]
     fn find(&self, v: usize, uv: i32, normal_id: u32, normal: [f32; 3], class: u32, track: bool) -> Option<u32> {
         let mut o = self.head[v];
