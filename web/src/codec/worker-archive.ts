@@ -8,7 +8,7 @@ import {
   TEST_CONVERT_HANG_NAME, normalizeWarning, toCodecError,
   type ArchiveFormat, type CodecError, type ConvertFailure, type FileInfo, type FilePayload, type Request, type ScanResult,
 } from './protocol';
-import { bytesOf, folderOf, loadWasm, owned, post, thumbnailOf } from './worker-shared';
+import { bytesOf, folderOf, loadWasm, openBlob, owned, post, thumbnailOf } from './worker-shared';
 
 /** What a dropped zip may hold that the viewer uses: models and their textures. */
 const WANTED = /\.(cob|scn|jpe?g|png|bmp|tga)$/i;
@@ -35,7 +35,7 @@ export async function unzip(request: Extract<Request, { kind: 'unzip' }>): Promi
 }
 
 async function openDocument(file: FilePayload, textures: FilePayload[]): Promise<Document> {
-  const doc = Document.open(file.name, await bytesOf(file.blob));
+  const doc = await openBlob(file.name, file.blob);
   try {
     if (file.path) doc.set_folder(folderOf(file.path));
     for (const texture of textures) doc.add_texture(texture.path ?? texture.name, await bytesOf(texture.blob));

@@ -1,6 +1,6 @@
 // What every job of the codec worker needs: the WASM loaded once, replies posted, files read,
 // the WASM face's buffers taken without a copy, and the BitM thumbnail as RGBA.
-import init, { Incoming, type Document } from '../wasm/pkg/cobweb_wasm.js';
+import init, { Document, Incoming } from '../wasm/pkg/cobweb_wasm.js';
 import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
 import type { CodecError, Reply, Thumbnail } from './protocol';
 
@@ -59,6 +59,11 @@ export async function readIntoCodec(blob: Blob, name: string, codec: Promise<unk
     incoming.free();
     throw e;
   }
+}
+
+/** Opens the file `name` (its bytes in `blob`), read straight into the codec's memory. */
+export async function openBlob(name: string, blob: Blob): Promise<Document> {
+  return Document.open_incoming(name, await readIntoCodec(blob, name, loadWasm()), () => undefined);
 }
 
 export function folderOf(path: string): string {

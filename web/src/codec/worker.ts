@@ -7,7 +7,7 @@ import {
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
   type ExportResult, type FileInfo, type ImportResult, type OpenResult, type Request, type WorkerStage,
 } from './protocol';
-import { bytesOf, folderOf, loadWasm, outOfMemory, owned, post, readIntoCodec, thumbnailOf } from './worker-shared';
+import { bytesOf, folderOf, loadWasm, openBlob, outOfMemory, owned, post, readIntoCodec, thumbnailOf } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';
 import { inspect } from './worker-inspect';
 
@@ -65,7 +65,7 @@ async function documentFor(ref: DocumentRef, opening?: Opening): Promise<Documen
   if (!ref.model) throw new Error(JSON.stringify({ code: 'internal', message: `document ${ref.key} is not open` }));
   let doc: Document;
   if (ref.model.kind === 'sample') doc = Document.sample();
-  else if (!opening) doc = Document.open(ref.model.file.name, await bytesOf(ref.model.file.blob));
+  else if (!opening) doc = await openBlob(ref.model.file.name, ref.model.file.blob);
   else {
     progress(opening.job, 'reading file');
     const incoming = await (opening.reading ?? readIntoCodec(ref.model.file.blob, ref.model.file.name, loadWasm()));
