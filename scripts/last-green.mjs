@@ -38,9 +38,9 @@ function hashTree(hash, dir) {
   walk(dir);
 }
 
-/** A digest of every input of the test run, or null when it cannot be known (no git). `at`
- *  (tests only) names another tree, corpus and record. */
-export function inputsKey(at) {
+/** A digest of the files a test run reads (the checkout's and the corpus), or null when it
+ *  cannot be known (no git). `at` (tests only) names another tree, corpus and record. */
+export function sourcesDigest(at) {
   const { tree, corpus } = places(at);
   const listed = output('git', ['-C', tree, 'ls-files', '-z', '--cached', '--others', '--exclude-standard']);
   if (listed === null) return null;
@@ -53,6 +53,15 @@ export function inputsKey(at) {
   }
   hash.update('corpus\0');
   hashTree(hash, corpus);
+  return hash.digest('hex');
+}
+
+/** A digest of every input of the test run: `sources` (as `sourcesDigest` gives them) and the
+ *  tools and settings the run uses; null without `sources`. */
+export function inputsKey(at, sources = sourcesDigest(at)) {
+  if (!sources) return null;
+  const { tree } = places(at);
+  const hash = createHash('sha256').update(`sources ${sources}\0`);
   const tools = [
     ['rustc', ['-vV']],
     ['cargo', ['-V']],
@@ -82,11 +91,15 @@ export function greenOn(key, at) {
   }
 }
 
-/** Remembers a green run on `key` (taken before it started) that took `seconds`. */
-export function rememberGreen(key, seconds, at) {
+/** Remembers a green run that took `seconds`, on the inputs there are now, unless its files
+ *  changed since `sourcesAtStart` (its `sourcesDigest` when it began). The tools are taken at
+ *  the end: a cold run installs them as it goes. */
+export function rememberGreen(sourcesAtStart, seconds, at) {
   const { record } = places(at);
-  // Inputs edited while the tests ran: what passed is not what is there now.
-  if (!key || inputsKey(at) !== key) return false;
+  const sources = sourcesDigest(at);
+  // Files edited while the tests ran: what passed is not what is there now.
+  if (!sourcesAtStart || sources !== sourcesAtStart) return false;
+  const key = inputsKey(at, sources);
   mkdirSync(dirname(record), { recursive: true });
   writeFileSync(record, JSON.stringify({ key, at: new Date().toISOString(), seconds: Math.round(seconds) }, null, 2) + '\n');
   return true;

@@ -1,7 +1,7 @@
 // `npm test`: set up what is missing, then run every test; exits non-zero if anything fails.
 // On exactly the inputs of the last green run it says so and stops (`--rerun` runs anyway).
 import { join } from 'node:path';
-import { greenOn, inputsKey, rememberGreen } from './last-green.mjs';
+import { greenOn, inputsKey, rememberGreen, sourcesDigest } from './last-green.mjs';
 import { finish, freshLog, main, root, runAsync, step } from './lib.mjs';
 import { setupBrowser, setupNodeInBackground, setupRust } from './setup.mjs';
 import { buildSite, buildWasm } from './build.mjs';
@@ -14,8 +14,8 @@ main(async () => {
   const started = Date.now();
   // CI always runs everything (a replay there would prove nothing about the clean clone), and
   // so does `--rerun`; both still remember a green run for the next plain `npm test`.
-  const key = inputsKey();
-  const last = process.env.CI || process.argv.includes('--rerun') ? null : greenOn(key);
+  const sources = sourcesDigest();
+  const last = process.env.CI || process.argv.includes('--rerun') ? null : greenOn(inputsKey(undefined, sources));
   if (last) {
     step(`Nothing changed since every test passed (${last.at}, ${last.seconds} s): the sources, the corpus, `
       + 'the toolchain, chromium, assimp and the npm packages are the same; not run again '
@@ -44,7 +44,7 @@ main(async () => {
   await runAsync('node', ['--test', '--test-reporter=spec', 'tests/']);
   step('Browser tests (Playwright in Debian chromium, e2e/)');
   await runAsync('playwright', ['test', '--config', 'e2e/playwright.config.ts']);
-  if (key && !rememberGreen(key, (Date.now() - started) / 1000)) {
-    step('Some input changed while the tests ran: this green run is not remembered');
+  if (sources && !rememberGreen(sources, (Date.now() - started) / 1000)) {
+    step('Some file changed while the tests ran: this green run is not remembered');
   }
 });

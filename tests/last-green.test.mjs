@@ -7,7 +7,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { greenOn, inputsKey, rememberGreen } from '../scripts/last-green.mjs';
+import { greenOn, inputsKey, rememberGreen, sourcesDigest } from '../scripts/last-green.mjs';
 
 function checkout() {
   const base = mkdtempSync(join(tmpdir(), 'cobweb-green-'));
@@ -28,7 +28,7 @@ test('a green run is replayed only on the very inputs it ran on', () => {
   const key = inputsKey(at);
   assert.match(key, /^[0-9a-f]{64}$/);
   assert.equal(greenOn(key, at), null, 'nothing is remembered before a green run');
-  assert.ok(rememberGreen(key, 312, at));
+  assert.ok(rememberGreen(sourcesDigest(at), 312, at));
   const last = greenOn(inputsKey(at), at);
   assert.equal(last?.seconds, 312);
   // What the run itself leaves in ignored places (builds, the record) changes nothing.
@@ -63,18 +63,35 @@ test('an edited, added, deleted or corpus file, or a COBWEB_ setting, is a chang
   assert.equal(inputsKey(at), previous);
 });
 
-test('a green run whose inputs changed while it ran is not remembered', () => {
+test('a green run whose files changed while it ran is not remembered', () => {
   const at = checkout();
   const key = inputsKey(at);
+  const sources = sourcesDigest(at);
   writeFileSync(join(at.tree, 'rust', 'lib.rs'), '// edited during the run\n');
-  assert.equal(rememberGreen(key, 300, at), false);
+  assert.equal(rememberGreen(sources, 300, at), false);
   assert.equal(greenOn(key, at), null);
   assert.equal(greenOn(inputsKey(at), at), null);
+});
+
+test('what a cold run installs as it goes is taken at its end, and a later change to it is a change', () => {
+  // A cold `npm test` starts without node_modules (npm ci runs beside the build): the run is
+  // remembered with the packages it installed, and replayed only while they stay the same.
+  const at = checkout();
+  const sources = sourcesDigest(at);
+  const before = inputsKey(at, sources);
+  mkdirSync(join(at.tree, 'node_modules'), { recursive: true });
+  writeFileSync(join(at.tree, 'node_modules', '.package-lock.json'), '{"packages": {"three": "0.187.0"}}');
+  assert.ok(rememberGreen(sources, 610, at));
+  assert.equal(greenOn(before, at), null, 'the inputs before the install are not the ones remembered');
+  assert.equal(greenOn(inputsKey(at), at)?.seconds, 610);
+  writeFileSync(join(at.tree, 'node_modules', '.package-lock.json'), '{"packages": {"three": "0.188.0"}}');
+  assert.equal(greenOn(inputsKey(at), at), null, 'another npm package version');
 });
 
 test('outside a git checkout nothing is replayed', () => {
   const bare = mkdtempSync(join(tmpdir(), 'cobweb-nogit-'));
   const at = { tree: bare, corpus: bare, record: join(bare, 'record.json') };
+  assert.equal(sourcesDigest(at), null);
   assert.equal(inputsKey(at), null);
   assert.equal(rememberGreen(null, 1, at), false);
   assert.equal(greenOn(null, at), null);
