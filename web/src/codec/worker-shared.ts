@@ -51,7 +51,9 @@ export async function readIntoCodec(blob: Blob, name: string, codec: Promise<unk
       const bytes = new Uint8Array(await next);
       next = at + READ_SLICE < blob.size ? read(at + READ_SLICE) : null;
       // A file that changed size under the read would leave bytes unwritten or overflow.
-      if (bytes.length !== Math.min(READ_SLICE, blob.size - at)) throw new Error(`${name}: the file changed while it was read`);
+      if (bytes.length !== Math.min(READ_SLICE, blob.size - at)) {
+        throw new Error(JSON.stringify({ code: 'unreadable', message: `${name}: the file changed while it was read`, file: name }));
+      }
       incoming.view().set(bytes, at);
     }
     return incoming;
