@@ -38,6 +38,7 @@ pub struct Written {
 }
 
 pub mod ascii;
+pub mod batches;
 pub mod binary;
 mod chunks;
 pub mod crossing;

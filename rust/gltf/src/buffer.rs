@@ -155,12 +155,14 @@ impl Buffers {
         let b = bounds.then(|| {
             let mut lo = [f32::MAX; 3];
             let mut hi = [f32::MIN; 3];
-            for p in &data {
-                for k in 0..3 {
-                    lo[k] = lo[k].min(p[k]);
-                    hi[k] = hi[k].max(p[k]);
+            cobweb_codec::batches::in_batches(0..data.len(), |batch| {
+                for p in &data[batch] {
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(p[k]);
+                        hi[k] = hi[k].max(p[k]);
+                    }
                 }
-            }
+            });
             (serde_json::json!(lo), serde_json::json!(hi))
         });
         let count = data.len();

@@ -4,6 +4,7 @@
 //! outside (every corpus mesh has a negative signed volume as listed) with V up from the
 //! bottom, glTF wants counter-clockwise fronts and V down from the top.
 
+use cobweb_codec::batches::in_batches;
 use cobweb_codec::PolyMesh;
 
 use crate::math::{self, Mat4};
@@ -139,28 +140,30 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
     // Faces with their holes; a face whose corners point outside the lists is dropped whole.
     let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
     let mut broken = false;
-    for (i, e) in mesh.faces.iter().enumerate() {
-        let in_range = e.first_corner as usize + e.corner_count as usize <= nc
-            && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)]
-                .iter()
-                .all(|c| (c.vertex as u32 as usize) < nv);
-        if e.is_hole() {
-            match faces.last_mut() {
-                Some(f) if f.first + f.count == i as u32 => {
-                    f.count += 1;
-                    broken |= !in_range;
+    in_batches(0..mesh.faces.len(), |batch| {
+        for (i, e) in mesh.faces[batch.clone()].iter().enumerate().map(|(k, e)| (batch.start + k, e)) {
+            let in_range = e.first_corner as usize + e.corner_count as usize <= nc
+                && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)]
+                    .iter()
+                    .all(|c| (c.vertex as u32 as usize) < nv);
+            if e.is_hole() {
+                match faces.last_mut() {
+                    Some(f) if f.first + f.count == i as u32 => {
+                        f.count += 1;
+                        broken |= !in_range;
+                    }
+                    _ => built.orphan_holes += 1,
                 }
-                _ => built.orphan_holes += 1,
+            } else {
+                if broken {
+                    faces.pop();
+                    built.bad_corners += 1;
+                }
+                broken = !in_range;
+                faces.push(FaceRef { first: i as u32, count: 1, material: e.material });
             }
-        } else {
-            if broken {
-                faces.pop();
-                built.bad_corners += 1;
-            }
-            broken = !in_range;
-            faces.push(FaceRef { first: i as u32, count: 1, material: e.material });
         }
-    }
+    });
     if broken {
         faces.pop();
         built.bad_corners += 1;
@@ -173,24 +176,26 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
     let mut table: Vec<(u16, Shade)> = Vec::new();
     let mut shade_index: Vec<u16> = Vec::with_capacity(faces.len());
     let mut last: Option<(u16, u16)> = None;
-    for f in &faces {
-        let index = match last {
-            Some((m, i)) if m == f.material => i,
-            _ => {
-                let i = match table.iter().position(|(m, _)| *m == f.material) {
-                    Some(i) => i,
-                    None => {
-                        table.push((f.material, shade_of(shading(f.material))));
-                        table.len() - 1
-                    }
-                };
-                let i = u16::try_from(i).unwrap_or(u16::MAX);
-                last = Some((f.material, i));
-                i
-            }
-        };
-        shade_index.push(index);
-    }
+    in_batches(0..faces.len(), |batch| {
+        for f in &faces[batch] {
+            let index = match last {
+                Some((m, i)) if m == f.material => i,
+                _ => {
+                    let i = match table.iter().position(|(m, _)| *m == f.material) {
+                        Some(i) => i,
+                        None => {
+                            table.push((f.material, shade_of(shading(f.material))));
+                            table.len() - 1
+                        }
+                    };
+                    let i = u16::try_from(i).unwrap_or(u16::MAX);
+                    last = Some((f.material, i));
+                    i
+                }
+            };
+            shade_index.push(index);
+        }
+    });
     let mut tri = Triangulator::new();
     let geo = face_geometry(mesh, &faces, &mut tri);
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
@@ -272,7 +277,9 @@ fn face_geometry(mesh: &PolyMesh, faces: &[FaceRef], tri: &mut Triangulator) -> 
         return faces.par_iter().with_min_len(1 << 12).map_init(|| (Triangulator::new(), Vec::new(), Vec::new()), |(t, l, p), f| face_geo(mesh, f, t, l, p)).collect();
     }
     let (mut local, mut points) = (Vec::with_capacity(2), Vec::new());
-    faces.iter().map(|f| face_geo(mesh, f, tri, &mut local, &mut points)).collect()
+    let mut geo = Vec::with_capacity(faces.len());
+    in_batches(0..faces.len(), |batch| geo.extend(faces[batch].iter().map(|f| face_geo(mesh, f, tri, &mut local, &mut points))));
+    geo
 }
 
 fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: &mut Vec<[u32; 3]>, points: &mut Vec<[f32; 3]>) -> FaceGeo {

@@ -10,6 +10,7 @@
 
 use std::ops::Range;
 
+use cobweb_codec::batches::in_batches;
 use cobweb_codec::PolyMesh;
 
 use super::{for_corners, normalized, FaceGeo, FaceRef, NormalMode, Shade};
@@ -45,15 +46,17 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo]
     // Area normals summed in face order.
     let sum = |range: Range<usize>| {
         let mut acc = vec![[0.0f32; 3]; nv];
-        for fi in range {
-            if smoothed(fi) {
-                let a = geo[fi].normal;
-                for_corners(mesh, &faces[fi], |c| {
-                    let s = &mut acc[mesh.corners[c].vertex as usize];
-                    *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
-                });
+        in_batches(range, |batch| {
+            for fi in batch {
+                if smoothed(fi) {
+                    let a = geo[fi].normal;
+                    for_corners(mesh, &faces[fi], |c| {
+                        let s = &mut acc[mesh.corners[c].vertex as usize];
+                        *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
+                    });
+                }
             }
-        }
+        });
         acc
     };
     let mut normal = match halves {
@@ -67,28 +70,32 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo]
         None => sum(0..n),
     };
     let mut uniform = vec![false; nv];
-    for (s, u) in normal.iter_mut().zip(uniform.iter_mut()) {
-        if let Some(unit) = normalized(*s) {
-            *s = unit;
-            *u = true;
+    in_batches(0..nv, |batch| {
+        for (s, u) in normal[batch.clone()].iter_mut().zip(uniform[batch].iter_mut()) {
+            if let Some(unit) = normalized(*s) {
+                *s = unit;
+                *u = true;
+            }
         }
-    }
+    });
 
     // Vertices some smoothed face around leans away from beyond half its crease angle.
     let creased = |range: Range<usize>| {
         let mut marks = vec![false; nv];
-        for fi in range {
-            if smoothed(fi) && geo[fi].normal != [0.0; 3] {
-                let (u, need) = (geo[fi].unit(), shades[shade_index[fi] as usize].half_cos);
-                for_corners(mesh, &faces[fi], |c| {
-                    let v = mesh.corners[c].vertex as usize;
-                    let m = normal[v];
-                    if u[0] * m[0] + u[1] * m[1] + u[2] * m[2] < need {
-                        marks[v] = true;
-                    }
-                });
+        in_batches(range, |batch| {
+            for fi in batch {
+                if smoothed(fi) && geo[fi].normal != [0.0; 3] {
+                    let (u, need) = (geo[fi].unit(), shades[shade_index[fi] as usize].half_cos);
+                    for_corners(mesh, &faces[fi], |c| {
+                        let v = mesh.corners[c].vertex as usize;
+                        let m = normal[v];
+                        if u[0] * m[0] + u[1] * m[1] + u[2] * m[2] < need {
+                            marks[v] = true;
+                        }
+                    });
+                }
             }
-        }
+        });
         marks
     };
     let mut creases = false;

@@ -200,3 +200,39 @@ fn pass_two_in_halves_gives_the_one_pass_mesh() {
         assert_eq!(format!("{one:?}"), format!("{halves:?}"), "with_uvs = {with_uvs}");
     }
 }
+
+/// The face loops run in batches (`cobweb_codec::batches`, for the WASM engine's tiers): a
+/// grid of 131 × 101 quads (three batches and part of a fourth), in two materials switching
+/// inside a batch, must come out as one loop would make it: every quad, in order, as its two
+/// triangles over its own four corners, the corners shared across every batch boundary.
+#[test]
+fn a_mesh_over_many_batches_comes_out_whole_and_in_face_order() {
+    use cobweb_codec::batches::BATCH;
+    let (w, h) = (131usize, 101usize);
+    assert!(w * h > 3 * BATCH && (w * h) % BATCH != 0);
+    let vertices = (0..=h).flat_map(|y| (0..=w).map(move |x| [x as f32, y as f32, 0.0])).collect();
+    let at = |x: usize, y: usize| (y * (w + 1) + x) as i32;
+    let material = |k: usize| u16::from(k / 5000 % 2 == 1);
+    let quads: Vec<_> = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).enumerate().map(|(k, (x, y))| (false, material(k), vec![at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1)])).collect();
+    let m = polh(vertices, &quads);
+    for mode in [NormalMode::Smooth, NormalMode::Faceted] {
+        let b = build(&m, &shading(mode), true, false, None);
+        assert_eq!(b.positions.len(), (w + 1) * (h + 1), "{mode:?}: corners shared across batches");
+        assert_eq!(b.groups.iter().map(|g| g.material).collect::<Vec<_>>(), [0, 1]);
+        let mut next = [0usize; 2];
+        for (k, (_, mat, q)) in quads.iter().enumerate() {
+            let g = &b.groups[*mat as usize].indices;
+            let t = &g[next[*mat as usize]..next[*mat as usize] + 6];
+            next[*mat as usize] += 6;
+            let mut used: Vec<[f32; 3]> = t.iter().map(|&i| b.positions[i as usize]).collect();
+            used.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            used.dedup();
+            let mut own: Vec<[f32; 3]> = q.iter().map(|&v| m.vertices[v as usize]).collect();
+            own.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            assert_eq!(used, own, "{mode:?}: face {k}'s triangles are over its own corners");
+            assert!(geometric(&b, &t[..3])[2] > 0.0 && geometric(&b, &t[3..])[2] > 0.0);
+        }
+        assert_eq!(next.iter().sum::<usize>(), 6 * w * h);
+        assert!(b.normals.iter().all(|n| (n[2] - 1.0).abs() < 1e-6), "{mode:?}: normals +Z");
+    }
+}

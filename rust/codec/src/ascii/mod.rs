@@ -162,7 +162,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
 /// Whether this chunk's size counts the `\r`s of its body; `None` when it cannot tell (no `\r`,
 /// or a size that fits neither way).
 fn sizes_count_cr_in(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> Option<bool> {
-    let crs = bytecount::count(&bytes[h.newline..end], b'\r') as i64;
+    let crs = crate::batches::count_byte(&bytes[h.newline..end], b'\r') as i64;
     let len = (end - h.newline) as i64;
     match () {
         _ if crs == 0 => None,
@@ -248,7 +248,7 @@ fn lf_rest(b: &mut Body) {
 /// A CRLF conversion makes every size stale by the number of CRs; that is not worth a warning per
 /// chunk (the file gets one `crlf` warning).
 fn size_fits_without_cr(bytes: &[u8], h: &scan::HeaderLine, end: usize) -> bool {
-    let crs = bytecount::count(&bytes[h.newline..end], b'\r') as i64;
+    let crs = crate::batches::count_byte(&bytes[h.newline..end], b'\r') as i64;
     crs > 0 && (end - h.newline) as i64 - crs == h.declared_size
 }
 
@@ -266,7 +266,7 @@ fn count_newlines(b: &[u8]) -> u32 {
 
 fn count_newlines_serial(b: &[u8]) -> u32 {
     // Wrapping like the line counter it feeds: a file of 4 G lines is absurd, not an error.
-    bytecount::count(b, b'\n') as u32
+    crate::batches::count_byte(b, b'\n') as u32
 }
 
 fn raw(bytes: &[u8], start: usize, end: usize) -> Body {

@@ -3,6 +3,7 @@
 //! `Radiosity Quality:` (V0.06/V0.07).
 
 use crate::ascii::cursor::Cursor;
+use crate::batches::try_in_batches;
 use super::ascii_par::{par_faces, par_floats};
 use crate::ascii::node::{read_node, write_node};
 use crate::ascii::out::{push_f32_f, push_int, Out};
@@ -37,12 +38,15 @@ pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
         Some(f) => f,
         None => {
             let mut lists = (Vec::with_capacity(n), Vec::with_capacity(n * 3));
-            for i in 0..n {
-                if i % Ticker::EVERY == 0 {
-                    ticker.at(c.pos);
+            try_in_batches(0..n, |batch| {
+                for i in batch {
+                    if i % Ticker::EVERY == 0 {
+                        ticker.at(c.pos);
+                    }
+                    face_entry(c, &mut lists)?;
                 }
-                face_entry(c, &mut lists)?;
-            }
+                Ok(())
+            })?;
             lists
         }
     };
@@ -55,13 +59,16 @@ pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
 /// `n` items of `K` numbers each, token by token (the reference reading of these lists).
 pub(super) fn floats<const K: usize>(c: &mut Cursor, n: usize) -> Result<Vec<[f32; K]>, Error> {
     let mut out = Vec::with_capacity(n);
-    for _ in 0..n {
-        let mut item = [0.0; K];
-        for v in &mut item {
-            *v = c.f32()?;
+    try_in_batches(0..n, |batch| {
+        for _ in batch {
+            let mut item = [0.0; K];
+            for v in &mut item {
+                *v = c.f32()?;
+            }
+            out.push(item);
         }
-        out.push(item);
-    }
+        Ok(())
+    })?;
     Ok(out)
 }
 

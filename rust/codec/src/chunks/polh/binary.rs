@@ -38,31 +38,34 @@ fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner
     // Quads dominate real meshes; a guess bounded by the bytes that remain.
     let mut corners: Vec<Corner> = Vec::with_capacity((nf * 4).min(data.len() / 8));
     let mut p = 0usize;
-    for index in 0..nf {
-        let short = |p: usize| {
-            let place = crate::Place { offset: (start + p) as u64, ..cur.place() };
-            Error::truncated(place, "face", None, Some((data.len() - p) as u64), format!("face {index} of {nf} runs past the end of the chunk"))
-        };
-        let Some(&flags) = data.get(p) else { return Err(short(p)) };
-        let hole = flags & FaceEntry::HOLE != 0;
-        let head = if hole { 3 } else { 5 };
-        let Some(h) = data.get(p..p + head) else { return Err(short(p)) };
-        let count = u16::from_le_bytes([h[1], h[2]]);
-        let material = if hole { 0 } else { u16::from_le_bytes([h[3], h[4]]) };
-        p += head;
-        let len = count as usize * 8;
-        let Some(c) = data.get(p..p + len) else { return Err(short(p)) };
-        let first_corner = u32::try_from(corners.len()).map_err(|_| short(p))?;
-        // Triangles and quads are nearly every face: fixed-size copies the compiler unrolls.
-        let corner = |i: usize| Corner { vertex: i32_at(c, 8 * i), uv: i32_at(c, 8 * i + 4) };
-        match count {
-            4 => corners.extend_from_slice(&[corner(0), corner(1), corner(2), corner(3)]),
-            3 => corners.extend_from_slice(&[corner(0), corner(1), corner(2)]),
-            _ => corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) })),
+    crate::batches::try_in_batches(0..nf, |batch| {
+        for index in batch {
+            let short = |p: usize| {
+                let place = crate::Place { offset: (start + p) as u64, ..cur.place() };
+                Error::truncated(place, "face", None, Some((data.len() - p) as u64), format!("face {index} of {nf} runs past the end of the chunk"))
+            };
+            let Some(&flags) = data.get(p) else { return Err(short(p)) };
+            let hole = flags & FaceEntry::HOLE != 0;
+            let head = if hole { 3 } else { 5 };
+            let Some(h) = data.get(p..p + head) else { return Err(short(p)) };
+            let count = u16::from_le_bytes([h[1], h[2]]);
+            let material = if hole { 0 } else { u16::from_le_bytes([h[3], h[4]]) };
+            p += head;
+            let len = count as usize * 8;
+            let Some(c) = data.get(p..p + len) else { return Err(short(p)) };
+            let first_corner = u32::try_from(corners.len()).map_err(|_| short(p))?;
+            // Triangles and quads are nearly every face: fixed-size copies the compiler unrolls.
+            let corner = |i: usize| Corner { vertex: i32_at(c, 8 * i), uv: i32_at(c, 8 * i + 4) };
+            match count {
+                4 => corners.extend_from_slice(&[corner(0), corner(1), corner(2), corner(3)]),
+                3 => corners.extend_from_slice(&[corner(0), corner(1), corner(2)]),
+                _ => corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) })),
+            }
+            p += len;
+            faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
         }
-        p += len;
-        faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
-    }
+        Ok(())
+    })?;
     cur.set_pos(start + p);
     Ok((faces, corners))
 }
