@@ -159,6 +159,10 @@ impl<'a> Cursor<'a> {
     pub fn f32(&mut self) -> Result<f32, Error> {
         self.skip_ws();
         let s = self.bytes();
+        if let Some((v, n)) = super::decimal::plain_f32(s) {
+            self.pos += n;
+            return Ok(v);
+        }
         match fast_float2::parse_partial::<f32, _>(s) {
             Ok((v, n)) if n > 0 => {
                 if v.is_nan() {

@@ -27,6 +27,7 @@
 //! Raw chunks from a binary file cannot be written as ASCII: they are dropped, each with a
 //! `dropped-chunk` warning.
 
+mod decimal;
 pub(crate) mod cursor;
 pub(crate) mod fields;
 pub(crate) mod node;
@@ -465,12 +466,14 @@ fn push_header(bytes: &mut Vec<u8>, h: &ChunkHeader) {
 
 /// For the `ascii_fields` fuzz target and its regression tests: runs every field reader (numbers,
 /// comma lists, counts, names, quoted text, hex lines, counted paths, corners, face lines) over
-/// `data` until the text is used up. It only has to return.
+/// `data` until the text is used up. It only has to return; and wherever it stands, the
+/// plain-decimal shortcut must read what fast-float reads.
 #[doc(hidden)]
 pub fn fields_fuzz(data: &[u8]) {
     let mut c = Cursor::new(data, 0, data.len(), 1, None);
     while !c.at_end() {
         let round = c.pos;
+        assert!(decimal::agrees_with_fast_float(c.bytes()), "the plain-decimal shortcut and fast-float differ at byte {round}");
         for step in 0..9 {
             let _ = match step {
                 0 => c.int().map(drop),
