@@ -141,7 +141,7 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
     let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
     let mut broken = false;
     in_batches(0..mesh.faces.len(), |batch| {
-        for (i, e) in mesh.faces[batch.clone()].iter().enumerate().map(|(k, e)| (batch.start + k, e)) {
+        for (i, e) in batch.clone().zip(&mesh.faces[batch]) {
             let in_range = e.first_corner as usize + e.corner_count as usize <= nc
                 && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)]
                     .iter()
