@@ -23,29 +23,14 @@ pub fn plain_f32(s: &[u8]) -> Option<(f32, usize)> {
     let neg = s.first() == Some(&b'-');
     let mut p = usize::from(neg);
     let mut m: u64 = 0;
-    let mut digits = 0usize;
-    while let Some(&c) = s.get(p) {
-        if !c.is_ascii_digit() {
-            break;
-        }
-        m = m.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
-        digits += 1;
-        p += 1;
-    }
+    let digits = take_digits(s, &mut p, &mut m);
     if digits == 0 {
         return None;
     }
     let mut k = 0usize;
     if s.get(p) == Some(&b'.') {
         p += 1;
-        while let Some(&c) = s.get(p) {
-            if !c.is_ascii_digit() {
-                break;
-            }
-            m = m.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
-            k += 1;
-            p += 1;
-        }
+        k = take_digits(s, &mut p, &mut m);
         if k == 0 {
             return None;
         }
@@ -65,6 +50,18 @@ pub fn plain_f32(s: &[u8]) -> Option<(f32, usize)> {
     }
     let v = d as f32;
     Some((if neg { -v } else { v }, p))
+}
+
+/// Appends the digits at `s[*p..]` to `m` (wrapping: the caller refuses more than 19 digits)
+/// and moves past them; how many there were.
+#[inline]
+fn take_digits(s: &[u8], p: &mut usize, m: &mut u64) -> usize {
+    let start = *p;
+    while let Some(&c) = s.get(*p).filter(|c| c.is_ascii_digit()) {
+        *m = m.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
+        *p += 1;
+    }
+    *p - start
 }
 
 /// Whether the shortcut, where it reads `s`, reads what fast-float reads (the fuzz check).
