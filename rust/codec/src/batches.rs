@@ -16,20 +16,15 @@ pub const BATCH: usize = 4096;
 /// Runs `body` over `range` in consecutive slices of [`BATCH`] items, in order.
 #[inline]
 pub fn in_batches(range: Range<usize>, mut body: impl FnMut(Range<usize>)) {
-    let mut at = range.start;
-    while at < range.end {
-        let end = range.end.min(at.saturating_add(BATCH));
-        one(&mut body, at..end);
-        at = end;
-    }
+    let Ok(()) = try_in_batches::<std::convert::Infallible>(range, |batch| {
+        body(batch);
+        Ok(())
+    });
 }
 
 /// [`in_batches`] for a body that can fail: stops at the first error and returns it.
 #[inline]
-pub fn try_in_batches<E>(
-    range: Range<usize>,
-    mut body: impl FnMut(Range<usize>) -> Result<(), E>,
-) -> Result<(), E> {
+pub fn try_in_batches<E>(range: Range<usize>, mut body: impl FnMut(Range<usize>) -> Result<(), E>) -> Result<(), E> {
     let mut at = range.start;
     while at < range.end {
         let end = range.end.min(at.saturating_add(BATCH));
