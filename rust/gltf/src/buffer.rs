@@ -156,10 +156,12 @@ impl Buffers {
             let mut lo = [f32::MAX; 3];
             let mut hi = [f32::MIN; 3];
             cobweb_codec::batches::in_batches(0..data.len(), |batch| {
+                // By comparison rather than `f32::min`/`max`, which are calls to libm in WASM:
+                // a NaN is passed over as they pass it, and of equal values the first is kept.
                 for p in &data[batch] {
                     for k in 0..3 {
-                        lo[k] = lo[k].min(p[k]);
-                        hi[k] = hi[k].max(p[k]);
+                        lo[k] = if p[k] < lo[k] { p[k] } else { lo[k] };
+                        hi[k] = if p[k] > hi[k] { p[k] } else { hi[k] };
                     }
                 }
             });

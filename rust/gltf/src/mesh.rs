@@ -8,7 +8,7 @@ use cobweb_codec::batches::in_batches;
 use cobweb_codec::PolyMesh;
 
 use crate::math::{self, Mat4};
-use crate::triangulate::{newell, Outcome, Triangulator};
+use crate::triangulate::{convex_quad, newell, triangle_has_area, Diagonal, Outcome, Triangulator};
 
 #[path = "mesh_emit.rs"]
 mod emit;
@@ -290,18 +290,27 @@ fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: 
     // (exactly, planar or not), which is cheaper. Negated: see above.
     // Triangles and quads without holes are triangulated here, while their points are
     // loaded, and remembered as one byte (see `Simple`).
-    let simple = if f.count == 1 && (ring.len() == 3 || ring.len() == 4) {
-        let pts = [p(0), p(1), p(2), p(ring.len() - 1)];
-        simple_local.clear();
-        match tri.face(&pts[..ring.len()], &[ring.len()], simple_local) {
-            Outcome::Degenerate => SIMPLE_EMPTY,
-            _ if simple_local.as_slice() == [[0, 1, 2]] => SIMPLE_TRI,
-            _ if simple_local.as_slice() == [[0, 1, 2], [0, 2, 3]] => SIMPLE_QUAD_02,
-            _ if simple_local.as_slice() == [[1, 2, 3], [1, 3, 0]] => SIMPLE_QUAD_13,
-            _ => SIMPLE_NO,
+    // A triangle or convex quad is told apart without the general triangulator's output list.
+    let simple = match (f.count, ring.len()) {
+        (1, 3) if triangle_has_area(&[p(0), p(1), p(2)]) => SIMPLE_TRI,
+        (1, 3) => SIMPLE_EMPTY,
+        (1, 4) => {
+            let pts = [p(0), p(1), p(2), p(3)];
+            match convex_quad(&pts) {
+                Some(Diagonal::AC) => SIMPLE_QUAD_02,
+                Some(Diagonal::BD) => SIMPLE_QUAD_13,
+                None => {
+                    simple_local.clear();
+                    match tri.face(&pts, &[4], simple_local) {
+                        Outcome::Degenerate => SIMPLE_EMPTY,
+                        _ if simple_local.as_slice() == Diagonal::AC.triangles() => SIMPLE_QUAD_02,
+                        _ if simple_local.as_slice() == Diagonal::BD.triangles() => SIMPLE_QUAD_13,
+                        _ => SIMPLE_NO,
+                    }
+                }
+            }
         }
-    } else {
-        SIMPLE_NO
+        _ => SIMPLE_NO,
     };
     let normal = match ring.len() {
         3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),

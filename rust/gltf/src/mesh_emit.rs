@@ -13,7 +13,7 @@ use std::ops::Range;
 use cobweb_codec::PolyMesh;
 
 use super::{smooth, FaceGeo, FaceRef, Group, NormalMode, Shade, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
-use crate::triangulate::{Outcome, Triangulator};
+use crate::triangulate::{Diagonal, Outcome, Triangulator};
 
 /// What pass 1 worked out, read by both halves.
 pub(super) struct Shared<'m> {
@@ -119,93 +119,120 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
     cobweb_codec::batches::in_batches(range, |batch| {
         for fi in batch {
             let f = &s.faces[fi];
-            slots.clear();
-            local.clear();
+            let shade = s.shades[s.shade_index[fi] as usize];
+            // The face's unit normal, worked out at its first corner that needs it.
+            let mut unit = None;
             let code = s.geo[fi].simple;
             if code != SIMPLE_NO {
-                let e = &mesh.faces[f.first as usize];
-                slots.extend(e.first_corner..e.first_corner + e.corner_count as u32);
-                match code {
-                    SIMPLE_TRI => local.push([0, 1, 2]),
-                    SIMPLE_QUAD_02 => local.extend_from_slice(&[[0, 1, 2], [0, 2, 3]]),
-                    SIMPLE_QUAD_13 => local.extend_from_slice(&[[1, 2, 3], [1, 3, 0]]),
-                    _ => p.degenerate += 1,
-                }
-            } else {
-                points.clear();
-                rings.clear();
-                for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
-                    rings.push(e.corner_count as usize);
-                    for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
-                        points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
-                        slots.push(c as u32);
+                // A triangle or quad split in pass 1: its corners in fixed slots, no lists.
+                let triangles: &[[u32; 3]] = match code {
+                    SIMPLE_TRI => &TRIANGLE,
+                    SIMPLE_QUAD_02 => &QUAD_AC,
+                    SIMPLE_QUAD_13 => &QUAD_BD,
+                    _ => {
+                        p.degenerate += 1;
+                        continue;
                     }
+                };
+                let e = &mesh.faces[f.first as usize];
+                let mut out = [0u32; 4];
+                for (k, o) in out.iter_mut().enumerate().take(e.corner_count as usize) {
+                    *o = corner_vertex(&mut p, s, fi, shade, &mut unit, e.first_corner as usize + k);
                 }
-                match tri.face(&points, &rings, &mut local) {
-                    Outcome::Degenerate => p.degenerate += 1,
-                    Outcome::Fallback => p.fallback += 1,
-                    Outcome::Triangulated => {}
+                let indices = group_indices(&mut p.groups, &mut last_group, f.material, reserve_faces);
+                for t in triangles {
+                    indices.extend_from_slice(&[out[t[0] as usize], out[t[2] as usize], out[t[1] as usize]]);
                 }
+                continue;
+            }
+            slots.clear();
+            local.clear();
+            points.clear();
+            rings.clear();
+            for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
+                rings.push(e.corner_count as usize);
+                for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
+                    points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
+                    slots.push(c as u32);
+                }
+            }
+            match tri.face(&points, &rings, &mut local) {
+                Outcome::Degenerate => p.degenerate += 1,
+                Outcome::Fallback => p.fallback += 1,
+                Outcome::Triangulated => {}
             }
             if local.is_empty() {
                 continue;
             }
-            let shade = s.shades[s.shade_index[fi] as usize];
-            // The face's unit normal, worked out at its first corner that needs it.
-            let mut unit = None;
             out_of_slot.clear();
             for &c in &slots {
-                let corner = mesh.corners[c as usize];
-                let v = corner.vertex as usize;
-                let uv_key = if s.has_uvs { corner.uv } else { 0 };
-                // A uniform smooth corner is found by its source vertex alone (its normal is that
-                // vertex's, loaded only for a new output vertex); flat and crease ones by value.
-                let (normal_id, by_value) = match shade.mode {
-                    NormalMode::Smooth | NormalMode::Auto(_) if s.uniform[v] => (v as u32, None),
-                    NormalMode::Smooth | NormalMode::Auto(_) if s.creases => (
-                        NONE,
-                        Some(smooth(&s.incident[s.start[v] as usize..s.start[v + 1] as usize], s.geo, s.shades, s.shade_index, *unit.get_or_insert_with(|| s.geo[fi].unit()), shade.min_cos)),
-                    ),
-                    // Flat normals compare by value: coplanar faceted faces still share corners.
-                    _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
-                };
-                let o = match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
-                    Some(o) => o,
-                    None => {
-                        let uv = s.has_uvs.then(|| match mesh.uvs.get(corner.uv as u32 as usize) {
-                            Some(uv) if uv[0].is_finite() && uv[1].is_finite() => [uv[0], 1.0 - uv[1]],
-                            _ => {
-                                p.bad_uvs += 1;
-                                [0.0, 1.0]
-                            }
-                        });
-                        p.push(v as u32, uv_key, normal_id, mesh.vertices[v], by_value.unwrap_or(s.vertex_normal[v]), shade.class, uv, s.track)
-                    }
-                };
-                out_of_slot.push(o);
+                out_of_slot.push(corner_vertex(&mut p, s, fi, shade, &mut unit, c as usize));
             }
-            let g = match last_group {
-                Some((m, g)) if m == f.material => g,
-                _ => {
-                    let g = match p.groups.iter().position(|g| g.material == f.material) {
-                        Some(g) => g,
-                        None => {
-                            let reserve = if p.groups.is_empty() { reserve_faces * 6 } else { 0 };
-                            p.groups.push(Group { material: f.material, indices: Vec::with_capacity(reserve) });
-                            p.groups.len() - 1
-                        }
-                    };
-                    last_group = Some((f.material, g));
-                    g
-                }
-            };
-            let indices = &mut p.groups[g].indices;
+            let indices = group_indices(&mut p.groups, &mut last_group, f.material, reserve_faces);
             for t in &local {
                 indices.extend_from_slice(&[out_of_slot[t[0] as usize], out_of_slot[t[2] as usize], out_of_slot[t[1] as usize]]);
             }
         }
     });
     p
+}
+
+const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
+const QUAD_AC: [[u32; 3]; 2] = Diagonal::AC.triangles();
+const QUAD_BD: [[u32; 3]; 2] = Diagonal::BD.triangles();
+
+/// The output vertex of corner slot `c` of face `fi`: found, or made.
+#[inline(always)]
+fn corner_vertex(p: &mut Part, s: &Shared, fi: usize, shade: Shade, unit: &mut Option<[f32; 3]>, c: usize) -> u32 {
+    let mesh = s.mesh;
+    let corner = mesh.corners[c];
+    let v = corner.vertex as usize;
+    let uv_key = if s.has_uvs { corner.uv } else { 0 };
+    // A uniform smooth corner is found by its source vertex alone (its normal is that
+    // vertex's, loaded only for a new output vertex); flat and crease ones by value.
+    let (normal_id, by_value) = match shade.mode {
+        NormalMode::Smooth | NormalMode::Auto(_) if s.uniform[v] => (v as u32, None),
+        NormalMode::Smooth | NormalMode::Auto(_) if s.creases => (
+            NONE,
+            Some(smooth(&s.incident[s.start[v] as usize..s.start[v + 1] as usize], s.geo, s.shades, s.shade_index, *unit.get_or_insert_with(|| s.geo[fi].unit()), shade.min_cos)),
+        ),
+        // Flat normals compare by value: coplanar faceted faces still share corners.
+        _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
+    };
+    match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
+        Some(o) => o,
+        None => {
+            let uv = s.has_uvs.then(|| match mesh.uvs.get(corner.uv as u32 as usize) {
+                Some(uv) if uv[0].is_finite() && uv[1].is_finite() => [uv[0], 1.0 - uv[1]],
+                _ => {
+                    p.bad_uvs += 1;
+                    [0.0, 1.0]
+                }
+            });
+            p.push(v as u32, uv_key, normal_id, mesh.vertices[v], by_value.unwrap_or(s.vertex_normal[v]), shade.class, uv, s.track)
+        }
+    }
+}
+
+/// The index list of `material`'s group, made (in order of first use) if there is none yet.
+#[inline]
+fn group_indices<'g>(groups: &'g mut Vec<Group>, last: &mut Option<(u16, usize)>, material: u16, reserve_faces: usize) -> &'g mut Vec<u32> {
+    let g = match *last {
+        Some((m, g)) if m == material => g,
+        _ => {
+            let g = match groups.iter().position(|g| g.material == material) {
+                Some(g) => g,
+                None => {
+                    let reserve = if groups.is_empty() { reserve_faces * 6 } else { 0 };
+                    groups.push(Group { material, indices: Vec::with_capacity(reserve) });
+                    groups.len() - 1
+                }
+            };
+            *last = Some((material, g));
+            g
+        }
+    };
+    &mut groups[g].indices
 }
 
 impl Part {

@@ -236,3 +236,39 @@ fn a_mesh_over_many_batches_comes_out_whole_and_in_face_order() {
         assert!(b.normals.iter().all(|n| (n[2] - 1.0).abs() < 1e-6), "{mode:?}: normals +Z");
     }
 }
+
+/// Pass 1 splits triangles and convex quads itself and pass 2 emits them from fixed slots; the
+/// rest go through the triangulator in pass 2. Each face here — a triangle, a square (split
+/// 0–2), a kite (split 1–3, its Delaunay diagonal), a dart (concave: the general path), a
+/// quad with three points in a line, a flat triangle and a pentagon — must come out as the
+/// triangulator splits it, in face order, with the flat triangle counted as degenerate.
+#[test]
+fn triangles_and_quads_split_in_pass_one_come_out_as_the_triangulator_splits_them() {
+    let v = vec![
+        [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], // triangle 0 1 2
+        [2.0, 0.0, 0.0], [3.0, 0.0, 0.0], [3.0, 1.0, 0.0], [2.0, 1.0, 0.0], // square 3 4 5 6
+        [4.0, 0.0, 0.0], [5.0, -0.3, 0.0], [6.0, 0.0, 0.0], [5.0, 0.3, 0.0], // kite 7 8 9 10
+        [7.0, 0.0, 0.0], [9.0, 0.0, 0.0], [8.0, 0.5, 0.0], [8.0, 2.0, 0.0], // dart 11 12 13 14
+        [10.0, 0.0, 0.0], [11.0, 0.0, 0.0], [12.0, 0.0, 0.0], [11.0, 1.0, 0.0], // 15 16 17 in a line, 18
+        [13.0, 0.0, 0.0], [14.0, 0.0, 0.0], [15.0, 0.0, 0.0], // flat triangle 19 20 21
+        [16.0, 0.0, 0.0], [17.0, 0.0, 0.0], [17.5, 1.0, 0.0], [16.5, 1.5, 0.0], [15.5, 1.0, 0.0], // pentagon
+    ];
+    let rings: [&[i32]; 7] = [&[0, 1, 2], &[3, 4, 5, 6], &[7, 8, 9, 10], &[11, 12, 13, 14], &[15, 16, 17, 18], &[19, 20, 21], &[22, 23, 24, 25, 26]];
+    let m = polh(v, &rings.iter().map(|r| (false, 0, r.to_vec())).collect::<Vec<_>>());
+    let b = build(&m, &shading(NormalMode::Faceted), false, false, None);
+    assert_eq!(b.degenerate, 1, "the flat triangle");
+    let mut expected = Vec::new();
+    let mut tri = Triangulator::new();
+    for e in &m.faces {
+        let stored: Vec<[f32; 3]> = (e.first_corner..e.first_corner + e.corner_count as u32).map(|c| m.vertices[m.corners[c as usize].vertex as usize]).collect();
+        let mut local = Vec::new();
+        tri.face(&stored, &[stored.len()], &mut local);
+        // Pass 2 reverses each triangle (the stored rings are clockwise).
+        expected.extend(local.iter().map(|t| [stored[t[0] as usize], stored[t[2] as usize], stored[t[1] as usize]]));
+    }
+    let got: Vec<[[f32; 3]; 3]> = b.groups[0].indices.chunks(3).map(|t| [b.positions[t[0] as usize], b.positions[t[1] as usize], b.positions[t[2] as usize]]).collect();
+    assert_eq!(got, expected);
+    assert_eq!(got.len(), 1 + 2 + 2 + 2 + 2 + 3, "every face but the flat triangle");
+    // The kite is split along its short diagonal (corners 8–10), not the long one.
+    assert!(got[3..5].iter().all(|t| t.contains(&[5.0, -0.3, 0.0]) && t.contains(&[5.0, 0.3, 0.0])));
+}

@@ -86,17 +86,15 @@ impl Triangulator {
             return Outcome::Degenerate;
         }
         if rings.len() == 1 && outline == 3 {
-            let [a, b, c] = [f64s(points[0]), f64s(points[1]), f64s(points[2])];
-            let extent = len2(sub(b, a)).max(len2(sub(c, b))).max(len2(sub(a, c)));
-            if is_negligible(len2(cross(sub(b, a), sub(c, a))), extent * extent) {
+            if !triangle_has_area(&[points[0], points[1], points[2]]) {
                 return Outcome::Degenerate;
             }
             out.push([0, 1, 2]);
             return Outcome::Triangulated;
         }
         if rings.len() == 1 && outline == 4 {
-            if let Some(tris) = convex_quad(points) {
-                out.extend_from_slice(&tris);
+            if let Some(diagonal) = convex_quad(&[points[0], points[1], points[2], points[3]]) {
+                out.extend_from_slice(&diagonal.triangles());
                 return Outcome::Triangulated;
             }
         }
@@ -216,19 +214,51 @@ fn inside_even_odd(flat: &[[f64; 2]], rings: &[usize], p: [f64; 2]) -> bool {
     inside
 }
 
-/// Two triangles for a strictly convex quad, split along the Delaunay diagonal (the one whose
-/// opposite angles sum to at most π), or `None` when the quad is not strictly convex. In f32:
-/// this runs once per quad of the benchmark sphere.
-fn convex_quad(points: &[[f32; 3]]) -> Option<[[u32; 3]; 2]> {
+/// The diagonal a strictly convex quad is split along.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Diagonal {
+    /// Corners 0–2: triangles (0, 1, 2) and (0, 2, 3).
+    AC,
+    /// Corners 1–3: triangles (1, 2, 3) and (1, 3, 0).
+    BD,
+}
+
+impl Diagonal {
+    pub const fn triangles(self) -> [[u32; 3]; 2] {
+        match self {
+            Diagonal::AC => [[0, 1, 2], [0, 2, 3]],
+            Diagonal::BD => [[1, 2, 3], [1, 3, 0]],
+        }
+    }
+}
+
+/// The larger of two numbers by one comparison: `f32::max` and `f64::max` are calls to libm in
+/// WASM (its own `max` instruction treats NaN differently), made here once per face. Where this
+/// is used a NaN fails the test that follows whichever number is returned.
+#[inline]
+fn larger<T: PartialOrd>(a: T, b: T) -> T {
+    if a > b { a } else { b }
+}
+
+/// Whether a triangle has an area that is not negligible beside its size (see `is_negligible`).
+pub fn triangle_has_area(points: &[[f32; 3]; 3]) -> bool {
+    let [a, b, c] = [f64s(points[0]), f64s(points[1]), f64s(points[2])];
+    let extent = larger(larger(len2(sub(b, a)), len2(sub(c, b))), len2(sub(a, c)));
+    !is_negligible(len2(cross(sub(b, a), sub(c, a))), extent * extent)
+}
+
+/// How a strictly convex quad is split: along the Delaunay diagonal (the one whose opposite
+/// angles sum to at most π); `None` when the quad is not strictly convex. In f32: this runs
+/// once per quad of the benchmark sphere.
+pub fn convex_quad(p: &[[f32; 3]; 4]) -> Option<Diagonal> {
     let s = |a: [f32; 3], b: [f32; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
     let x = |a: [f32; 3], b: [f32; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let d = |a: [f32; 3], b: [f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let p = [points[0], points[1], points[2], points[3]];
     // Twice the area, along the normal: the diagonals' cross product.
     let (d02, d13) = (s(p[2], p[0]), s(p[3], p[1]));
     let n = x(d02, d13);
     let nn = d(n, n);
-    let extent = d(d02, d02).max(d(d13, d13));
+    let extent = larger(d(d02, d02), d(d13, d13));
     if !(nn.is_finite() && nn > extent * extent * 1e-10) {
         return None;
     }
@@ -245,11 +275,7 @@ fn convex_quad(points: &[[f32; 3]]) -> Option<[[u32; 3]; 2]> {
     let (sb, cb) = (turn[0], -d(e[0], e[1]));
     let (sd, cd) = (turn[2], -d(e[2], e[3]));
     // sin(angle b + angle d) ≥ 0 ⇔ the sum is ≤ π ⇔ diagonal a–c is Delaunay.
-    if sb * cd + cb * sd >= 0.0 {
-        Some([[0, 1, 2], [0, 2, 3]])
-    } else {
-        Some([[1, 2, 3], [1, 3, 0]])
-    }
+    Some(if sb * cd + cb * sd >= 0.0 { Diagonal::AC } else { Diagonal::BD })
 }
 
 #[cfg(test)]
