@@ -5,7 +5,7 @@
 //! bottom, glTF wants counter-clockwise fronts and V down from the top.
 
 use cobweb_codec::batches::in_batches;
-use cobweb_codec::PolyMesh;
+use cobweb_codec::{FaceEntry, PolyMesh};
 
 use crate::math::{self, Mat4};
 use crate::triangulate::{convex_quad, newell, triangle_has_area, Diagonal, Outcome, Triangulator};
@@ -66,6 +66,80 @@ struct FaceRef {
     first: u32,
     count: u32,
     material: u16,
+}
+
+/// Every face with its holes. Most meshes (every one in the corpus, the benchmark sphere) have
+/// no holes and no face pointing outside the lists: then face `i` is entry `i` and no list is
+/// made, which in the WASM build saves the list's 12 bytes a face of fresh memory (a fresh page
+/// costs more there than the loop that fills it).
+enum Faces<'m> {
+    Entries(&'m [FaceEntry]),
+    Grouped(Vec<FaceRef>),
+}
+
+impl Faces<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Faces::Entries(e) => e.len(),
+            Faces::Grouped(g) => g.len(),
+        }
+    }
+
+    #[inline]
+    fn get(&self, i: usize) -> FaceRef {
+        match self {
+            Faces::Entries(e) => FaceRef { first: i as u32, count: 1, material: e[i].material },
+            Faces::Grouped(g) => g[i],
+        }
+    }
+}
+
+/// Whether entry `e`'s corners and their vertices lie inside the mesh's lists.
+#[inline]
+fn in_range(mesh: &PolyMesh, e: &FaceEntry) -> bool {
+    let (nc, nv) = (mesh.corners.len(), mesh.vertices.len());
+    e.first_corner as usize + e.corner_count as usize <= nc
+        && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)].iter().all(|c| (c.vertex as u32 as usize) < nv)
+}
+
+/// The mesh's faces with their holes; a face whose corners point outside the lists is dropped
+/// whole (counted in `bad_corners`), as is a hole with no face before it (`orphan_holes`).
+fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> Faces<'m> {
+    let plain = cobweb_codec::batches::try_in_batches(0..mesh.faces.len(), |batch| match mesh.faces[batch].iter().all(|e| !e.is_hole() && in_range(mesh, e)) {
+        true => Ok(()),
+        false => Err(()),
+    });
+    if plain.is_ok() && u32::try_from(mesh.faces.len()).is_ok() {
+        return Faces::Entries(&mesh.faces);
+    }
+    let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
+    let mut broken = false;
+    in_batches(0..mesh.faces.len(), |batch| {
+        for (i, e) in batch.clone().zip(&mesh.faces[batch]) {
+            let in_range = in_range(mesh, e);
+            if e.is_hole() {
+                match faces.last_mut() {
+                    Some(f) if f.first + f.count == i as u32 => {
+                        f.count += 1;
+                        broken |= !in_range;
+                    }
+                    _ => built.orphan_holes += 1,
+                }
+            } else {
+                if broken {
+                    faces.pop();
+                    built.bad_corners += 1;
+                }
+                broken = !in_range;
+                faces.push(FaceRef { first: i as u32, count: 1, material: e.material });
+            }
+        }
+    });
+    if broken {
+        faces.pop();
+        built.bad_corners += 1;
+    }
+    Faces::Grouped(faces)
 }
 
 /// The corner slots of a face and its holes, without iterator adaptors in the hot loops.
@@ -136,38 +210,7 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
 pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>, split: Option<bool>) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
-    let nc = mesh.corners.len();
-    // Faces with their holes; a face whose corners point outside the lists is dropped whole.
-    let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
-    let mut broken = false;
-    in_batches(0..mesh.faces.len(), |batch| {
-        for (i, e) in batch.clone().zip(&mesh.faces[batch]) {
-            let in_range = e.first_corner as usize + e.corner_count as usize <= nc
-                && mesh.corners[(e.first_corner as usize).min(nc)..(e.first_corner as usize + e.corner_count as usize).min(nc)]
-                    .iter()
-                    .all(|c| (c.vertex as u32 as usize) < nv);
-            if e.is_hole() {
-                match faces.last_mut() {
-                    Some(f) if f.first + f.count == i as u32 => {
-                        f.count += 1;
-                        broken |= !in_range;
-                    }
-                    _ => built.orphan_holes += 1,
-                }
-            } else {
-                if broken {
-                    faces.pop();
-                    built.bad_corners += 1;
-                }
-                broken = !in_range;
-                faces.push(FaceRef { first: i as u32, count: 1, material: e.material });
-            }
-        }
-    });
-    if broken {
-        faces.pop();
-        built.bad_corners += 1;
-    }
+    let faces = faces_of(mesh, &mut built);
 
     // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
     // right-hand-rule normal points in) and shading.
@@ -177,7 +220,7 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
     let mut shade_index: Vec<u16> = Vec::with_capacity(faces.len());
     let mut last: Option<(u16, u16)> = None;
     in_batches(0..faces.len(), |batch| {
-        for f in &faces[batch] {
+        for f in batch.map(|i| faces.get(i)) {
             let index = match last {
                 Some((m, i)) if m == f.material => i,
                 _ => {
@@ -269,16 +312,16 @@ impl FaceGeo {
 
 /// `FaceGeo` of every face; each depends on its own face only, so with the `parallel`
 /// feature big meshes are done on several threads (same results, same order).
-fn face_geometry(mesh: &PolyMesh, faces: &[FaceRef], tri: &mut Triangulator) -> Vec<FaceGeo> {
+fn face_geometry(mesh: &PolyMesh, faces: &Faces, tri: &mut Triangulator) -> Vec<FaceGeo> {
     #[cfg(feature = "parallel")]
     if faces.len() >= 1 << 14 && rayon::current_num_threads() > 1 {
         use rayon::prelude::*;
         let _ = tri;
-        return faces.par_iter().with_min_len(1 << 12).map_init(|| (Triangulator::new(), Vec::new(), Vec::new()), |(t, l, p), f| face_geo(mesh, f, t, l, p)).collect();
+        return (0..faces.len()).into_par_iter().with_min_len(1 << 12).map_init(|| (Triangulator::new(), Vec::new(), Vec::new()), |(t, l, p), i| face_geo(mesh, &faces.get(i), t, l, p)).collect();
     }
     let (mut local, mut points) = (Vec::with_capacity(2), Vec::new());
     let mut geo = Vec::with_capacity(faces.len());
-    in_batches(0..faces.len(), |batch| geo.extend(faces[batch].iter().map(|f| face_geo(mesh, f, tri, &mut local, &mut points))));
+    in_batches(0..faces.len(), |batch| geo.extend(batch.map(|i| face_geo(mesh, &faces.get(i), tri, &mut local, &mut points))));
     geo
 }
 
@@ -325,18 +368,18 @@ fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: 
     FaceGeo { normal, simple }
 }
 
-fn incidence(mesh: &PolyMesh, faces: &[FaceRef], nv: usize) -> (Vec<u32>, Vec<u32>) {
+fn incidence(mesh: &PolyMesh, faces: &Faces, nv: usize) -> (Vec<u32>, Vec<u32>) {
     let mut start = vec![0u32; nv + 1];
-    for f in faces {
-        for_corners(mesh, f, |c| start[mesh.corners[c].vertex as usize + 1] += 1);
+    for fi in 0..faces.len() {
+        for_corners(mesh, &faces.get(fi), |c| start[mesh.corners[c].vertex as usize + 1] += 1);
     }
     for v in 0..nv {
         start[v + 1] += start[v];
     }
     let mut fill = start.clone();
     let mut incident = vec![0u32; start[nv] as usize];
-    for (fi, f) in faces.iter().enumerate() {
-        for_corners(mesh, f, |c| {
+    for fi in 0..faces.len() {
+        for_corners(mesh, &faces.get(fi), |c| {
             let v = mesh.corners[c].vertex as usize;
             incident[fill[v] as usize] = fi as u32;
             fill[v] += 1;

@@ -12,13 +12,13 @@ use std::ops::Range;
 
 use cobweb_codec::PolyMesh;
 
-use super::{smooth, FaceGeo, FaceRef, Group, NormalMode, Shade, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
+use super::{smooth, FaceGeo, Faces, Group, NormalMode, Shade, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
 use crate::triangulate::{Diagonal, Outcome, Triangulator};
 
 /// What pass 1 worked out, read by both halves.
 pub(super) struct Shared<'m> {
     pub mesh: &'m PolyMesh,
-    pub faces: &'m [FaceRef],
+    pub faces: &'m Faces<'m>,
     pub geo: &'m [FaceGeo],
     pub shades: &'m [Shade],
     pub shade_index: &'m [u16],
@@ -118,7 +118,7 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
     let mut last_group: Option<(u16, usize)> = None;
     cobweb_codec::batches::in_batches(range, |batch| {
         for fi in batch {
-            let f = &s.faces[fi];
+            let f = s.faces.get(fi);
             let shade = s.shades[s.shade_index[fi] as usize];
             // The face's unit normal, worked out at its first corner that needs it.
             let mut unit = None;

@@ -13,7 +13,7 @@ use std::ops::Range;
 use cobweb_codec::batches::in_batches;
 use cobweb_codec::PolyMesh;
 
-use super::{for_corners, normalized, FaceGeo, FaceRef, NormalMode, Shade};
+use super::{for_corners, normalized, FaceGeo, Faces, NormalMode, Shade};
 
 /// From this many faces on, the sums are made in two halves.
 pub(super) const HALVES_AT: usize = 1 << 15;
@@ -37,7 +37,7 @@ fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + 
     }
 }
 
-pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo], shades: &[Shade], shade_index: &[u16]) -> VertexNormals {
+pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], shades: &[Shade], shade_index: &[u16]) -> VertexNormals {
     let nv = mesh.vertices.len();
     let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
     let n = faces.len();
@@ -50,7 +50,7 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo]
             for fi in batch {
                 if smoothed(fi) {
                     let a = geo[fi].normal;
-                    for_corners(mesh, &faces[fi], |c| {
+                    for_corners(mesh, &faces.get(fi), |c| {
                         let s = &mut acc[mesh.corners[c].vertex as usize];
                         *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
                     });
@@ -86,7 +86,7 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &[FaceRef], geo: &[FaceGeo]
             for fi in batch {
                 if smoothed(fi) && geo[fi].normal != [0.0; 3] {
                     let (u, need) = (geo[fi].unit(), shades[shade_index[fi] as usize].half_cos);
-                    for_corners(mesh, &faces[fi], |c| {
+                    for_corners(mesh, &faces.get(fi), |c| {
                         let v = mesh.corners[c].vertex as usize;
                         let m = normal[v];
                         if u[0] * m[0] + u[1] * m[1] + u[2] * m[2] < need {
