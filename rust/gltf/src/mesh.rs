@@ -68,10 +68,10 @@ struct FaceRef {
     material: u16,
 }
 
-/// Every face with its holes. Most meshes (every one in the corpus, the benchmark sphere) have
-/// no holes and no face pointing outside the lists: then face `i` is entry `i` and no list is
-/// made, which in the WASM build saves the list's 12 bytes a face of fresh memory (a fresh page
-/// costs more there than the loop that fills it).
+/// Every face with its holes. Most meshes (the benchmark sphere, most real ones) have no holes
+/// and no face pointing outside the lists: then face `i` is entry `i` and no list is made, which
+/// saves 12 bytes a face of fresh memory (in the WASM build a fresh page costs more than the
+/// loop that fills it).
 enum Faces<'m> {
     Entries(&'m [FaceEntry]),
     Grouped(Vec<FaceRef>),

@@ -216,7 +216,7 @@ fn inside_even_odd(flat: &[[f64; 2]], rings: &[usize], p: [f64; 2]) -> bool {
 
 /// The diagonal a strictly convex quad is split along.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Diagonal {
+pub(crate) enum Diagonal {
     /// Corners 0–2: triangles (0, 1, 2) and (0, 2, 3).
     AC,
     /// Corners 1–3: triangles (1, 2, 3) and (1, 3, 0).
@@ -224,7 +224,7 @@ pub enum Diagonal {
 }
 
 impl Diagonal {
-    pub const fn triangles(self) -> [[u32; 3]; 2] {
+    pub(crate) const fn triangles(self) -> [[u32; 3]; 2] {
         match self {
             Diagonal::AC => [[0, 1, 2], [0, 2, 3]],
             Diagonal::BD => [[1, 2, 3], [1, 3, 0]],
@@ -241,7 +241,7 @@ fn larger<T: PartialOrd>(a: T, b: T) -> T {
 }
 
 /// Whether a triangle has an area that is not negligible beside its size (see `is_negligible`).
-pub fn triangle_has_area(points: &[[f32; 3]; 3]) -> bool {
+pub(crate) fn triangle_has_area(points: &[[f32; 3]; 3]) -> bool {
     let [a, b, c] = [f64s(points[0]), f64s(points[1]), f64s(points[2])];
     let extent = larger(larger(len2(sub(b, a)), len2(sub(c, b))), len2(sub(a, c)));
     !is_negligible(len2(cross(sub(b, a), sub(c, a))), extent * extent)
@@ -250,7 +250,7 @@ pub fn triangle_has_area(points: &[[f32; 3]; 3]) -> bool {
 /// How a strictly convex quad is split: along the Delaunay diagonal (the one whose opposite
 /// angles sum to at most π); `None` when the quad is not strictly convex. In f32: this runs
 /// once per quad of the benchmark sphere.
-pub fn convex_quad(p: &[[f32; 3]; 4]) -> Option<Diagonal> {
+pub(crate) fn convex_quad(p: &[[f32; 3]; 4]) -> Option<Diagonal> {
     let s = |a: [f32; 3], b: [f32; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
     let x = |a: [f32; 3], b: [f32; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let d = |a: [f32; 3], b: [f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
