@@ -329,11 +329,9 @@ fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: 
     let e = &mesh.faces[f.first as usize];
     let ring = &mesh.corners[e.first_corner as usize..e.first_corner as usize + e.corner_count as usize];
     let p = |i: usize| mesh.vertices[ring[i].vertex as usize];
-    // Newell's normal; for triangles and quads it is the cross product of the diagonals
-    // (exactly, planar or not), which is cheaper. Negated: see above.
-    // Triangles and quads without holes are triangulated here, while their points are
-    // loaded, and remembered as one byte (see `Simple`).
-    // A triangle or convex quad is told apart without the general triangulator's output list.
+    // Triangles and quads without holes are split here, while their points are loaded, and
+    // remembered as one byte (`SIMPLE_*`); only a quad that is not strictly convex goes to the
+    // triangulator's general path.
     let simple = match (f.count, ring.len()) {
         (1, 3) if triangle_has_area(&[p(0), p(1), p(2)]) => SIMPLE_TRI,
         (1, 3) => SIMPLE_EMPTY,
@@ -344,7 +342,7 @@ fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: 
                 Some(Diagonal::BD) => SIMPLE_QUAD_13,
                 None => {
                     simple_local.clear();
-                    match tri.face(&pts, &[4], simple_local) {
+                    match tri.general(&pts, &[4], 4, simple_local) {
                         Outcome::Degenerate => SIMPLE_EMPTY,
                         _ if simple_local.as_slice() == Diagonal::AC.triangles() => SIMPLE_QUAD_02,
                         _ if simple_local.as_slice() == Diagonal::BD.triangles() => SIMPLE_QUAD_13,
@@ -355,6 +353,9 @@ fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: 
         }
         _ => SIMPLE_NO,
     };
+    // Newell's normal; for triangles and quads it is the cross product of the diagonals
+    // (exactly, planar or not), which is cheaper. Negated: see above. (Not taken from
+    // `convex_quad`'s product of the same diagonals: negating that differs in zeros' signs.)
     let normal = match ring.len() {
         3 => cross(sub(p(2), p(0)), sub(p(1), p(0))),
         4 => cross(sub(p(3), p(1)), sub(p(2), p(0))),

@@ -101,7 +101,8 @@ impl Triangulator {
         self.general(points, rings, outline, out)
     }
 
-    fn general(&mut self, points: &[[f32; 3]], rings: &[usize], outline: usize, out: &mut Vec<[u32; 3]>) -> Outcome {
+    /// Any face, through the constrained Delaunay triangulation (a fan where that fails).
+    pub(crate) fn general(&mut self, points: &[[f32; 3]], rings: &[usize], outline: usize, out: &mut Vec<[u32; 3]>) -> Outcome {
         let normal = newell(&points[..outline]);
         let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
         for p in &points[..outline] {
