@@ -19,6 +19,7 @@ mod imp {
     use crate::chunks::polh::ascii::{face_entry, FaceSink};
     use crate::model::{Corner, FaceEntry};
     use rayon::prelude::*;
+    use std::mem::MaybeUninit;
 
     /// Below this many bytes a list is read serially: threads would cost more than they save.
     const MIN_PARALLEL_BYTES: usize = 1 << 20;
@@ -67,9 +68,9 @@ mod imp {
         if counts.iter().sum::<usize>() != n {
             return None;
         }
-        let mut out = vec![[0.0f32; K]; n];
+        let mut out: Vec<[f32; K]> = Vec::with_capacity(n);
         let mut places = Vec::with_capacity(ranges.len());
-        let mut rest = out.as_mut_slice();
+        let mut rest = &mut out.spare_capacity_mut()[..n];
         for &k in &counts {
             let (here, after) = rest.split_at_mut(k);
             places.push(here);
@@ -78,13 +79,15 @@ mod imp {
         let base = &*c;
         let clean = ranges.par_iter().zip(places.into_par_iter()).all(|(&(a, b), place)| {
             let mut w = base.at(a);
-            for item in place.iter_mut() {
+            for slot in place.iter_mut() {
+                let mut item = [0.0f32; K];
                 for v in item.iter_mut() {
                     match w.f32() {
                         Ok(x) if w.pos <= b => *v = x,
                         _ => return false,
                     }
                 }
+                slot.write(item);
             }
             w.skip_ws();
             w.pos >= b
@@ -92,6 +95,9 @@ mod imp {
         if !clean {
             return None;
         }
+        // SAFETY: the pieces' slots tile `0..n` (their counts sum to `n`), and a piece is clean
+        // only after writing every one of its slots, so all `n` are initialised.
+        unsafe { out.set_len(n) };
         c.pos = stop;
         Some(out)
     }
@@ -99,8 +105,8 @@ mod imp {
     /// A piece's own part of the face and corner lists; `base` is the index of its first
     /// corner in the whole list.
     struct Place<'s> {
-        faces: &'s mut [FaceEntry],
-        corners: &'s mut [Corner],
+        faces: &'s mut [MaybeUninit<FaceEntry>],
+        corners: &'s mut [MaybeUninit<Corner>],
         nf: usize,
         nc: usize,
         base: usize,
@@ -114,14 +120,14 @@ mod imp {
         #[inline]
         fn corner(&mut self, corner: Corner) -> bool {
             let Some(slot) = self.corners.get_mut(self.nc) else { return false };
-            *slot = corner;
+            slot.write(corner);
             self.nc += 1;
             true
         }
         #[inline]
         fn face(&mut self, face: FaceEntry) -> bool {
             let Some(slot) = self.faces.get_mut(self.nf) else { return false };
-            *slot = face;
+            slot.write(face);
             self.nf += 1;
             true
         }
@@ -145,11 +151,10 @@ mod imp {
             return None;
         }
         let corner_total: usize = counts.iter().map(|k| k.1).sum();
-        let blank_face = FaceEntry { flags: 0, material: 0, first_corner: 0, corner_count: 0 };
-        let mut faces = vec![blank_face; n];
-        let mut corners = vec![Corner { vertex: 0, uv: 0 }; corner_total];
+        let mut faces: Vec<FaceEntry> = Vec::with_capacity(n);
+        let mut corners: Vec<Corner> = Vec::with_capacity(corner_total);
         let mut places = Vec::with_capacity(ranges.len());
-        let (mut face_rest, mut corner_rest, mut base) = (faces.as_mut_slice(), corners.as_mut_slice(), 0);
+        let (mut face_rest, mut corner_rest, mut base) = (&mut faces.spare_capacity_mut()[..n], &mut corners.spare_capacity_mut()[..corner_total], 0);
         for &(nf, nc) in &counts {
             let (f, f_after) = face_rest.split_at_mut(nf);
             let (k, k_after) = corner_rest.split_at_mut(nc);
@@ -185,6 +190,13 @@ mod imp {
             })
             .collect();
         let ends: Vec<usize> = ends.into_iter().collect::<Option<_>>()?;
+        // SAFETY: the places tile `0..n` faces and `0..corner_total` corners, each is written
+        // front to back without gaps (`nf`, `nc`), and every piece came back (`Some` above) only
+        // with its places exactly filled, so every slot of both lists is initialised.
+        unsafe {
+            faces.set_len(n);
+            corners.set_len(corner_total);
+        }
         c.pos = *ends.last()?;
         Some((faces, corners))
     }
