@@ -208,6 +208,12 @@ pub fn build(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bo
 /// [`build`], with pass 2 done in two halves (`Some(true)`), in one (`Some(false)`), or as
 /// the mesh's size and the threads at hand say (`None`). The result is the same either way.
 pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>, split: Option<bool>) -> Built {
+    build_with(mesh, shading, with_uvs, keep_sources, residual, split, true)
+}
+
+/// [`build_split`]; `by_source: false` keeps pass 2 on its chains even where a mesh could do
+/// without (for tests, which compare the two).
+fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>, split: Option<bool>, by_source: bool) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
     let faces = faces_of(mesh, &mut built);
@@ -262,6 +268,7 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
         incident: &incident,
         has_uvs: with_uvs,
         track,
+        by_source: by_source && !with_uvs && !track && !creases && shades.iter().all(|s| s.mode != NormalMode::Faceted),
     };
     let part = emit::emit_all(&shared, split.unwrap_or_else(|| emit::worth_splitting(faces.len())));
     built.positions = part.positions;

@@ -7,6 +7,12 @@
 //! That holds because a key (source vertex, UV, normal, class) makes at most one output vertex:
 //! the second half's vertices, taken in their order, either exist in the first half (and map
 //! to it) or are new there and are appended in the order one pass would have made them.
+//!
+//! A mesh without UVs or tracked classes, all of it smooth and without creases, has one output
+//! vertex per source vertex: it is done without chains (`Part::by_source`), which spares their
+//! 12 bytes per output vertex and a load per corner. Should some corner still need its normal
+//! by value (a vertex whose faces' normals cancel out), that pass is dropped and redone with
+//! chains.
 
 use std::ops::Range;
 
@@ -31,6 +37,8 @@ pub(super) struct Shared<'m> {
     pub incident: &'m [u32],
     pub has_uvs: bool,
     pub track: bool,
+    /// Every corner is expected to be keyed by its source vertex alone (see the module's note).
+    pub by_source: bool,
 }
 
 /// The output of some faces: vertex arrays, one index list per material, and counts.
@@ -51,6 +59,10 @@ pub(super) struct Part {
     keep_source: bool,
     /// Class of each output vertex, when tracked.
     pub class: Vec<u32>,
+    /// Output vertices are keyed by source vertex alone: `head` is the map, `chain` stays empty.
+    by_source: bool,
+    /// A `by_source` pass met a corner that is not keyed so: its output is void.
+    void: bool,
     /// In order of first use.
     pub groups: Vec<Group>,
     pub degenerate: usize,
@@ -64,15 +76,29 @@ pub(super) const SPLIT_AT: usize = 1 << 15;
 
 /// Pass 2 over every face; in two halves on two threads when `split` (same result).
 pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
+    if s.by_source {
+        let part = emit_in_halves(s, split, true);
+        if !part.void {
+            return part;
+        }
+    }
+    emit_in_halves(s, split, false)
+}
+
+fn emit_in_halves(s: &Shared, split: bool, by_source: bool) -> Part {
     let n = s.faces.len();
     if !split || n < 2 {
-        return emit(s, 0..n, n, s.track);
+        return emit(s, 0..n, n, s.track, by_source);
     }
     let mid = n / 2;
     #[cfg(feature = "parallel")]
-    let (mut a, b) = rayon::join(|| emit(s, 0..mid, n, s.track), || emit(s, mid..n, n - mid, true));
+    let (mut a, b) = rayon::join(|| emit(s, 0..mid, n, s.track, by_source), || emit(s, mid..n, n - mid, true, by_source));
     #[cfg(not(feature = "parallel"))]
-    let (mut a, b) = (emit(s, 0..mid, n, s.track), emit(s, mid..n, n - mid, true));
+    let (mut a, b) = (emit(s, 0..mid, n, s.track, by_source), emit(s, mid..n, n - mid, true, by_source));
+    if a.void || b.void {
+        a.void = true;
+        return a;
+    }
     merge(s, &mut a, b);
     a
 }
@@ -92,12 +118,14 @@ pub(super) fn worth_splitting(faces: usize) -> bool {
 
 /// Pass 2 over the faces in `range`, with room for what `reserve_faces` faces make (the first
 /// half reserves for both, since the merge appends the second's output to it).
-fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool) -> Part {
+fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool, by_source: bool) -> Part {
     let mesh = s.mesh;
     let nv = mesh.vertices.len();
     let share = (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16;
-    let mut p = Part { head: vec![NONE; nv], keep_source, ..Part::default() };
-    p.chain.reserve(share);
+    let mut p = Part { head: vec![NONE; nv], keep_source, by_source, ..Part::default() };
+    if !by_source {
+        p.chain.reserve(share);
+    }
     p.positions.reserve(share);
     p.normals.reserve(share);
     if keep_source {
@@ -118,6 +146,9 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
     let mut last_group: Option<(u16, usize)> = None;
     cobweb_codec::batches::in_batches(range, |batch| {
         for fi in batch {
+            if p.void {
+                return;
+            }
             let f = s.faces.get(fi);
             let shade = s.shades[s.shade_index[fi] as usize];
             // The face's unit normal, worked out at its first corner that needs it.
@@ -199,6 +230,10 @@ fn corner_vertex(p: &mut Part, s: &Shared, fi: usize, shade: Shade, unit: &mut O
         // Flat normals compare by value: coplanar faceted faces still share corners.
         _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
     };
+    if p.by_source && normal_id == NONE {
+        p.void = true;
+        return 0;
+    }
     match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
         Some(o) => o,
         None => {
@@ -241,6 +276,9 @@ impl Part {
     #[inline]
     fn find(&self, v: usize, uv: i32, normal_id: u32, normal: [f32; 3], class: u32, track: bool) -> Option<u32> {
         let mut o = self.head[v];
+        if self.by_source {
+            return (o != NONE).then_some(o);
+        }
         while o != NONE {
             let i = o as usize;
             let (next, u, id) = self.chain[i];
@@ -256,7 +294,9 @@ impl Part {
     #[inline]
     fn push(&mut self, v: u32, uv_key: i32, normal_id: u32, position: [f32; 3], normal: [f32; 3], class: u32, uv: Option<[f32; 2]>, track: bool) -> u32 {
         let o = self.positions.len() as u32;
-        self.chain.push((self.head[v as usize], uv_key, normal_id));
+        if !self.by_source {
+            self.chain.push((self.head[v as usize], uv_key, normal_id));
+        }
         self.head[v as usize] = o;
         self.positions.push(position);
         self.normals.push(normal);
@@ -278,7 +318,8 @@ fn merge(s: &Shared, a: &mut Part, b: Part) {
     let mut map = Vec::with_capacity(b.positions.len());
     for j in 0..b.positions.len() {
         let v = b.source[j] as usize;
-        let (_, uv_key, normal_id) = b.chain[j];
+        // A `by_source` part keys every vertex by its source, with no UV.
+        let (uv_key, normal_id) = if b.by_source { (0, v as u32) } else { (b.chain[j].1, b.chain[j].2) };
         let class = if s.track { b.class[j] } else { 0 };
         let o = match a.find(v, uv_key, normal_id, b.normals[j], class, s.track) {
             Some(o) => o,

@@ -201,6 +201,41 @@ fn pass_two_in_halves_gives_the_one_pass_mesh() {
     }
 }
 
+/// A smooth mesh without UVs is built without chains, one output vertex per source vertex
+/// (`emit`'s `by_source`), and must come out as the chains make it: here a sphere, in one pass
+/// and in halves, and the sphere with a double-sided square beside it, whose two faces' normals
+/// cancel at its corners, so they take flat normals by value (the chainless pass is dropped and
+/// redone with chains; without that, they would get the zero sum as their normal).
+#[test]
+fn smooth_meshes_without_uvs_built_without_chains_match_the_chained_build() {
+    let file = cobweb_scenes::synth::uv_sphere(40, 30);
+    let sphere = file
+        .chunks
+        .iter()
+        .find_map(|c| match &c.body {
+            cobweb_codec::Body::PolH(p) => Some(p.clone()),
+            _ => None,
+        })
+        .expect("the sphere has a PolH");
+    let mut sheet = sphere.clone();
+    let square = polh(vec![[3.0, -1.0, 0.0], [5.0, -1.0, 0.0], [5.0, 1.0, 0.0], [3.0, 1.0, 0.0]], &[(false, 0, vec![0, 1, 2, 3]), (false, 0, vec![3, 2, 1, 0])]);
+    let (base, first_corner) = (sheet.vertices.len() as i32, sheet.corners.len() as u32);
+    sheet.vertices.extend(square.vertices);
+    sheet.uvs.extend(square.uvs);
+    sheet.corners.extend(square.corners.iter().map(|c| cobweb_codec::Corner { vertex: c.vertex + base, uv: c.uv + base }));
+    sheet.faces.extend(square.faces.iter().map(|f| FaceEntry { first_corner: f.first_corner + first_corner, ..*f }));
+    for mode in [NormalMode::Smooth, NormalMode::Auto(30.0)] {
+        for (m, extra) in [(&sphere, 0), (&sheet, 8)] {
+            for split in [false, true] {
+                let chained = build_with(m, &shading(mode), false, false, None, Some(split), false);
+                let chainless = build_with(m, &shading(mode), false, false, None, Some(split), true);
+                assert_eq!(chained.positions.len(), sphere.vertices.len() + extra, "{mode:?}: the square's corners are split by face");
+                assert_eq!(format!("{chained:?}"), format!("{chainless:?}"), "{mode:?}, {extra} extra, split = {split}");
+            }
+        }
+    }
+}
+
 /// The face loops run in batches (`cobweb_codec::batches`, for the WASM engine's tiers): a
 /// grid of 131 × 101 quads (three batches and part of a fourth), in two materials switching
 /// inside a batch, must come out as one loop would make it: every quad, in order, as its two
