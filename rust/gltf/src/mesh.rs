@@ -104,13 +104,34 @@ fn in_range(mesh: &PolyMesh, e: &FaceEntry) -> bool {
 
 /// The mesh's faces with their holes; a face whose corners point outside the lists is dropped
 /// whole (counted in `bad_corners`), as is a hole with no face before it (`orphan_holes`).
-fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> Faces<'m> {
-    let plain = cobweb_codec::batches::try_in_batches(0..mesh.faces.len(), |batch| match mesh.faces[batch].iter().all(|e| !e.is_hole() && in_range(mesh, e)) {
-        true => Ok(()),
-        false => Err(()),
-    });
-    if plain.is_ok() && u32::try_from(mesh.faces.len()).is_ok() {
-        return Faces::Entries(&mesh.faces);
+/// Also the material of every face when they all have the same one and no face list is needed.
+fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> (Faces<'m>, Option<u16>) {
+    // Whether the entries in `range` are all plain faces, and their one material if they share it.
+    let check = |range: std::ops::Range<usize>| -> Option<Option<u16>> {
+        let first = mesh.faces.get(range.start).map_or(0, |e| e.material);
+        let mut same = true;
+        let plain = cobweb_codec::batches::try_in_batches(range, |batch| {
+            let entries = &mesh.faces[batch];
+            same = same && entries.iter().all(|e| e.material == first);
+            match entries.iter().all(|e| !e.is_hole() && in_range(mesh, e)) {
+                true => Ok(()),
+                false => Err(()),
+            }
+        });
+        plain.ok().map(|()| same.then_some(first))
+    };
+    let n = mesh.faces.len();
+    let plain = match n >= normals::HALVES_AT {
+        true => match normals::both(|| check(0..n / 2), || check(n / 2..n)) {
+            (Some(a), Some(b)) => Some(if a.is_some() && a == b { a } else { None }),
+            _ => None,
+        },
+        false => check(0..n),
+    };
+    if let Some(material) = plain {
+        if u32::try_from(n).is_ok() {
+            return (Faces::Entries(&mesh.faces), material);
+        }
     }
     let mut faces: Vec<FaceRef> = Vec::with_capacity(mesh.faces.len());
     let mut broken = false;
@@ -139,7 +160,7 @@ fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> Faces<'m> {
         faces.pop();
         built.bad_corners += 1;
     }
-    Faces::Grouped(faces)
+    (Faces::Grouped(faces), None)
 }
 
 /// The corner slots of a face and its holes, without iterator adaptors in the hot loops.
@@ -216,16 +237,22 @@ pub(crate) fn build_split(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading,
 fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: bool, keep_sources: bool, residual: Option<&Mat4>, split: Option<bool>, by_source: bool) -> Built {
     let mut built = Built::default();
     let nv = mesh.vertices.len();
-    let faces = faces_of(mesh, &mut built);
+    let (faces, one_material) = faces_of(mesh, &mut built);
 
     // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
     // right-hand-rule normal points in) and shading.
     // One small table of shades and a u16 per face, instead of a 16-byte shade per face;
     // `shading` is asked in the order faces first use a material.
     let mut table: Vec<(u16, Shade)> = Vec::new();
-    let mut shade_index: Vec<u16> = Vec::with_capacity(faces.len());
+    let mut shade_index: Vec<u16> = Vec::new();
     let mut last: Option<(u16, u16)> = None;
-    in_batches(0..faces.len(), |batch| {
+    if let Some(m) = one_material.filter(|_| faces.len() > 0) {
+        table.push((m, shade_of(shading(m))));
+        shade_index = vec![0; faces.len()];
+    } else {
+        shade_index.reserve_exact(faces.len());
+    }
+    in_batches(0..if one_material.is_some() { 0 } else { faces.len() }, |batch| {
         for f in batch.map(|i| faces.get(i)) {
             let index = match last {
                 Some((m, i)) if m == f.material => i,

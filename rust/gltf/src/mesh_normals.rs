@@ -26,7 +26,7 @@ pub(super) struct VertexNormals {
     pub creases: bool,
 }
 
-fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+pub(super) fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
     #[cfg(feature = "parallel")]
     {
         rayon::join(a, b)
@@ -59,25 +59,41 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], sh
         });
         acc
     };
-    let mut normal = match halves {
+    let (mut normal, second) = match halves {
         Some(mid) => {
-            let (mut first, second) = both(|| sum(0..mid), || sum(mid..n));
-            for (x, y) in first.iter_mut().zip(&second) {
-                *x = [x[0] + y[0], x[1] + y[1], x[2] + y[2]];
-            }
-            first
+            let (first, second) = both(|| sum(0..mid), || sum(mid..n));
+            (first, Some(second))
         }
-        None => sum(0..n),
+        None => (sum(0..n), None),
     };
+    // The halves added and the sums made unit vectors in one pass, itself in two halves (of
+    // the vertices: each vertex's result depends on that vertex alone).
     let mut uniform = vec![false; nv];
-    in_batches(0..nv, |batch| {
-        for (s, u) in normal[batch.clone()].iter_mut().zip(uniform[batch].iter_mut()) {
-            if let Some(unit) = normalized(*s) {
-                *s = unit;
-                *u = true;
+    let unit = |normal: &mut [[f32; 3]], second: Option<&[[f32; 3]]>, uniform: &mut [bool]| {
+        in_batches(0..normal.len(), |batch| {
+            for v in batch {
+                let mut s = normal[v];
+                if let Some(y) = second {
+                    s = [s[0] + y[v][0], s[1] + y[v][1], s[2] + y[v][2]];
+                }
+                match normalized(s) {
+                    Some(u) => (normal[v], uniform[v]) = (u, true),
+                    None => normal[v] = s,
+                }
             }
+        });
+    };
+    match halves {
+        Some(_) => {
+            let mid = nv / 2;
+            let (n1, n2) = normal.split_at_mut(mid);
+            let (u1, u2) = uniform.split_at_mut(mid);
+            let (s1, s2) = second.as_deref().map_or((None, None), |s| (Some(&s[..mid]), Some(&s[mid..])));
+            both(|| unit(n1, s1, u1), || unit(n2, s2, u2));
         }
-    });
+        None => unit(&mut normal, second.as_deref(), &mut uniform),
+    }
+    drop(second);
 
     // Vertices some smoothed face around leans away from beyond half its crease angle.
     let creased = |range: Range<usize>| {
@@ -98,22 +114,21 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], sh
         });
         marks
     };
+    let (a, b) = match halves {
+        Some(mid) => {
+            let (a, b) = both(|| creased(0..mid), || creased(mid..n));
+            (a, Some(b))
+        }
+        None => (creased(0..n), None),
+    };
     let mut creases = false;
-    let mut apply = |marks: &[bool]| {
-        for (u, &m) in uniform.iter_mut().zip(marks) {
-            if m && *u {
-                *u = false;
+    in_batches(0..nv, |batch| {
+        for v in batch {
+            if uniform[v] && (a[v] || b.as_ref().is_some_and(|b| b[v])) {
+                uniform[v] = false;
                 creases = true;
             }
         }
-    };
-    match halves {
-        Some(mid) => {
-            let (a, b) = both(|| creased(0..mid), || creased(mid..n));
-            apply(&a);
-            apply(&b);
-        }
-        None => apply(&creased(0..n)),
-    }
+    });
     VertexNormals { normal, uniform, creases }
 }
