@@ -314,18 +314,42 @@ impl Part {
 }
 
 /// Appends `b` (the faces after `a`'s) to `a` as if one pass had made both.
+///
+/// `b`'s vertices have distinct keys, so each can only be one of `a`'s own: they are looked up
+/// independently (on threads, natively), and `a`'s chains are not extended by those appended
+/// (nothing looks them up afterwards).
 fn merge(s: &Shared, a: &mut Part, b: Part) {
-    let mut map = Vec::with_capacity(b.positions.len());
-    for j in 0..b.positions.len() {
+    let existing = |j: usize| {
         let v = b.source[j] as usize;
-        // A `by_source` part keys every vertex by its source, with no UV.
         let (uv_key, normal_id) = if b.by_source { (0, v as u32) } else { (b.chain[j].1, b.chain[j].2) };
         let class = if s.track { b.class[j] } else { 0 };
-        let o = match a.find(v, uv_key, normal_id, b.normals[j], class, s.track) {
-            Some(o) => o,
-            None => a.push(v as u32, uv_key, normal_id, b.positions[j], b.normals[j], class, s.has_uvs.then(|| b.uvs[j]), s.track),
-        };
-        map.push(o);
+        a.find(v, uv_key, normal_id, b.normals[j], class, s.track).unwrap_or(NONE)
+    };
+    let mut map: Vec<u32> = Vec::with_capacity(b.positions.len());
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..b.positions.len()).into_par_iter().with_min_len(1 << 14).map(existing).collect_into_vec(&mut map);
+    }
+    #[cfg(not(feature = "parallel"))]
+    map.extend((0..b.positions.len()).map(existing));
+    let mut next = a.positions.len() as u32;
+    for (j, o) in map.iter_mut().enumerate() {
+        if *o == NONE {
+            *o = next;
+            next += 1;
+            a.positions.push(b.positions[j]);
+            a.normals.push(b.normals[j]);
+            if a.keep_source {
+                a.source.push(b.source[j]);
+            }
+            if s.track {
+                a.class.push(b.class[j]);
+            }
+            if s.has_uvs {
+                a.uvs.push(b.uvs[j]);
+            }
+        }
     }
     for g in b.groups {
         let target = match a.groups.iter().position(|h| h.material == g.material) {
@@ -335,8 +359,15 @@ fn merge(s: &Shared, a: &mut Part, b: Part) {
                 a.groups.len() - 1
             }
         };
-        a.groups[target].indices.reserve(g.indices.len());
-        a.groups[target].indices.extend(g.indices.iter().map(|&i| map[i as usize]));
+        let indices = &mut a.groups[target].indices;
+        indices.reserve(g.indices.len());
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            indices.par_extend(g.indices.par_iter().with_min_len(1 << 16).map(|&i| map[i as usize]));
+        }
+        #[cfg(not(feature = "parallel"))]
+        indices.extend(g.indices.iter().map(|&i| map[i as usize]));
     }
     a.degenerate += b.degenerate;
     a.fallback += b.fallback;
