@@ -272,12 +272,10 @@ fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: b
             shade_index.push(index);
         }
     });
-    let mut tri = Triangulator::new();
-    let geo = face_geometry(mesh, &faces, &mut tri);
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
     let track = keep_sources || shades.iter().any(|s| s.class != 0);
-    let normals::VertexNormals { normal: vertex_normal, uniform, creases } = normals::vertex_normals(mesh, &faces, &geo, &shades, &shade_index);
+    let (geo, normals::VertexNormals { normal: vertex_normal, uniform, creases }) = normals::geometry_and_normals(mesh, &faces, &shades, &shade_index);
     // Vertex → incident faces, as one flat list (no allocation per vertex), for creases only.
     let (start, incident) = if creases { incidence(mesh, &faces, nv) } else { (Vec::new(), Vec::new()) };
 
@@ -342,21 +340,6 @@ impl FaceGeo {
     fn unit(&self) -> [f32; 3] {
         normalized(self.normal).unwrap_or([0.0, 0.0, 1.0])
     }
-}
-
-/// `FaceGeo` of every face; each depends on its own face only, so with the `parallel`
-/// feature big meshes are done on several threads (same results, same order).
-fn face_geometry(mesh: &PolyMesh, faces: &Faces, tri: &mut Triangulator) -> Vec<FaceGeo> {
-    #[cfg(feature = "parallel")]
-    if faces.len() >= 1 << 14 && rayon::current_num_threads() > 1 {
-        use rayon::prelude::*;
-        let _ = tri;
-        return (0..faces.len()).into_par_iter().with_min_len(1 << 12).map_init(|| (Triangulator::new(), Vec::new(), Vec::new()), |(t, l, p), i| face_geo(mesh, &faces.get(i), t, l, p)).collect();
-    }
-    let (mut local, mut points) = (Vec::with_capacity(2), Vec::new());
-    let mut geo = Vec::with_capacity(faces.len());
-    in_batches(0..faces.len(), |batch| geo.extend(batch.map(|i| face_geo(mesh, &faces.get(i), tri, &mut local, &mut points))));
-    geo
 }
 
 fn face_geo(mesh: &PolyMesh, f: &FaceRef, tri: &mut Triangulator, simple_local: &mut Vec<[u32; 3]>, points: &mut Vec<[f32; 3]>) -> FaceGeo {

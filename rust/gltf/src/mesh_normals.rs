@@ -1,5 +1,6 @@
-//! Smooth normals per source vertex: each smoothed face's area normal summed onto its corners'
-//! vertices, then normalised; and which vertices are *uniform*, where every smoothed face
+//! Pass 1's per-face geometry ([`FaceGeo`]) and the smooth normals per source vertex: each
+//! face's geometry is worked out where its area normal, if smoothed, is summed onto its corners'
+//! vertices (one walk over the faces' corners and points, not two), then the sums normalised; and which vertices are *uniform*, where every smoothed face
 //! around lies within half its crease angle of that mean (then any two lie within the crease
 //! angle of each other, so every corner there gets the mean and only the others, creases,
 //! need the per-corner search of pass 2).
@@ -8,12 +9,14 @@
 //! when there are two, in turn when not: the halves are fixed by the face count alone, so the
 //! sums, and so the GLB, are the same bits whether the CLI or the viewer's WASM builds them.
 
+use std::mem::MaybeUninit;
 use std::ops::Range;
 
 use cobweb_codec::batches::in_batches;
 use cobweb_codec::PolyMesh;
 
-use super::{for_corners, normalized, FaceGeo, Faces, NormalMode, Shade};
+use super::{face_geo, for_corners, normalized, FaceGeo, Faces, NormalMode, Shade};
+use crate::triangulate::Triangulator;
 
 /// From this many faces on, the sums are made in two halves.
 pub(super) const HALVES_AT: usize = 1 << 15;
@@ -37,20 +40,26 @@ pub(super) fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnc
     }
 }
 
-pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], shades: &[Shade], shade_index: &[u16]) -> VertexNormals {
+pub(super) fn geometry_and_normals(mesh: &PolyMesh, faces: &Faces, shades: &[Shade], shade_index: &[u16]) -> (Vec<FaceGeo>, VertexNormals) {
     let nv = mesh.vertices.len();
     let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
     let n = faces.len();
     let halves = (n >= HALVES_AT).then_some(n / 2);
 
-    // Area normals summed in face order.
-    let sum = |range: Range<usize>| {
+    // Each face's geometry into its slot (`slots` starts at face `range.start`), and the area
+    // normals of the smoothed ones summed in face order.
+    let sum = |range: Range<usize>, slots: &mut [MaybeUninit<FaceGeo>]| {
         let mut acc = vec![[0.0f32; 3]; nv];
+        let (mut tri, mut local, mut points) = (Triangulator::new(), Vec::with_capacity(2), Vec::new());
+        let start = range.start;
         in_batches(range, |batch| {
             for fi in batch {
+                let f = faces.get(fi);
+                let g = face_geo(mesh, &f, &mut tri, &mut local, &mut points);
+                slots[fi - start].write(g);
                 if smoothed(fi) {
-                    let a = geo[fi].normal;
-                    for_corners(mesh, &faces.get(fi), |c| {
+                    let a = g.normal;
+                    for_corners(mesh, &f, |c| {
                         let s = &mut acc[mesh.corners[c].vertex as usize];
                         *s = [s[0] + a[0], s[1] + a[1], s[2] + a[2]];
                     });
@@ -59,13 +68,18 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], sh
         });
         acc
     };
+    let mut geo: Vec<FaceGeo> = Vec::with_capacity(n);
+    let slots = &mut geo.spare_capacity_mut()[..n];
     let (mut normal, second) = match halves {
         Some(mid) => {
-            let (first, second) = both(|| sum(0..mid), || sum(mid..n));
+            let (s1, s2) = slots.split_at_mut(mid);
+            let (first, second) = both(|| sum(0..mid, s1), || sum(mid..n, s2));
             (first, Some(second))
         }
-        None => (sum(0..n), None),
+        None => (sum(0..n, slots), None),
     };
+    // SAFETY: the ranges summed cover the faces 0..n, and each face's slot was written there.
+    unsafe { geo.set_len(n) };
     // The halves added and the sums made unit vectors in one pass, itself in two halves (of
     // the vertices: each vertex's result depends on that vertex alone).
     let mut uniform = vec![false; nv];
@@ -130,5 +144,5 @@ pub(super) fn vertex_normals(mesh: &PolyMesh, faces: &Faces, geo: &[FaceGeo], sh
             }
         }
     });
-    VertexNormals { normal, uniform, creases }
+    (geo, VertexNormals { normal, uniform, creases })
 }
