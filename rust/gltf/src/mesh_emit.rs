@@ -121,12 +121,20 @@ pub(super) fn worth_splitting(faces: usize) -> bool {
 fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool, by_source: bool) -> Part {
     let mesh = s.mesh;
     let nv = mesh.vertices.len();
-    let share = (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16;
-    let mut p = Part { head: vec![NONE; nv], keep_source, by_source, ..Part::default() };
+    // Room for this part's share of the output vertices: without chains there is at most one
+    // per source vertex; with them, room for some splits (UV seams, creases) besides.
+    let share = match by_source {
+        true => ((reserve_faces as f64 / s.faces.len().max(1) as f64 * nv as f64) as usize + 16).min(nv),
+        false => (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16,
+    };
+    let mut p = Part { keep_source, by_source, ..Part::default() };
+    // Positions first: in one thread (the WASM build) they then fit the block that the second
+    // half's normal sums left free, which has just their size.
+    p.positions.reserve(share);
+    p.head = vec![NONE; nv];
     if !by_source {
         p.chain.reserve(share);
     }
-    p.positions.reserve(share);
     p.normals.reserve(share);
     if keep_source {
         p.source.reserve(share);
