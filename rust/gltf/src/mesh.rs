@@ -239,39 +239,42 @@ fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: b
     let nv = mesh.vertices.len();
     let (faces, one_material) = faces_of(mesh, &mut built);
 
-    // Pass 1: face normals (pointing outwards: listed clockwise seen from outside, so the
-    // right-hand-rule normal points in) and shading.
+    // Pass 1: shading, then face normals (pointing outwards: listed clockwise seen from
+    // outside, so the right-hand-rule normal points in) with the vertex normals.
     // One small table of shades and a u16 per face, instead of a 16-byte shade per face;
     // `shading` is asked in the order faces first use a material.
     let mut table: Vec<(u16, Shade)> = Vec::new();
-    let mut shade_index: Vec<u16> = Vec::new();
-    let mut last: Option<(u16, u16)> = None;
-    if let Some(m) = one_material.filter(|_| faces.len() > 0) {
-        table.push((m, shade_of(shading(m))));
-        shade_index = vec![0; faces.len()];
-    } else {
-        shade_index.reserve_exact(faces.len());
-    }
-    in_batches(0..if one_material.is_some() { 0 } else { faces.len() }, |batch| {
-        for f in batch.map(|i| faces.get(i)) {
-            let index = match last {
-                Some((m, i)) if m == f.material => i,
-                _ => {
-                    let i = match table.iter().position(|(m, _)| *m == f.material) {
-                        Some(i) => i,
-                        None => {
-                            table.push((f.material, shade_of(shading(f.material))));
-                            table.len() - 1
+    let shade_index: Vec<u16> = match one_material {
+        Some(m) if faces.len() > 0 => {
+            table.push((m, shade_of(shading(m))));
+            vec![0; faces.len()]
+        }
+        _ => {
+            let mut shade_index = Vec::with_capacity(faces.len());
+            let mut last: Option<(u16, u16)> = None;
+            in_batches(0..faces.len(), |batch| {
+                for f in batch.map(|i| faces.get(i)) {
+                    let index = match last {
+                        Some((m, i)) if m == f.material => i,
+                        _ => {
+                            let i = match table.iter().position(|(m, _)| *m == f.material) {
+                                Some(i) => i,
+                                None => {
+                                    table.push((f.material, shade_of(shading(f.material))));
+                                    table.len() - 1
+                                }
+                            };
+                            let i = u16::try_from(i).unwrap_or(u16::MAX);
+                            last = Some((f.material, i));
+                            i
                         }
                     };
-                    let i = u16::try_from(i).unwrap_or(u16::MAX);
-                    last = Some((f.material, i));
-                    i
+                    shade_index.push(index);
                 }
-            };
-            shade_index.push(index);
+            });
+            shade_index
         }
-    });
+    };
     let shades: Vec<Shade> = table.iter().map(|(_, s)| *s).collect();
     // Baked colours need each output vertex's source and class; plain meshes skip them.
     let track = keep_sources || shades.iter().any(|s| s.class != 0);

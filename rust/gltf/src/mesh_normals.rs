@@ -1,9 +1,10 @@
 //! Pass 1's per-face geometry ([`FaceGeo`]) and the smooth normals per source vertex: each
-//! face's geometry is worked out where its area normal, if smoothed, is summed onto its corners'
-//! vertices (one walk over the faces' corners and points, not two), then the sums normalised; and which vertices are *uniform*, where every smoothed face
-//! around lies within half its crease angle of that mean (then any two lie within the crease
-//! angle of each other, so every corner there gets the mean and only the others, creases,
-//! need the per-corner search of pass 2).
+//! face's geometry is worked out where its area normal, if smoothed, is summed onto its
+//! corners' vertices (one walk over the faces' corners and points, not two), then the sums
+//! normalised; and which vertices are *uniform*, where every smoothed face around lies within
+//! half its crease angle of that mean (then any two lie within the crease angle of each other,
+//! so every corner there gets the mean and only the others, creases, need the per-corner search
+//! of pass 2).
 //!
 //! Big meshes sum their faces in two fixed halves that are added afterwards, on two threads
 //! when there are two, in turn when not: the halves are fixed by the face count alone, so the

@@ -236,6 +236,33 @@ fn smooth_meshes_without_uvs_built_without_chains_match_the_chained_build() {
     }
 }
 
+/// Whether every face has one material is checked in two halves on big meshes (and then the
+/// per-face shade loop is skipped): a grid of 40,000 smooth quads in one material but for a
+/// single faceted face (the first, one in the first row, the first of the second half, or the
+/// last) must still give that face its own triangle list and its own flat corners, and with no
+/// exception one list holds every triangle over shared corners.
+#[test]
+fn one_odd_material_anywhere_in_a_big_mesh_gets_its_own_list() {
+    let (w, h) = (200usize, 200usize);
+    assert!(w * h >= normals::HALVES_AT);
+    let vertices: Vec<[f32; 3]> = (0..=h).flat_map(|y| (0..=w).map(move |x| [x as f32, y as f32, 0.0])).collect();
+    let at = |x: usize, y: usize| (y * (w + 1) + x) as i32;
+    for odd in [None, Some(0), Some(w + 1), Some(w * h / 2), Some(w * h - 1)] {
+        let quads: Vec<_> = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).enumerate().map(|(k, (x, y))| (false, u16::from(Some(k) == odd) * 3, vec![at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1)])).collect();
+        let shading = |m: u16| FaceShading { mode: if m == 3 { NormalMode::Faceted } else { NormalMode::Smooth }, class: 0 };
+        let b = build(&polh(vertices.clone(), &quads), &shading, false, false, None);
+        let lists: Vec<(u16, usize)> = b.groups.iter().map(|g| (g.material, g.indices.len() / 3)).collect();
+        match odd {
+            None => assert_eq!((lists, b.positions.len()), (vec![(0, 2 * w * h)], vertices.len())),
+            // Its corners shared with smooth faces are split (all four but at the grid's corners).
+            Some(k) => {
+                let split = if k == 0 || k == w * h - 1 { 3 } else { 4 };
+                assert_eq!((lists, b.positions.len()), (vec![(0, 2 * w * h - 2), (3, 2)], vertices.len() + split), "odd face {k}");
+            }
+        }
+    }
+}
+
 /// The face loops run in batches (`cobweb_codec::batches`, for the WASM engine's tiers): a
 /// grid of 131 × 101 quads (three batches and part of a fourth), in two materials switching
 /// inside a batch, must come out as one loop would make it: every quad, in order, as its two
