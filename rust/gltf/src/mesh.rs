@@ -111,12 +111,13 @@ fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> (Faces<'m>, Option<u16
         let first = mesh.faces.get(range.start).map_or(0, |e| e.material);
         let mut same = true;
         let plain = cobweb_codec::batches::try_in_batches(range, |batch| {
-            let entries = &mesh.faces[batch];
-            same = same && entries.iter().all(|e| e.material == first);
-            match entries.iter().all(|e| !e.is_hole() && in_range(mesh, e)) {
-                true => Ok(()),
-                false => Err(()),
+            for e in &mesh.faces[batch] {
+                if e.is_hole() || !in_range(mesh, e) {
+                    return Err(());
+                }
+                same &= e.material == first;
             }
+            Ok(())
         });
         plain.ok().map(|()| same.then_some(first))
     };

@@ -38,6 +38,27 @@ pub fn cube() -> PolyMesh {
     polh(v, &quads.iter().map(|q| (false, 0, q.to_vec())).collect::<Vec<_>>())
 }
 
+/// The PolH of the generated UV sphere.
+fn sphere_mesh(segments: u32, rings: u32) -> PolyMesh {
+    cobweb_scenes::synth::uv_sphere(segments, rings)
+        .chunks
+        .into_iter()
+        .find_map(|c| match c.body {
+            cobweb_codec::Body::PolH(p) => Some(p),
+            _ => None,
+        })
+        .expect("the sphere has a PolH")
+}
+
+/// `extra`'s vertices, UVs and faces added after `m`'s, its indices shifted to match.
+fn append(m: &mut PolyMesh, extra: PolyMesh) {
+    let (base, first_corner) = (m.vertices.len() as i32, m.corners.len() as u32);
+    m.vertices.extend(extra.vertices);
+    m.uvs.extend(extra.uvs);
+    m.corners.extend(extra.corners.iter().map(|c| cobweb_codec::Corner { vertex: c.vertex + base, uv: c.uv + base }));
+    m.faces.extend(extra.faces.iter().map(|f| FaceEntry { first_corner: f.first_corner + first_corner, ..*f }));
+}
+
 fn shading(mode: NormalMode) -> impl Fn(u16) -> FaceShading {
     move |_| FaceShading { mode, class: 0 }
 }
@@ -165,29 +186,16 @@ fn threaded_face_pass_gives_the_serial_glb() {
 /// kind of key crosses the split.
 #[test]
 fn pass_two_in_halves_gives_the_one_pass_mesh() {
-    let file = cobweb_scenes::synth::uv_sphere(40, 30);
-    let mut m = file
-        .chunks
-        .iter()
-        .find_map(|c| match &c.body {
-            cobweb_codec::Body::PolH(p) => Some(p.clone()),
-            _ => None,
-        })
-        .expect("the sphere has a PolH");
+    let mut m = sphere_mesh(40, 30);
     for (i, f) in m.faces.iter_mut().enumerate() {
         f.material = (i % 7 % 3) as u16;
     }
     // A square with a hole, a concave hexagon and a zero-area triangle, after the sphere.
-    let base = m.vertices.len() as i32;
     let extra = polh(
         vec![[3.0, -2.0, 0.0], [7.0, -2.0, 0.0], [7.0, 2.0, 0.0], [3.0, 2.0, 0.0], [4.0, -1.0, 0.0], [6.0, -1.0, 0.0], [6.0, 1.0, 0.0], [4.0, 1.0, 0.0], [5.0, 0.0, 3.0]],
         &[(false, 1, vec![0, 1, 2, 3]), (true, 1, vec![7, 6, 5, 4]), (false, 0, vec![0, 1, 8, 2, 3, 4]), (false, 2, vec![0, 0, 1])],
     );
-    let first_corner = m.corners.len() as u32;
-    m.vertices.extend(extra.vertices);
-    m.uvs.extend(extra.uvs);
-    m.corners.extend(extra.corners.iter().map(|c| cobweb_codec::Corner { vertex: c.vertex + base, uv: c.uv + base }));
-    m.faces.extend(extra.faces.iter().map(|f| FaceEntry { first_corner: f.first_corner + first_corner, ..*f }));
+    append(&mut m, extra);
     let shading = |n: u16| match n {
         0 => FaceShading { mode: NormalMode::Smooth, class: 0 },
         1 => FaceShading { mode: NormalMode::Faceted, class: 0 },
@@ -208,22 +216,10 @@ fn pass_two_in_halves_gives_the_one_pass_mesh() {
 /// redone with chains; without that, they would get the zero sum as their normal).
 #[test]
 fn smooth_meshes_without_uvs_built_without_chains_match_the_chained_build() {
-    let file = cobweb_scenes::synth::uv_sphere(40, 30);
-    let sphere = file
-        .chunks
-        .iter()
-        .find_map(|c| match &c.body {
-            cobweb_codec::Body::PolH(p) => Some(p.clone()),
-            _ => None,
-        })
-        .expect("the sphere has a PolH");
+    let sphere = sphere_mesh(40, 30);
     let mut sheet = sphere.clone();
     let square = polh(vec![[3.0, -1.0, 0.0], [5.0, -1.0, 0.0], [5.0, 1.0, 0.0], [3.0, 1.0, 0.0]], &[(false, 0, vec![0, 1, 2, 3]), (false, 0, vec![3, 2, 1, 0])]);
-    let (base, first_corner) = (sheet.vertices.len() as i32, sheet.corners.len() as u32);
-    sheet.vertices.extend(square.vertices);
-    sheet.uvs.extend(square.uvs);
-    sheet.corners.extend(square.corners.iter().map(|c| cobweb_codec::Corner { vertex: c.vertex + base, uv: c.uv + base }));
-    sheet.faces.extend(square.faces.iter().map(|f| FaceEntry { first_corner: f.first_corner + first_corner, ..*f }));
+    append(&mut sheet, square);
     for mode in [NormalMode::Smooth, NormalMode::Auto(30.0)] {
         for (m, extra) in [(&sphere, 0), (&sheet, 8)] {
             for split in [false, true] {
