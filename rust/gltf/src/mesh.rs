@@ -298,6 +298,7 @@ fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: b
         has_uvs: with_uvs,
         track,
         by_source: by_source && !with_uvs && !track && !creases && shades.iter().all(|s| s.mode != NormalMode::Faceted),
+        one_material,
     };
     let part = emit::emit_all(&shared, split.unwrap_or_else(|| emit::worth_splitting(faces.len())));
     built.positions = part.positions;

@@ -14,6 +14,7 @@
 //! by value (a vertex whose faces' normals cancel out), that pass is dropped and redone with
 //! chains.
 
+use std::mem::MaybeUninit;
 use std::ops::Range;
 
 use cobweb_codec::PolyMesh;
@@ -39,6 +40,8 @@ pub(super) struct Shared<'m> {
     pub track: bool,
     /// Every corner is expected to be keyed by its source vertex alone (see the module's note).
     pub by_source: bool,
+    /// The material of every face, when they share one and are plain (`Faces::Entries`).
+    pub one_material: Option<u16>,
 }
 
 /// The output of some faces: vertex arrays, one index list per material, and counts.
@@ -56,6 +59,10 @@ pub(super) struct Part {
     /// Source vertex of each output vertex: kept when tracked, and always by a second half
     /// (the merge looks its vertices up by it).
     pub source: Vec<u32>,
+    /// A second half: its positions and UVs (and, without chains, its normals) are not kept,
+    /// since the merge works them out again from `source` and `chain` for the vertices it
+    /// appends. That spares a second set of fresh pages the size of half the output.
+    lean: bool,
     keep_source: bool,
     /// Class of each output vertex, when tracked.
     pub class: Vec<u32>,
@@ -88,19 +95,56 @@ pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
 fn emit_in_halves(s: &Shared, split: bool, by_source: bool) -> Part {
     let n = s.faces.len();
     if !split || n < 2 {
-        return emit(s, 0..n, n, s.track, by_source);
+        return emit(s, 0..n, n, false, by_source, None).0;
     }
     let mid = n / 2;
+    // One material and plain faces: both halves write their indices into one buffer, each in
+    // a stretch sized for the most its faces can make, so that the second half's are remapped
+    // where they lie instead of being copied from a list of their own (fresh memory the size
+    // of half the index list). A half whose faces make more moves to a list of its own.
+    let mut shared = match (s.one_material, s.faces) {
+        (Some(material), Faces::Entries(entries)) => {
+            let room = |faces: &[cobweb_codec::FaceEntry]| faces.iter().map(|e| 3 * (e.corner_count.max(2) as usize - 2)).sum::<usize>();
+            let (room_a, room_b) = super::normals::both(|| room(&entries[..mid]), || room(&entries[mid..]));
+            let mut buffer: Vec<u32> = Vec::new();
+            buffer.try_reserve_exact(room_a + room_b).ok().map(|()| (material, buffer, room_a))
+        }
+        _ => None,
+    };
+    let (rooms_a, rooms_b) = match &mut shared {
+        Some((_, buffer, room_a)) => {
+            let (x, y) = buffer.spare_capacity_mut().split_at_mut(*room_a);
+            (Some(x), Some(y))
+        }
+        None => (None, None),
+    };
     #[cfg(feature = "parallel")]
-    let (mut a, b) = rayon::join(|| emit(s, 0..mid, n, s.track, by_source), || emit(s, mid..n, n - mid, true, by_source));
+    let ((mut a, in_a), (b, in_b)) = rayon::join(|| emit(s, 0..mid, n, false, by_source, rooms_a), || emit(s, mid..n, n - mid, true, by_source, rooms_b));
     #[cfg(not(feature = "parallel"))]
-    let (mut a, b) = (emit(s, 0..mid, n, s.track, by_source), emit(s, mid..n, n - mid, true, by_source));
+    let ((mut a, in_a), (b, in_b)) = (emit(s, 0..mid, n, false, by_source, rooms_a), emit(s, mid..n, n - mid, true, by_source, rooms_b));
     if a.void || b.void {
         a.void = true;
         return a;
     }
-    merge(s, &mut a, b);
+    merge(s, &mut a, b, shared.map(|(material, buffer, room_a)| Rooms { material, buffer, room_a, in_a, in_b }));
     a
+}
+
+/// The shared index buffer of two halves after pass 2: `in_a` and `in_b` are how many indices
+/// each wrote into its stretch (the first at 0, the second at `room_a`), `None` for a half that
+/// moved to a list of its own.
+struct Rooms {
+    material: u16,
+    buffer: Vec<u32>,
+    room_a: usize,
+    in_a: Option<usize>,
+    in_b: Option<usize>,
+}
+
+/// A stretch of the shared index buffer, and how much of it is written.
+struct Room<'b> {
+    slots: &'b mut [MaybeUninit<u32>],
+    len: usize,
 }
 
 /// True when splitting pays: a big mesh and a second thread to run the other half.
@@ -117,8 +161,9 @@ pub(super) fn worth_splitting(faces: usize) -> bool {
 }
 
 /// Pass 2 over the faces in `range`, with room for what `reserve_faces` faces make (the first
-/// half reserves for both, since the merge appends the second's output to it).
-fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool, by_source: bool) -> Part {
+/// half reserves for both, since the merge appends the second's output to it); `lean` for a
+/// second half (see `Part::lean`).
+fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, by_source: bool, room: Option<&mut [MaybeUninit<u32>]>) -> (Part, Option<usize>) {
     let mesh = s.mesh;
     let nv = mesh.vertices.len();
     // Room for this part's share of the output vertices: without chains there is at most one
@@ -127,22 +172,27 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
         true => ((reserve_faces as f64 / s.faces.len().max(1) as f64 * nv as f64) as usize + 16).min(nv),
         false => (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16,
     };
-    let mut p = Part { keep_source, by_source, ..Part::default() };
+    let keep_source = s.track || lean;
+    let mut p = Part { keep_source, by_source, lean, ..Part::default() };
     // Positions first: in one thread (the WASM build) they then fit the block that the second
     // half's normal sums left free, which has just their size.
-    p.positions.reserve(share);
+    if !lean {
+        p.positions.reserve(share);
+    }
     p.head = vec![NONE; nv];
     if !by_source {
         p.chain.reserve(share);
     }
-    p.normals.reserve(share);
+    if !(lean && by_source) {
+        p.normals.reserve(share);
+    }
     if keep_source {
         p.source.reserve(share);
     }
     if s.track {
         p.class.reserve(share);
     }
-    if s.has_uvs {
+    if s.has_uvs && !lean {
         p.uvs.reserve(share);
     }
     let mut tri = Triangulator::new();
@@ -152,6 +202,28 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
     let mut local: Vec<[u32; 3]> = Vec::new();
     let mut out_of_slot: Vec<u32> = Vec::new();
     let mut last_group: Option<(u16, usize)> = None;
+    let mut room = room.map(|slots| Room { slots, len: 0 });
+    // A triangle's indices (given as listed: glTF's winding is the reverse) into the room, or
+    // into the face's material's list.
+    let mut put = |p: &mut Part, room: &mut Option<Room>, material: u16, t: [u32; 3]| {
+        if let Some(r) = room {
+            if let Some(slots) = r.slots.get_mut(r.len..r.len + 3) {
+                slots[0].write(t[0]);
+                slots[1].write(t[2]);
+                slots[2].write(t[1]);
+                r.len += 3;
+                return;
+            }
+            // More than its faces' corners promised (a triangulator's extra triangles): what
+            // is written moves to a list of its own, as when there is no room.
+            // SAFETY: the room's first `len` slots were written above.
+            let written: Vec<u32> = r.slots[..r.len].iter().map(|x| unsafe { x.assume_init() }).collect();
+            p.groups.push(Group { material, indices: written });
+            last_group = Some((material, 0));
+            *room = None;
+        }
+        group_indices(&mut p.groups, &mut last_group, material, reserve_faces).extend_from_slice(&[t[0], t[2], t[1]]);
+    };
     cobweb_codec::batches::in_batches(range, |batch| {
         for fi in batch {
             if p.void {
@@ -178,9 +250,8 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
                 for (k, o) in out.iter_mut().enumerate().take(e.corner_count as usize) {
                     *o = corner_vertex(&mut p, s, fi, shade, &mut unit, e.first_corner as usize + k);
                 }
-                let indices = group_indices(&mut p.groups, &mut last_group, f.material, reserve_faces);
                 for t in triangles {
-                    indices.extend_from_slice(&[out[t[0] as usize], out[t[2] as usize], out[t[1] as usize]]);
+                    put(&mut p, &mut room, f.material, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
                 }
                 continue;
             }
@@ -207,13 +278,13 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, keep_source: bool
             for &c in &slots {
                 out_of_slot.push(corner_vertex(&mut p, s, fi, shade, &mut unit, c as usize));
             }
-            let indices = group_indices(&mut p.groups, &mut last_group, f.material, reserve_faces);
             for t in &local {
-                indices.extend_from_slice(&[out_of_slot[t[0] as usize], out_of_slot[t[2] as usize], out_of_slot[t[1] as usize]]);
+                put(&mut p, &mut room, f.material, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
             }
         }
     });
-    p
+    let in_room = room.map(|r| r.len);
+    (p, in_room)
 }
 
 const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
@@ -245,15 +316,49 @@ fn corner_vertex(p: &mut Part, s: &Shared, fi: usize, shade: Shade, unit: &mut O
     match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
         Some(o) => o,
         None => {
-            let uv = s.has_uvs.then(|| match mesh.uvs.get(corner.uv as u32 as usize) {
-                Some(uv) if uv[0].is_finite() && uv[1].is_finite() => [uv[0], 1.0 - uv[1]],
-                _ => {
+            let uv = s.has_uvs.then(|| {
+                uv_at(mesh, uv_key).unwrap_or_else(|| {
                     p.bad_uvs += 1;
                     [0.0, 1.0]
-                }
+                })
             });
             p.push(v as u32, uv_key, normal_id, mesh.vertices[v], by_value.unwrap_or(s.vertex_normal[v]), shade.class, uv, s.track)
         }
+    }
+}
+
+/// The second half's `len` indices, read at `slots[gap..]`, written at `slots[..len]` through
+/// `map` (its output vertices to the merged ones). Front to back, each slot is read before
+/// anything is written over it, since `gap` ≥ 0.
+fn remap_down(slots: &mut [MaybeUninit<u32>], gap: usize, len: usize, map: &[u32]) {
+    let at = |x: &MaybeUninit<u32>| {
+        // SAFETY: the caller's slots gap..gap + len are written, and each is read before it
+        // is written over.
+        map[unsafe { x.assume_init() } as usize]
+    };
+    if gap == 0 {
+        let written = &mut slots[..len];
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            written.par_chunks_mut(1 << 16).for_each(|chunk| chunk.iter_mut().for_each(|x| _ = x.write(at(x))));
+        }
+        #[cfg(not(feature = "parallel"))]
+        written.iter_mut().for_each(|x| _ = x.write(at(x)));
+    } else {
+        for k in 0..len {
+            let i = at(&slots[gap + k]);
+            slots[k].write(i);
+        }
+    }
+}
+
+/// The output UV of UV `key` (V flipped), or `None` when there is no such UV or it is not finite.
+#[inline]
+fn uv_at(mesh: &PolyMesh, key: i32) -> Option<[f32; 2]> {
+    match mesh.uvs.get(key as u32 as usize) {
+        Some(uv) if uv[0].is_finite() && uv[1].is_finite() => Some([uv[0], 1.0 - uv[1]]),
+        _ => None,
     }
 }
 
@@ -301,6 +406,19 @@ impl Part {
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn push(&mut self, v: u32, uv_key: i32, normal_id: u32, position: [f32; 3], normal: [f32; 3], class: u32, uv: Option<[f32; 2]>, track: bool) -> u32 {
+        if self.lean {
+            let o = self.source.len() as u32;
+            if !self.by_source {
+                self.chain.push((self.head[v as usize], uv_key, normal_id));
+                self.normals.push(normal);
+            }
+            self.head[v as usize] = o;
+            self.source.push(v);
+            if track {
+                self.class.push(class);
+            }
+            return o;
+        }
         let o = self.positions.len() as u32;
         if !self.by_source {
             self.chain.push((self.head[v as usize], uv_key, normal_id));
@@ -326,28 +444,34 @@ impl Part {
 /// `b`'s vertices have distinct keys, so each can only be one of `a`'s own: they are looked up
 /// independently (on threads, natively), and `a`'s chains are not extended by those appended
 /// (nothing looks them up afterwards).
-fn merge(s: &Shared, a: &mut Part, b: Part) {
+fn merge(s: &Shared, a: &mut Part, mut b: Part, rooms: Option<Rooms>) {
     let existing = |j: usize| {
         let v = b.source[j] as usize;
         let (uv_key, normal_id) = if b.by_source { (0, v as u32) } else { (b.chain[j].1, b.chain[j].2) };
         let class = if s.track { b.class[j] } else { 0 };
-        a.find(v, uv_key, normal_id, b.normals[j], class, s.track).unwrap_or(NONE)
+        let normal = if b.by_source { [0.0; 3] } else { b.normals[j] };
+        a.find(v, uv_key, normal_id, normal, class, s.track).unwrap_or(NONE)
     };
-    let mut map: Vec<u32> = Vec::with_capacity(b.positions.len());
+    // `b` is lean: what it did not keep is worked out again as `push` was given it.
+    debug_assert!(b.lean && b.positions.is_empty());
+    let count = b.source.len();
+    let mut map: Vec<u32> = Vec::with_capacity(count);
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        (0..b.positions.len()).into_par_iter().with_min_len(1 << 14).map(existing).collect_into_vec(&mut map);
+        (0..count).into_par_iter().with_min_len(1 << 14).map(existing).collect_into_vec(&mut map);
     }
     #[cfg(not(feature = "parallel"))]
-    map.extend((0..b.positions.len()).map(existing));
+    map.extend((0..count).map(existing));
     let mut next = a.positions.len() as u32;
+    let mesh = s.mesh;
     for (j, o) in map.iter_mut().enumerate() {
         if *o == NONE {
             *o = next;
             next += 1;
-            a.positions.push(b.positions[j]);
-            a.normals.push(b.normals[j]);
+            let v = b.source[j] as usize;
+            a.positions.push(mesh.vertices[v]);
+            a.normals.push(if b.by_source { s.vertex_normal[v] } else { b.normals[j] });
             if a.keep_source {
                 a.source.push(b.source[j]);
             }
@@ -355,11 +479,43 @@ fn merge(s: &Shared, a: &mut Part, b: Part) {
                 a.class.push(b.class[j]);
             }
             if s.has_uvs {
-                a.uvs.push(b.uvs[j]);
+                a.uvs.push(uv_at(mesh, b.chain[j].1).unwrap_or([0.0, 1.0]));
             }
         }
     }
-    for g in b.groups {
+    let mut b_groups = std::mem::take(&mut b.groups);
+    if let Some(Rooms { material, mut buffer, room_a, in_a, in_b }) = rooms {
+        // A half that kept to its room has no list yet: the first's is the buffer itself, the
+        // second's is remapped where it lies and moved down to follow the first's.
+        match (in_a, in_b) {
+            (Some(la), Some(lb)) => {
+                // SAFETY: the first half wrote slots 0..la, the second room_a..room_a + lb,
+                // and la ≤ room_a; `remap_down` writes slots la..la + lb of what it read there.
+                unsafe { buffer.set_len(la) };
+                remap_down(&mut buffer.spare_capacity_mut()[..room_a - la + lb], room_a - la, lb, &map);
+                unsafe { buffer.set_len(la + lb) };
+                if la + lb > 0 {
+                    a.groups.push(Group { material, indices: buffer });
+                }
+            }
+            (Some(la), None) => {
+                // SAFETY: the first half wrote slots 0..la.
+                unsafe { buffer.set_len(la) };
+                if la > 0 {
+                    a.groups.push(Group { material, indices: buffer });
+                }
+            }
+            (None, Some(lb)) => {
+                // SAFETY: the second half wrote slots room_a..room_a + lb.
+                let written: Vec<u32> = buffer.spare_capacity_mut()[room_a..room_a + lb].iter().map(|x| unsafe { x.assume_init() }).collect();
+                if lb > 0 {
+                    b_groups.push(Group { material, indices: written });
+                }
+            }
+            (None, None) => {}
+        }
+    }
+    for g in b_groups {
         let target = match a.groups.iter().position(|h| h.material == g.material) {
             Some(i) => i,
             None => {

@@ -182,13 +182,21 @@ fn threaded_face_pass_gives_the_serial_glb() {
 /// Pass 2 in two halves, merged, must give exactly the one-pass result (the CLI splits, the
 /// viewer's WASM does not, and their GLBs are compared byte for byte). Here on a sphere whose
 /// faces mix three materials: smooth, faceted, and auto-facet with a baked class (so classes
-/// are tracked), with UVs, plus faces with holes, n-gons and a degenerate face, so that every
-/// kind of key crosses the split.
+/// are tracked), with UVs (a few of them missing or not finite, on both sides of the split:
+/// the second half does not keep its UVs, and the merge works them out again), plus faces with
+/// holes, n-gons and a degenerate face, so that every kind of key crosses the split.
 #[test]
 fn pass_two_in_halves_gives_the_one_pass_mesh() {
     let mut m = sphere_mesh(40, 30);
     for (i, f) in m.faces.iter_mut().enumerate() {
         f.material = (i % 7 % 3) as u16;
+    }
+    let (nc, nu) = (m.corners.len(), m.uvs.len());
+    for c in [nc / 4, nc / 2 + 5, nc - 9] {
+        m.corners[c].uv = nu as i32 + 7;
+    }
+    for u in [nu / 3, nu * 3 / 4] {
+        m.uvs[u] = [f32::NAN, 0.25];
     }
     // A square with a hole, a concave hexagon and a zero-area triangle, after the sphere.
     let extra = polh(
@@ -205,7 +213,64 @@ fn pass_two_in_halves_gives_the_one_pass_mesh() {
         let one = build_split(&m, &shading, with_uvs, false, None, Some(false));
         let halves = build_split(&m, &shading, with_uvs, false, None, Some(true));
         assert!(one.degenerate > 0 && !one.source.is_empty(), "the fixture exercises degenerate faces and tracked classes");
+        assert!(!with_uvs || one.bad_uvs > 3, "and bad UVs");
         assert_eq!(format!("{one:?}"), format!("{halves:?}"), "with_uvs = {with_uvs}");
+    }
+}
+
+/// With one material and plain faces the two halves of pass 2 write their indices into one
+/// buffer, each in a stretch sized for three per triangle its faces' corners promise (`k − 2`),
+/// and the second's are remapped where they lie. The result must be the one pass's in every
+/// case: both halves within their stretch with no gap between what the first wrote and the
+/// second's stretch; a gap (a degenerate face in the first half writes nothing); and a
+/// self-crossing heptagon, which the triangulator cuts into six triangles instead of five, in
+/// the first half, the second, or both (that half moves to a list of its own).
+#[test]
+fn halves_sharing_one_index_buffer_give_the_one_pass_mesh() {
+    // Found by search: the even-odd inside of this outline is six of its Delaunay triangles
+    // (listed backwards, since `polh` lists corners clockwise).
+    let crossing = polh(
+        vec![[1.47, 3.5, 0.0], [4.81, 1.78, 0.0], [8.42, 5.25, 0.0], [0.97, 9.39, 0.0], [3.96, 5.76, 0.0], [3.2, 6.97, 0.0], [3.35, 0.3, 0.0]],
+        &[(false, 0, (0..7).rev().collect())],
+    );
+    let mut out = Vec::new();
+    let points: Vec<[f32; 3]> = crossing.corners.iter().map(|c| crossing.vertices[c.vertex as usize]).collect();
+    crate::triangulate::Triangulator::new().face(&points, &[7], &mut out);
+    assert!(out.len() > 5, "the heptagon makes more triangles than its corners promise");
+    let flat = polh(vec![[0.0, 0.0, 5.0], [1.0, 0.0, 5.0]], &[(false, 0, vec![0, 0, 1])]);
+    // Moves the last face entry (appended) to the front, into the first half.
+    let to_front = |m: &mut PolyMesh| {
+        let f = m.faces.pop().expect("a face");
+        m.faces.insert(0, f);
+    };
+    let cases: [(&str, &dyn Fn(&mut PolyMesh)); 5] = [
+        ("clean", &|_| {}),
+        ("gap", &|m| {
+            append(m, flat.clone());
+            to_front(m);
+        }),
+        ("first spills", &|m| {
+            append(m, crossing.clone());
+            to_front(m);
+        }),
+        ("second spills", &|m| append(m, crossing.clone())),
+        ("both spill", &|m| {
+            append(m, crossing.clone());
+            to_front(m);
+            append(m, crossing.clone());
+        }),
+    ];
+    for (case, change) in cases {
+        let mut m = sphere_mesh(40, 30);
+        change(&mut m);
+        for mode in [NormalMode::Smooth, NormalMode::Faceted] {
+            for with_uvs in [false, true] {
+                let one = build_split(&m, &shading(mode), with_uvs, false, None, Some(false));
+                let halves = build_split(&m, &shading(mode), with_uvs, false, None, Some(true));
+                assert_eq!(one.groups.len(), 1, "{case}: one material");
+                assert_eq!(format!("{one:?}"), format!("{halves:?}"), "{case}, {mode:?}, with_uvs = {with_uvs}");
+            }
+        }
     }
 }
 
