@@ -274,6 +274,38 @@ fn halves_sharing_one_index_buffer_give_the_one_pass_mesh() {
     }
 }
 
+/// Random meshes of one material (faces of 3 to 12 corners on random points, so that some are
+/// degenerate, concave or self-crossing, and vertices shared at random) must come out of pass 2
+/// in halves exactly as from one pass, whatever gaps the faces that make fewer triangles than
+/// their corners promise leave in the shared index buffer. (A half making more than its
+/// stretch holds needs nearly every face exact, as in the test above.)
+#[test]
+fn random_one_material_meshes_in_halves_give_the_one_pass_mesh() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for round in 0..50 {
+        let nv = 8 + (next() % 200) as usize;
+        // Mostly flat; every third mesh bent.
+        let depth = if round % 3 == 0 { 3 } else { 1 };
+        let vertices: Vec<[f32; 3]> = (0..nv).map(|_| [(next() % 64) as f32, (next() % 64) as f32, (next() % depth) as f32]).collect();
+        let polygons: Vec<(bool, u16, Vec<i32>)> =
+            (0..20 + next() % 200).map(|_| (false, 0, (0..3 + next() % 10).map(|_| (next() % nv as u64) as i32).collect())).collect();
+        let m = polh(vertices, &polygons);
+        for mode in [NormalMode::Smooth, NormalMode::Faceted, NormalMode::Auto(40.0)] {
+            for with_uvs in [false, true] {
+                let one = build_split(&m, &shading(mode), with_uvs, false, None, Some(false));
+                let halves = build_split(&m, &shading(mode), with_uvs, false, None, Some(true));
+                assert_eq!(format!("{one:?}"), format!("{halves:?}"), "round {round}, {mode:?}, with_uvs = {with_uvs}");
+            }
+        }
+    }
+}
+
 /// A smooth mesh without UVs is built without chains, one output vertex per source vertex
 /// (`emit`'s `by_source`), and must come out as the chains make it: here a sphere, in one pass
 /// and in halves, and the sphere with a double-sided square beside it, whose two faces' normals
