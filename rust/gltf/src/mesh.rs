@@ -10,6 +10,8 @@ use cobweb_codec::{FaceEntry, PolyMesh};
 use crate::math::{self, Mat4};
 use crate::triangulate::{convex_quad, newell, triangle_has_area, Diagonal, Outcome, Triangulator};
 
+#[path = "mesh_by_source.rs"]
+mod by_source;
 #[path = "mesh_emit.rs"]
 mod emit;
 #[path = "mesh_normals.rs"]
@@ -300,20 +302,46 @@ fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: b
         by_source: by_source && !with_uvs && !track && !creases && shades.iter().all(|s| s.mode != NormalMode::Faceted),
         one_material,
     };
-    let part = emit::emit_all(&shared, split.unwrap_or_else(|| emit::worth_splitting(faces.len())));
-    built.positions = part.positions;
-    built.normals = part.normals;
-    if track {
-        built.source = part.source;
-        built.class = part.class;
+    let split = split.unwrap_or_else(|| emit::worth_splitting(faces.len()));
+    match shared.by_source.then(|| by_source::emit(&shared, split)).flatten() {
+        Some(made) => {
+            built.groups = made.groups;
+            built.degenerate += made.degenerate;
+            built.fallback += made.fallback;
+            let mut normals = vertex_normal;
+            match made.renumber {
+                None => built.positions = mesh.vertices.clone(),
+                Some(map) => {
+                    built.positions = mesh.vertices.iter().zip(&map).filter(|(_, &o)| o != NONE).map(|(p, _)| *p).collect();
+                    let mut kept = 0;
+                    for (v, &o) in map.iter().enumerate() {
+                        if o != NONE {
+                            normals[kept] = normals[v];
+                            kept += 1;
+                        }
+                    }
+                    normals.truncate(kept);
+                }
+            }
+            built.normals = normals;
+        }
+        None => {
+            let part = emit::emit_all(&shared, split);
+            built.positions = part.positions;
+            built.normals = part.normals;
+            if track {
+                built.source = part.source;
+                built.class = part.class;
+            }
+            if with_uvs {
+                built.uvs = Some(part.uvs);
+            }
+            built.groups = part.groups;
+            built.degenerate += part.degenerate;
+            built.fallback += part.fallback;
+            built.bad_uvs += part.bad_uvs;
+        }
     }
-    if with_uvs {
-        built.uvs = Some(part.uvs);
-    }
-    built.groups = part.groups;
-    built.degenerate += part.degenerate;
-    built.fallback += part.fallback;
-    built.bad_uvs += part.bad_uvs;
     built.groups.sort_by_key(|g| g.material);
     if let Some(m) = residual {
         if let Some(inv) = math::inverse(m) {

@@ -9,10 +9,8 @@
 //! to it) or are new there and are appended in the order one pass would have made them.
 //!
 //! A mesh without UVs or tracked classes, all of it smooth and without creases, has one output
-//! vertex per source vertex: it is done without chains (`Part::by_source`), which spares their
-//! 12 bytes per output vertex and a load per corner. Should some corner still need its normal
-//! by value (a vertex whose faces' normals cancel out), that pass is dropped and redone with
-//! chains.
+//! vertex per source vertex and is done without chains (mesh_by_source.rs); this pass takes it
+//! when some corner there still needs its normal by value.
 
 use std::mem::MaybeUninit;
 use std::ops::Range;
@@ -59,17 +57,13 @@ pub(super) struct Part {
     /// Source vertex of each output vertex: kept when tracked, and always by a second half
     /// (the merge looks its vertices up by it).
     pub source: Vec<u32>,
-    /// A second half: its positions and UVs (and, without chains, its normals) are not kept,
-    /// since the merge works them out again from `source` and `chain` for the vertices it
-    /// appends. That spares a second set of fresh pages the size of half the output.
+    /// A second half: its positions and UVs are not kept, since the merge works them out again
+    /// from `source` and `chain` for the vertices it appends. That spares a second set of fresh
+    /// pages the size of half the output.
     lean: bool,
     keep_source: bool,
     /// Class of each output vertex, when tracked.
     pub class: Vec<u32>,
-    /// Output vertices are keyed by source vertex alone: `head` is the map, `chain` stays empty.
-    by_source: bool,
-    /// A `by_source` pass met a corner that is not keyed so: its output is void.
-    void: bool,
     /// In order of first use.
     pub groups: Vec<Group>,
     pub degenerate: usize,
@@ -83,68 +77,168 @@ pub(super) const SPLIT_AT: usize = 1 << 15;
 
 /// Pass 2 over every face; in two halves on two threads when `split` (same result).
 pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
-    if s.by_source {
-        let part = emit_in_halves(s, split, true);
-        if !part.void {
-            return part;
-        }
-    }
-    emit_in_halves(s, split, false)
-}
-
-fn emit_in_halves(s: &Shared, split: bool, by_source: bool) -> Part {
     let n = s.faces.len();
     if !split || n < 2 {
-        return emit(s, 0..n, n, false, by_source, None).0;
+        return emit(s, 0..n, n, false, None).0;
     }
     let mid = n / 2;
-    // One material and plain faces: both halves write their indices into one buffer, each in
-    // a stretch sized for the most its faces can make, so that the second half's are remapped
-    // where they lie instead of being copied from a list of their own (fresh memory the size
-    // of half the index list). A half whose faces make more moves to a list of its own.
-    let mut shared = match (s.one_material, s.faces) {
-        (Some(material), Faces::Entries(entries)) => {
-            let room = |faces: &[cobweb_codec::FaceEntry]| faces.iter().map(|e| 3 * (e.corner_count.max(2) as usize - 2)).sum::<usize>();
-            let (room_a, room_b) = super::normals::both(|| room(&entries[..mid]), || room(&entries[mid..]));
-            let mut buffer: Vec<u32> = Vec::new();
-            buffer.try_reserve_exact(room_a + room_b).ok().map(|()| (material, buffer, room_a))
-        }
-        _ => None,
-    };
-    let (rooms_a, rooms_b) = match &mut shared {
-        Some((_, buffer, room_a)) => {
-            let (x, y) = buffer.spare_capacity_mut().split_at_mut(*room_a);
-            (Some(x), Some(y))
-        }
-        None => (None, None),
-    };
+    let mut buffer = Buffer::for_halves(s, mid);
+    let (rooms_a, rooms_b) = buffer.rooms();
     #[cfg(feature = "parallel")]
-    let ((mut a, in_a), (b, in_b)) = rayon::join(|| emit(s, 0..mid, n, false, by_source, rooms_a), || emit(s, mid..n, n - mid, true, by_source, rooms_b));
+    let ((mut a, in_a), (mut b, in_b)) = rayon::join(|| emit(s, 0..mid, n, false, rooms_a), || emit(s, mid..n, n - mid, true, rooms_b));
     #[cfg(not(feature = "parallel"))]
-    let ((mut a, in_a), (b, in_b)) = (emit(s, 0..mid, n, false, by_source, rooms_a), emit(s, mid..n, n - mid, true, by_source, rooms_b));
-    if a.void || b.void {
-        a.void = true;
-        return a;
-    }
-    merge(s, &mut a, b, shared.map(|(material, buffer, room_a)| Rooms { material, buffer, room_a, in_a, in_b }));
+    let ((mut a, in_a), (mut b, in_b)) = (emit(s, 0..mid, n, false, rooms_a), emit(s, mid..n, n - mid, true, rooms_b));
+    let map = merge_vertices(s, &mut a, &b);
+    let b_groups = std::mem::take(&mut b.groups);
+    join_indices(buffer, in_a, in_b, &mut a.groups, b_groups, Some(&map));
+    a.degenerate += b.degenerate;
+    a.fallback += b.fallback;
+    a.bad_uvs += b.bad_uvs;
     a
 }
 
-/// The shared index buffer of two halves after pass 2: `in_a` and `in_b` are how many indices
-/// each wrote into its stretch (the first at 0, the second at `room_a`), `None` for a half that
-/// moved to a list of its own.
-struct Rooms {
-    material: u16,
-    buffer: Vec<u32>,
-    room_a: usize,
-    in_a: Option<usize>,
-    in_b: Option<usize>,
+/// One index buffer for both halves of a mesh of one material and plain faces: each half
+/// writes into a stretch of it sized for the most its faces can make (3 per triangle of a
+/// face's `k − 2`), so that the second half's indices are remapped, or moved, where they lie
+/// instead of being copied from a list of their own (fresh memory the size of half the index
+/// list). A half whose faces make more moves to a list of its own.
+pub(super) struct Buffer {
+    /// The material, the buffer, and where the second half's stretch starts.
+    shared: Option<(u16, Vec<u32>, usize)>,
+}
+
+impl Buffer {
+    pub(super) fn for_halves(s: &Shared, mid: usize) -> Buffer {
+        let shared = match (s.one_material, s.faces) {
+            (Some(material), Faces::Entries(entries)) => {
+                let room = |faces: &[cobweb_codec::FaceEntry]| faces.iter().map(|e| 3 * (e.corner_count.max(2) as usize - 2)).sum::<usize>();
+                let (room_a, room_b) = super::normals::both(|| room(&entries[..mid]), || room(&entries[mid..]));
+                let mut buffer: Vec<u32> = Vec::new();
+                buffer.try_reserve_exact(room_a + room_b).ok().map(|()| (material, buffer, room_a))
+            }
+            _ => None,
+        };
+        Buffer { shared }
+    }
+
+    /// The two halves' stretches, if there is a shared buffer.
+    pub(super) fn rooms(&mut self) -> (Option<&mut [MaybeUninit<u32>]>, Option<&mut [MaybeUninit<u32>]>) {
+        match &mut self.shared {
+            Some((_, buffer, room_a)) => {
+                let (x, y) = buffer.spare_capacity_mut().split_at_mut(*room_a);
+                (Some(x), Some(y))
+            }
+            None => (None, None),
+        }
+    }
 }
 
 /// A stretch of the shared index buffer, and how much of it is written.
-struct Room<'b> {
+pub(super) struct Room<'b> {
     slots: &'b mut [MaybeUninit<u32>],
     len: usize,
+}
+
+impl<'b> Room<'b> {
+    pub(super) fn new(slots: Option<&'b mut [MaybeUninit<u32>]>) -> Option<Room<'b>> {
+        slots.map(|slots| Room { slots, len: 0 })
+    }
+
+    /// How many indices a half wrote into its room; `None` if it left it (or had none).
+    pub(super) fn written(room: Option<Room>) -> Option<usize> {
+        room.map(|r| r.len)
+    }
+}
+
+/// A triangle's indices (given as listed: glTF's winding is the reverse) into the room, or into
+/// the list of the face's material when there is no room (left).
+#[inline(always)]
+pub(super) fn put(groups: &mut Vec<Group>, last_group: &mut Option<(u16, usize)>, room: &mut Option<Room>, material: u16, reserve_faces: usize, t: [u32; 3]) {
+    if let Some(r) = room {
+        if let Some(slots) = r.slots.get_mut(r.len..r.len + 3) {
+            slots[0].write(t[0]);
+            slots[1].write(t[2]);
+            slots[2].write(t[1]);
+            r.len += 3;
+            return;
+        }
+        leave_room(groups, last_group, room, material);
+    }
+    group_indices(groups, last_group, material, reserve_faces).extend_from_slice(&[t[0], t[2], t[1]]);
+}
+
+/// A half's faces made more than their corners promised (a triangulator's extra triangles):
+/// what it wrote into its room moves to a list of its own, as when there is no room.
+#[cold]
+#[inline(never)]
+fn leave_room(groups: &mut Vec<Group>, last_group: &mut Option<(u16, usize)>, room: &mut Option<Room>, material: u16) {
+    if let Some(r) = room.take() {
+        // SAFETY: the room's first `len` slots were written by `put`.
+        let written: Vec<u32> = r.slots[..r.len].iter().map(|x| unsafe { x.assume_init() }).collect();
+        groups.push(Group { material, indices: written });
+        *last_group = Some((material, groups.len() - 1));
+    }
+}
+
+/// The halves' index lists made one, in `a`: `in_a` and `in_b` are how many indices each half
+/// wrote into its stretch of `buffer` (`None` for a half that moved to lists of its own, or
+/// when there is no shared buffer); the second half's indices go through `map` when given.
+pub(super) fn join_indices(buffer: Buffer, in_a: Option<usize>, in_b: Option<usize>, a: &mut Vec<Group>, mut b: Vec<Group>, map: Option<&[u32]>) {
+    if let Some((material, mut buffer, room_a)) = buffer.shared {
+        // A half that kept to its room has no list yet: the first's is the buffer itself, the
+        // second's is remapped where it lies and moved down to follow the first's.
+        match (in_a, in_b) {
+            (Some(la), Some(lb)) => {
+                // SAFETY: the first half wrote slots 0..la, the second room_a..room_a + lb,
+                // and la ≤ room_a; `remap_down` writes slots la..la + lb of what it read there.
+                unsafe { buffer.set_len(la) };
+                remap_down(&mut buffer.spare_capacity_mut()[..room_a - la + lb], room_a - la, lb, map);
+                unsafe { buffer.set_len(la + lb) };
+                if la + lb > 0 {
+                    a.push(Group { material, indices: buffer });
+                }
+            }
+            (Some(la), None) => {
+                // SAFETY: the first half wrote slots 0..la.
+                unsafe { buffer.set_len(la) };
+                if la > 0 {
+                    a.push(Group { material, indices: buffer });
+                }
+            }
+            (None, Some(lb)) => {
+                // SAFETY: the second half wrote slots room_a..room_a + lb.
+                let written: Vec<u32> = buffer.spare_capacity_mut()[room_a..room_a + lb].iter().map(|x| unsafe { x.assume_init() }).collect();
+                if lb > 0 {
+                    // The second half wrote nothing else: its room held its first triangles.
+                    b.insert(0, Group { material, indices: written });
+                }
+            }
+            (None, None) => {}
+        }
+    }
+    for g in b {
+        let target = match a.iter().position(|h| h.material == g.material) {
+            Some(i) => i,
+            None => {
+                a.push(Group { material: g.material, indices: Vec::with_capacity(g.indices.len()) });
+                a.len() - 1
+            }
+        };
+        let indices = &mut a[target].indices;
+        indices.reserve(g.indices.len());
+        match map {
+            Some(map) => {
+                #[cfg(feature = "parallel")]
+                {
+                    use rayon::prelude::*;
+                    indices.par_extend(g.indices.par_iter().with_min_len(1 << 16).map(|&i| map[i as usize]));
+                }
+                #[cfg(not(feature = "parallel"))]
+                indices.extend(g.indices.iter().map(|&i| map[i as usize]));
+            }
+            None => indices.extend_from_slice(&g.indices),
+        }
+    }
 }
 
 /// True when splitting pays: a big mesh and a second thread to run the other half.
@@ -163,29 +257,20 @@ pub(super) fn worth_splitting(faces: usize) -> bool {
 /// Pass 2 over the faces in `range`, with room for what `reserve_faces` faces make (the first
 /// half reserves for both, since the merge appends the second's output to it); `lean` for a
 /// second half (see `Part::lean`).
-fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, by_source: bool, room: Option<&mut [MaybeUninit<u32>]>) -> (Part, Option<usize>) {
+fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, room: Option<&mut [MaybeUninit<u32>]>) -> (Part, Option<usize>) {
     let mesh = s.mesh;
     let nv = mesh.vertices.len();
-    // Room for this part's share of the output vertices: without chains there is at most one
-    // per source vertex; with them, room for some splits (UV seams, creases) besides.
-    let share = match by_source {
-        true => ((reserve_faces as f64 / s.faces.len().max(1) as f64 * nv as f64) as usize + 16).min(nv),
-        false => (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16,
-    };
+    // Room for this part's share of the output vertices, and for some splits (UV seams,
+    // creases) besides.
+    let share = (reserve_faces as f64 / s.faces.len().max(1) as f64 * (nv + nv / 8) as f64) as usize + 16;
     let keep_source = s.track || lean;
-    let mut p = Part { keep_source, by_source, lean, ..Part::default() };
-    // Positions first: in one thread (the WASM build) they then fit the block that the second
-    // half's normal sums left free, which has just their size.
+    let mut p = Part { keep_source, lean, ..Part::default() };
     if !lean {
         p.positions.reserve(share);
     }
     p.head = vec![NONE; nv];
-    if !by_source {
-        p.chain.reserve(share);
-    }
-    if !(lean && by_source) {
-        p.normals.reserve(share);
-    }
+    p.chain.reserve(share);
+    p.normals.reserve(share);
     if keep_source {
         p.source.reserve(share);
     }
@@ -202,33 +287,9 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, by_so
     let mut local: Vec<[u32; 3]> = Vec::new();
     let mut out_of_slot: Vec<u32> = Vec::new();
     let mut last_group: Option<(u16, usize)> = None;
-    let mut room = room.map(|slots| Room { slots, len: 0 });
-    // A triangle's indices (given as listed: glTF's winding is the reverse) into the room, or
-    // into the face's material's list.
-    let mut put = |p: &mut Part, room: &mut Option<Room>, material: u16, t: [u32; 3]| {
-        if let Some(r) = room {
-            if let Some(slots) = r.slots.get_mut(r.len..r.len + 3) {
-                slots[0].write(t[0]);
-                slots[1].write(t[2]);
-                slots[2].write(t[1]);
-                r.len += 3;
-                return;
-            }
-            // More than its faces' corners promised (a triangulator's extra triangles): what
-            // is written moves to a list of its own, as when there is no room.
-            // SAFETY: the room's first `len` slots were written above.
-            let written: Vec<u32> = r.slots[..r.len].iter().map(|x| unsafe { x.assume_init() }).collect();
-            p.groups.push(Group { material, indices: written });
-            last_group = Some((material, 0));
-            *room = None;
-        }
-        group_indices(&mut p.groups, &mut last_group, material, reserve_faces).extend_from_slice(&[t[0], t[2], t[1]]);
-    };
+    let mut room = Room::new(room);
     cobweb_codec::batches::in_batches(range, |batch| {
         for fi in batch {
-            if p.void {
-                return;
-            }
             let f = s.faces.get(fi);
             let shade = s.shades[s.shade_index[fi] as usize];
             // The face's unit normal, worked out at its first corner that needs it.
@@ -251,7 +312,7 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, by_so
                     *o = corner_vertex(&mut p, s, fi, shade, &mut unit, e.first_corner as usize + k);
                 }
                 for t in triangles {
-                    put(&mut p, &mut room, f.material, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
+                    put(&mut p.groups, &mut last_group, &mut room, f.material, reserve_faces, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
                 }
                 continue;
             }
@@ -279,17 +340,16 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, by_so
                 out_of_slot.push(corner_vertex(&mut p, s, fi, shade, &mut unit, c as usize));
             }
             for t in &local {
-                put(&mut p, &mut room, f.material, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
+                put(&mut p.groups, &mut last_group, &mut room, f.material, reserve_faces, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
             }
         }
     });
-    let in_room = room.map(|r| r.len);
-    (p, in_room)
+    (p, Room::written(room))
 }
 
-const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
-const QUAD_AC: [[u32; 3]; 2] = Diagonal::AC.triangles();
-const QUAD_BD: [[u32; 3]; 2] = Diagonal::BD.triangles();
+pub(super) const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
+pub(super) const QUAD_AC: [[u32; 3]; 2] = Diagonal::AC.triangles();
+pub(super) const QUAD_BD: [[u32; 3]; 2] = Diagonal::BD.triangles();
 
 /// The output vertex of corner slot `c` of face `fi`: found, or made.
 #[inline(always)]
@@ -309,10 +369,6 @@ fn corner_vertex(p: &mut Part, s: &Shared, fi: usize, shade: Shade, unit: &mut O
         // Flat normals compare by value: coplanar faceted faces still share corners.
         _ => (NONE, Some(*unit.get_or_insert_with(|| s.geo[fi].unit()))),
     };
-    if p.by_source && normal_id == NONE {
-        p.void = true;
-        return 0;
-    }
     match p.find(v, uv_key, normal_id, by_value.unwrap_or_default(), shade.class, s.track) {
         Some(o) => o,
         None => {
@@ -328,9 +384,15 @@ fn corner_vertex(p: &mut Part, s: &Shared, fi: usize, shade: Shade, unit: &mut O
 }
 
 /// The second half's `len` indices, read at `slots[gap..]`, written at `slots[..len]` through
-/// `map` (its output vertices to the merged ones). Front to back, each slot is read before
-/// anything is written over it, since `gap` ≥ 0.
-fn remap_down(slots: &mut [MaybeUninit<u32>], gap: usize, len: usize, map: &[u32]) {
+/// `map` (its output vertices to the merged ones) if given. Front to back, each slot is read
+/// before anything is written over it, since `gap` ≥ 0.
+fn remap_down(slots: &mut [MaybeUninit<u32>], gap: usize, len: usize, map: Option<&[u32]>) {
+    let Some(map) = map else {
+        if gap > 0 {
+            slots.copy_within(gap..gap + len, 0);
+        }
+        return;
+    };
     let at = |x: &MaybeUninit<u32>| {
         // SAFETY: the caller's slots gap..gap + len are written, and each is read before it
         // is written over.
@@ -389,9 +451,6 @@ impl Part {
     #[inline]
     fn find(&self, v: usize, uv: i32, normal_id: u32, normal: [f32; 3], class: u32, track: bool) -> Option<u32> {
         let mut o = self.head[v];
-        if self.by_source {
-            return (o != NONE).then_some(o);
-        }
         while o != NONE {
             let i = o as usize;
             let (next, u, id) = self.chain[i];
@@ -408,10 +467,8 @@ impl Part {
     fn push(&mut self, v: u32, uv_key: i32, normal_id: u32, position: [f32; 3], normal: [f32; 3], class: u32, uv: Option<[f32; 2]>, track: bool) -> u32 {
         if self.lean {
             let o = self.source.len() as u32;
-            if !self.by_source {
-                self.chain.push((self.head[v as usize], uv_key, normal_id));
-                self.normals.push(normal);
-            }
+            self.chain.push((self.head[v as usize], uv_key, normal_id));
+            self.normals.push(normal);
             self.head[v as usize] = o;
             self.source.push(v);
             if track {
@@ -420,9 +477,7 @@ impl Part {
             return o;
         }
         let o = self.positions.len() as u32;
-        if !self.by_source {
-            self.chain.push((self.head[v as usize], uv_key, normal_id));
-        }
+        self.chain.push((self.head[v as usize], uv_key, normal_id));
         self.head[v as usize] = o;
         self.positions.push(position);
         self.normals.push(normal);
@@ -439,18 +494,18 @@ impl Part {
     }
 }
 
-/// Appends `b` (the faces after `a`'s) to `a` as if one pass had made both.
+/// Appends `b`'s vertices (of the faces after `a`'s) to `a`'s as if one pass had made both;
+/// returns the map from `b`'s output vertices to the merged ones.
 ///
 /// `b`'s vertices have distinct keys, so each can only be one of `a`'s own: they are looked up
 /// independently (on threads, natively), and `a`'s chains are not extended by those appended
 /// (nothing looks them up afterwards).
-fn merge(s: &Shared, a: &mut Part, mut b: Part, rooms: Option<Rooms>) {
+fn merge_vertices(s: &Shared, a: &mut Part, b: &Part) -> Vec<u32> {
     let existing = |j: usize| {
         let v = b.source[j] as usize;
-        let (uv_key, normal_id) = if b.by_source { (0, v as u32) } else { (b.chain[j].1, b.chain[j].2) };
+        let (_, uv_key, normal_id) = b.chain[j];
         let class = if s.track { b.class[j] } else { 0 };
-        let normal = if b.by_source { [0.0; 3] } else { b.normals[j] };
-        a.find(v, uv_key, normal_id, normal, class, s.track).unwrap_or(NONE)
+        a.find(v, uv_key, normal_id, b.normals[j], class, s.track).unwrap_or(NONE)
     };
     // `b` is lean: what it did not keep is worked out again as `push` was given it.
     debug_assert!(b.lean && b.positions.is_empty());
@@ -471,7 +526,7 @@ fn merge(s: &Shared, a: &mut Part, mut b: Part, rooms: Option<Rooms>) {
             next += 1;
             let v = b.source[j] as usize;
             a.positions.push(mesh.vertices[v]);
-            a.normals.push(if b.by_source { s.vertex_normal[v] } else { b.normals[j] });
+            a.normals.push(b.normals[j]);
             if a.keep_source {
                 a.source.push(b.source[j]);
             }
@@ -483,57 +538,5 @@ fn merge(s: &Shared, a: &mut Part, mut b: Part, rooms: Option<Rooms>) {
             }
         }
     }
-    let mut b_groups = std::mem::take(&mut b.groups);
-    if let Some(Rooms { material, mut buffer, room_a, in_a, in_b }) = rooms {
-        // A half that kept to its room has no list yet: the first's is the buffer itself, the
-        // second's is remapped where it lies and moved down to follow the first's.
-        match (in_a, in_b) {
-            (Some(la), Some(lb)) => {
-                // SAFETY: the first half wrote slots 0..la, the second room_a..room_a + lb,
-                // and la ≤ room_a; `remap_down` writes slots la..la + lb of what it read there.
-                unsafe { buffer.set_len(la) };
-                remap_down(&mut buffer.spare_capacity_mut()[..room_a - la + lb], room_a - la, lb, &map);
-                unsafe { buffer.set_len(la + lb) };
-                if la + lb > 0 {
-                    a.groups.push(Group { material, indices: buffer });
-                }
-            }
-            (Some(la), None) => {
-                // SAFETY: the first half wrote slots 0..la.
-                unsafe { buffer.set_len(la) };
-                if la > 0 {
-                    a.groups.push(Group { material, indices: buffer });
-                }
-            }
-            (None, Some(lb)) => {
-                // SAFETY: the second half wrote slots room_a..room_a + lb.
-                let written: Vec<u32> = buffer.spare_capacity_mut()[room_a..room_a + lb].iter().map(|x| unsafe { x.assume_init() }).collect();
-                if lb > 0 {
-                    b_groups.push(Group { material, indices: written });
-                }
-            }
-            (None, None) => {}
-        }
-    }
-    for g in b_groups {
-        let target = match a.groups.iter().position(|h| h.material == g.material) {
-            Some(i) => i,
-            None => {
-                a.groups.push(Group { material: g.material, indices: Vec::with_capacity(g.indices.len()) });
-                a.groups.len() - 1
-            }
-        };
-        let indices = &mut a.groups[target].indices;
-        indices.reserve(g.indices.len());
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            indices.par_extend(g.indices.par_iter().with_min_len(1 << 16).map(|&i| map[i as usize]));
-        }
-        #[cfg(not(feature = "parallel"))]
-        indices.extend(g.indices.iter().map(|&i| map[i as usize]));
-    }
-    a.degenerate += b.degenerate;
-    a.fallback += b.fallback;
-    a.bad_uvs += b.bad_uvs;
+    map
 }

@@ -277,8 +277,9 @@ fn halves_sharing_one_index_buffer_give_the_one_pass_mesh() {
 /// Random meshes of one material (faces of 3 to 12 corners on random points, so that some are
 /// degenerate, concave or self-crossing, and vertices shared at random) must come out of pass 2
 /// in halves exactly as from one pass, whatever gaps the faces that make fewer triangles than
-/// their corners promise leave in the shared index buffer. (A half making more than its
-/// stretch holds needs nearly every face exact, as in the test above.)
+/// their corners promise leave in the shared index buffer (a half making more than its
+/// stretch holds needs nearly every face exact, as in the test above), and, built over their
+/// source vertices, as the chains build them but for the vertices' order.
 #[test]
 fn random_one_material_meshes_in_halves_give_the_one_pass_mesh() {
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;
@@ -301,31 +302,60 @@ fn random_one_material_meshes_in_halves_give_the_one_pass_mesh() {
                 let one = build_split(&m, &shading(mode), with_uvs, false, None, Some(false));
                 let halves = build_split(&m, &shading(mode), with_uvs, false, None, Some(true));
                 assert_eq!(format!("{one:?}"), format!("{halves:?}"), "round {round}, {mode:?}, with_uvs = {with_uvs}");
+                // Built over the source vertices where it can be: the chains' mesh but for the
+                // vertices' order.
+                let chained = build_with(&m, &shading(mode), with_uvs, false, None, Some(true), false);
+                assert_eq!((resolved(&chained), chained.positions.len()), (resolved(&halves), halves.positions.len()), "round {round}, {mode:?}, with_uvs = {with_uvs}: chained");
             }
         }
     }
 }
 
-/// A smooth mesh without UVs is built without chains, one output vertex per source vertex
-/// (`emit`'s `by_source`), and must come out as the chains make it: here a sphere, in one pass
-/// and in halves, and the sphere with a double-sided square beside it, whose two faces' normals
-/// cancel at its corners, so they take flat normals by value (the chainless pass is dropped and
-/// redone with chains; without that, they would get the zero sum as their normal).
+/// Each triangle's corners as bits of position and normal, per material, in order: the mesh
+/// whatever the order of its vertices.
+fn resolved(b: &Built) -> Vec<(u16, Vec<[[u32; 6]; 3]>)> {
+    let corner = |i: u32| {
+        let (p, n) = (b.positions[i as usize], b.normals[i as usize]);
+        [p[0], p[1], p[2], n[0], n[1], n[2]].map(f32::to_bits)
+    };
+    b.groups.iter().map(|g| (g.material, g.indices.chunks(3).map(|t| [corner(t[0]), corner(t[1]), corner(t[2])]).collect())).collect()
+}
+
+/// A smooth mesh without UVs is built over its source vertices (mesh_by_source.rs: no chains,
+/// the vertices in the source's order) and must be the mesh the chains make but for the order
+/// of its vertices: the same triangles in the same order, each corner with the same position
+/// and normal, and as many vertices. Here a sphere, in one pass and in halves; the sphere with
+/// a vertex no face uses (left out, the rest renumbered); and the sphere with a double-sided
+/// square beside it, whose two faces' normals cancel at its corners, so they take flat normals
+/// by value (that pass gives up and the chains build it; without that, they would get the zero
+/// sum as their normal).
 #[test]
-fn smooth_meshes_without_uvs_built_without_chains_match_the_chained_build() {
+fn smooth_meshes_without_uvs_built_over_their_source_vertices_match_the_chained_build() {
     let sphere = sphere_mesh(40, 30);
     let mut sheet = sphere.clone();
     let square = polh(vec![[3.0, -1.0, 0.0], [5.0, -1.0, 0.0], [5.0, 1.0, 0.0], [3.0, 1.0, 0.0]], &[(false, 0, vec![0, 1, 2, 3]), (false, 0, vec![3, 2, 1, 0])]);
     append(&mut sheet, square);
+    let mut unused = sphere.clone();
+    unused.vertices.insert(0, [9.0, 9.0, 9.0]);
+    unused.uvs.insert(0, [0.0, 0.0]);
+    for c in &mut unused.corners {
+        c.vertex += 1;
+        c.uv += 1;
+    }
     for mode in [NormalMode::Smooth, NormalMode::Auto(30.0)] {
-        for (m, extra) in [(&sphere, 0), (&sheet, 8)] {
+        for (m, count, case) in [(&sphere, sphere.vertices.len(), "sphere"), (&unused, sphere.vertices.len(), "unused vertex"), (&sheet, sphere.vertices.len() + 8, "sheet")] {
             for split in [false, true] {
                 let chained = build_with(m, &shading(mode), false, false, None, Some(split), false);
-                let chainless = build_with(m, &shading(mode), false, false, None, Some(split), true);
-                assert_eq!(chained.positions.len(), sphere.vertices.len() + extra, "{mode:?}: the square's corners are split by face");
-                assert_eq!(format!("{chained:?}"), format!("{chainless:?}"), "{mode:?}, {extra} extra, split = {split}");
+                let direct = build_with(m, &shading(mode), false, false, None, Some(split), true);
+                assert_eq!(chained.positions.len(), count, "{case}, {mode:?}: the square's corners are split by face");
+                assert_eq!(direct.positions.len(), count, "{case}, {mode:?}, split = {split}");
+                assert_eq!(resolved(&chained), resolved(&direct), "{case}, {mode:?}, split = {split}");
+                assert_eq!((chained.degenerate, chained.fallback), (direct.degenerate, direct.fallback));
             }
         }
+        // Over the source vertices, they are the source's positions in the source's order.
+        let direct = build_with(&unused, &shading(mode), false, false, None, Some(true), true);
+        assert_eq!(direct.positions, sphere.vertices, "{mode:?}: the unused vertex is left out");
     }
 }
 
