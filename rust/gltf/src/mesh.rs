@@ -309,6 +309,9 @@ fn build_with(mesh: &PolyMesh, shading: &dyn Fn(u16) -> FaceShading, with_uvs: b
             built.degenerate += made.degenerate;
             built.fallback += made.fallback;
             let mut normals = vertex_normal;
+            // Pass 1's per-face list is done with: freed first, the positions' copy can take its
+            // block instead of fresh pages.
+            drop(geo);
             match made.renumber {
                 None => built.positions = mesh.vertices.clone(),
                 Some(map) => {
