@@ -43,7 +43,7 @@ pub(super) fn emit(s: &Shared, split: bool) -> Option<BySource> {
     let n = s.faces.len();
     let (mut a, b) = if split && n >= 2 {
         let mid = n / 2;
-        let mut buffer = Buffer::for_halves(s, mid);
+        let mut buffer = Buffer::new(s, mid);
         let (room_a, room_b) = buffer.rooms();
         let (a, b) = super::normals::both(|| walk(s, 0..mid, n, room_a), || walk(s, mid..n, n - mid, room_b));
         let ((mut a, in_a), (mut b, in_b)) = (a?, b?);
@@ -51,7 +51,11 @@ pub(super) fn emit(s: &Shared, split: bool) -> Option<BySource> {
         join_indices(buffer, in_a, in_b, &mut a.groups, b_groups, None);
         (a, Some(b))
     } else {
-        (walk(s, 0..n, n, None)?.0, None)
+        let mut buffer = Buffer::new(s, n);
+        let (room, _) = buffer.rooms();
+        let (mut a, in_a) = walk(s, 0..n, n, room)?;
+        join_indices(buffer, in_a, Some(0), &mut a.groups, Vec::new(), None);
+        (a, None)
     };
     if let Some(b) = &b {
         for (x, y) in a.used.iter_mut().zip(&b.used) {

@@ -79,10 +79,14 @@ pub(super) const SPLIT_AT: usize = 1 << 15;
 pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
     let n = s.faces.len();
     if !split || n < 2 {
-        return emit(s, 0..n, n, false, None).0;
+        let mut buffer = Buffer::new(s, n);
+        let (room, _) = buffer.rooms();
+        let (mut a, in_a) = emit(s, 0..n, n, false, room);
+        join_indices(buffer, in_a, Some(0), &mut a.groups, Vec::new(), None);
+        return a;
     }
     let mid = n / 2;
-    let mut buffer = Buffer::for_halves(s, mid);
+    let mut buffer = Buffer::new(s, mid);
     let (rooms_a, rooms_b) = buffer.rooms();
     #[cfg(feature = "parallel")]
     let ((mut a, in_a), (mut b, in_b)) = rayon::join(|| emit(s, 0..mid, n, false, rooms_a), || emit(s, mid..n, n - mid, true, rooms_b));
@@ -101,14 +105,16 @@ pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
 /// writes into a stretch of it sized for the most its faces can make (3 per triangle of a
 /// face's `k − 2`), so that the second half's indices are remapped, or moved, where they lie
 /// instead of being copied from a list of their own (fresh memory the size of half the index
-/// list). A half whose faces make more moves to a list of its own.
+/// list). A half whose faces make more moves to a list of its own. A mesh done in one pass is a
+/// first half with an empty second: it writes without a list's checks for growth.
 pub(super) struct Buffer {
     /// The material, the buffer, and where the second half's stretch starts.
     shared: Option<(u16, Vec<u32>, usize)>,
 }
 
 impl Buffer {
-    pub(super) fn for_halves(s: &Shared, mid: usize) -> Buffer {
+    /// For the faces before `mid` and from `mid` on.
+    pub(super) fn new(s: &Shared, mid: usize) -> Buffer {
         let shared = match (s.one_material, s.faces) {
             (Some(material), Faces::Entries(entries)) => {
                 let room = |faces: &[cobweb_codec::FaceEntry]| faces.iter().map(|e| 3 * (e.corner_count.max(2) as usize - 2)).sum::<usize>();
