@@ -3,7 +3,7 @@
 // so that a 28 MB sphere (written by the project's writer) exhausts it as a file of several GB
 // would exhaust the real 4 GB: memory.grow fails inside the codec, a real out-of-memory. The cap,
 // 1200 pages (75 MiB), holds the file and its decoded mesh (about 58 MB) but not its conversion
-// (97 MB at the peak), with room for the converter to get leaner (at 1600 pages it fit once the
+// (89 MB at the peak), with room for the converter to get leaner (at 1600 pages it fit once the
 // converter needed 97 MB instead of 108).
 import config from './playwright.config';
 import { expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
