@@ -12,11 +12,8 @@
 use std::mem::MaybeUninit;
 use std::ops::Range;
 
-use cobweb_codec::batches::try_in_batches;
-
-use super::emit::{join_indices, put, Buffer, Room, Shared, QUAD_AC, QUAD_BD, TRIANGLE};
-use super::{Group, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
-use crate::triangulate::{Outcome, Triangulator};
+use super::emit::{join_indices, triangulate_faces, Buffer, Corners, Room, Shared, Tally};
+use super::{Group, NONE};
 
 pub(super) struct BySource {
     /// In order of first use.
@@ -101,74 +98,24 @@ fn renumber_in_place(indices: &mut [u32], map: &[u32]) {
 /// The faces in `range` triangulated over source vertex numbers, into `room` while it lasts
 /// (see `Buffer`); `None` at the first corner whose vertex has no smooth normal.
 fn walk(s: &Shared, range: Range<usize>, reserve_faces: usize, room: Option<&mut [MaybeUninit<u32>]>) -> Option<(Half, Option<usize>)> {
-    let mesh = s.mesh;
-    let mut h = Half { groups: Vec::new(), used: vec![false; mesh.vertices.len()], degenerate: 0, fallback: 0 };
-    let mut room = Room::new(room);
-    let mut last_group: Option<(u16, usize)> = None;
-    let mut tri = Triangulator::new();
-    let (mut points, mut slots, mut rings, mut local, mut out_of_slot): (Vec<[f32; 3]>, Vec<u32>, Vec<usize>, Vec<[u32; 3]>, Vec<u32>) = Default::default();
-    // The source vertex of corner slot `c`, marked used; `None` if it has no smooth normal.
-    let vertex = |c: usize, used: &mut [bool]| -> Option<u32> {
-        let v = mesh.corners[c].vertex as usize;
-        used[v] = true;
-        s.uniform[v].then_some(v as u32)
-    };
-    let whole: Result<(), ()> = try_in_batches(range, |batch| {
-        for fi in batch {
-            let f = s.faces.get(fi);
-            let code = s.geo[fi].simple;
-            if code != SIMPLE_NO {
-                // A triangle or quad split in pass 1: its corners in fixed slots, no lists.
-                let triangles: &[[u32; 3]] = match code {
-                    SIMPLE_TRI => &TRIANGLE,
-                    SIMPLE_QUAD_02 => &QUAD_AC,
-                    SIMPLE_QUAD_13 => &QUAD_BD,
-                    _ => {
-                        h.degenerate += 1;
-                        continue;
-                    }
-                };
-                let e = &mesh.faces[f.first as usize];
-                let mut out = [0u32; 4];
-                for (k, o) in out.iter_mut().enumerate().take(e.corner_count as usize) {
-                    *o = vertex(e.first_corner as usize + k, &mut h.used).ok_or(())?;
-                }
-                for t in triangles {
-                    put(&mut h.groups, &mut last_group, &mut room, f.material, reserve_faces, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
-                }
-                continue;
-            }
-            slots.clear();
-            local.clear();
-            points.clear();
-            rings.clear();
-            for e in &mesh.faces[f.first as usize..(f.first + f.count) as usize] {
-                rings.push(e.corner_count as usize);
-                for c in e.first_corner as usize..e.first_corner as usize + e.corner_count as usize {
-                    points.push(mesh.vertices[mesh.corners[c].vertex as usize]);
-                    slots.push(c as u32);
-                }
-            }
-            match tri.face(&points, &rings, &mut local) {
-                Outcome::Degenerate => h.degenerate += 1,
-                Outcome::Fallback => h.fallback += 1,
-                Outcome::Triangulated => {}
-            }
-            if local.is_empty() {
-                continue;
-            }
-            // Every corner of a face that makes triangles has its output vertex, as in the
-            // chained pass, whether or not a triangle uses it.
-            out_of_slot.clear();
-            for &c in &slots {
-                out_of_slot.push(vertex(c as usize, &mut h.used).ok_or(())?);
-            }
-            for t in &local {
-                put(&mut h.groups, &mut last_group, &mut room, f.material, reserve_faces, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
-            }
-        }
-        Ok(())
-    });
-    whole.ok()?;
-    Some((h, Room::written(room)))
+    let mut used = vec![false; s.mesh.vertices.len()];
+    let (mut groups, mut room, mut tally) = (Vec::new(), Room::new(room), Tally::default());
+    let whole = triangulate_faces(s, range, reserve_faces, &mut Direct { s, used: &mut used }, &mut groups, &mut room, &mut tally);
+    whole.then(|| (Half { groups, used, degenerate: tally.degenerate, fallback: tally.fallback }, Room::written(room)))
+}
+
+/// This pass's corners: their source vertex, marked used.
+struct Direct<'a, 'm> {
+    s: &'a Shared<'m>,
+    used: &'a mut [bool],
+}
+
+impl Corners for Direct<'_, '_> {
+    /// `None` if the vertex has no smooth normal.
+    #[inline(always)]
+    fn vertex(&mut self, _: usize, c: usize) -> Option<u32> {
+        let v = self.s.mesh.corners[c].vertex as usize;
+        self.used[v] = true;
+        self.s.uniform[v].then_some(v as u32)
+    }
 }

@@ -286,20 +286,42 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, room:
     if s.has_uvs && !lean {
         p.uvs.reserve(share);
     }
-    let mut tri = Triangulator::new();
-    let mut points: Vec<[f32; 3]> = Vec::new();
-    let mut slots: Vec<u32> = Vec::new();
-    let mut rings: Vec<usize> = Vec::new();
-    let mut local: Vec<[u32; 3]> = Vec::new();
-    let mut out_of_slot: Vec<u32> = Vec::new();
-    let mut last_group: Option<(u16, usize)> = None;
+    let mut groups = std::mem::take(&mut p.groups);
     let mut room = Room::new(room);
-    cobweb_codec::batches::in_batches(range, |batch| {
+    let mut tally = Tally::default();
+    let mut corners = Chained { p: &mut p, s, face: usize::MAX, unit: None };
+    triangulate_faces(s, range, reserve_faces, &mut corners, &mut groups, &mut room, &mut tally);
+    p.groups = groups;
+    p.degenerate += tally.degenerate;
+    p.fallback += tally.fallback;
+    (p, Room::written(room))
+}
+
+/// What a walk over the faces (`triangulate_faces`) asks each corner's output vertex of.
+pub(super) trait Corners {
+    /// The output vertex of corner slot `c` of face `fi` (asked in the face's order, every
+    /// corner of a face that makes triangles); `None` ends the walk.
+    fn vertex(&mut self, fi: usize, c: usize) -> Option<u32>;
+}
+
+/// Faces a walk skipped as degenerate, and faces it fanned.
+#[derive(Default)]
+pub(super) struct Tally {
+    pub degenerate: usize,
+    pub fallback: usize,
+}
+
+/// Each face in `range` triangulated — triangles and quads as pass 1 split them, the rest by
+/// the triangulator — with its corners' output vertices from `corners` and its triangles
+/// written by `put`. False when `corners` ended the walk.
+pub(super) fn triangulate_faces(s: &Shared, range: Range<usize>, reserve_faces: usize, corners: &mut impl Corners, groups: &mut Vec<Group>, room: &mut Option<Room>, tally: &mut Tally) -> bool {
+    let mesh = s.mesh;
+    let mut tri = Triangulator::new();
+    let (mut points, mut slots, mut rings, mut local, mut out_of_slot): (Vec<[f32; 3]>, Vec<u32>, Vec<usize>, Vec<[u32; 3]>, Vec<u32>) = Default::default();
+    let mut last_group: Option<(u16, usize)> = None;
+    let whole: Result<(), ()> = cobweb_codec::batches::try_in_batches(range, |batch| {
         for fi in batch {
             let f = s.faces.get(fi);
-            let shade = s.shades[s.shade_index[fi] as usize];
-            // The face's unit normal, worked out at its first corner that needs it.
-            let mut unit = None;
             let code = s.geo[fi].simple;
             if code != SIMPLE_NO {
                 // A triangle or quad split in pass 1: its corners in fixed slots, no lists.
@@ -308,17 +330,17 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, room:
                     SIMPLE_QUAD_02 => &QUAD_AC,
                     SIMPLE_QUAD_13 => &QUAD_BD,
                     _ => {
-                        p.degenerate += 1;
+                        tally.degenerate += 1;
                         continue;
                     }
                 };
                 let e = &mesh.faces[f.first as usize];
                 let mut out = [0u32; 4];
                 for (k, o) in out.iter_mut().enumerate().take(e.corner_count as usize) {
-                    *o = corner_vertex(&mut p, s, fi, shade, &mut unit, e.first_corner as usize + k);
+                    *o = corners.vertex(fi, e.first_corner as usize + k).ok_or(())?;
                 }
                 for t in triangles {
-                    put(&mut p.groups, &mut last_group, &mut room, f.material, reserve_faces, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
+                    put(groups, &mut last_group, room, f.material, reserve_faces, [out[t[0] as usize], out[t[1] as usize], out[t[2] as usize]]);
                 }
                 continue;
             }
@@ -334,28 +356,51 @@ fn emit(s: &Shared, range: Range<usize>, reserve_faces: usize, lean: bool, room:
                 }
             }
             match tri.face(&points, &rings, &mut local) {
-                Outcome::Degenerate => p.degenerate += 1,
-                Outcome::Fallback => p.fallback += 1,
+                Outcome::Degenerate => tally.degenerate += 1,
+                Outcome::Fallback => tally.fallback += 1,
                 Outcome::Triangulated => {}
             }
             if local.is_empty() {
                 continue;
             }
+            // Every corner of a face that makes triangles has its output vertex, whether or
+            // not a triangle uses it.
             out_of_slot.clear();
             for &c in &slots {
-                out_of_slot.push(corner_vertex(&mut p, s, fi, shade, &mut unit, c as usize));
+                out_of_slot.push(corners.vertex(fi, c as usize).ok_or(())?);
             }
             for t in &local {
-                put(&mut p.groups, &mut last_group, &mut room, f.material, reserve_faces, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
+                put(groups, &mut last_group, room, f.material, reserve_faces, [out_of_slot[t[0] as usize], out_of_slot[t[1] as usize], out_of_slot[t[2] as usize]]);
             }
         }
+        Ok(())
     });
-    (p, Room::written(room))
+    whole.is_ok()
 }
 
-pub(super) const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
-pub(super) const QUAD_AC: [[u32; 3]; 2] = Diagonal::AC.triangles();
-pub(super) const QUAD_BD: [[u32; 3]; 2] = Diagonal::BD.triangles();
+/// The chained pass's corners: found or made in `p`.
+struct Chained<'a, 'm> {
+    p: &'a mut Part,
+    s: &'a Shared<'m>,
+    /// The face the corners are of, and its unit normal once a corner needed it.
+    face: usize,
+    unit: Option<[f32; 3]>,
+}
+
+impl Corners for Chained<'_, '_> {
+    #[inline(always)]
+    fn vertex(&mut self, fi: usize, c: usize) -> Option<u32> {
+        if fi != self.face {
+            (self.face, self.unit) = (fi, None);
+        }
+        let shade = self.s.shades[self.s.shade_index[fi] as usize];
+        Some(corner_vertex(self.p, self.s, fi, shade, &mut self.unit, c))
+    }
+}
+
+const TRIANGLE: [[u32; 3]; 1] = [[0, 1, 2]];
+const QUAD_AC: [[u32; 3]; 2] = Diagonal::AC.triangles();
+const QUAD_BD: [[u32; 3]; 2] = Diagonal::BD.triangles();
 
 /// The output vertex of corner slot `c` of face `fi`: found, or made.
 #[inline(always)]
