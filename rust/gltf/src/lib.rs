@@ -14,6 +14,7 @@ mod buffer;
 mod document;
 mod error;
 mod glb;
+mod halves;
 mod gltf_material;
 pub mod material;
 pub mod math;
@@ -29,6 +30,8 @@ pub mod warning;
 
 pub use error::Error;
 pub use glb::Glb;
+#[cfg(fuzzing)]
+pub use halves::work_in_halves_from;
 pub use resolve::{DirectoryResolver, TextureSet};
 pub use warning::{Warning, WarningCode};
 

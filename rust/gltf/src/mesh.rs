@@ -124,7 +124,7 @@ fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> (Faces<'m>, Option<u16
         plain.ok().map(|()| same.then_some(first))
     };
     let n = mesh.faces.len();
-    let plain = match n >= normals::HALVES_AT {
+    let plain = match n >= crate::halves::from(crate::halves::Step::Normals, normals::HALVES_AT) {
         true => match normals::both(|| check(0..n / 2), || check(n / 2..n)) {
             (Some(a), Some(b)) => Some(if a.is_some() && a == b { a } else { None }),
             _ => None,

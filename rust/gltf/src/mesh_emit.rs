@@ -251,7 +251,7 @@ pub(super) fn join_indices(buffer: Buffer, in_a: Option<usize>, in_b: Option<usi
 pub(super) fn worth_splitting(faces: usize) -> bool {
     #[cfg(feature = "parallel")]
     {
-        faces >= SPLIT_AT && rayon::current_num_threads() > 1
+        faces >= crate::halves::from(crate::halves::Step::PassTwo, SPLIT_AT) && rayon::current_num_threads() > 1
     }
     #[cfg(not(feature = "parallel"))]
     {

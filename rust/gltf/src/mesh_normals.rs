@@ -45,7 +45,7 @@ pub(super) fn geometry_and_normals(mesh: &PolyMesh, faces: &Faces, shades: &[Sha
     let nv = mesh.vertices.len();
     let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
     let n = faces.len();
-    let halves = (n >= HALVES_AT).then_some(n / 2);
+    let halves = (n >= crate::halves::from(crate::halves::Step::Normals, HALVES_AT)).then_some(n / 2);
 
     // Each face's geometry into its slot (`slots` starts at face `range.start`), and the area
     // normals of the smoothed ones summed in face order.
