@@ -5,18 +5,24 @@
 #![no_main]
 
 use cobweb_gltf::NoTextures;
+#[cfg(fuzzing)]
+use cobweb_gltf::work_in_halves_from;
 use libfuzzer_sys::fuzz_target;
+
+/// Without `cfg(fuzzing)` (`cargo check` on stable) the sizes cannot be lowered.
+#[cfg(not(fuzzing))]
+fn work_in_halves_from(_normals: usize, _pass_two: usize) {}
 
 fuzz_target!(|data: &[u8]| {
     let Ok(decoded) = cobweb_codec::read_for_conversion(data, &mut |_, _| {}) else { return };
     let convert = |normals: usize, pass_two: usize| {
-        cobweb_gltf::work_in_halves_from(normals, pass_two);
+        work_in_halves_from(normals, pass_two);
         let made = cobweb_gltf::to_glb(&decoded.file, &NoTextures);
         made.map(|c| (c.bytes, format!("{:?}", c.warnings), c.stats)).map_err(|e| e.to_string())
     };
     let in_one_go = convert(2, usize::MAX);
     let in_halves = convert(2, 2);
-    cobweb_gltf::work_in_halves_from(0, 0);
+    work_in_halves_from(0, 0);
     match (&in_one_go, &in_halves) {
         (Ok(a), Ok(b)) => {
             assert_eq!(a.1, b.1, "the warnings");
