@@ -41,6 +41,9 @@ pub mod ascii;
 pub mod batches;
 pub mod binary;
 mod chunks;
+/// For the fuzzer only: the size from which big PolH lists are read in pieces on threads.
+#[cfg(fuzzing)]
+pub use chunks::polh::read_lists_in_pieces_from;
 pub mod crossing;
 pub mod registry;
 pub use chunks::bitm::image as thumbnail;

@@ -5,6 +5,8 @@
 
 pub(crate) mod ascii;
 mod ascii_par;
+#[cfg(fuzzing)]
+pub use ascii_par::read_lists_in_pieces_from;
 pub(crate) mod ascii_salvage;
 pub(crate) mod binary;
 
