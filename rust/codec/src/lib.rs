@@ -46,6 +46,7 @@ mod chunks;
 pub use chunks::polh::read_lists_in_pieces_from;
 pub mod crossing;
 pub mod registry;
+pub mod threshold;
 pub use chunks::bitm::image as thumbnail;
 pub mod tree;
 pub mod validate;

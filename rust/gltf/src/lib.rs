@@ -14,7 +14,6 @@ mod buffer;
 mod document;
 mod error;
 mod glb;
-mod halves;
 mod gltf_material;
 pub mod material;
 pub mod math;
@@ -31,7 +30,7 @@ pub mod warning;
 pub use error::Error;
 pub use glb::Glb;
 #[cfg(fuzzing)]
-pub use halves::work_in_halves_from;
+pub use mesh::work_in_halves_from;
 pub use resolve::{DirectoryResolver, TextureSet};
 pub use warning::{Warning, WarningCode};
 

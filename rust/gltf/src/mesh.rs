@@ -17,6 +17,16 @@ mod emit;
 #[path = "mesh_normals.rs"]
 mod normals;
 
+/// Fuzzing builds only: meshes of `normals` faces or more sum their normals in halves, and of
+/// `pass_two` or more make their triangles in halves (with the `parallel` feature and a second
+/// thread), so that small fuzz inputs take the paths big meshes take (see
+/// `cobweb_codec::threshold`); 0 keeps a step's usual size.
+#[cfg(fuzzing)]
+pub fn work_in_halves_from(normals: usize, pass_two: usize) {
+    normals::HALVES_AT.lower(normals);
+    emit::SPLIT_AT.lower(pass_two);
+}
+
 /// How normals are made for the faces of one material.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum NormalMode {
@@ -124,7 +134,7 @@ fn faces_of<'m>(mesh: &'m PolyMesh, built: &mut Built) -> (Faces<'m>, Option<u16
         plain.ok().map(|()| same.then_some(first))
     };
     let n = mesh.faces.len();
-    let plain = match n >= crate::halves::from(crate::halves::Step::Normals, normals::HALVES_AT) {
+    let plain = match n >= normals::HALVES_AT.get() {
         true => match normals::both(|| check(0..n / 2), || check(n / 2..n)) {
             (Some(a), Some(b)) => Some(if a.is_some() && a == b { a } else { None }),
             _ => None,

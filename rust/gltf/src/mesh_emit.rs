@@ -15,6 +15,7 @@
 use std::mem::MaybeUninit;
 use std::ops::Range;
 
+use cobweb_codec::threshold::Threshold;
 use cobweb_codec::PolyMesh;
 
 use super::{smooth, FaceGeo, Faces, Group, NormalMode, Shade, NONE, SIMPLE_NO, SIMPLE_QUAD_02, SIMPLE_QUAD_13, SIMPLE_TRI};
@@ -71,9 +72,9 @@ pub(super) struct Part {
     pub bad_uvs: usize,
 }
 
-/// Faces below this many are done in one pass.
+/// Faces below this many are done in one pass; its halves give exactly the mesh one pass gives.
 #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
-pub(super) const SPLIT_AT: usize = 1 << 15;
+pub(super) static SPLIT_AT: Threshold = Threshold::new(1 << 15);
 
 /// Pass 2 over every face; in two halves on two threads when `split` (same result).
 pub(super) fn emit_all(s: &Shared, split: bool) -> Part {
@@ -251,7 +252,7 @@ pub(super) fn join_indices(buffer: Buffer, in_a: Option<usize>, in_b: Option<usi
 pub(super) fn worth_splitting(faces: usize) -> bool {
     #[cfg(feature = "parallel")]
     {
-        faces >= crate::halves::from(crate::halves::Step::PassTwo, SPLIT_AT) && rayon::current_num_threads() > 1
+        faces >= SPLIT_AT.get() && rayon::current_num_threads() > 1
     }
     #[cfg(not(feature = "parallel"))]
     {

@@ -14,13 +14,16 @@ use std::mem::MaybeUninit;
 use std::ops::Range;
 
 use cobweb_codec::batches::in_batches;
+use cobweb_codec::threshold::Threshold;
 use cobweb_codec::PolyMesh;
 
 use super::{face_geo, for_corners, normalized, FaceGeo, Faces, NormalMode, Shade};
 use crate::triangulate::Triangulator;
 
-/// From this many faces on, the sums are made in two halves.
-pub(super) const HALVES_AT: usize = 1 << 15;
+/// From this many faces on, the sums (and the check for plain faces before them) are made in
+/// two halves. The halves are added, which rounds otherwise than one sum in face order: every
+/// build takes the same path.
+pub(super) static HALVES_AT: Threshold = Threshold::new(1 << 15);
 
 pub(super) struct VertexNormals {
     /// Unit smooth normal per source vertex (zero where no smoothed face touches it).
@@ -45,7 +48,7 @@ pub(super) fn geometry_and_normals(mesh: &PolyMesh, faces: &Faces, shades: &[Sha
     let nv = mesh.vertices.len();
     let smoothed = |fi: usize| shades[shade_index[fi] as usize].mode != NormalMode::Faceted;
     let n = faces.len();
-    let halves = (n >= crate::halves::from(crate::halves::Step::Normals, HALVES_AT)).then_some(n / 2);
+    let halves = (n >= HALVES_AT.get()).then_some(n / 2);
 
     // Each face's geometry into its slot (`slots` starts at face `range.start`), and the area
     // normals of the smoothed ones summed in face order.

@@ -171,7 +171,7 @@ fn a_face_with_a_hole_keeps_the_hole_open() {
 #[test]
 fn threaded_face_pass_gives_the_serial_glb() {
     let file = cobweb_scenes::synth::uv_sphere(256, 160);
-    assert!(256 * 160 >= normals::HALVES_AT && 256 * 160 >= emit::SPLIT_AT);
+    assert!(256 * 160 >= normals::HALVES_AT.get() && 256 * 160 >= emit::SPLIT_AT.get());
     let on = |threads: usize| {
         rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool").install(|| crate::to_glb(&file, &crate::NoTextures).expect("convert").bytes)
     };
@@ -367,7 +367,7 @@ fn smooth_meshes_without_uvs_built_over_their_source_vertices_match_the_chained_
 #[test]
 fn one_odd_material_anywhere_in_a_big_mesh_gets_its_own_list() {
     let (w, h) = (200usize, 200usize);
-    assert!(w * h >= normals::HALVES_AT);
+    assert!(w * h >= normals::HALVES_AT.get());
     let vertices: Vec<[f32; 3]> = (0..=h).flat_map(|y| (0..=w).map(move |x| [x as f32, y as f32, 0.0])).collect();
     let at = |x: usize, y: usize| (y * (w + 1) + x) as i32;
     for odd in [None, Some(0), Some(w + 1), Some(w * h / 2), Some(w * h - 1)] {

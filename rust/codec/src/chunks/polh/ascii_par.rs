@@ -16,6 +16,7 @@
 
 use crate::ascii::cursor::Cursor;
 use crate::model::{Corner, FaceEntry};
+use crate::threshold::Threshold;
 
 #[cfg(feature = "parallel")]
 mod imp {
@@ -25,27 +26,11 @@ mod imp {
     use rayon::prelude::*;
     use std::mem::MaybeUninit;
 
-    /// Below this many bytes a list is read serially: threads would cost more than they save.
-    const MIN_PARALLEL_BYTES: usize = 1 << 20;
-    /// Pieces are at least this large.
-    const MIN_PIECE_BYTES: usize = 1 << 18;
-
-    /// `MIN_PARALLEL_BYTES` and `MIN_PIECE_BYTES`, unless the fuzzer lowered them.
-    #[inline]
-    fn sizes() -> (usize, usize) {
-        #[cfg(fuzzing)]
-        match super::LOWERED.load(std::sync::atomic::Ordering::Relaxed) {
-            0 => {}
-            bytes => return (bytes, 1),
-        }
-        (MIN_PARALLEL_BYTES, MIN_PIECE_BYTES)
-    }
-
     /// Cuts `[start, end)` into about `pieces` ranges, each beginning right after a line break
     /// found by `cut` (which returns the offset of a cut at or after its argument, or `None`).
     fn cuts(start: usize, end: usize, cut: impl Fn(usize) -> Option<usize>) -> Vec<(usize, usize)> {
         let len = end - start;
-        let pieces = (rayon::current_num_threads() * 4).min(len / sizes().1).max(1);
+        let pieces = (rayon::current_num_threads() * 4).min(len / super::MIN_PIECE_BYTES.get()).max(1);
         let mut bounds = vec![start];
         for k in 1..pieces {
             let target = start + len / pieces * k;
@@ -69,7 +54,7 @@ mod imp {
     /// hold exactly as many items as lines, or the list is read serially.
     pub fn floats<const K: usize>(c: &mut Cursor, n: usize, next: &[u8]) -> Option<Vec<[f32; K]>> {
         let file = c.file();
-        if rayon::current_num_threads() < 2 || c.end.saturating_sub(c.pos) < sizes().0 {
+        if rayon::current_num_threads() < 2 || c.end.saturating_sub(c.pos) < super::MIN_PARALLEL_BYTES.get() {
             return None;
         }
         // From the first item, so that each piece's line breaks are its items' ends.
@@ -156,7 +141,7 @@ mod imp {
         let file = c.file();
         let start = c.pos;
         let end = c.end;
-        if rayon::current_num_threads() < 2 || end.saturating_sub(start) < sizes().0 {
+        if rayon::current_num_threads() < 2 || end.saturating_sub(start) < super::MIN_PARALLEL_BYTES.get() {
             return None;
         }
         let finder = memchr::memmem::Finder::new(b"\nFace verts ");
@@ -217,14 +202,19 @@ mod imp {
     }
 }
 
-#[cfg(fuzzing)]
-static LOWERED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+/// Below this many bytes a list is read serially: threads would cost more than they save.
+#[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+static MIN_PARALLEL_BYTES: Threshold = Threshold::new(1 << 20);
+/// Pieces are at least this large.
+#[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+static MIN_PIECE_BYTES: Threshold = Threshold::new(1 << 18);
 
 /// Fuzzing builds only: PolH lists of `bytes` bytes or more are read in pieces (with the
 /// `parallel` feature and a second thread), pieces of any size; 0 restores the usual sizes.
 #[cfg(fuzzing)]
 pub fn read_lists_in_pieces_from(bytes: usize) {
-    LOWERED.store(bytes, std::sync::atomic::Ordering::Relaxed);
+    MIN_PARALLEL_BYTES.lower(bytes);
+    MIN_PIECE_BYTES.lower(if bytes == 0 { 0 } else { 1 });
 }
 
 /// `n` items of `K` numbers ending where the label `next` begins, on several threads; `None`
