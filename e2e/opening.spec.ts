@@ -53,6 +53,33 @@ test('several models dropped together become a list to switch between', async ({
   await settled(page);
 });
 
+test('the model list is remade only when models come or go, and always shows the current one', async ({ page }) => {
+  await openViewer(page);
+  await dropFiles(page, fromCorpus('molecule.cob', 'spider_6_6.cob'));
+  await settled(page);
+  const list = page.locator('#model-list');
+  await expect(list.locator('option')).toHaveCount(3);
+  // Each model's exports, counts and inspection arrive as updates of the models: the options
+  // stay the same elements through them (a drop of 500 files remade 500 options each time).
+  await list.evaluate((select: HTMLSelectElement) => {
+    for (const option of select.options) (option as HTMLOptionElement & { kept?: boolean }).kept = true;
+  });
+  const shown = () => list.evaluate((select: HTMLSelectElement) => select.selectedOptions[0]?.textContent ?? null);
+  const kept = () => list.evaluate((select: HTMLSelectElement) => [...select.options].every((o) => (o as HTMLOptionElement & { kept?: boolean }).kept === true));
+  expect(await shown()).toBe('molecule.cob');
+  await list.selectOption({ label: 'spider_6_6.cob' });
+  await settled(page);
+  await expect(page.locator('[data-testid=download-glb]')).toHaveAttribute('download', 'spider_6_6.glb');
+  expect(await shown()).toBe('spider_6_6.cob');
+  expect(await kept(), 'the same option elements after the switch and the exports').toBe(true);
+  // A model that goes is a new list: closing the current one leaves two options, the next shown.
+  await page.locator('#btn-close').click();
+  await settled(page);
+  await expect(list.locator('option')).toHaveCount(2);
+  expect(await shown()).not.toBeNull();
+  await expect(page.locator('.file-name[data-file-name]')).toContainText((await shown())!);
+});
+
 test('#model=<url> in the address opens that file instead of the sample', async ({ page }) => {
   const spider = fromCorpus('spider_4_3.cob')[0]!;
   await page.route('**/models/spider_4_3.cob', (route) => route.fulfill({ body: Buffer.from(spider.bytes), contentType: 'application/octet-stream' }));

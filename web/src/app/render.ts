@@ -44,16 +44,26 @@ export function renderInto(parts: RenderParts): void {
     }
   }
 
+  /** The models' keys and names as last put in the list. */
+  let listed = '';
+  /** The model list, remade only when a model came, went or was renamed: the models change with
+   *  every export and count that arrives, and remaking the options of a drop of 500 files each
+   *  time was most of the page's long tasks (a select's options are slotted into its shadow
+   *  tree, which dispatches slotchange for each remake). */
   function renderModelList(state: AppState): void {
     const list = element<HTMLSelectElement>('#model-list');
     list.hidden = state.models.length < 2;
-    list.replaceChildren(...state.models.map((model) => {
-      const option = document.createElement('option');
-      option.value = model.key;
-      option.textContent = model.name;
-      option.selected = model.key === state.current;
-      return option;
-    }));
+    const names = state.models.map((model) => `${model.key}\t${model.name}`).join('\n');
+    if (names !== listed) {
+      listed = names;
+      list.replaceChildren(...state.models.map((model) => {
+        const option = document.createElement('option');
+        option.value = model.key;
+        option.textContent = model.name;
+        return option;
+      }));
+    }
+    list.value = state.current ?? '';
   }
 
   /** What the file itself says, beside the view: its thumbnail, warnings and missing textures. */
