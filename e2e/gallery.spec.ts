@@ -123,6 +123,43 @@ test('the gallery filters by name and sorts by name, size and problems', async (
   await expect.poll(async () => (await cardNames(page))[0]).toBe(BAD.name);
 });
 
+test('cards read while the gallery is sorted by size or state come in their places', async ({ page }) => {
+  // Each card read is put in its place among the sorted ones (a drop of thousands is not
+  // sorted again per card): the order it ends in is the one a sort of all of them gives.
+  await openViewer(page);
+  await dropFiles(page, fromCorpus('molecule.cob', 'spider_6_6.cob'));
+  await allRead(page, 2);
+  await page.locator('[data-testid=gallery-sort]').selectOption('size');
+  // The sort stays for the next drop: 30 files read in an order far from any sort's, with
+  // equal sizes (copies) whose order comes from their paths.
+  const corpus = [...fromCorpus(...NAMES), BAD];
+  const files = Array.from({ length: 30 }, (_, i) => {
+    const file = corpus[(i * 7) % corpus.length]!;
+    return { name: `${String.fromCharCode(122 - i % 26)}${i}-${file.name.replace(/^.*\//, '')}`, bytes: file.bytes };
+  });
+  await dropFiles(page, files);
+  await allRead(page, files.length);
+  const bySize = [...files].sort((a, b) => b.bytes.length - a.bytes.length || a.name.localeCompare(b.name)).map((f) => f.name);
+  expect(await cardNames(page)).toEqual(bySize);
+
+  // By state, then sorted again from scratch by size: the same two orders.
+  await page.locator('[data-testid=gallery-sort]').selectOption('state');
+  const severity = { error: 0, warning: 1, ready: 2 } as const;
+  const state = new Map(files.map((f) => [f.name, severity[expectedState(f)]]));
+  const byState = [...files].sort((a, b) => state.get(a.name)! - state.get(b.name)! || a.name.localeCompare(b.name)).map((f) => f.name);
+  await expect.poll(() => cardNames(page)).toEqual(byState);
+  await page.locator('[data-testid=gallery-sort]').selectOption('size');
+  await expect.poll(() => cardNames(page)).toEqual(bySize);
+
+  // A drop read while sorted by state puts each card in that order as it comes.
+  await page.locator('[data-testid=gallery-sort]').selectOption('state');
+  const again = files.map((f) => ({ ...f, name: `again-${f.name}` }));
+  await dropFiles(page, again);
+  await allRead(page, again.length);
+  const againByState = [...again].sort((a, b) => state.get(a.name.slice(6))! - state.get(b.name.slice(6))! || a.name.localeCompare(b.name)).map((f) => f.name);
+  expect(await cardNames(page)).toEqual(againByState);
+});
+
 test('a card opens its model in the viewer and back returns to the gallery as it was', async ({ page }) => {
   await openViewer(page);
   const files = [...fromCorpus(...NAMES), BAD];

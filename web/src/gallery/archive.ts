@@ -195,7 +195,7 @@ export class Gallery {
     if (archive.conversion?.status === 'running') download.hidden = true;
     this.cards.show(archive);
     const read = archive.entries.filter((e) => e.state !== null).length;
-    const shown = root.querySelectorAll('[data-testid=card]').length;
+    const shown = this.cards.shown;
     count.textContent = read < archive.entries.length
       ? `Reading ${read + 1} of ${archive.entries.length} files…`
       : `${archive.entries.length} files${shown < read ? `, ${shown} match the filter` : ''}`;

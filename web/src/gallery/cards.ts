@@ -1,7 +1,7 @@
 // The gallery's cards: one per scanned model file, made once and then only reordered, hidden by
 // the filter or given their picture, so a gallery of hundreds stays cheap to update.
 import type { ArchiveEntry, ArchiveState } from '../state/store';
-import { folderOf, visibleEntries } from './order';
+import { entryOrder, folderOf, insertSorted, passes, visibleEntries } from './order';
 
 function text(tag: string, className: string, content: string): HTMLElement {
   const element = document.createElement(tag);
@@ -64,22 +64,47 @@ function makeCard(entry: ArchiveEntry, onOpen: (key: string) => void): HTMLLIEle
 
 export class Cards {
   private readonly made = new Map<string, HTMLLIElement>();
-  private order = '';
+  /** Each card's entry as last shown: entries are replaced, never changed, when a scan or a
+   *  picture arrives, so an entry seen before needs nothing done. */
+  private readonly shownEntry = new Map<string, ArchiveEntry>();
+  /** The first entry's key of the drop shown (keys are never reused). */
+  private drop = '';
+  /** The drop, sort and filter `visible` was sorted for. */
+  private sortedFor = '';
+  /** The cards shown, in order. */
+  private visible: ArchiveEntry[] = [];
+  /** How many cards the list shows (the ones the filter lets through). */
+  shown = 0;
 
   constructor(private readonly list: HTMLUListElement, private readonly onOpen: (key: string) => void) {}
 
+  /**
+   * Shows `archive`'s scanned entries. Called once per file read (and per picture made), so
+   * for a drop of n files it must not cost n log n each time: only entries that changed are
+   * looked at, and a file just read is put in its place among the sorted ones. The whole list
+   * is sorted again only when the sort or the filter changes.
+   */
   show(archive: ArchiveState | null): void {
-    if (!archive) {
+    const drop = archive?.entries[0]?.key ?? '';
+    if (!archive || drop !== this.drop) {
       this.made.clear();
-      this.order = '';
-      this.list.replaceChildren();
-      return;
+      this.shownEntry.clear();
+      this.drop = drop;
+      this.sortedFor = '';
+      this.visible = [];
+      this.shown = 0;
+      if (!archive) {
+        this.list.replaceChildren();
+        return;
+      }
     }
-    const visible = visibleEntries(archive);
-    const keys = new Set(archive.entries.map((e) => e.key));
-    for (const key of this.made.keys()) if (!keys.has(key)) this.made.delete(key);
+    const read: ArchiveEntry[] = [];
     for (const entry of archive.entries) {
       if (entry.state === null) continue;
+      const before = this.shownEntry.get(entry.key);
+      if (before === entry) continue;
+      if (!before) read.push(entry);
+      this.shownEntry.set(entry.key, entry);
       let card = this.made.get(entry.key);
       if (!card) {
         card = makeCard(entry, this.onOpen);
@@ -91,11 +116,25 @@ export class Cards {
         picture.hidden = false;
       }
     }
-    const order = visible.map((e) => e.key).join('\n');
-    if (order !== this.order) {
-      this.order = order;
-      this.arrange(visible.map((e) => this.made.get(e.key)!));
+    const sortedFor = `${drop}\n${archive.sort}\n${archive.filter}`;
+    if (sortedFor !== this.sortedFor) {
+      this.sortedFor = sortedFor;
+      this.visible = visibleEntries(archive);
+      this.shown = this.visible.length;
+      this.arrange(this.visible.map((e) => this.made.get(e.key)!));
+      return;
     }
+    // The list holds exactly the cards of `visible`, in its order: a card read goes in before
+    // the card after its place.
+    const wanted = passes(archive.filter);
+    const order = entryOrder(archive.sort);
+    for (const entry of read) {
+      if (!wanted(entry)) continue;
+      const at = insertSorted(this.visible, entry, order);
+      const next = this.visible[at + 1];
+      this.list.insertBefore(this.made.get(entry.key)!, next ? this.made.get(next.key)! : null);
+    }
+    this.shown = this.visible.length;
   }
 
   /** Puts `wanted` in the list in order, moving only the cards out of place (a card read while

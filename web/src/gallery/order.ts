@@ -4,14 +4,17 @@ import type { ArchiveEntry, ArchiveSort, ArchiveState, CardState } from '../stat
 
 const SEVERITY: Record<CardState, number> = { error: 0, warning: 1, ready: 2 };
 
+/** `localeCompare` with its defaults, without looking the collator up on every call. */
+const text = new Intl.Collator().compare;
+
 function folder(entry: ArchiveEntry): string {
   const cut = entry.path.lastIndexOf('/');
   return cut < 0 ? '' : entry.path.slice(0, cut);
 }
 
 const KEYS: Record<ArchiveSort, (a: ArchiveEntry, b: ArchiveEntry) => number> = {
-  name: (a, b) => a.file.name.localeCompare(b.file.name),
-  folder: (a, b) => folder(a).localeCompare(folder(b)),
+  name: (a, b) => text(a.file.name, b.file.name),
+  folder: (a, b) => text(folder(a), folder(b)),
   size: (a, b) => b.file.blob.size - a.file.blob.size,
   triangles: (a, b) => (b.scan?.triangles ?? -1) - (a.scan?.triangles ?? -1),
   state: (a, b) => SEVERITY[a.state ?? 'ready'] - SEVERITY[b.state ?? 'ready'],
@@ -21,11 +24,34 @@ export function folderOf(entry: ArchiveEntry): string {
   return folder(entry);
 }
 
+/** The gallery's order for `sort`. */
+export function entryOrder(sort: ArchiveSort): (a: ArchiveEntry, b: ArchiveEntry) => number {
+  const compare = KEYS[sort];
+  return (a, b) => compare(a, b) || text(a.path, b.path);
+}
+
+/** Whether the filter `filter` lets a scanned entry through. */
+export function passes(filter: string): (entry: ArchiveEntry) => boolean {
+  const needle = filter.trim().toLowerCase();
+  return (entry) => !needle || entry.file.name.toLowerCase().includes(needle);
+}
+
 /** The entries with a card (scanned), filtered and sorted as the gallery's controls say. */
 export function visibleEntries(archive: ArchiveState): ArchiveEntry[] {
-  const needle = archive.filter.trim().toLowerCase();
-  const compare = KEYS[archive.sort];
-  return archive.entries
-    .filter((e) => e.state !== null && (!needle || e.file.name.toLowerCase().includes(needle)))
-    .sort((a, b) => compare(a, b) || a.path.localeCompare(b.path));
+  const wanted = passes(archive.filter);
+  return archive.entries.filter((e) => e.state !== null && wanted(e)).sort(entryOrder(archive.sort));
+}
+
+/** Puts `entry` into `sorted` (in `order`) after the entries equal to it, where a stable sort
+ *  of the entries in reading order would put it; returns its index. */
+export function insertSorted(sorted: ArchiveEntry[], entry: ArchiveEntry, order: (a: ArchiveEntry, b: ArchiveEntry) => number): number {
+  let low = 0;
+  let high = sorted.length;
+  while (low < high) {
+    const mid = (low + high) >>> 1;
+    if (order(sorted[mid]!, entry) <= 0) low = mid + 1;
+    else high = mid;
+  }
+  sorted.splice(low, 0, entry);
+  return low;
 }
