@@ -48,8 +48,8 @@ export function renderInto(parts: RenderParts): void {
   let listed = '';
   /** The model list, remade only when a model came, went or was renamed: the models change with
    *  every export and count that arrives, and remaking the options of a drop of 500 files each
-   *  time was most of the page's long tasks (a select's options are slotted into its shadow
-   *  tree, which dispatches slotchange for each remake). */
+   *  time was most of the JavaScript in the page's long tasks, and a style recalculation of
+   *  every option (a select's options are slotted into its shadow tree). */
   function renderModelList(state: AppState): void {
     const list = element<HTMLSelectElement>('#model-list');
     list.hidden = state.models.length < 2;
