@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { corpusFile, infoOf, MODELS, sampleInfo } from './support/codec';
 import { chunkRows, dropFiles, expect, fromCorpus, hideGrid, openViewer, settled, test, viewPixels } from './support/fixtures';
+import { synthSphere } from './support/stress';
 
 test('the first visit shows the built-in sample with one row per chunk', async ({ page }) => {
   await openViewer(page);
@@ -78,6 +79,35 @@ test('the model list is remade only when models come or go, and always shows the
   await expect(list.locator('option')).toHaveCount(2);
   expect(await shown()).not.toBeNull();
   await expect(page.locator('.file-name[data-file-name]')).toContainText((await shown())!);
+});
+
+test('a drop of more models than the list fills at once holds the current one until the list is reached for', async ({ page }, info) => {
+  // 120 small spheres (more than the 100 options the list takes in one go) and the sample.
+  const sphere = new Uint8Array(readFileSync(synthSphere(info.outputPath('s.cob'), 6, 4, 'binary')));
+  const files = Array.from({ length: 120 }, (_, i) => ({ name: `s${String(i).padStart(3, '0')}.cob`, bytes: sphere }));
+  await openViewer(page);
+  await dropFiles(page, files);
+  await settled(page);
+  const list = page.locator('#model-list');
+  const options = list.locator('option');
+  await expect(list).toBeVisible();
+  await expect(options).toHaveText(['s000.cob']);
+  await expect(list).toHaveValue(await options.first().getAttribute('value') ?? '');
+  // Reached for (a press, as a mouse or a finger opens it): every model, in the drop's order, the
+  // current one chosen. Tabbing to it fills it as well (the focus).
+  await list.click();
+  await page.keyboard.press('Escape');
+  await expect(options).toHaveCount(files.length + 1);
+  await expect(options).toHaveText(['sample.cob', ...files.map((f) => f.name)]);
+  expect(await list.evaluate((select: HTMLSelectElement) => select.selectedOptions[0]?.textContent)).toBe('s000.cob');
+  await list.selectOption({ label: 's077.cob' });
+  await settled(page);
+  await expect(page.locator('.file-name[data-file-name]')).toContainText('s077.cob');
+  // Closing one takes its option out and keeps the others' (no refill of the whole list).
+  await page.locator('#btn-close').click();
+  await settled(page);
+  await expect(options).toHaveCount(files.length);
+  await expect(options.filter({ hasText: 's077.cob' })).toHaveCount(0);
 });
 
 test('#model=<url> in the address opens that file instead of the sample', async ({ page }) => {

@@ -7,6 +7,7 @@ import { showThumbnail } from '../sidebar/thumbnail';
 import { showWarnings } from '../sidebar/warnings';
 import type { AppState, Flavour, Model, Store } from '../state/store';
 import { showError } from '../ui/banner';
+import { ModelList } from '../ui/model-list';
 import { showStats } from '../ui/stats';
 import type { Viewer } from '../viewer/viewer';
 
@@ -20,6 +21,7 @@ export interface RenderParts {
 export function renderInto(parts: RenderParts): void {
   const { store, viewer, downloads, element } = parts;
   const progressBar = element<HTMLProgressElement>('#progress');
+  const modelList = new ModelList(element<HTMLSelectElement>('#model-list'));
 
   function pressed(selector: string, on: boolean): void {
     element(selector).setAttribute('aria-pressed', String(on));
@@ -42,28 +44,6 @@ export function renderInto(parts: RenderParts): void {
       if (label) label.title = off ? `Cannot write ${radio.value === 'ascii' ? 'ASCII' : 'binary'}: ${bound}` : '';
       if (off) radio.dataset.reason = bound; else delete radio.dataset.reason;
     }
-  }
-
-  /** The models' keys and names as last put in the list. */
-  let listed = '';
-  /** The model list, remade only when a model came, went or was renamed: the models change with
-   *  every export and count that arrives, and remaking the options of a drop of 500 files each
-   *  time was most of the JavaScript in the page's long tasks, and a style recalculation of
-   *  every option (a select's options are slotted into its shadow tree). */
-  function renderModelList(state: AppState): void {
-    const list = element<HTMLSelectElement>('#model-list');
-    list.hidden = state.models.length < 2;
-    const names = state.models.map((model) => `${model.key}\t${model.name}`).join('\n');
-    if (names !== listed) {
-      listed = names;
-      list.replaceChildren(...state.models.map((model) => {
-        const option = document.createElement('option');
-        option.value = model.key;
-        option.textContent = model.name;
-        return option;
-      }));
-    }
-    list.value = state.current ?? '';
   }
 
   /** What the file itself says, beside the view: its thumbnail, warnings and missing textures. */
@@ -100,7 +80,7 @@ export function renderInto(parts: RenderParts): void {
     }
     const model = store.model;
     if (state.models !== previous.models || state.current !== previous.current) {
-      renderModelList(state);
+      modelList.show(state.models, state.current);
       element<HTMLButtonElement>('#btn-close').disabled = !model;
       document.title = model ? `${model.name} — cobweb` : 'cobweb — trueSpace viewer';
       for (const label of document.querySelectorAll('[data-file-name]')) label.textContent = model?.name ?? 'cobweb';
