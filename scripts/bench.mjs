@@ -178,13 +178,29 @@ function ensureWasm() {
   return r.status === 0 && existsSync(join(pkgDir, 'cobweb_wasm.js'));
 }
 
+/** The CPU's model name, with its family and model where Linux says them: these virtual machines
+ *  name Zen 1, Zen 3 and Zen 4 EPYCs alike ("AMD EPYC"), and they differ twofold in speed. */
+function cpuName() {
+  const name = os.cpus()[0]?.model ?? 'unknown CPU';
+  let info = '';
+  try {
+    info = readFileSync('/proc/cpuinfo', 'utf8');
+  } catch {
+    return name;
+  }
+  const field = (key) => info.match(new RegExp(`^${key}\\s*: (\\d+)$`, 'm'))?.[1];
+  const family = field('cpu family');
+  const model = field('model');
+  return family && model ? `${name}, family ${family} model ${model}` : name;
+}
+
 function machine() {
   const cpus = os.cpus();
   const dpkg = spawnSync('dpkg-query', ['-W', '-f', '${Version}', 'assimp-utils'], { encoding: 'utf8' });
   const assimp = spawnSync('assimp', ['version'], { encoding: 'utf8' });
   const version = dpkg.status === 0 ? [null, `${dpkg.stdout.trim()} (Debian assimp-utils)`] : (assimp.stdout || '').match(/Version\s+([0-9.]+[0-9])/i);
   return {
-    cpu: `${cpus[0]?.model ?? 'unknown CPU'} (${cpus.length} threads)`,
+    cpu: `${cpuName()} (${cpus.length} threads)`,
     memory: `${Math.round(os.totalmem() / 2 ** 30)} GiB`,
     os: `${os.type()} ${os.release()}`,
     node: process.version,
@@ -294,7 +310,7 @@ async function bench() {
  *  command, the date, and the CPU it ran on. */
 function writeDiaryTable(table, args) {
   const when = new Date().toISOString().slice(0, 16).replace('T', ' ');
-  const body = `The last run (\`node scripts/bench.mjs${args ? ` ${args}` : ''}\`, ${when} UTC, ${os.cpus()[0]?.model ?? 'unknown CPU'}):\n\n${table}\n`;
+  const body = `The last run (\`node scripts/bench.mjs${args ? ` ${args}` : ''}\`, ${when} UTC, ${cpuName()}):\n\n${table}\n`;
   for (const file of ['README.md', join('docs', 'benchmarks.md')]) {
     const path = join(root, file);
     if (!existsSync(path)) continue;
