@@ -53,7 +53,6 @@ export class ModelList {
       option.remove();
       this.options.delete(key);
     }
-    const chosen = this.models.find((model) => model.key === this.current);
     if (all) {
       let at = this.list.firstElementChild;
       for (const model of this.models) {
@@ -62,6 +61,7 @@ export class ModelList {
         else this.list.insertBefore(option, at);
       }
     } else {
+      const chosen = this.models.find((model) => model.key === this.current);
       const only = chosen ? this.optionOf(chosen) : null;
       if (this.list.options.length !== (only ? 1 : 0) || (only && !only.isConnected)) this.list.replaceChildren(...(only ? [only] : []));
     }
