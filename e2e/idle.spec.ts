@@ -1,5 +1,6 @@
 // An idle codec worker is stopped (it holds every parsed file); the next job starts a new one,
-// which reopens the model from the page's copy of the file.
+// which reopens the model from the page's copy of the file, and instantiates the codec the
+// first worker compiled (the page hands it on) instead of fetching and compiling it again.
 import { readFileSync } from 'node:fs';
 import type { Worker } from '@playwright/test';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
@@ -11,15 +12,16 @@ function codecWorkers(workers: Worker[]): Worker[] {
   return workers.filter((w) => names.get(w) === 'cobweb-codec');
 }
 
-test('an idle codec worker is stopped, and the next request starts a new one that knows the model', async ({ page }) => {
+test('an idle codec worker is stopped, and the next request starts a new one that knows the model without fetching the codec again', async ({ page }) => {
   const started: Worker[] = [];
   const stopped: Worker[] = [];
+
   page.on('worker', (worker) => {
     started.push(worker);
     worker.evaluate(() => (self as unknown as { name: string }).name).then((name) => names.set(worker, name), () => names.set(worker, ''));
     worker.on('close', () => stopped.push(worker));
   });
-  await openViewer(page, '?idle=1500');
+  await openViewer(page, '?idle=1500&testhooks');
   await dropFiles(page, fromCorpus('molecule.cob'));
   await settled(page);
   // The downloads are the last jobs after opening; then the worker has nothing to do.
@@ -37,6 +39,8 @@ test('an idle codec worker is stopped, and the next request starts a new one tha
   await details.locator('summary').click();
   await expect(details.locator('pre')).toContainText('4d 61 74 31');
   expect(codecWorkers(started).length, 'a new worker').toBe(before + 1);
+  const compiles = () => page.evaluate(() => (window as unknown as { cobwebCodecCompiles: number }).cobwebCodecCompiles);
+  expect(await compiles(), 'workers that compiled the codec themselves').toBe(1);
 
   // And the other flavour's export, from the same new worker.
   await page.locator('[data-testid=flavour-ascii]').check();

@@ -204,8 +204,12 @@ if (window.matchMedia('(pointer: coarse)').matches) {
   input.accept = `${input.accept},application/octet-stream,image/*`;
 }
 
-// A read-only look at the camera for the browser tests (pinch-zoom must change its distance).
-if (params.has('testhooks')) Object.defineProperty(window, 'cobwebOrbit', { get: () => viewer.orbit });
+// Read-only looks for the browser tests: the camera (pinch-zoom must change its distance), and
+// how many codec workers compiled the codec rather than take the first one's.
+if (params.has('testhooks')) {
+  Object.defineProperty(window, 'cobwebOrbit', { get: () => viewer.orbit });
+  Object.defineProperty(window, 'cobwebCodecCompiles', { get: () => bridge.compiles });
+}
 
 // ---- start --------------------------------------------------------------------------------
 

@@ -43,11 +43,19 @@ export class CodecBridge {
   private readonly held = new Set<string>();
   private nextJob = 1;
   private idleTimer: ReturnType<typeof setTimeout> | null = null;
+  /** The codec the first worker compiled, handed to each worker after it. */
+  private compiled: WebAssembly.Module | null = null;
+  private compilations = 0;
 
   constructor(private readonly options: BridgeOptions) {}
 
   get busy(): boolean {
     return this.pending.size > 0;
+  }
+
+  /** How many workers compiled the codec themselves (for the browser tests: one). */
+  get compiles(): number {
+    return this.compilations;
   }
 
   open(key: string, model: ModelSource, textures: FilePayload[]): Promise<OpenResult> {
@@ -142,6 +150,7 @@ export class CodecBridge {
 
   private spawn(): Worker {
     const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'cobweb-codec' });
+    if (this.compiled) worker.postMessage({ kind: 'codec', module: this.compiled } satisfies Request);
     worker.addEventListener('message', (event: MessageEvent<Reply>) => this.receive(event.data));
     worker.addEventListener('error', (event) => {
       // Handled here: the banner reports it; it is not an unhandled page error.
@@ -191,6 +200,11 @@ export class CodecBridge {
   }
 
   private receive(reply: Reply): void {
+    if (reply.kind === 'codec') {
+      this.compilations++;
+      this.compiled ??= reply.module;
+      return;
+    }
     const pending = this.pending.get(reply.job);
     if (!pending) return;
     if (reply.kind === 'progress') {

@@ -236,7 +236,9 @@ export type Request =
   | { kind: 'chunk'; job: number; doc: DocumentRef; index: number; maxBytes: number }
   | { kind: 'import'; job: number; source: FilePayload; companions: FilePayload[]; flavour: 'ascii' | 'binary' }
   | { kind: 'inspect'; job: number; doc: DocumentRef; glb: Blob | null; validate: boolean }
-  | { kind: 'forget'; key: string };
+  | { kind: 'forget'; key: string }
+  /** The codec compiled by an earlier worker: a new one instantiates it instead of compiling. */
+  | { kind: 'codec'; module: WebAssembly.Module };
 
 /** The worker's steps in opening a file, in order; the page gives each a share of its progress bar. */
 export const WORKER_STAGES = ['loading codec', 'reading file', 'parsing', 'converting', 'sending'] as const;
@@ -255,7 +257,9 @@ export type Reply =
   /** A convert-all job has finished `done` of `total` files (`path` the last one). */
   | { kind: 'convert-step'; job: number; done: number; total: number; path: string }
   | { kind: 'converted-all'; job: number; result: ConvertAllResult }
-  | { kind: 'failed'; job: number; error: CodecError; /** the WASM instance is unusable (a panic) */ poisoned: boolean };
+  | { kind: 'failed'; job: number; error: CodecError; /** the WASM instance is unusable (a panic) */ poisoned: boolean }
+  /** The worker's compiled codec, for the workers after it. */
+  | { kind: 'codec'; module: WebAssembly.Module };
 
 /** File names that trigger the worker's test-only failure modes (only with `?testhooks`). */
 export const TEST_CRASH_NAME = '__cobweb_test_crash__.cob';

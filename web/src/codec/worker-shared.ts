@@ -1,5 +1,6 @@
-// What every job of the codec worker needs: the WASM loaded once, replies posted, files read,
-// the WASM face's buffers taken without a copy, and the BitM thumbnail as RGBA.
+// What every job of the codec worker needs: the WASM loaded once (or instantiated from the
+// page's copy of it), replies posted, files read, the WASM face's buffers taken without a copy,
+// and the BitM thumbnail as RGBA.
 import init, { Document, Incoming } from '../wasm/pkg/cobweb_wasm.js';
 import wasmUrl from '../wasm/pkg/cobweb_wasm_bg.wasm?url';
 import type { CodecError, Reply, Thumbnail } from './protocol';
@@ -8,8 +9,31 @@ declare const self: DedicatedWorkerGlobalScope;
 
 let ready: Promise<unknown> | null = null;
 let memory: WebAssembly.Memory | null = null;
+let given: WebAssembly.Module | null = null;
+
+/** The codec as an earlier worker compiled it, handed on by the page. A worker started for a
+ *  file dropped while the last one was busy (or after it idled out) instantiates it in a few ms
+ *  instead of compiling it again (50-120 ms of both cores while the file is read). */
+export function useCompiled(module: WebAssembly.Module): void {
+  given ??= module;
+}
+
+async function compiled(): Promise<WebAssembly.Module> {
+  if (given) return given;
+  let module: WebAssembly.Module;
+  try {
+    module = await WebAssembly.compileStreaming(fetch(wasmUrl));
+  } catch {
+    // A server that does not say application/wasm: compile from the bytes. (A failed fetch
+    // fails again here, and is reported as the codec not loading.)
+    module = await WebAssembly.compile(await (await fetch(wasmUrl)).arrayBuffer());
+  }
+  post({ kind: 'codec', module });
+  return module;
+}
+
 export function loadWasm(): Promise<unknown> {
-  const loading = ready ?? init({ module_or_path: wasmUrl }).then((exports) => {
+  const loading = ready ?? compiled().then((module) => init({ module_or_path: module })).then((exports) => {
     memory = exports.memory;
     return exports;
   }, (cause: unknown) => {
@@ -32,9 +56,14 @@ export async function bytesOf(blob: Blob): Promise<Uint8Array> {
  *  request to the browser process), small enough that one is no big buffer of its own. */
 const READ_SLICE = 8 << 20;
 
+/** Slices asked for at once: with two, the browser reads the next while the last crosses over
+ *  (the 71 MB sphere in a worker: 127-169 ms, against 160-240 ms one at a time; four or 2-16 MB
+ *  slices were no quicker). */
+const READS_AHEAD = 2;
+
 /**
  * Reads `blob` (the file `name`) straight into the codec's memory, for `Document.open_incoming`:
- * a slice at a time, the next slice asked for while the last is copied in. The first is asked
+ * a slice at a time, the next ones asked for while the last is copied in. The first are asked
  * for at once, while `codec` (the WASM loading) may still be on its way.
  */
 export async function readIntoCodec(blob: Blob, name: string, codec: Promise<unknown>): Promise<Incoming> {
@@ -43,13 +72,18 @@ export async function readIntoCodec(blob: Blob, name: string, codec: Promise<unk
     slice.catch(() => undefined); // awaited below; this only keeps a failed read from counting as unhandled
     return slice;
   };
-  let next = blob.size > 0 ? read(0) : null;
+  const ahead: Promise<ArrayBuffer>[] = [];
+  let asked = 0;
+  const askAhead = (): void => {
+    for (; ahead.length < READS_AHEAD && asked < blob.size; asked += READ_SLICE) ahead.push(read(asked));
+  };
+  askAhead();
   await codec;
   const incoming = new Incoming(name, blob.size);
   try {
-    for (let at = 0; next; at += READ_SLICE) {
-      const bytes = new Uint8Array(await next);
-      next = at + READ_SLICE < blob.size ? read(at + READ_SLICE) : null;
+    for (let at = 0; ahead.length > 0; at += READ_SLICE) {
+      const bytes = new Uint8Array(await ahead.shift()!);
+      askAhead();
       // A file that changed size under the read would leave bytes unwritten or overflow.
       if (bytes.length !== Math.min(READ_SLICE, blob.size - at)) {
         throw new Error(JSON.stringify({ code: 'unreadable', message: `${name}: the file changed while it was read`, file: name }));

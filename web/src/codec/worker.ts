@@ -7,7 +7,7 @@ import {
   type ChunkResult, type CodecWarning, type ConversionStats, type DocumentRef, type ExportFormat,
   type ExportResult, type FileInfo, type ImportResult, type OpenResult, type Request, type WorkerStage,
 } from './protocol';
-import { bytesOf, folderOf, loadWasm, openBlob, outOfMemory, owned, post, readIntoCodec, thumbnailOf } from './worker-shared';
+import { bytesOf, folderOf, loadWasm, openBlob, outOfMemory, owned, post, readIntoCodec, thumbnailOf, useCompiled } from './worker-shared';
 import { convertAll, scan, unzip } from './worker-archive';
 import { inspect } from './worker-inspect';
 
@@ -227,10 +227,15 @@ async function handle(request: Request): Promise<void> {
   }
 }
 
-// Jobs run strictly one after another, in arrival order.
+// Jobs run strictly one after another, in arrival order. The compiled codec is no job: it comes
+// first, and the first job's loading uses it.
 let queue: Promise<void> = Promise.resolve();
 self.addEventListener('message', (event: MessageEvent<Request>) => {
   const request = event.data;
+  if (request.kind === 'codec') {
+    useCompiled(request.module);
+    return;
+  }
   queue = queue.then(async () => {
     try {
       await handle(request);
