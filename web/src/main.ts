@@ -205,10 +205,10 @@ if (window.matchMedia('(pointer: coarse)').matches) {
 }
 
 // Read-only looks for the browser tests: the camera (pinch-zoom must change its distance), and
-// how many codec workers compiled the codec rather than take the first one's.
+// the codec workers (how many compiled the codec, how many calls a worker started ahead took).
 if (params.has('testhooks')) {
   Object.defineProperty(window, 'cobwebOrbit', { get: () => viewer.orbit });
-  Object.defineProperty(window, 'cobwebCodecCompiles', { get: () => bridge.compiles });
+  Object.defineProperty(window, 'cobwebCodecWorkers', { get: () => bridge.workerCounts });
 }
 
 // ---- start --------------------------------------------------------------------------------

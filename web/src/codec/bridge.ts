@@ -2,7 +2,9 @@
 // that crashes the worker or runs past its deadline becomes an error, the worker is replaced,
 // and the next call works. `restart()` cancels whatever is running (a new drop does that). A
 // worker idle for `idleMs` is stopped (its documents hold the parsed files, hundreds of MB for
-// big ones); the next call starts a new one, which reopens documents from the page's Blobs.
+// big ones); the next call goes to a new one, which reopens documents from the page's Blobs.
+// That new worker is started ahead, with the codec loaded: a drop on a busy worker, or after it
+// idled out, does not wait for a worker to start and load the codec (40-50 ms).
 import type {
   ArchiveFormat, ArchiveItem, ChunkResult, CodecError, ConvertAllResult, DocumentRef, ExportFormat, ExportResult,
   FilePayload, ImportResult, Inspection, ModelSource, OpenResult, Reply, Request, ScanResult, WorkerStage,
@@ -36,6 +38,9 @@ function bridgeError(code: string, message: string, file: string | null = null):
   return { code, message, file, chunk: null, offset: null, line: null, column: null };
 }
 
+/** Quiet time before a spare worker is started. */
+const SPARE_AFTER_MS = 1_000;
+
 export class CodecBridge {
   private worker: Worker | null = null;
   private readonly pending = new Map<number, Pending>();
@@ -46,6 +51,10 @@ export class CodecBridge {
   /** The codec the first worker compiled, handed to each worker after it. */
   private compiled: WebAssembly.Module | null = null;
   private compilations = 0;
+  /** A worker started ahead, holding no document, for the next call that needs a new one. */
+  private spare: Worker | null = null;
+  private spareTimer: ReturnType<typeof setTimeout> | null = null;
+  private sparesTaken = 0;
 
   constructor(private readonly options: BridgeOptions) {}
 
@@ -53,9 +62,10 @@ export class CodecBridge {
     return this.pending.size > 0;
   }
 
-  /** How many workers compiled the codec themselves (for the browser tests: one). */
-  get compiles(): number {
-    return this.compilations;
+  /** For the browser tests: how many workers compiled the codec themselves (one), how many
+   *  calls went to a worker started ahead, and which workers there are now. */
+  get workerCounts(): { compiled: number; takenAhead: number; current: boolean; spare: boolean } {
+    return { compiled: this.compilations, takenAhead: this.sparesTaken, current: this.worker !== null, spare: this.spare !== null };
   }
 
   open(key: string, model: ModelSource, textures: FilePayload[]): Promise<OpenResult> {
@@ -148,29 +158,56 @@ export class CodecBridge {
     return this.held.has(doc.key) ? { key: doc.key } : doc;
   }
 
-  private spawn(): Worker {
+  private spawn(module = this.compiled): Worker {
     const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'cobweb-codec' });
-    if (this.compiled) worker.postMessage({ kind: 'codec', module: this.compiled } satisfies Request);
+    if (module) worker.postMessage({ kind: 'codec', module } satisfies Request);
     worker.addEventListener('message', (event: MessageEvent<Reply>) => this.receive(event.data));
+    // A spare that fails is let go: nothing was asked of it, and the next call starts another.
     worker.addEventListener('error', (event) => {
       // Handled here: the banner reports it; it is not an unhandled page error.
       event.preventDefault();
-      this.crash(bridgeError('worker-crash', `the codec worker crashed (${event.message || 'no message'}); try again`));
+      if (worker === this.worker) this.crash(bridgeError('worker-crash', `the codec worker crashed (${event.message || 'no message'}); try again`));
+      else this.letSpareGo(worker);
     });
     worker.addEventListener('messageerror', () => {
-      this.crash(bridgeError('worker-crash', 'the codec worker sent a message that could not be read'));
+      if (worker === this.worker) this.crash(bridgeError('worker-crash', 'the codec worker sent a message that could not be read'));
+      else this.letSpareGo(worker);
     });
     return worker;
   }
 
   private send(request: Request): void {
-    this.worker ??= this.spawn();
+    if (!this.worker) {
+      if (this.spare) this.sparesTaken++;
+      this.worker = this.spare ?? this.spawn();
+      this.spare = null;
+    }
     this.worker.postMessage(request);
     this.idleAgain();
   }
 
+  /** Starts a spare a second after the last call was sent or answered: not while the page puts
+   *  a result on screen (starting one costs ~45 ms of a core), but beside a long background job
+   *  (a drop then replaces the busy worker). Only with the compiled codec at hand: a spare that
+   *  compiled it itself would cost what it saves. */
+  private spareLater(): void {
+    if (this.spareTimer !== null) clearTimeout(this.spareTimer);
+    this.spareTimer = null;
+    if (this.spare || !this.compiled) return;
+    this.spareTimer = setTimeout(() => {
+      this.spareTimer = null;
+      if (!this.spare && this.compiled) this.spare = this.spawn();
+    }, SPARE_AFTER_MS);
+  }
+
+  private letSpareGo(worker: Worker): void {
+    worker.terminate();
+    if (this.spare === worker) this.spare = null;
+  }
+
   /** (Re)starts the idle countdown, which only runs while no job is pending. */
   private idleAgain(): void {
+    this.spareLater();
     if (this.idleTimer !== null) clearTimeout(this.idleTimer);
     this.idleTimer = null;
     if (this.pending.size > 0 || !this.worker) return;
@@ -202,6 +239,9 @@ export class CodecBridge {
   private receive(reply: Reply): void {
     if (reply.kind === 'codec') {
       this.compilations++;
+      // The first spare at once: the page is loading anyway, and a file dropped as soon as
+      // the page shows (on the sample's exports, still running) needs it.
+      if (!this.compiled) this.spare ??= this.spawn(reply.module);
       this.compiled ??= reply.module;
       return;
     }
@@ -250,5 +290,6 @@ export class CodecBridge {
     this.worker?.terminate();
     this.worker = null;
     this.held.clear();
+    this.spareLater();
   }
 }

@@ -228,12 +228,14 @@ async function handle(request: Request): Promise<void> {
 }
 
 // Jobs run strictly one after another, in arrival order. The compiled codec is no job: it comes
-// first, and the first job's loading uses it.
+// first, and is instantiated at once (a worker started ahead is ready when its first job comes;
+// one that fails to load tries again then, and reports it).
 let queue: Promise<void> = Promise.resolve();
 self.addEventListener('message', (event: MessageEvent<Request>) => {
   const request = event.data;
   if (request.kind === 'codec') {
     useCompiled(request.module);
+    loadWasm().catch(() => undefined);
     return;
   }
   queue = queue.then(async () => {
