@@ -11,7 +11,7 @@ import type { InspectionPanels } from '../sidebar/inspection';
 import type { ChunkTree } from '../sidebar/tree';
 import type { Model, Store } from '../state/store';
 import { progressAt } from '../ui/progress';
-import type { Viewer } from '../viewer/viewer';
+import type { SceneCounts, Viewer } from '../viewer/viewer';
 
 export interface OpeningParts {
   store: Store;
@@ -147,25 +147,34 @@ export class OpeningController {
 
   /** Opens `model`; on success it replaces `replacing` (or joins the list, with `others` after it). */
   private async open(model: Model, replacing: string | null, others: Model[], signal: AbortSignal): Promise<void> {
-    const { store, bridge } = this.parts;
+    const { store, bridge, viewer } = this.parts;
     store.update({ status: 'loading', error: null });
     try {
       const result = await bridge.open(model.key, model.source, model.textures);
       if (signal.aborted) return;
       performance.mark('cobweb:opened');
+      // The model goes to the GPU before the page around it changes (the list, the file's
+      // name, the links, even the progress bar): the GPU process would draw their repaint
+      // first, and with a software GPU that held the upload back (71 MB sphere: 70-85 ms before
+      // its first slice could go, against 4-35; from the reply to the first frame 137-165 ms
+      // against 62-134). present() reports what this showing brings, success or error.
+      const shown = result.glb ? viewer.show(result.glb, signal) : null;
+      await shown?.catch(() => undefined);
+      if (signal.aborted) return;
       store.update({ progress: progressAt('showing') });
       const opened: Model = { ...model, name: result.name || model.name, result };
       const kept = store.state.models.filter((m) => m.key !== replacing && m.name !== opened.name && !others.some((o) => o.name === m.name));
       for (const old of store.state.models) if (!kept.includes(old)) bridge.forget(old.key);
       store.update({ models: [...kept, opened, ...others], current: opened.key, selected: null });
-      await this.present(opened, signal);
+      await this.present(opened, signal, shown);
     } catch (thrown) {
       this.fail(failure(thrown, model.name), signal);
     }
   }
 
-  /** Puts an opened model on screen: the tree, the 3D view, then its exports and inspection. */
-  private async present(model: Model, signal: AbortSignal): Promise<void> {
+  /** Puts an opened model on screen: the tree, the 3D view (or what `shown`, its showing
+   *  begun already, brings), then its exports and inspection. */
+  private async present(model: Model, signal: AbortSignal, shown: Promise<SceneCounts | null> | null = null): Promise<void> {
     const result = model.result;
     if (!result) return;
     const { store, viewer, tree } = this.parts;
@@ -178,7 +187,7 @@ export class OpeningController {
       return;
     }
     try {
-      const counts = await viewer.show(result.glb, signal);
+      const counts = await (shown ?? viewer.show(result.glb, signal));
       if (!counts) return;
       tree.show(result.info.chunks, viewer.taggedChunks());
       store.updateModel(model.key, { counts });
