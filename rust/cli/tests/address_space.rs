@@ -2,7 +2,7 @@
 //! have), the CLI converts every corpus file, and files of 1 KB that claim 2^31 vertices, faces,
 //! keys or bytes are refused with an error, never an abort from a failed allocation.
 
-mod common;
+use crate::common;
 
 use common::*;
 use std::process::Command;

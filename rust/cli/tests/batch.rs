@@ -1,6 +1,6 @@
 //! Batch conversion: folders recursed, names kept, failures listed, the rest converted.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -1,6 +1,6 @@
 //! `cobweb convert INPUT OUTPUT`: every output format, and back again.
 
-mod common;
+use crate::common;
 
 use common::*;
 

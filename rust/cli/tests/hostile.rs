@@ -1,7 +1,7 @@
 //! Damaged and hostile input: always exit 1 with an error line, never a panic (exit 101).
 //! Every run goes through `common::cobweb`, which fails the test on a panic.
 
-mod common;
+use crate::common;
 
 use common::*;
 

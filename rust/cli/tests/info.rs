@@ -1,6 +1,6 @@
 //! `cobweb info`: the chunk tree, as text and as the JSON shape the issue fixes.
 
-mod common;
+use crate::common;
 
 use common::*;
 use serde_json::Value;

@@ -1,6 +1,6 @@
 //! `cobweb convert` to OBJ and STL: single files and batches, what travels with an OBJ.
 
-mod common;
+use crate::common;
 
 use common::*;
 

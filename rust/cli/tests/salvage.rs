@@ -2,7 +2,7 @@
 //! another case, beside it (and a second copy in its textures folder); the material comes out
 //! textured, the copy used is named, and converting to binary says what was normalised.
 
-mod common;
+use crate::common;
 #[path = "../../codec/tests/common/ts5.rs"]
 mod ts5;
 

@@ -1,6 +1,6 @@
 //! `-` as input and output.
 
-mod common;
+use crate::common;
 
 use common::*;
 

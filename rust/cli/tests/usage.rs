@@ -1,6 +1,6 @@
 //! Usage errors exit 2; `--help` works for every command.
 
-mod common;
+use crate::common;
 
 use common::*;
 

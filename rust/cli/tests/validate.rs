@@ -1,7 +1,7 @@
 //! `cobweb validate`: the corpus is valid; a hand-made file with every kind of structural
 //! problem gets each one reported with its chunk and place.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::model::*;
 use common::*;

@@ -1,7 +1,7 @@
 //! Bad ASCII input: clear errors that name the chunk, line and column; warnings, not failures,
 //! for what can be kept; never a panic or an allocation the input does not justify.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::corpus_file;

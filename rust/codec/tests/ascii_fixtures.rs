@@ -1,7 +1,7 @@
 //! Fixtures for what no real ASCII file shows, built as models in code and written by the
 //! project's writers. Each test says what it pins.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::{chunk, end, file, material, node, square_with_hole};

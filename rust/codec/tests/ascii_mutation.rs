@@ -3,7 +3,7 @@
 //! panic; a mutant that is accepted must round-trip through the writer (write → read → write
 //! gives the same bytes, so NaNs compare equal).
 
-mod common;
+use crate::common;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

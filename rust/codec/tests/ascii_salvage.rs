@@ -4,7 +4,7 @@
 //! Each test says which fields must come through; every variant must write back byte-identical
 //! as ASCII, and as binary with a warning saying what was normalised.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::ts5::{assemble, ts5_chunks, with};

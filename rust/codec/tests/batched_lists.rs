@@ -3,7 +3,7 @@
 //! read as one loop would, and damage deep inside it must be reported at its own place, with
 //! the face's own number, not at a batch's start.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::batches::BATCH;
 use cobweb_codec::*;

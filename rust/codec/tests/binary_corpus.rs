@@ -1,6 +1,6 @@
 //! Every real binary file: read it, write it back, get the same bytes; and the chunk lists.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::{binary, Body, ChunkType, Flavour};
 use common::{corpus_file, BINARY_FILES};

@@ -1,7 +1,7 @@
 //! Bad input: each case is refused with the right kind, the chunk and the byte offset, or kept
 //! with a warning when it is only something we do not understand.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::*;

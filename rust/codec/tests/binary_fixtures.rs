@@ -2,7 +2,7 @@
 //! section, procedural textures, lights, cameras, bones, size -1 chunks. Each is written with
 //! the project's writer and read back.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::*;

@@ -4,7 +4,7 @@
 //! NaNs compare equal), and must write back byte-identical unless the reader warned that it
 //! dropped something.
 
-mod common;
+use crate::common;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

@@ -1,7 +1,7 @@
 //! Property: any model the binary writer accepts reads back equal (write → read → same model,
 //! and writing that again gives the same bytes).
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use proptest::collection::vec;

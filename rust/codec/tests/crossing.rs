@@ -3,7 +3,7 @@
 //! check that `info` marks the file) that
 //! the other flavour cannot hold it. The drift cases that broke it are pinned here.
 
-mod common;
+use crate::common;
 use cobweb_codec::*;
 
 const HEAD: &str = "Caligari V00.01ALH             \n";

@@ -1,7 +1,7 @@
 //! Errors carry their cause as data, grouped as image-png groups its errors (format, limits,
 //! cannot-write), with the facts each has, while the stable codes and sentences stay as they were.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::*;

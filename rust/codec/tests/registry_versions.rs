@@ -3,7 +3,7 @@
 //! `chunks/<kind>/` ascii and binary modules), and binary → ASCII → binary gives the same bytes. A version the registry lists but a reader or writer does
 //! not handle fails here.
 
-mod common;
+use crate::common;
 use cobweb_codec::registry::{fields, KINDS};
 use cobweb_codec::*;
 use common::*;

@@ -1,7 +1,7 @@
 //! Between the flavours on the real corpus: binary → ASCII → binary is byte-identical, and
 //! ASCII → binary → ASCII → binary gives the same binary twice.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::{ascii, binary, read, Body, Flavour};
 use common::{corpus_file, ASCII_FILES, BINARY_FILES};

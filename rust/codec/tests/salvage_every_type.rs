@@ -5,7 +5,7 @@
 //! where the mutation itself destroys a value, said per case), be written back byte for byte as
 //! ASCII, and convert to binary with a warning saying what was normalised.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::edits::MUTATIONS;

@@ -2,7 +2,7 @@
 //! two-material crate and the scene chunks of tests/common/ts5.rs, each edited the way hand
 //! edits leave real files, and what must be recovered from each (every other field exactly).
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::ts5::{assemble, crlf, scene_chunks, scene_with};

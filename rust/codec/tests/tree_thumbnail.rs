@@ -1,6 +1,6 @@
 //! Parent resolution and the thumbnail decoder, on real files and fixtures.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use common::*;

@@ -1,6 +1,6 @@
 //! Every corpus file converts; the molecule's hierarchy keeps sizes; the dwarf's textures.
 
-mod common;
+use crate::common;
 
 use cobweb_gltf::{to_glb, to_gltf, DirectoryResolver, NoTextures};
 use common::*;

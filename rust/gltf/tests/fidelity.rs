@@ -3,7 +3,7 @@
 //! mutated in turn), no chunk of a type the reader interprets is left as text only, and every
 //! material that names a texture which is present comes out textured.
 
-mod common;
+use crate::common;
 #[path = "../../codec/tests/common/ts5.rs"]
 mod ts5;
 #[path = "../../codec/tests/common/edits.rs"]

@@ -2,7 +2,7 @@
 //! textures with placement, bump maps, shader-box shaders, sheared and mirrored groups,
 //! degenerate faces. Every GLB is also written for the Khronos validator.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::*;
 use cobweb_gltf::{to_glb, Image, NoTextures, TextureSet};

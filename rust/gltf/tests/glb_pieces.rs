@@ -2,7 +2,7 @@
 //! one `to_glb` lays out in one vector, for the corpus and for meshes big enough that their
 //! arrays are kept as their own pieces (u16 and u32 indices both).
 
-mod common;
+use crate::common;
 
 use cobweb_gltf::{to_glb, to_glb_parts, DirectoryResolver, Options};
 use common::*;

@@ -1,7 +1,7 @@
 //! Golden `info` dumps of every corpus file: the chunk tree, warnings and flavour marks as a
 //! reader sees them, one JSON line per chunk, checked in under tests/golden/ so that a change
 //! to what the readers make of real files shows in a diff.
-//! `COBWEB_UPDATE_GOLDEN=1 cargo test -p cobweb-info --test golden` writes them anew.
+//! `COBWEB_UPDATE_GOLDEN=1 cargo test -p cobweb-info --test integration golden` writes them anew.
 
 use cobweb_codec::read;
 use cobweb_info as info;

@@ -1,6 +1,6 @@
 //! glTF / GLB / OBJ into trueSpace files, read back by assimp 5.2.5 and by our own reader.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::Flavour;
 use cobweb_interop::{to_cob, NoFiles, Source};

@@ -1,6 +1,6 @@
 //! OBJ + MTL and STL out of the real corpus files, read back by assimp 5.2.5.
 
-mod common;
+use crate::common;
 
 use cobweb_gltf::DirectoryResolver;
 use cobweb_interop::triangles::{self, Space};

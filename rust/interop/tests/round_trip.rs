@@ -1,7 +1,7 @@
 //! Corpus COB → GLB (our exporter) → COB (our importer): the same triangles in the same places
 //! (within 1e-5 of the model's size), the same UVs, material colours and texture names.
 
-mod common;
+use crate::common;
 
 use cobweb_codec::Flavour;
 use cobweb_gltf::resolve::base_name;

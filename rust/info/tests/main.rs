@@ -1,0 +1,4 @@
+//! The integration tests, one file per subject, built as one binary: a binary per file cost a
+//! cold `npm test` a link and a copy of the dependencies' generic code each.
+mod golden;
+mod summary;
