@@ -15,12 +15,22 @@ interface Size {
   height: number;
 }
 
+type Scheme = 'light' | 'dark';
 const PHONE: Size = { name: 'phone', width: 390, height: 844 };
 const TABLET: Size = { name: 'tablet', width: 768, height: 1024 };
-const SIZES: Size[] = [PHONE, { name: 'phone on its side', width: 844, height: 390 }, TABLET, { name: 'tablet on its side', width: 1024, height: 768 }];
-const SCHEMES = ['light', 'dark'] as const;
+const PHONE_ON_ITS_SIDE: Size = { name: 'phone on its side', width: 844, height: 390 };
+const TABLET_ON_ITS_SIDE: Size = { name: 'tablet on its side', width: 1024, height: 768 };
+/** A phone and a tablet upright in both colour schemes; on their side (another layout, the same
+ *  colours) in one each: the control walk and the silhouettes take 10-13 s a test, and the two
+ *  left out took a tenth of the browser suite's time. */
+const CASES: { size: Size; schemes: Scheme[] }[] = [
+  { size: PHONE, schemes: ['light', 'dark'] },
+  { size: PHONE_ON_ITS_SIDE, schemes: ['dark'] },
+  { size: TABLET, schemes: ['light', 'dark'] },
+  { size: TABLET_ON_ITS_SIDE, schemes: ['light'] },
+];
 
-function handheld(size: Size, colorScheme: 'light' | 'dark'): void {
+function handheld(size: Size, colorScheme: Scheme): void {
   test.use({ viewport: { width: size.width, height: size.height }, hasTouch: true, isMobile: true, colorScheme });
 }
 
@@ -90,8 +100,8 @@ function toolbarControls(page: Page): Locator {
   return page.locator('#toolbar').locator(':is(button, a, select, input[type=radio], label.button):not([hidden])');
 }
 
-for (const size of SIZES) {
-  for (const scheme of SCHEMES) {
+for (const { size, schemes } of CASES) {
+  for (const scheme of schemes) {
     test.describe(`${size.name} ${size.width}×${size.height}, ${scheme}`, () => {
       handheld(size, scheme);
 
@@ -335,7 +345,7 @@ async function render(page: Page, model: string, use: (page: Page, control: Loca
 const desktopRenders = new Map<string, Promise<Render>>();
 
 /** The same model in the same scheme at the desktop size (the config's default viewport). */
-function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light' | 'dark', model: string, problems: string[]): Promise<Render> {
+function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, model: string, problems: string[]): Promise<Render> {
   const key = `${colorScheme} ${model}`;
   let render = desktopRenders.get(key);
   if (!render) {
@@ -347,7 +357,7 @@ function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light
   return render;
 }
 
-async function freshDesktopRender(browser: Browser, testInfo: TestInfo, colorScheme: 'light' | 'dark', model: string, problems: string[]): Promise<Render> {
+async function freshDesktopRender(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, model: string, problems: string[]): Promise<Render> {
   const { baseURL } = testInfo.project.use;
   const context = await browser.newContext({ baseURL, serviceWorkers: 'block', viewport: { width: 1024, height: 700 }, colorScheme });
   try {
