@@ -47,9 +47,18 @@ function shown(c: Rgb): string {
 test('a trueSpace 5 file renders in the colour of its own thumbnail', async ({ page }) => {
   await openViewer(page, '?autoplay=0');
   await hideGrid(page);
+  // Scripts fetched from the drop on (the workers' too): the pictures worker's.
+  const scripts: Promise<number>[] = [];
+  page.on('response', (response) => {
+    if (new URL(response.url()).pathname.endsWith('.js')) scripts.push(response.body().then((body) => body.length));
+  });
   await dropFiles(page, [{ name: 'panel.cob', bytes: ts5File(ORANGE, ORANGE) }]);
   await settled(page);
   const thumb = await thumbnailColour(page);
+  // Showing the file's own thumbnail does not load three.js (600 KB) into the pictures worker.
+  const bytes = await Promise.all(scripts);
+  expect(bytes.length, 'the pictures worker was fetched').toBeGreaterThan(0);
+  expect(bytes.reduce((a, b) => a + b, 0), 'bytes of script fetched to show the thumbnail').toBeLessThan(50_000);
   const model = await modelColour(page);
   expect(coloursAgree(model, thumb), `model ${shown(model)} vs thumbnail ${shown(thumb)}`).toBe(true);
   // The texture it names is not there: listed by name with the hint.

@@ -2,7 +2,6 @@
 // PNG Blobs here, off the main thread (a canvas's context, its shaders and its read-back each
 // blocked the page for a few hundred ms on a software GPU). One picture at a time, in order.
 import type { PictureReply, PictureRequest } from './protocol';
-import { renderPicture } from './render';
 
 async function thumbnailPng(width: number, height: number, rgba: ArrayBuffer): Promise<Blob | null> {
   const canvas = new OffscreenCanvas(width, height);
@@ -15,7 +14,8 @@ async function thumbnailPng(width: number, height: number, rgba: ArrayBuffer): P
 
 async function picture(request: PictureRequest): Promise<Blob | null> {
   if (request.thumbnail) return thumbnailPng(request.thumbnail.width, request.thumbnail.height, request.thumbnail.rgba);
-  if (request.glb) return renderPicture(request.glb);
+  // three.js (600 KB) only for a render: a file's own thumbnail is a few lines of canvas.
+  if (request.glb) return (await import('./render')).renderPicture(request.glb);
   return null;
 }
 
