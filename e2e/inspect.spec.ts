@@ -62,6 +62,31 @@ test('the validation panel shows the validator finding no errors in the GLB made
   await expect(panel.locator('[data-testid=our-warning]')).toHaveCount(expected.warnings.length);
 });
 
+test('the validator is loaded and run only once its tab is shown', async ({ page }) => {
+  // Every script the page and its workers fetch, by whether it is the validator's (which names
+  // its issue codes, such as ACCESSOR_MIN_MISMATCH).
+  const scripts: Promise<boolean>[] = [];
+  page.on('response', (response) => {
+    if (new URL(response.url()).pathname.endsWith('.js')) scripts.push(response.text().then((text) => text.includes('ACCESSOR_MIN_MISMATCH')));
+  });
+  const validatorLoads = async () => (await Promise.all(scripts)).filter(Boolean).length;
+  await openViewer(page);
+  const panel = page.locator('[data-testid=validation]');
+  // The sample's inspection is done (its materials are listed), without the validator.
+  await expect(page.locator('[data-testid=materials] [data-testid=material]')).not.toHaveCount(0);
+  await page.waitForTimeout(500);
+  expect(await validatorLoads(), 'validator scripts fetched before its tab is shown').toBe(0);
+  await expect(panel).toHaveAttribute('data-state', 'loading');
+  await openTab(page, 'validation');
+  await expect(panel.locator('[data-testid=validator-summary]')).toHaveAttribute('data-errors', '0');
+  expect(await validatorLoads()).toBe(1);
+  // A model opened while the tab is shown is validated unasked.
+  await dropFiles(page, fromCorpus('molecule.cob'));
+  await settled(page);
+  await expect(panel.locator('[data-testid=validator-summary]')).toHaveAttribute('data-errors', '0');
+  await expect(panel).not.toContainText('Validating');
+});
+
 test('a file without warnings or problems says so in the validation panel', async ({ page }) => {
   // The sample is made by the codec itself: nothing to say about it.
   await openViewer(page);

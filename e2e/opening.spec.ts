@@ -137,7 +137,8 @@ test('the built site works from a sub-path (relative asset URLs)', async ({ page
   await page.goto('./some/sub/path/');
   await settled(page);
   expect(await chunkRows(page)).toBe(sampleInfo().chunks.length);
-  // The validator is loaded by the worker after the first frame: from under the sub-path too.
+  // The validator is loaded by the worker when its tab is shown: from under the sub-path too.
+  await page.locator('[data-testid=tab-validation]').click();
   await expect(page.locator('[data-testid=validation]')).toHaveAttribute('data-state', /^(clean|issues)$/);
   expect(outside, 'requests outside the sub-path').toEqual([]);
   expect(seen.some((path) => path.endsWith('.wasm')), 'the WASM came from under the sub-path').toBe(true);

@@ -77,6 +77,7 @@ const select = followSelection({ store, bridge, viewer, tree, details, tabs });
 tree.onSelect = select;
 viewer.onPick = select;
 inspection.materials.onSelect = select;
+tabs.onShow = (panel) => inspection.panelShown(panel);
 
 // OBJ and STL are made on the first click; the click is replayed once the link has its URL.
 for (const testid of ['download-obj', 'download-stl']) {

@@ -1,6 +1,8 @@
 // The materials and validation tabs: asks the worker to inspect each opened model once (after
 // its first frame and its exports), keeps the answer in the store beside the model, and renders
-// the current model's answer into both panels.
+// the current model's answer into both panels. The Khronos validator runs only while its tab is
+// the one shown: loading and running it cost each opened model 0.3 s of CPU that nobody used
+// unless they looked.
 import { CodecFailure, type CodecBridge } from '../codec/bridge';
 import type { Store, Model } from '../state/store';
 import { MaterialsList } from './materials';
@@ -10,9 +12,15 @@ import { showValidation } from './validation';
  *  the worker's other jobs (chunk details) would wait behind it. */
 export const VALIDATE_UNASKED_BYTES = 16 * 1024 * 1024;
 
+/** The worker's note on an inspection made without the validator. */
+const NOT_VALIDATED = /when asked/;
+
 export class InspectionPanels {
   readonly materials: MaterialsList;
   private readonly asked = new Set<string>();
+  /** Models the validator was asked for. */
+  private readonly validating = new Set<string>();
+  private validationShown = false;
 
   constructor(
     private readonly store: Store,
@@ -33,25 +41,43 @@ export class InspectionPanels {
     this.render(null);
   }
 
-  /** Starts the inspection of `model` (once per opened model; `validate` forces the validator). */
+  /** The tab list shows `panel`: on the validation panel, the current model is validated. */
+  panelShown(panel: string): void {
+    this.validationShown = panel === this.validation.id;
+    const model = this.store.model;
+    if (this.validationShown && model) void this.inspect(model);
+  }
+
+  /** Starts the inspection of `model` (once per opened model, and once more with the validator
+   *  when its panel is shown; `validate` asks for the validator whatever the GLB's size). */
   async inspect(model: Model, validate = false): Promise<void> {
     const result = model.result;
-    if (!result || (this.asked.has(model.key) && !validate)) return;
-    this.asked.add(model.key);
+    if (!result) return;
     const glb = result.glbBlob;
-    const run = validate || (glb !== null && glb.size <= this.validateUnasked);
+    const run = validate || (this.validationShown && this.validatesUnasked(glb));
+    if (run ? this.validating.has(model.key) : this.asked.has(model.key)) return;
+    this.asked.add(model.key);
+    if (run) this.validating.add(model.key);
     try {
       const inspection = await this.bridge.inspect({ key: model.key, model: model.source, textures: model.textures }, glb, run);
+      // An inspection without the validator does not replace one with it.
+      const latest = this.store.state.models.find((m) => m.key === model.key);
+      if (!run && latest?.inspection && !NOT_VALIDATED.test(latest.inspection.validatorNote ?? '')) return;
       this.store.updateModel(model.key, { inspection });
     } catch (thrown) {
       // Cancelled by a newer drop: the model is asked again when it is shown again.
       this.asked.delete(model.key);
+      if (run) this.validating.delete(model.key);
       if (thrown instanceof CodecFailure && thrown.error.code === 'cancelled') return;
       const message = thrown instanceof Error ? thrown.message : String(thrown);
       this.store.updateModel(model.key, {
         inspection: { validator: null, validatorNote: `The model could not be inspected (${message}).`, problems: [], materials: [] },
       });
     }
+  }
+
+  private validatesUnasked(glb: Blob | null): boolean {
+    return glb !== null && glb.size <= this.validateUnasked;
   }
 
   private render(model: Model | null): void {
@@ -62,7 +88,10 @@ export class InspectionPanels {
       return;
     }
     const inspection = model.inspection ?? null;
-    showValidation(this.validation, { inspection, warnings: [...result.info.warnings, ...result.warnings] }, () => void this.inspect(model, true));
+    // Not validated yet, but small enough to be validated as soon as its panel is shown.
+    const pending = inspection !== null && NOT_VALIDATED.test(inspection.validatorNote ?? '') && this.validatesUnasked(result.glbBlob);
+    showValidation(this.validation, { inspection: pending ? null : inspection, warnings: [...result.info.warnings, ...result.warnings] },
+      () => void this.inspect(model, true));
     if (!result.glb && !result.glbBlob) this.materials.show([], 'The file did not convert: it has no materials to list.');
     else this.materials.show(inspection ? inspection.materials : null);
   }
