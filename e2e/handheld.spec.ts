@@ -230,9 +230,11 @@ for (const { size, schemes } of CASES) {
 
       test('the sample and the dwarf have the same silhouettes as on a desktop', async ({ page, browser, problems }, testInfo) => {
         test.slow();
-        for (const model of ['sample.cob', 'dwarf.cob']) {
-          const small = await render(page, model, tapControl);
-          const desktop = await desktopRender(browser, testInfo, scheme, model, problems);
+        const smalls = await renderModels(page, tapControl);
+        const desktops = await desktopRenders(browser, testInfo, scheme, problems);
+        for (const model of MODELS) {
+          const small = smalls.get(model)!;
+          const desktop = desktops.get(model)!;
           keep(testInfo, `${model}-${size.width}x${size.height}-${scheme}.png`, small.theme);
           keep(testInfo, `${model}-desktop-1024x700-${scheme}.png`, desktop.theme);
           const a = await silhouetteOf(page, small.shots);
@@ -313,14 +315,13 @@ interface Render {
   shots: Buffer[];
 }
 
-/** `model` without the grid, then on each background; `use` presses a control. */
-async function render(page: Page, model: string, use: (page: Page, control: Locator) => Promise<void>): Promise<Render> {
+/** The models the silhouettes compare: the sample, then the dwarf dropped on the same page. */
+const MODELS = ['sample.cob', 'dwarf.cob'] as const;
+
+/** Each of MODELS without the grid, on the theme's background and then on each other one; `use`
+ *  presses a control. One page: the sample as the page opens, then the dwarf dropped on it. */
+async function renderModels(page: Page, use: (page: Page, control: Locator) => Promise<void>): Promise<Map<string, Render>> {
   await openViewer(page, '?autoplay=0');
-  if (model !== 'sample.cob') {
-    await page.setInputFiles('#file-input', corpusFile(model));
-    await expect(page.locator('[data-file-name]').first()).toHaveText(model);
-    await settled(page);
-  }
   const grid = page.locator('#btn-grid');
   await use(page, grid);
   await expect(grid).toHaveAttribute('aria-pressed', 'false');
@@ -329,35 +330,46 @@ async function render(page: Page, model: string, use: (page: Page, control: Loca
     const { width, height } = view.getBoundingClientRect();
     Object.assign(view.style, { width: `${width}px`, height: `${height}px`, alignSelf: 'start' });
   });
-  const theme = await viewShot(page);
-  const shots = [theme];
   const background = page.locator('#btn-background');
-  for (const next of ['light', 'dark']) {
-    await use(page, background);
-    await expect(background).toHaveText(`Background: ${next}`);
-    shots.push(await viewShot(page));
+  const renders = new Map<string, Render>();
+  for (const model of MODELS) {
+    if (model !== 'sample.cob') {
+      // Back to the theme's background (the cycle goes on from dark), then the next model.
+      await use(page, background);
+      await expect(background).toHaveText('Background: theme');
+      await page.setInputFiles('#file-input', corpusFile(model));
+      await expect(page.locator('[data-file-name]').first()).toHaveText(model);
+      await settled(page);
+    }
+    const theme = await viewShot(page);
+    const shots = [theme];
+    for (const next of ['light', 'dark']) {
+      await use(page, background);
+      await expect(background).toHaveText(`Background: ${next}`);
+      shots.push(await viewShot(page));
+    }
+    renders.set(model, { theme, shots });
   }
-  return { theme, shots };
+  return renders;
 }
 
-// The desktop render of a model in a scheme is the same whichever handheld size it is compared
-// with: each worker makes it once (16 renders of a page in a new context become at most 4).
-const desktopRenders = new Map<string, Promise<Render>>();
+// The desktop renders in a scheme are the same whichever handheld size they are compared with:
+// each worker makes them once per scheme.
+const desktopRendersByScheme = new Map<Scheme, Promise<Map<string, Render>>>();
 
-/** The same model in the same scheme at the desktop size (the config's default viewport). */
-function desktopRender(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, model: string, problems: string[]): Promise<Render> {
-  const key = `${colorScheme} ${model}`;
-  let render = desktopRenders.get(key);
-  if (!render) {
-    render = freshDesktopRender(browser, testInfo, colorScheme, model, problems);
-    desktopRenders.set(key, render);
-    // A failed render is not kept: the next test makes its own (and reports its own failure).
-    render.catch(() => desktopRenders.delete(key));
+/** MODELS in `colorScheme` at the desktop size (the config's default viewport). */
+function desktopRenders(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, problems: string[]): Promise<Map<string, Render>> {
+  let renders = desktopRendersByScheme.get(colorScheme);
+  if (!renders) {
+    renders = freshDesktopRenders(browser, testInfo, colorScheme, problems);
+    desktopRendersByScheme.set(colorScheme, renders);
+    // Failed renders are not kept: the next test makes its own (and reports its own failure).
+    renders.catch(() => desktopRendersByScheme.delete(colorScheme));
   }
-  return render;
+  return renders;
 }
 
-async function freshDesktopRender(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, model: string, problems: string[]): Promise<Render> {
+async function freshDesktopRenders(browser: Browser, testInfo: TestInfo, colorScheme: Scheme, problems: string[]): Promise<Map<string, Render>> {
   const { baseURL } = testInfo.project.use;
   const context = await browser.newContext({ baseURL, serviceWorkers: 'block', viewport: { width: 1024, height: 700 }, colorScheme });
   try {
@@ -366,7 +378,7 @@ async function freshDesktopRender(browser: Browser, testInfo: TestInfo, colorSch
     page.on('console', (message) => {
       if (message.type() === 'error') problems.push(`desktop console error: ${message.text()}`);
     });
-    return await render(page, model, clickControl);
+    return await renderModels(page, clickControl);
   } finally {
     await context.close();
   }
