@@ -12,14 +12,13 @@ import { showValidation } from './validation';
  *  the worker's other jobs (chunk details) would wait behind it. */
 export const VALIDATE_UNASKED_BYTES = 16 * 1024 * 1024;
 
-/** The worker's note on an inspection made without the validator. */
-const NOT_VALIDATED = /when asked/;
-
 export class InspectionPanels {
   readonly materials: MaterialsList;
   private readonly asked = new Set<string>();
-  /** Models the validator was asked for. */
+  /** Models the validator was asked for, and those whose validation panel has its last word
+   *  (the validator's report, or why there is none). */
   private readonly validating = new Set<string>();
+  private readonly answered = new Set<string>();
   private validationShown = false;
 
   constructor(
@@ -61,14 +60,15 @@ export class InspectionPanels {
     try {
       const inspection = await this.bridge.inspect({ key: model.key, model: model.source, textures: model.textures }, glb, run);
       // An inspection without the validator does not replace one with it.
-      const latest = this.store.state.models.find((m) => m.key === model.key);
-      if (!run && latest?.inspection && !NOT_VALIDATED.test(latest.inspection.validatorNote ?? '')) return;
+      if (!run && this.answered.has(model.key)) return;
+      if (run) this.answered.add(model.key);
       this.store.updateModel(model.key, { inspection });
     } catch (thrown) {
       // Cancelled by a newer drop: the model is asked again when it is shown again.
       this.asked.delete(model.key);
       if (run) this.validating.delete(model.key);
       if (thrown instanceof CodecFailure && thrown.error.code === 'cancelled') return;
+      this.answered.add(model.key);
       const message = thrown instanceof Error ? thrown.message : String(thrown);
       this.store.updateModel(model.key, {
         inspection: { validator: null, validatorNote: `The model could not be inspected (${message}).`, problems: [], materials: [] },
@@ -89,7 +89,7 @@ export class InspectionPanels {
     }
     const inspection = model.inspection ?? null;
     // Not validated yet, but small enough to be validated as soon as its panel is shown.
-    const pending = inspection !== null && NOT_VALIDATED.test(inspection.validatorNote ?? '') && this.validatesUnasked(result.glbBlob);
+    const pending = inspection !== null && !this.answered.has(model.key) && this.validatesUnasked(result.glbBlob);
     showValidation(this.validation, { inspection: pending ? null : inspection, warnings: [...result.info.warnings, ...result.warnings] },
       () => void this.inspect(model, true));
     if (!result.glb && !result.glbBlob) this.materials.show([], 'The file did not convert: it has no materials to list.');
