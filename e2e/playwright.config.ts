@@ -1,9 +1,11 @@
-// Playwright over the built site (web/dist) in Debian's chromium. The config starts its own
-// static server on a free port; workers inherit the port through the environment.
+// Playwright over the built site (web/dist) in Debian's chromium-headless-shell (why:
+// scripts/browser.mjs; COBWEB_CHROMIUM=/usr/bin/chromium runs the full browser). The config
+// starts its own static server on a free port; workers inherit the port through the environment.
 import { execFileSync } from 'node:child_process';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from '@playwright/test';
+import { CHROMIUM } from '../scripts/browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const repo = resolve(here, '..');
@@ -18,7 +20,7 @@ const port = process.env.COBWEB_E2E_PORT;
 const baseURL = `http://127.0.0.1:${port}/`;
 
 const LAUNCH = {
-  executablePath: '/usr/bin/chromium',
+  executablePath: CHROMIUM,
   args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--disable-component-update',
     '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 };

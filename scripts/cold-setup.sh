@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Measures the set-up as a newcomer meets it (README's set-up table): a fresh clone of this
 # repository in DIR, with ../shared beside it, an empty CARGO_HOME and npm cache, and no wasm32
-# target; with --fresh-apt (as root) also without Debian's chromium and assimp-utils. Runs a cold
-# `npm test`, then the same again (warm: nothing changed, so it replays the cold run's result),
-# then again with `--rerun` (warm, every test run), then a cold `npm start` in a second clone
-# until the page is served. Times in DIR/times.txt, logs beside it. It changes the machine: the wasm32 target
-# (and with --fresh-apt the apt packages) are removed, and put back by the runs themselves.
+# target; with --fresh-apt (as root) also without Debian's chromium packages and assimp-utils.
+# Runs a cold `npm test`, then the same again (warm: nothing changed, so it replays the cold
+# run's result), then again with `--rerun` (warm, every test run), then a cold `npm start` in a
+# second clone until the page is served. Times in DIR/times.txt, logs beside it. It changes the
+# machine: the wasm32 target (and with --fresh-apt the apt packages) are removed, and put back
+# by the runs themselves.
 #   bash scripts/cold-setup.sh /tmp/cold [--fresh-apt]
 set -u
 dir=${1:?usage: cold-setup.sh DIR [--fresh-apt]}
@@ -16,7 +17,7 @@ note() { echo "$*" | tee -a "$dir/times.txt"; }
 load() { cut -d' ' -f1 /proc/loadavg; }
 git clone -q "$repo" "$dir/main" && ln -s "$shared" "$dir/shared"
 rustup target remove wasm32-unknown-unknown > "$dir/prep.log" 2>&1
-if [ "${2:-}" = --fresh-apt ]; then apt-get remove -y chromium chromium-common chromium-driver assimp-utils >> "$dir/prep.log" 2>&1; fi
+if [ "${2:-}" = --fresh-apt ]; then apt-get remove -y chromium chromium-common chromium-driver chromium-headless-shell assimp-utils >> "$dir/prep.log" 2>&1; fi
 note "$(git -C "$dir/main" log --oneline -1) on$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2), $(nproc) threads"
 cd "$dir/main"
 for run in cold warm rerun; do

@@ -3,13 +3,14 @@
 //
 // The inputs are everything a test can read: every file git would commit (tracked and untracked,
 // not ignored, by content), the corpus the tests read, the tools that build and run them (rustc,
-// cargo, Node, the installed npm packages, chromium, assimp) and the COBWEB_* settings. Whatever
+// cargo, Node, the installed npm packages, the browser, assimp) and the COBWEB_* settings. Whatever
 // is derived from those (rust/target, the WASM package, web/dist) is made again by the run
 // anyway. CI never replays (`CI` set), nor does `npm test -- --rerun`; both still remember.
 import { createHash } from 'node:crypto';
 import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
 import { output, root } from './lib.mjs';
+import { CHROMIUM } from './browser.mjs';
 
 /** The checkout, its corpus (found as rust/testkit finds it) and where the record is kept. */
 function places(at = {}) {
@@ -66,8 +67,8 @@ export function inputsKey(at, sources = sourcesDigest(at)) {
     ['rustc', ['-vV']],
     ['cargo', ['-V']],
     ['rustup', ['target', 'list', '--installed']],
-    ['/usr/bin/chromium', ['--version']],
-    ['dpkg-query', ['-W', 'assimp-utils', 'chromium', 'chromium-driver']],
+    [CHROMIUM, ['--version']],
+    ['dpkg-query', ['-W', 'assimp-utils', 'chromium', 'chromium-headless-shell']],
   ];
   for (const [cmd, args] of tools) hash.update(`${cmd} ${args.join(' ')}\0${output(cmd, args) ?? 'missing'}\0`);
   hash.update(`node ${process.version}\0`);

@@ -2,6 +2,7 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { background, freshLog, newer, output, root, run, step } from './lib.mjs';
+import { CHROMIUM, CHROMIUM_PACKAGE, DEFAULT_CHROMIUM } from './browser.mjs';
 
 export function setupRust() {
   const targets = output('rustup', ['target', 'list', '--installed']) ?? '';
@@ -32,20 +33,23 @@ export function setupNodeInBackground() {
   return background('installing npm dependencies', 'npm', npmInstall(), logPath);
 }
 
-const APT_PACKAGES = ['chromium', 'assimp-utils'];
+const APT_PACKAGES = [CHROMIUM_PACKAGE, 'assimp-utils'];
 
 function haveBrowserTools() {
-  return existsSync('/usr/bin/chromium') && existsSync('/usr/bin/assimp');
+  return existsSync(CHROMIUM) && existsSync('/usr/bin/assimp');
 }
 
 /**
- * Debian's chromium (the browser tests) and assimp-utils (the outside reader the interchange
- * tests check our files with), when missing. As root it runs in the background, its output in
+ * Debian's chromium-headless-shell (the browser tests; scripts/browser.mjs) and assimp-utils
+ * (the outside reader the interchange tests check our files with), when missing. As root it runs in the background, its output in
  * rust/target/apt-install.log: apt waits on the network and dpkg, so it costs the compile that
  * runs meanwhile little. Resolves when installed.
  */
 export function setupBrowser() {
   if (haveBrowserTools()) return Promise.resolve();
+  if (CHROMIUM !== DEFAULT_CHROMIUM && !existsSync(CHROMIUM)) {
+    throw new Error(`COBWEB_CHROMIUM is ${CHROMIUM}, which does not exist`);
+  }
   const install = ['install', '-y', '--no-install-recommends', ...APT_PACKAGES];
   if (process.getuid?.() !== 0) {
     step(`Installing Debian's ${APT_PACKAGES.join(' and ')} for the browser and interchange tests`);
@@ -57,6 +61,6 @@ export function setupBrowser() {
   step(`Installing Debian's ${APT_PACKAGES.join(' and ')} in the background (log: ${logPath})`);
   return background(`installing ${APT_PACKAGES.join(', ')}`, 'sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], logPath)
     .then(() => {
-      if (!haveBrowserTools()) throw new Error(`apt-get installed ${APT_PACKAGES.join(', ')} but /usr/bin/chromium or /usr/bin/assimp is missing; see ${logPath}`);
+      if (!haveBrowserTools()) throw new Error(`apt-get installed ${APT_PACKAGES.join(', ')} but ${CHROMIUM} or /usr/bin/assimp is missing; see ${logPath}`);
     });
 }

@@ -1,6 +1,6 @@
 // Benchmark (not a test): how long a file takes from the pick/drop to the first frame of it in
 // the viewer, and the longest main-thread task meanwhile (goal: <= 1.5 s and <= 100 ms for the
-// 67 MB ASCII sphere). Runs the built site (web/dist) in Debian's chromium.
+// 67 MB ASCII sphere). Runs the built site (web/dist) in the tests' browser (scripts/browser.mjs).
 //
 //   node e2e/bench/first-frame.mjs <file.cob> [runs]
 //

@@ -1,7 +1,7 @@
 // Benchmark (not a test): how long a click in the view takes to find the object under it on the
 // main thread (goal: under 16 ms on the 1M-triangle sphere, with the BVH of viewer/bvh.ts), and
-// how long after the first frame the BVH is ready. Runs the built site (web/dist) in Debian's
-// chromium; each click's pick is the page's own `cobweb:pick` measure.
+// how long after the first frame the BVH is ready. Runs the built site (web/dist) in the tests'
+// browser (scripts/browser.mjs); each click's pick is the page's own `cobweb:pick` measure.
 //
 //   node e2e/bench/picking.mjs [file.cob] [clicks]
 //

@@ -1,10 +1,12 @@
 // What the browser benchmarks share: the built site (web/dist) served by `vite preview` on a free
-// port, and Debian's chromium with SwiftShader. The server goes with the script however it ends.
+// port, and the browser the tests drive (scripts/browser.mjs) with SwiftShader. The server goes
+// with the script however it ends.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM } from '../../scripts/browser.mjs';
 
 export const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -36,7 +38,7 @@ export async function serveSite() {
 
 export function launchBrowser() {
   return chromium.launch({
-    executablePath: '/usr/bin/chromium',
+    executablePath: CHROMIUM,
     args: ['--no-sandbox', '--disable-quic', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
 }
