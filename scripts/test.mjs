@@ -42,7 +42,7 @@ main(async () => {
   await buildSite();
   step('Node tests over the real WASM build (tests/)');
   await runAsync('node', ['--test', '--test-reporter=spec', 'tests/']);
-  step('Browser tests (Playwright in Debian chromium, e2e/)');
+  step("Browser tests (Playwright in Debian's chromium-headless-shell, e2e/)");
   await runAsync('playwright', ['test', '--config', 'e2e/playwright.config.ts']);
   if (sources && !rememberGreen(sources, (Date.now() - started) / 1000)) {
     step('Some file changed while the tests ran: this green run is not remembered');
