@@ -1,8 +1,9 @@
 // `npm test`: set up what is missing, then run every test; exits non-zero if anything fails.
 // On exactly the inputs of the last green run it says so and stops (`--rerun` runs anyway).
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { greenOn, inputsKey, rememberGreen, sourcesDigest } from './last-green.mjs';
-import { finish, freshLog, main, root, runAsync, step } from './lib.mjs';
+import { background, finish, freshLog, main, root, runAsync, step } from './lib.mjs';
 import { setupBrowser, setupNodeInBackground, setupRust } from './setup.mjs';
 import { buildSite, buildWasm } from './build.mjs';
 
@@ -35,15 +36,27 @@ main(async () => {
   wasm.catch(() => undefined); // awaited below; this only keeps an early failure from counting as unhandled
   step('Compiling the Rust tests (cargo test --no-run, whole workspace)');
   await runAsync('cargo', ['test', '--no-run', ...workspace]);
-  await finish("Debian's chromium and assimp", tools);
-  step('Rust tests (cargo test, whole workspace)');
-  await runAsync('cargo', ['test', ...workspace]);
+  await finish("Debian's chromium-headless-shell and assimp", tools);
+  // The Rust and Node tests run beside the browser tests, their output in logs printed after:
+  // the browser suite leaves a fifth of the two cores idle (its pages wait on each other and on
+  // SwiftShader), and the others end long before its stress tests, which run last and alone.
+  const rustLog = freshLog(join(root, 'rust', 'target', 'rust-tests.log'));
+  step(`Rust tests in the background (cargo test, whole workspace; log: ${rustLog})`);
+  const rust = background('the Rust tests', 'cargo', ['test', ...workspace], rustLog);
   await finish('the WASM build', wasm);
   await buildSite();
-  step('Node tests over the real WASM build (tests/)');
-  await runAsync('node', ['--test', '--test-reporter=spec', 'tests/']);
+  const nodeLog = freshLog(join(root, 'rust', 'target', 'node-tests.log'));
+  step(`Node tests over the real WASM build in the background (tests/; log: ${nodeLog})`);
+  const nodeTests = background('the Node tests', 'node', ['--test', '--test-reporter=spec', 'tests/'], nodeLog);
   step("Browser tests (Playwright in Debian's chromium-headless-shell, e2e/)");
-  await runAsync('playwright', ['test', '--config', 'e2e/playwright.config.ts']);
+  const browser = runAsync('playwright', ['test', '--config', 'e2e/playwright.config.ts']);
+  const outcomes = await Promise.allSettled([rust, nodeTests, browser]);
+  for (const [what, log] of [['Rust tests', rustLog], ['Node tests', nodeLog]]) {
+    step(`${what}: their log (${log})`);
+    process.stdout.write(readFileSync(log, 'utf8'));
+  }
+  const failed = outcomes.filter((o) => o.status === 'rejected').map((o) => o.reason.message);
+  if (failed.length) throw new Error(failed.join('\n'));
   if (sources && !rememberGreen(sources, (Date.now() - started) / 1000)) {
     step('Some file changed while the tests ran: this green run is not remembered');
   }
