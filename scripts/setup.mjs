@@ -33,34 +33,41 @@ export function setupNodeInBackground() {
   return background('installing npm dependencies', 'npm', npmInstall(), logPath);
 }
 
-const APT_PACKAGES = [CHROMIUM_PACKAGE, 'assimp-utils'];
+const ASSIMP = '/usr/bin/assimp';
+
+/** The apt packages of the browser tests' tools that are not there yet. */
+function missingPackages() {
+  const tools = [[CHROMIUM, CHROMIUM_PACKAGE], [ASSIMP, 'assimp-utils']];
+  return tools.filter(([path]) => !existsSync(path)).map(([, pkg]) => pkg);
+}
 
 function haveBrowserTools() {
-  return existsSync(CHROMIUM) && existsSync('/usr/bin/assimp');
+  return missingPackages().length === 0;
 }
 
 /**
  * Debian's chromium-headless-shell (the browser tests; scripts/browser.mjs) and assimp-utils
- * (the outside reader the interchange tests check our files with), when missing. As root it runs in the background, its output in
- * rust/target/apt-install.log: apt waits on the network and dpkg, so it costs the compile that
- * runs meanwhile little. Resolves when installed.
+ * (the outside reader the interchange tests check our files with), those missing. As root it
+ * runs in the background, its output in rust/target/apt-install.log: apt waits on the network
+ * and dpkg, so it costs the compile that runs meanwhile little. Resolves when installed.
  */
 export function setupBrowser() {
   if (haveBrowserTools()) return Promise.resolve();
   if (CHROMIUM !== DEFAULT_CHROMIUM && !existsSync(CHROMIUM)) {
     throw new Error(`COBWEB_CHROMIUM is ${CHROMIUM}, which does not exist`);
   }
-  const install = ['install', '-y', '--no-install-recommends', ...APT_PACKAGES];
+  const packages = missingPackages();
+  const install = ['install', '-y', '--no-install-recommends', ...packages];
   if (process.getuid?.() !== 0) {
-    step(`Installing Debian's ${APT_PACKAGES.join(' and ')} for the browser and interchange tests`);
+    step(`Installing Debian's ${packages.join(' and ')} for the browser and interchange tests`);
     run('sudo', ['apt-get', 'update']);
     run('sudo', ['apt-get', ...install]);
     return Promise.resolve();
   }
   const logPath = freshLog(join(root, 'rust', 'target', 'apt-install.log'));
-  step(`Installing Debian's ${APT_PACKAGES.join(' and ')} in the background (log: ${logPath})`);
-  return background(`installing ${APT_PACKAGES.join(', ')}`, 'sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], logPath)
+  step(`Installing Debian's ${packages.join(' and ')} in the background (log: ${logPath})`);
+  return background(`installing ${packages.join(', ')}`, 'sh', ['-c', `apt-get update && apt-get ${install.join(' ')}`], logPath)
     .then(() => {
-      if (!haveBrowserTools()) throw new Error(`apt-get installed ${APT_PACKAGES.join(', ')} but ${CHROMIUM} or /usr/bin/assimp is missing; see ${logPath}`);
+      if (!haveBrowserTools()) throw new Error(`apt-get installed ${packages.join(', ')} but ${CHROMIUM} or ${ASSIMP} is missing; see ${logPath}`);
     });
 }
