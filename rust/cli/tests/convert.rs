@@ -128,3 +128,37 @@ fn a_missing_input_is_an_error_naming_it() {
     assert_eq!(run.code, 1);
     assert!(run.stderr.starts_with("error: /nonexistent/x.cob: cannot read"), "{}", run.stderr);
 }
+
+#[test]
+fn an_output_already_there_is_replaced_whole_whether_it_was_longer_or_shorter() {
+    // The CLI writes over an existing output in place and then cuts it to length (quicker on
+    // ext4 than emptying it first): no byte of the old file may trail the new one, and a short
+    // old file grows to the whole new one.
+    let dir = tempfile::tempdir().unwrap();
+    let fresh = out(&dir, "fresh.glb");
+    let run = cobweb(&["convert", &corpus_file("dwarf.cob"), &fresh]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let expected = std::fs::read(&fresh).unwrap();
+    for old_len in [expected.len() * 3 + 7, expected.len() / 2, 0] {
+        let target = out(&dir, "again.glb");
+        std::fs::write(&target, vec![0xAB; old_len]).unwrap();
+        let run = cobweb(&["convert", &corpus_file("dwarf.cob"), &target]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        assert!(std::fs::read(&target).unwrap() == expected, "over an old file of {old_len} bytes the output differs from a fresh one");
+    }
+    // The same for a trueSpace output, whose bytes come whole rather than as GLB pieces.
+    let cob = out(&dir, "back.cob");
+    std::fs::write(&cob, vec![b'x'; 5 << 20]).unwrap();
+    let run = cobweb(&["convert", "--flavour", "ascii", &corpus_file("molecule.cob"), &cob]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let fresh_cob = out(&dir, "fresh.cob");
+    assert_eq!(cobweb(&["convert", "--flavour", "ascii", &corpus_file("molecule.cob"), &fresh_cob]).code, 0);
+    assert!(std::fs::read(&cob).unwrap() == std::fs::read(&fresh_cob).unwrap(), "the ASCII output kept old bytes");
+}
+
+#[test]
+fn an_output_that_is_a_device_is_written_without_cutting_it() {
+    // /dev/null has no length to cut: the conversion must still succeed.
+    let run = cobweb(&["convert", &corpus_file("molecule.cob"), "/dev/null", "--to", "glb"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+}
