@@ -14,7 +14,7 @@
 // Results: bench-results.json at the top, a markdown table on stdout, in README.md and docs/benchmarks.md,
 // raw runs in bench-out/.
 import { spawnSync } from 'node:child_process';
-import { closeSync, copyFileSync, existsSync, fstatSync, mkdirSync, openSync, readFileSync, readSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { closeSync, copyFileSync, existsSync, fstatSync, mkdirSync, openSync, readFileSync, readSync, rmSync, statSync, writeFileSync, writeSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import os from 'node:os';
 import { join } from 'node:path';
@@ -65,10 +65,20 @@ async function child(tool, input, output) {
         closeSync(fd);
       }
     };
-    convert = (name, incoming) => {
+    // The GLB's pieces go to the file straight from the codec's memory (`write_glb`), as a Node
+    // caller converting files does; the viewer's worker takes them in one JS array (`glb()`),
+    // which costs a 23.5 MB array and its copy more here.
+    convert = (name, incoming, output) => {
       const doc = pkg.Document.open_incoming(name, incoming, () => {});
       try {
-        return doc.glb();
+        const fd = openSync(output, 'w');
+        try {
+          doc.write_glb((piece) => {
+            for (let at = 0; at < piece.length;) at += writeSync(fd, piece, at);
+          });
+        } finally {
+          closeSync(fd);
+        }
       } finally {
         doc.free();
       }
@@ -76,20 +86,19 @@ async function child(tool, input, output) {
   } else if (tool === 'assimpjs') {
     const require = createRequire(join(nodePrefix, 'package.json'));
     const ajs = await require('assimpjs')();
-    convert = (name, bytes) => {
+    convert = (name, bytes, output) => {
       const list = new ajs.FileList();
       list.AddFile(name, bytes);
       const result = ajs.ConvertFileList(list, 'glb2');
       if (!result.IsSuccess() || result.FileCount() === 0) throw new Error(`assimpjs: ${result.GetErrorCode()}`);
-      return result.GetFile(0).GetContent();
+      writeFileSync(output, result.GetFile(0).GetContent());
     };
   } else {
     throw new Error(`unknown tool ${tool}`);
   }
   const ready = performance.now();
   const cpu0 = process.cpuUsage();
-  const glb = convert('sphere.cob', readInput(input));
-  writeFileSync(output, glb);
+  convert('sphere.cob', readInput(input), output);
   const cpu = process.cpuUsage(cpu0);
   const done = performance.now();
   process.stdout.write(JSON.stringify({

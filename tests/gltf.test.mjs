@@ -40,3 +40,29 @@ test('the dwarf with its textures beside it embeds them; without them it warns',
   assert.ok(report.info.resources.some((r) => r.pointer.startsWith('/images/')), 'images embedded');
   assert.ok(glb.length > plain.length + 80000, 'texture bytes are in the GLB');
 });
+
+test('write_glb hands over the same bytes as glb(), in pieces, for every corpus file and the sample', () => {
+  // The Node benchmark writes its GLB through write_glb: what it writes must be what the viewer
+  // gets from glb(). The dwarf also carries its textures, so image pieces are in the stream.
+  for (const [name, make] of cases) {
+    const doc = make();
+    if (name === 'assimp/dwarf.cob') for (const f of readdirSync(textures)) doc.add_texture(f, readFileSync(join(textures, f)));
+    const whole = doc.glb();
+    const warned = doc.last_warnings_json();
+    const pieces = [];
+    doc.write_glb((piece) => pieces.push(piece.slice()));
+    assert.ok(pieces.length >= 2, `${name}: the header and JSON come apart from the buffer`);
+    assert.deepEqual(Buffer.concat(pieces), Buffer.from(whole), name);
+    assert.equal(doc.last_warnings_json(), warned, `${name}: the same warnings`);
+  }
+});
+
+test('an exception thrown by the write_glb callback stops it and is thrown on unchanged', () => {
+  const doc = Document.sample();
+  const full = new Error('ENOSPC: no space left on device');
+  let calls = 0;
+  assert.throws(() => doc.write_glb(() => { calls += 1; throw full; }), (e) => e === full);
+  assert.equal(calls, 1, 'no piece after the one that threw');
+  // The document still works after it.
+  assert.ok(doc.glb().length > 0);
+});

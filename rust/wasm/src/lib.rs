@@ -186,18 +186,40 @@ impl Document {
     /// them out in one WASM vector first would cost a second copy of the whole GLB and grow
     /// the WASM memory by its size.
     pub fn glb(&mut self) -> Result<js_sys::Uint8Array, JsError> {
-        let parts = cobweb_gltf::to_glb_parts(&self.decoded.file, &self.textures(), &cobweb_gltf::Options::default())
-            .map_err(|e| gltf_error(&self.name, &e))?;
-        self.last_warnings = parts.warnings.into_iter().map(Warning::erased).collect();
-        self.last_stats = parts.stats;
-        let out = js_sys::Uint8Array::new_with_length(parts.glb.len() as u32);
+        let glb = self.glb_parts()?;
+        let out = js_sys::Uint8Array::new_with_length(glb.len() as u32);
         let mut at = 0u32;
-        for piece in parts.glb.pieces() {
+        for piece in glb.pieces() {
             let end = at + piece.len() as u32;
             out.subarray(at, end).copy_from(piece);
             at = end;
         }
         Ok(out)
+    }
+
+    /// The same GLB handed to `write` piece by piece, in order, each a view into the codec's
+    /// memory that is valid only during that call (the callback must not call into the codec):
+    /// a caller writing a file (Node) writes them straight from there. For the 23.5 MB GLB of
+    /// the benchmark sphere, `glb()`'s JS array and its copy cost 19-21 ms. An exception thrown
+    /// by `write` stops the writing and is thrown on, as it was.
+    pub fn write_glb(&mut self, write: &js_sys::Function) -> Result<(), JsValue> {
+        let glb = self.glb_parts()?;
+        for piece in glb.pieces() {
+            // SAFETY: the view covers the piece's initialised bytes, and nothing allocates in
+            // the codec while it is alive: the callback is told not to call into the codec, and
+            // the next view is made after it returns.
+            let view = unsafe { js_sys::Uint8Array::view(piece) };
+            write.call1(&JsValue::NULL, &view)?;
+        }
+        Ok(())
+    }
+
+    fn glb_parts(&mut self) -> Result<cobweb_gltf::Glb, JsError> {
+        let parts = cobweb_gltf::to_glb_parts(&self.decoded.file, &self.textures(), &cobweb_gltf::Options::default())
+            .map_err(|e| gltf_error(&self.name, &e))?;
+        self.last_warnings = parts.warnings.into_iter().map(Warning::erased).collect();
+        self.last_stats = parts.stats;
+        Ok(parts.glb)
     }
 
     /// `.gltf` JSON with its buffer and images embedded.
