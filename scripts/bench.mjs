@@ -372,7 +372,7 @@ function markdown(results, cpu, info, failures, { segments, rings, sizes }) {
     '',
     `Input: the ${segments}×${rings} UV sphere written by cobweb (ASCII ${mb('ascii-to-glb')} MB, binary ${mb('binary-to-glb')} MB), ` +
       `converted to GLB. Median of ${results[0]?.runs ?? 0} runs after a warm-up, tools alternating; peak memory is the process's maximum RSS. ` +
-      `Node tools are timed inside the process from reading the file to writing the GLB (Node start and WASM instantiation excluded). ` +
+      `Node tools are timed inside the process from reading the file to writing the GLB (Node start and WASM instantiation excluded; cobweb-wasm writes the GLB's pieces from its memory with \`write_glb\`, assimpjs its one array). ` +
       `Speed and target compare wall time; CPU time (user + system) is less disturbed by other work on the machine.`,
     `Machine: ${info.cpu}, ${info.memory}, ${info.os}, Node ${info.node}, assimp ${info.assimp}; ${info.load}.`,
   );
