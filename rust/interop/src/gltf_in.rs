@@ -54,7 +54,21 @@ fn load(uri: &str, place: &str, files: &dyn FileSource) -> Result<Vec<u8>, Impor
     files.find(&name).ok_or_else(|| err(format!("{place} ({name})"), format!("the file {name} it names was not found (give it beside the model, or drop it with the model)")))
 }
 
+/// The GLB header's total length, checked before the `gltf` crate reads it: it subtracts the
+/// header's 12 bytes from that length unchecked (an overflow panic in a build with overflow
+/// checks, a wrapped length otherwise).
+fn check_glb_header(bytes: &[u8]) -> Result<(), ImportError> {
+    if let Some(field) = bytes.strip_prefix(b"glTF").and_then(|rest| rest.get(4..8)) {
+        let length = u32::from_le_bytes(field.try_into().expect("four bytes"));
+        if length < 12 {
+            return Err(err("GLB header, byte 8", format!("the file's length is given as {length} bytes, less than the 12-byte header itself")));
+        }
+    }
+    Ok(())
+}
+
 pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+    check_glb_header(bytes)?;
     let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| err("glTF", e.to_string()))?;
     let mut warnings = Vec::new();
     let doc = &gltf.document;

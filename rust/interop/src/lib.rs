@@ -4,14 +4,15 @@
 //! (binary STL), both from the triangles and world matrices the glTF converter builds
 //! ([`triangles`]), so that every format shows the same surface.
 //!
-//! Into trueSpace: [`gltf_in`] (GLB, .gltf) and [`obj_in`] (OBJ + MTL) read into one neutral
-//! scene ([`import`]), which [`cob_build`] turns into the codec's model, written by the codec's
-//! own writers in either flavour, textures beside it ([`image_out`]).
+//! Into trueSpace: [`gltf_in`] (GLB, .gltf) and [`obj_in`] (OBJ, its MTL read by [`mtl_in`])
+//! read into one neutral scene ([`import`]), which [`cob_build`] turns into the codec's model,
+//! written by the codec's own writers in either flavour, textures beside it ([`image_out`]).
 
 pub mod cob_build;
 pub mod gltf_in;
 pub mod image_out;
 pub mod import;
+pub mod mtl_in;
 pub mod obj_in;
 pub mod obj_out;
 pub mod stl_out;

@@ -19,10 +19,11 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     let mut warnings = Vec::new();
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let missing_mtl = std::cell::RefCell::new(Vec::new());
+    let mtl_warnings = std::cell::RefCell::new(Vec::new());
     let loaded = tobj::load_obj_buf(&mut BufReader::new(bytes), &options, |path| {
         let name = path.to_string_lossy().into_owned();
         match files.find(&name) {
-            Some(mtl) => tobj::load_mtl_buf(&mut BufReader::new(&mtl[..])),
+            Some(mtl) => Ok(crate::mtl_in::read(&mtl, &name, &mut mtl_warnings.borrow_mut())),
             None => {
                 missing_mtl.borrow_mut().push(name);
                 Err(tobj::LoadError::OpenFileFailed)
@@ -33,6 +34,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         Some((line, what)) => ImportError::new(format!("line {line}"), what),
         None => ImportError::new("OBJ", e.to_string()),
     })?;
+    warnings.extend(mtl_warnings.into_inner());
     for name in missing_mtl.into_inner() {
         warnings.push(format!("the material library {name} was not found; faces are grey"));
     }
@@ -84,8 +86,18 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     for model in models {
         let mesh = &model.mesh;
         let positions: Vec<[f32; 3]> = mesh.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
-        let normals = (!mesh.normals.is_empty()).then(|| mesh.normals.chunks_exact(3).map(|n| [n[0], n[1], n[2]]).collect::<Vec<_>>());
-        let uvs = (!mesh.texcoords.is_empty()).then(|| mesh.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]).collect::<Vec<_>>());
+        // tobj lists a normal and a UV only for the corners that give one, so when some faces
+        // give them and some do not, the lists no longer line up with the vertices.
+        let whole = |len: usize, what: &str, warnings: &mut Vec<String>| {
+            let whole = len == positions.len();
+            if len > 0 && !whole {
+                let name = if model.name.is_empty() { "object" } else { &model.name };
+                warnings.push(format!("{name}: some faces give {what} and some do not, which cannot be told apart; its {what} are dropped"));
+            }
+            len > 0 && whole
+        };
+        let normals = whole(mesh.normals.len() / 3, "normals", &mut warnings).then(|| mesh.normals.chunks_exact(3).map(|n| [n[0], n[1], n[2]]).collect::<Vec<_>>());
+        let uvs = whole(mesh.texcoords.len() / 2, "texture coordinates", &mut warnings).then(|| mesh.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]).collect::<Vec<_>>());
         let triangles: Vec<[u32; 3]> = mesh.indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
         let part = PartIn { material: mesh.material_id.filter(|&i| i < materials.len()), positions, normals, uvs, triangles };
         match roots.last_mut() {

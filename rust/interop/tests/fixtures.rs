@@ -116,3 +116,51 @@ fn a_gltf_light_and_a_parent_node_become_lght_and_grou_in_a_scn() {
         assert!(file.chunks[2..6].iter().filter(|c| c.header.kind.display() != "ShBx" && c.header.kind.display() != "Mat1").all(|c| c.header.parent == grou.header.id));
     }
 }
+
+#[test]
+fn an_obj_whose_faces_mix_corners_with_and_without_uvs_and_normals_converts_without_them_and_says_so() {
+    // The first face gives `v/vt/vn` at each corner, the second only `v`: tobj then lists UVs
+    // and normals for some vertices only, and they no longer line up (this panicked, found by
+    // the `import` fuzz target).
+    let obj = "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\nf 1 3 4\n";
+    let done = to_cob(obj.as_bytes(), Source::Obj, "q", &NoFiles, Flavour::Binary).expect("converts");
+    assert_eq!(done.counts.faces, 2);
+    for what in ["texture coordinates", "normals"] {
+        assert!(done.warnings.iter().any(|w| w.contains("quad") && w.contains(&format!("its {what} are dropped"))), "{what}: {:?}", done.warnings);
+    }
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let mesh = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::PolH(m) => Some(m.clone()),
+        _ => None,
+    }).expect("PolH");
+    assert_eq!(mesh.vertices.len(), 4);
+}
+
+#[test]
+fn an_mtl_colour_of_one_or_two_numbers_colours_the_faces_and_a_two_number_one_is_said() {
+    // `Kd 0.5` is grey by the MTL document; `Kd 0.08 0.2` is not in it. tobj's own MTL reader
+    // panicked on both (found by the `import` fuzz target); the materials are read here.
+    let obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl grey\nf 1 2 3\nusemtl odd\nf 2 4 3\n";
+    let mtl = "newmtl grey\nKd 0.5\nnewmtl odd\nKd 0.08 0.2\nd 0.5\n";
+    let files = FileSet(vec![("m.mtl".into(), mtl.into())]);
+    let done = to_cob(obj.as_bytes(), Source::Obj, "m", &files, Flavour::Binary).expect("converts");
+    assert!(done.warnings.iter().any(|w| w.starts_with("m.mtl line 4: `Kd 0.08 0.2` gives two of three")), "{:?}", done.warnings);
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let colours: Vec<[f32; 3]> = file.chunks.iter().filter_map(|c| match &c.body {
+        cobweb_codec::Body::Material(m) => Some(m.color),
+        _ => None,
+    }).collect();
+    assert_eq!(colours.len(), 2, "{colours:?}");
+    assert!(colours.contains(&[0.5; 3]) && colours.contains(&[0.08, 0.2, 0.2]), "{colours:?}");
+}
+
+#[test]
+fn a_glb_whose_header_gives_a_length_shorter_than_the_header_is_refused_at_byte_8() {
+    // The gltf crate subtracts the header's 12 bytes from this length unchecked: with overflow
+    // checks (the test build, the fuzzer's) that panicked; found by the `import` fuzz target.
+    let mut glb = b"glTF\x02\x00\x00\x00\x05\x00\x00\x00".to_vec();
+    glb.extend_from_slice(b"\x08\x00\x00\x00JSON{}      ");
+    let e = fails(&glb, Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "GLB header, byte 8");
+    assert!(e.message.contains("given as 5 bytes"), "{e}");
+}

@@ -1,0 +1,25 @@
+//! The other formats out, as the CLI's `convert x.cob x.obj` / `x.stl` and the viewer's
+//! downloads make them: bytes → read (as a conversion reads) → OBJ + MTL and STL. Nothing
+//! panics; an OBJ with triangles reads back with the project's own OBJ importer.
+#![no_main]
+
+use cobweb_interop::{to_cob, FileSet, Source};
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(decoded) = cobweb_codec::read_for_conversion(data, &mut |_, _| {}) else { return };
+    if let Ok(obj) = cobweb_interop::obj_out::to_obj(&decoded.file, "fuzz", &cobweb_gltf::NoTextures) {
+        if obj.counts.triangles > 0 {
+            // The .mtl (and any texture) beside it, as a user would keep them.
+            let beside = FileSet(obj.files[1..].iter().map(|f| (f.name.clone(), f.bytes.clone())).collect());
+            to_cob(&obj.files[0].bytes, Source::Obj, "back", &beside, cobweb_codec::Flavour::Binary).expect("an OBJ we wrote imports back");
+        }
+    }
+    if let Ok(stl) = cobweb_interop::stl_out::to_stl(&decoded.file, "fuzz") {
+        let bytes = &stl.files[0].bytes;
+        // Binary STL: an 80-byte header, a count, 50 bytes per triangle.
+        let count = u32::from_le_bytes(bytes[80..84].try_into().expect("a count")) as usize;
+        assert_eq!(bytes.len(), 84 + 50 * count, "the STL's length matches its count");
+        assert_eq!(count, stl.counts.triangles);
+    }
+});
