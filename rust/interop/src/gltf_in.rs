@@ -67,9 +67,35 @@ fn check_glb_header(bytes: &[u8]) -> Result<(), ImportError> {
     Ok(())
 }
 
-pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+/// Every primitive's POSITION names an accessor the file has: the `gltf` crate's validation
+/// looks that accessor up unchecked (a panic), before its own index checks would refuse it.
+fn check_position_accessors(root: &gltf::json::Root) -> Result<(), ImportError> {
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for (p, primitive) in mesh.primitives.iter().enumerate() {
+            let position = primitive.attributes.get(&gltf::json::validation::Checked::Valid(gltf::Semantic::Positions));
+            if let Some(index) = position.filter(|i| i.value() >= root.accessors.len()) {
+                return Err(err(
+                    format!("meshes[{m}].primitives[{p}].attributes.POSITION"),
+                    format!("names accessor {}, but the file has {}", index.value(), root.accessors.len()),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The document, validated by the `gltf` crate once the checks above have passed.
+fn parse(bytes: &[u8]) -> Result<gltf::Gltf, ImportError> {
     check_glb_header(bytes)?;
-    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| err("glTF", e.to_string()))?;
+    let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err("glTF", e.to_string()))?;
+    let root = unchecked.document.into_json();
+    check_position_accessors(&root)?;
+    let document = gltf::Document::from_json(root).map_err(|e| err("glTF", e.to_string()))?;
+    Ok(gltf::Gltf { document, blob: unchecked.blob })
+}
+
+pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+    let gltf = parse(bytes)?;
     let mut warnings = Vec::new();
     let doc = &gltf.document;
     for ext in doc.extensions_required() {

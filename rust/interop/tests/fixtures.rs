@@ -164,3 +164,14 @@ fn a_glb_whose_header_gives_a_length_shorter_than_the_header_is_refused_at_byte_
     assert_eq!(e.place, "GLB header, byte 8");
     assert!(e.message.contains("given as 5 bytes"), "{e}");
 }
+
+#[test]
+fn a_primitive_whose_position_names_an_accessor_the_file_lacks_is_refused_naming_it() {
+    // The gltf crate's validation looked accessor 5 up unchecked (a panic); found by the
+    // `import` fuzz target.
+    let json = gltf_json("tri.bin", 3).replace(r#""POSITION":0"#, r#""POSITION":5"#);
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    let e = fails(json.as_bytes(), Source::Gltf, &files);
+    assert_eq!(e.place, "meshes[0].primitives[0].attributes.POSITION");
+    assert!(e.message.contains("accessor 5") && e.message.contains("has 2"), "{e}");
+}

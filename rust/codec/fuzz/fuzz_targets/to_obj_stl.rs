@@ -1,6 +1,7 @@
 //! The other formats out, as the CLI's `convert x.cob x.obj` / `x.stl` and the viewer's
 //! downloads make them: bytes → read (as a conversion reads) → OBJ + MTL and STL. Nothing
-//! panics; an OBJ with triangles reads back with the project's own OBJ importer.
+//! panics; an OBJ with triangles reads back with the project's own OBJ importer (or holds
+//! only triangles that welding makes degenerate).
 #![no_main]
 
 use cobweb_interop::{to_cob, FileSet, Source};
@@ -12,7 +13,11 @@ fuzz_target!(|data: &[u8]| {
         if obj.counts.triangles > 0 {
             // The .mtl (and any texture) beside it, as a user would keep them.
             let beside = FileSet(obj.files[1..].iter().map(|f| (f.name.clone(), f.bytes.clone())).collect());
-            to_cob(&obj.files[0].bytes, Source::Obj, "back", &beside, cobweb_codec::Flavour::Binary).expect("an OBJ we wrote imports back");
+            // Unless every triangle is degenerate once identical positions are welded (a
+            // transform that flattens the mesh onto a line): then there is nothing to import.
+            if let Err(e) = to_cob(&obj.files[0].bytes, Source::Obj, "back", &beside, cobweb_codec::Flavour::Binary) {
+                assert_eq!(e.place, "model", "an OBJ we wrote imports back: {e}");
+            }
         }
     }
     if let Ok(stl) = cobweb_interop::stl_out::to_stl(&decoded.file, "fuzz") {
