@@ -15,9 +15,26 @@ fn format_of(name: &str, bytes: &[u8]) -> Option<ImageFormat> {
     image::guess_format(bytes).ok().or_else(|| ImageFormat::from_path(name).ok())
 }
 
+/// The memory an image of `len` bytes may decode into: deflate (PNG) packs at most about 1032
+/// bytes into one, so a header claiming more pixels than that is refused before they are
+/// allocated (a 100-byte file could otherwise take half a gigabyte, which a WebAssembly
+/// memory never gives back). Images up to 16 MiB decoded pass whatever their size.
+pub fn limits(len: usize) -> image::Limits {
+    let mut limits = image::Limits::default();
+    limits.max_alloc = Some((len as u64).saturating_mul(1100).saturating_add(16 << 20).min(512 << 20));
+    limits
+}
+
+/// `bytes` decoded as `format`, within [`limits`].
+pub fn load(bytes: &[u8], format: ImageFormat) -> image::ImageResult<DynamicImage> {
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
+    reader.limits(limits(bytes.len()));
+    reader.decode()
+}
+
 fn decode(name: &str, bytes: &[u8]) -> Result<DynamicImage, String> {
     let format = format_of(name, bytes).ok_or_else(|| format!("{name}: not an image format we can read"))?;
-    image::load_from_memory_with_format(bytes, format).map_err(|e| format!("{name}: {e}"))
+    load(bytes, format).map_err(|e| format!("{name}: {e}"))
 }
 
 fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
@@ -36,11 +53,11 @@ fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
 pub fn embed(name: &str, bytes: &[u8]) -> Result<Embedded, String> {
     match format_of(name, bytes) {
         Some(ImageFormat::Png) => {
-            image::load_from_memory_with_format(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
+            load(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
             Ok(Embedded { mime: "image/png", bytes: bytes.to_vec() })
         }
         Some(ImageFormat::Jpeg) => {
-            image::load_from_memory_with_format(bytes, ImageFormat::Jpeg).map_err(|e| format!("{name}: {e}"))?;
+            load(bytes, ImageFormat::Jpeg).map_err(|e| format!("{name}: {e}"))?;
             Ok(Embedded { mime: "image/jpeg", bytes: bytes.to_vec() })
         }
         _ => Ok(Embedded { mime: "image/png", bytes: png(&decode(name, bytes)?)? }),
@@ -119,6 +136,19 @@ mod tests {
             b.extend_from_slice(&row);
         }
         b
+    }
+
+    #[test]
+    fn a_texture_whose_header_claims_more_pixels_than_its_bytes_can_hold_is_refused_before_they_are_allocated() {
+        // One row of 8000 pixels (24 KB), its header patched to say 8000 rows: 192 MB decoded,
+        // which the image crate's own default limit (512 MiB) would have allocated.
+        let mut b = bmp(24, 8000, 1, &[], |_, _| vec![1, 2, 3]);
+        b[22..26].copy_from_slice(&8000u32.to_le_bytes());
+        let e = embed("big.bmp", &b).expect_err("refused");
+        assert!(e.starts_with("big.bmp: ") && e.to_lowercase().contains("limit"), "{e}");
+        // The same image whole, and small, still converts.
+        let small = bmp(24, 300, 200, &[], |x, y| vec![x as u8, y as u8, 9]);
+        assert_eq!(image::load_from_memory(&embed("s.bmp", &small).expect("converts").bytes).expect("png").to_rgb8().dimensions(), (300, 200));
     }
 
     #[test]

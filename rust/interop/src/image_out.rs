@@ -1,6 +1,8 @@
 //! Textures as trueSpace can read them: JPEG, BMP and TGA are kept as they are; anything else
 //! (PNG, ...) is decoded and written as a 24-bit BMP under the same stem.
 
+use cobweb_gltf::texture::load;
+
 use crate::import::ImageIn;
 
 fn stem_and_ext(name: &str) -> (&str, String) {
@@ -25,9 +27,10 @@ pub fn for_truespace(name: &str, bytes: Vec<u8>) -> Result<ImageIn, String> {
             Ok(ImageIn { name, bytes })
         }
         // TGA has no magic number: its name tells it.
-        _ if ext == "tga" && image::load_from_memory_with_format(&bytes, image::ImageFormat::Tga).is_ok() => Ok(ImageIn { name: base.to_string(), bytes }),
+        _ if ext == "tga" && load(&bytes, image::ImageFormat::Tga).is_ok() => Ok(ImageIn { name: base.to_string(), bytes }),
         _ => {
-            let decoded = image::load_from_memory(&bytes).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
+            let format = image::guess_format(&bytes).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
+            let decoded = load(&bytes, format).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
             let mut out = std::io::Cursor::new(Vec::new());
             decoded.to_rgb8().write_to(&mut out, image::ImageFormat::Bmp).map_err(|e| format!("{base} cannot be written as BMP ({e})"))?;
             Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
