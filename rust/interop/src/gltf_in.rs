@@ -141,16 +141,25 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         }
     }
     let mut images = Vec::new();
-    for img in doc.images() {
-        let place = format!("images[{}]", img.index());
-        let (bytes, name) = match img.source() {
-            gltf::image::Source::View { view, .. } => {
-                let data = &buffers[view.buffer().index()][view.offset()..view.offset() + view.length()];
-                (data.to_vec(), img.name().map(str::to_string).unwrap_or_else(|| format!("image{}", img.index())))
+    // Read from the JSON, not `Image::source`, which unwraps a missing `uri` and a missing
+    // `mimeType` beside a `bufferView` (both required by glTF; its validation checks neither).
+    for (index, img) in doc.as_json().images.iter().enumerate() {
+        let place = format!("images[{index}]");
+        let label = || img.name.clone().unwrap_or_else(|| format!("image{index}"));
+        let (bytes, name) = match (&img.buffer_view, &img.uri) {
+            (Some(view), _) => {
+                // Validated: the view exists and lies inside its buffer (checked above).
+                let view = doc.views().nth(view.value()).ok_or_else(|| err(&place, "names a bufferView the file does not have"))?;
+                (buffers[view.buffer().index()][view.offset()..view.offset() + view.length()].to_vec(), label())
             }
-            gltf::image::Source::Uri { uri, .. } => {
-                let name = if uri.starts_with("data:") { img.name().map(str::to_string).unwrap_or_else(|| format!("image{}", img.index())) } else { percent_decode(uri) };
+            (None, Some(uri)) => {
+                let name = if uri.starts_with("data:") { label() } else { percent_decode(uri) };
                 (load(uri, &place, files)?, name)
+            }
+            (None, None) => {
+                warnings.push(format!("{place}: has neither a uri nor a bufferView; the material keeps its colour"));
+                images.push(None);
+                continue;
             }
         };
         match image_out::for_truespace(&name, bytes) {

@@ -175,3 +175,21 @@ fn a_primitive_whose_position_names_an_accessor_the_file_lacks_is_refused_naming
     assert_eq!(e.place, "meshes[0].primitives[0].attributes.POSITION");
     assert!(e.message.contains("accessor 5") && e.message.contains("has 2"), "{e}");
 }
+
+#[test]
+fn an_image_with_neither_uri_nor_buffer_view_or_a_view_without_mime_type_is_read_without_a_panic() {
+    // glTF requires a uri or a bufferView, and a mimeType beside a bufferView; the gltf crate's
+    // `Image::source` unwrapped both (found by the `import` fuzz target). The first is a warning
+    // (the material keeps its colour); the second is read, its format told from its bytes.
+    let textured = |images: &str| {
+        gltf_json("tri.bin", 3)
+            .replace(r#""indices":1}"#, r#""indices":1,"material":0}"#)
+            .replace(r#""accessors":"#, &format!(r#""materials":[{{"pbrMetallicRoughness":{{"baseColorTexture":{{"index":0}}}}}}],"textures":[{{"source":0}}],"images":[{images}],"accessors":"#))
+    };
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    let done = to_cob(textured("{}").as_bytes(), Source::Gltf, "t", &files, Flavour::Binary).expect("converts");
+    assert!(done.warnings.iter().any(|w| w.starts_with("images[0]: has neither a uri nor a bufferView")), "{:?}", done.warnings);
+    // bufferView 1 holds the six index bytes: not an image, so a warning, not a panic.
+    let done = to_cob(textured(r#"{"bufferView":1}"#).as_bytes(), Source::Gltf, "t", &files, Flavour::Binary).expect("converts");
+    assert!(done.warnings.iter().any(|w| w.starts_with("images[0]: ")), "{:?}", done.warnings);
+}
