@@ -23,7 +23,9 @@ pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Materi
             continue;
         }
         let at = || format!("{file} line {}", n + 1);
-        if key == "newmtl" {
+        // Keys as any case: exporters write `map_Kd`, `map_kd` and `MAP_KD` alike.
+        let lower = key.to_ascii_lowercase();
+        if lower == "newmtl" {
             let name = if rest.is_empty() { format!("material{}", materials.len() + 1) } else { rest.to_string() };
             if rest.is_empty() {
                 warnings.push(format!("{}: `newmtl` without a name; called {name}", at()));
@@ -36,26 +38,26 @@ pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Materi
             continue;
         };
         let mut bad: Option<&str> = None;
-        match key {
-            "Ka" | "Kd" | "Ks" | "Ke" => match colour(rest) {
+        match lower.as_str() {
+            "ka" | "kd" | "ks" | "ke" => match colour(rest) {
                 Colour::Rgb(c, assumed) => {
                     if assumed {
                         warnings.push(format!("{}: `{}` gives two of three colour components; blue taken equal to green", at(), show(line)));
                     }
-                    *match key {
-                        "Ka" => &mut m.ambient,
-                        "Kd" => &mut m.diffuse,
-                        "Ks" => &mut m.specular,
+                    *match lower.as_str() {
+                        "ka" => &mut m.ambient,
+                        "kd" => &mut m.diffuse,
+                        "ks" => &mut m.specular,
                         _ => &mut m.emissive,
                     } = Some(c);
                 }
                 Colour::Other => bad = Some("is a spectral or CIE XYZ colour, which is not read"),
                 Colour::Bad => bad = Some("is not a colour"),
             },
-            "Ns" | "Ni" | "d" | "Tr" => match number(rest) {
-                Some(v) => match key {
-                    "Ns" => m.shininess = Some(v),
-                    "Ni" => m.optical_density = Some(v),
+            "ns" | "ni" | "d" | "tr" => match number(rest) {
+                Some(v) => match lower.as_str() {
+                    "ns" => m.shininess = Some(v),
+                    "ni" => m.optical_density = Some(v),
                     "d" => m.dissolve = Some(v),
                     // Transparency, the complement of `d`, which wins where both are given.
                     _ => m.dissolve = m.dissolve.or(Some(1.0 - v)),
@@ -66,13 +68,13 @@ pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Materi
                 Some(v) => m.illumination_model = Some(v),
                 None => bad = Some("is not an illumination model"),
             },
-            "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "bump" | "map_Ns" | "map_ns" | "map_d" => match texture_name(rest) {
+            "map_ka" | "map_kd" | "map_ks" | "map_bump" | "bump" | "map_ns" | "map_d" => match texture_name(rest) {
                 Some(name) => {
-                    *match key {
-                        "map_Ka" => &mut m.ambient_texture,
-                        "map_Kd" => &mut m.diffuse_texture,
-                        "map_Ks" => &mut m.specular_texture,
-                        "map_Ns" | "map_ns" => &mut m.shininess_texture,
+                    *match lower.as_str() {
+                        "map_ka" => &mut m.ambient_texture,
+                        "map_kd" => &mut m.diffuse_texture,
+                        "map_ks" => &mut m.specular_texture,
+                        "map_ns" => &mut m.shininess_texture,
                         "map_d" => &mut m.dissolve_texture,
                         _ => &mut m.normal_texture,
                     } = Some(name.to_string());
@@ -167,6 +169,14 @@ mod tests {
         let (m, warnings) = one("newmtl g\nKd 0.5\nKa 0.1 0.2 0.3\n");
         assert_eq!(m.diffuse, Some([0.5; 3]));
         assert_eq!(m.ambient, Some([0.1, 0.2, 0.3]));
+        assert!(warnings.is_empty(), "{warnings:?}");
+    }
+
+    #[test]
+    fn keys_are_read_in_any_case() {
+        let (m, warnings) = one("NEWMTL g\nkd 1 0 0\nMAP_KD wood.png\nNS 20\n");
+        assert_eq!((m.name.as_str(), m.diffuse, m.shininess), ("g", Some([1.0, 0.0, 0.0]), Some(20.0)));
+        assert_eq!(m.diffuse_texture.as_deref(), Some("wood.png"));
         assert!(warnings.is_empty(), "{warnings:?}");
     }
 
