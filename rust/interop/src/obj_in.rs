@@ -16,6 +16,9 @@ pub struct Read {
 const IDENTITY: ColumnMajor = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 
 pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
+    if let Some((line, what)) = locate(bytes) {
+        return Err(ImportError::new(format!("line {line}"), what));
+    }
     let mut warnings = Vec::new();
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let missing_mtl = std::cell::RefCell::new(Vec::new());
@@ -118,18 +121,24 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     Ok(Read { scene: SceneIn { roots, materials: materials_in, images }, warnings })
 }
 
-/// The first face corner that names a vertex, UV or normal the file has not defined yet (OBJ
-/// indices count what came before, 1-based, or back from the end when negative): tobj says
-/// that an index is out of range, not where.
+/// The first face corner that names a vertex, UV or normal the file does not define: OBJ
+/// indices are 1-based, or count back from the last one defined so far when negative. Checked
+/// before tobj reads the file, which says only that an index is out of range, not where, and
+/// computes with them unchecked (an index near 2^64 wraps past its own bounds check).
 fn locate(bytes: &[u8]) -> Option<(usize, String)> {
     let text = String::from_utf8_lossy(bytes);
+    const KINDS: [&str; 3] = ["v", "vt", "vn"];
+    let mut totals = [0i64; 3];
+    for line in text.lines() {
+        if let Some(k) = line.split_whitespace().next().and_then(|w| KINDS.iter().position(|&kind| kind == w)) {
+            totals[k] += 1;
+        }
+    }
     let mut counts = [0i64; 3];
     for (n, line) in text.lines().enumerate() {
         let mut words = line.split_whitespace();
         match words.next() {
-            Some("v") => counts[0] += 1,
-            Some("vt") => counts[1] += 1,
-            Some("vn") => counts[2] += 1,
+            Some(w) if KINDS.contains(&w) => counts[KINDS.iter().position(|&kind| kind == w).unwrap_or(0)] += 1,
             Some("f") | Some("l") | Some("p") => {
                 for corner in words {
                     for (k, field) in corner.split('/').enumerate().take(3) {
@@ -140,9 +149,11 @@ fn locate(bytes: &[u8]) -> Option<(usize, String)> {
                         let Ok(i) = field.parse::<i64>() else {
                             return Some((n + 1, format!("`{corner}` is not a face corner")));
                         };
-                        let have = counts[k];
-                        if i == 0 || i > have || i < -have {
-                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but only {have} are defined before this line")));
+                        if i == 0 || i > totals[k] {
+                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but the file defines {}", totals[k])));
+                        }
+                        if i < -counts[k] {
+                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but only {} are defined before this line", counts[k])));
                         }
                     }
                 }

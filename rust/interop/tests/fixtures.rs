@@ -78,7 +78,27 @@ fn an_obj_face_past_the_vertices_names_its_line() {
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
     let e = fails(obj.as_bytes(), Source::Obj, &NoFiles);
     assert_eq!(e.place, "line 5");
-    assert!(e.message.contains("vertex 9") && e.message.contains("only 3"), "{e}");
+    assert!(e.message.contains("vertex 9") && e.message.contains("the file defines 3"), "{e}");
+}
+
+#[test]
+fn an_obj_corner_index_near_two_to_the_64_is_refused_naming_its_line_before_tobj_computes_with_it() {
+    // tobj multiplies the index by 3 unchecked: an overflow panic with overflow checks, and
+    // without them a product that wraps past its own bounds check (found by the `import` fuzz
+    // target).
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//6148914691236517206\n";
+    let e = fails(obj.as_bytes(), Source::Obj, &NoFiles);
+    assert_eq!(e.place, "line 5");
+    assert!(e.message.contains("normal 6148914691236517206") && e.message.contains("the file defines 1"), "{e}");
+    // A relative index reaching back past the first vertex is refused too.
+    let e = fails(b"v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n", Source::Obj, &NoFiles);
+    assert!(e.place == "line 3" && e.message.contains("only 2 are defined before this line"), "{e}");
+}
+
+#[test]
+fn an_obj_face_naming_a_vertex_defined_after_it_converts_as_tobj_reads_it() {
+    let done = to_cob(b"v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n", Source::Obj, "late", &NoFiles, Flavour::Binary).expect("converts");
+    assert_eq!(done.counts.faces, 1);
 }
 
 #[test]
