@@ -292,6 +292,34 @@ test('a .zip that cannot be read names itself in the banner', async ({ page }) =
   await expect(page.locator('[data-testid=gallery]')).toBeHidden();
 });
 
+test('a .zip whose models would unpack to more than 2 GiB is refused by name before any is inflated', async ({ page }) => {
+  await openViewer(page);
+  // Three entries of 1 MB of noise, deflated, each then said to unpack to 1 GB (in the local
+  // header, offset 22, and the central directory, offset 24): within what deflate can make of
+  // 1 MB, so fflate takes them, but 3 GB in all.
+  const noise = (seed: number) => {
+    let x = seed;
+    return Uint8Array.from({ length: 1_000_000 }, () => {
+      x ^= x << 13;
+      x ^= x >>> 17;
+      x ^= x << 5;
+      return x & 255;
+    });
+  };
+  const bytes = zipSync({ 'a.cob': noise(1), 'b.cob': noise(2), 'c.cob': noise(3) }, { level: 1 });
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  for (let at = 0; at + 4 <= bytes.length; at++) {
+    const signature = view.getUint32(at, true);
+    if (signature === 0x04034b50) view.setUint32(at + 22, 1_000_000_000, true);
+    if (signature === 0x02014b50) view.setUint32(at + 24, 1_000_000_000, true);
+  }
+  await dropFiles(page, [{ name: 'bomb.zip', bytes }]);
+  await settled(page, 'error');
+  await expect(page.locator('[data-testid=error]')).toHaveAttribute('data-code', 'zip');
+  await expect(page.locator('[data-testid=error]')).toContainText('bomb.zip: its models and images would unpack to more than 2 GiB (at c.cob)');
+  await expect(page.locator('[data-testid=gallery]')).toBeHidden();
+});
+
 test('convert all to GLB embeds each model\'s textures from the drop, as the codec does with them', async ({ page }) => {
   await openViewer(page);
   const [dwarf, molecule, ...textures] = fromCorpus('dwarf.cob', 'molecule.cob', ...TEXTURES);

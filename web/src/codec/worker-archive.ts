@@ -15,16 +15,38 @@ const WANTED = /\.(cob|scn|jpe?g|png|bmp|tga)$/i;
 /** Entries flushed into the zip Blob once this many bytes are waiting. */
 const SLICE_BYTES = 8 * 1024 * 1024;
 
+/**
+ * What the entries used may unpack to together, more than one worker can hold beside a model.
+ * fflate itself refuses an entry claiming more than deflate can make of its bytes (1032 per
+ * byte), but a .zip of honest entries can still unpack to a thousand times its size.
+ */
+const MOST_IN_ALL = 2 * 1024 * 1024 * 1024;
+
+/** A zip refused for its sizes, before anything is inflated. */
+class TooBig extends Error {}
+
 export async function unzip(request: Extract<Request, { kind: 'unzip' }>): Promise<void> {
   const { file } = request;
   const bytes = await bytesOf(file.blob);
   let entries: Record<string, Uint8Array>;
+  let inAll = 0;
   try {
     // Only the entries the viewer can use are inflated; folders and macOS resource forks are passed over.
-    entries = unzipSync(bytes, { filter: (entry) => WANTED.test(entry.name) && !entry.name.startsWith('__MACOSX/') });
+    entries = unzipSync(bytes, {
+      filter: (entry) => {
+        if (!WANTED.test(entry.name) || entry.name.startsWith('__MACOSX/')) return false;
+        // Stored entries are copied at their stored size, whatever size they claim.
+        if (entry.compression !== 0) inAll += entry.originalSize;
+        if (inAll > MOST_IN_ALL) {
+          throw new TooBig(`its models and images would unpack to more than 2 GiB (at ${entry.name}), more than the viewer can hold; unpack it and drop the files in parts`);
+        }
+        return true;
+      },
+    });
   } catch (thrown) {
     const reason = thrown instanceof Error ? thrown.message : String(thrown);
-    throw new Error(JSON.stringify({ code: 'zip', message: `${file.name}: not a readable .zip (${reason})`, file: file.name }));
+    const message = thrown instanceof TooBig ? `${file.name}: ${reason}` : `${file.name}: not a readable .zip (${reason})`;
+    throw new Error(JSON.stringify({ code: 'zip', message, file: file.name }));
   }
   const inside = file.path ? folderOf(file.path) : '';
   const files: FilePayload[] = Object.entries(entries).map(([path, data]) => {
