@@ -33,10 +33,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
             }
         }
     });
-    let (models, materials) = loaded.map_err(|e| match locate(bytes) {
-        Some((line, what)) => ImportError::new(format!("line {line}"), what),
-        None => ImportError::new("OBJ", e.to_string()),
-    })?;
+    let (models, materials) = loaded.map_err(|e| ImportError::new("OBJ", e.to_string()))?;
     warnings.extend(mtl_warnings.into_inner());
     for name in missing_mtl.into_inner() {
         warnings.push(format!("the material library {name} was not found; faces are grey"));
@@ -127,18 +124,23 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
 /// computes with them unchecked (an index near 2^64 wraps past its own bounds check).
 fn locate(bytes: &[u8]) -> Option<(usize, String)> {
     let text = String::from_utf8_lossy(bytes);
-    const KINDS: [&str; 3] = ["v", "vt", "vn"];
+    // Which list a line adds to: positions, texture coordinates, normals.
+    let list = |word: Option<&str>| ["v", "vt", "vn"].iter().position(|&kind| Some(kind) == word);
     let mut totals = [0i64; 3];
     for line in text.lines() {
-        if let Some(k) = line.split_whitespace().next().and_then(|w| KINDS.iter().position(|&kind| kind == w)) {
+        if let Some(k) = list(line.split_whitespace().next()) {
             totals[k] += 1;
         }
     }
     let mut counts = [0i64; 3];
     for (n, line) in text.lines().enumerate() {
         let mut words = line.split_whitespace();
-        match words.next() {
-            Some(w) if KINDS.contains(&w) => counts[KINDS.iter().position(|&kind| kind == w).unwrap_or(0)] += 1,
+        let first = words.next();
+        if let Some(k) = list(first) {
+            counts[k] += 1;
+            continue;
+        }
+        match first {
             Some("f") | Some("l") | Some("p") => {
                 for corner in words {
                     for (k, field) in corner.split('/').enumerate().take(3) {
