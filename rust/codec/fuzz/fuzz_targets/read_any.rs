@@ -1,5 +1,6 @@
 //! The public entry point, header included: any bytes at all. The reader returns an error or a
-//! file, never panics; a file it accepts writes back in its own flavour.
+//! file, never panics; a file it accepts writes back in its own flavour, and its summary, chunk
+//! details and structure checks (`validate`) are made.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -9,6 +10,8 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(decoded) = cobweb_codec::read(data) {
         cobweb_codec::write(&decoded.file, decoded.file.flavour).expect("an accepted file writes back in its own flavour");
         let _ = cobweb_info::info("fuzz.cob", &decoded);
+        // `cobweb validate` and the viewer's problems panel.
+        let _ = cobweb_codec::validate::check(&decoded.file);
         for i in 0..decoded.file.chunks.len().min(64) {
             let _ = cobweb_info::chunk_details(&decoded.file.chunks[i]);
         }
