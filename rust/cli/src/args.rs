@@ -18,6 +18,10 @@ pub struct Cli {
     #[arg(long, short, global = true)]
     pub quiet: bool,
 
+    /// Print every warning (by default the first 10 of each kind per file, then how many more)
+    #[arg(long, global = true)]
+    pub all_warnings: bool,
+
     #[command(subcommand)]
     pub command: Command,
 }

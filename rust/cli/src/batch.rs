@@ -11,7 +11,7 @@ use rayon::prelude::*;
 
 use crate::convert::{convert_bytes, same_file, stem_of, write_beside, Format};
 use crate::files::{read_file, texture_dir, write_file};
-use crate::report::{error_line, guarded, to_stderr, warning_line, Failure, Reporter};
+use crate::report::{error_line, guarded, to_stderr, Failure, Reporter};
 
 /// One file to convert and where its result goes.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -159,7 +159,7 @@ pub fn run(inputs: &[String], out_dir: &Path, format: Format, reporter: Reporter
         match result {
             Ok(warnings) => {
                 if !reporter.quiet && !warnings.is_empty() {
-                    let lines: Vec<String> = warnings.iter().map(|w| warning_line(&name, w)).collect();
+                    let lines = reporter.warning_lines(&name, &warnings);
                     bar.suspend(|| to_stderr(&lines.join("\n")));
                 }
             }

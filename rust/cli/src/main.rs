@@ -79,7 +79,7 @@ fn run_synth(args: &SynthArgs, reporter: Reporter) -> bool {
 fn main() {
     alloc::tune();
     let cli = Cli::parse();
-    let reporter = Reporter { quiet: cli.quiet };
+    let reporter = Reporter { quiet: cli.quiet, all_warnings: cli.all_warnings };
     let ok = match &cli.command {
         Command::Info(args) => info::run(&args.files, args.json, reporter),
         Command::Convert(args) => run_convert(args, reporter),

@@ -4,7 +4,11 @@
 use std::fmt;
 use std::io::Write;
 
-use cobweb_codec::{Error, Place, Warning};
+use cobweb_codec::{Code, Error, Place, Warning};
+
+/// Warnings of one code printed per file before the rest are counted on one line: a file whose
+/// every chunk has a stale size has one per chunk, and 80,000 lines bury the ones that matter.
+pub const WARNINGS_PER_CODE: usize = 10;
 
 /// Why one file could not be handled. Display gives the text after `error: FILE: `.
 #[derive(Debug)]
@@ -47,6 +51,8 @@ fn is_nowhere(place: &Place) -> bool {
 #[derive(Clone, Copy, Debug)]
 pub struct Reporter {
     pub quiet: bool,
+    /// Every warning, not the first [`WARNINGS_PER_CODE`] of each code (`--all-warnings`).
+    pub all_warnings: bool,
 }
 
 /// Writes a line to stderr. A closed or broken stderr is ignored: `eprintln!` would panic.
@@ -64,13 +70,39 @@ impl Reporter {
         to_stderr(&error_line(file, what));
     }
 
-    pub fn warnings<C>(&self, file: &str, warnings: &[Warning<C>]) {
-        if self.quiet {
+    pub fn warnings<C: Code>(&self, file: &str, warnings: &[Warning<C>]) {
+        if self.quiet || warnings.is_empty() {
             return;
         }
+        to_stderr(&self.warning_lines(file, warnings).join("\n"));
+    }
+
+    /// The lines [`Reporter::warnings`] prints: in order, each code's first
+    /// [`WARNINGS_PER_CODE`] (all of them with `--all-warnings`), then a count of the rest.
+    pub fn warning_lines<C: Code>(&self, file: &str, warnings: &[Warning<C>]) -> Vec<String> {
+        let mut seen: Vec<(&'static str, usize)> = Vec::new();
+        let mut lines = Vec::new();
         for w in warnings {
-            to_stderr(&warning_line(file, w));
+            let code = w.code.as_str();
+            let n = match seen.iter_mut().find(|(c, _)| *c == code) {
+                Some((_, n)) => n,
+                None => {
+                    seen.push((code, 0));
+                    &mut seen.last_mut().expect("just pushed").1
+                }
+            };
+            *n += 1;
+            if self.all_warnings || *n <= WARNINGS_PER_CODE {
+                lines.push(warning_line(file, w));
+            }
         }
+        for (code, n) in seen {
+            if !self.all_warnings && n > WARNINGS_PER_CODE {
+                let more = n - WARNINGS_PER_CODE;
+                lines.push(format!("warning: {file}: {more} more `{code}` warning{} not shown (--all-warnings lists every one)", if more == 1 { "" } else { "s" }));
+            }
+        }
+        lines
     }
 
     /// A result line on stdout (`FILE: ok`), left out with `--quiet`.

@@ -127,3 +127,36 @@ fn the_damaged_file_is_an_error_and_the_rest_still_print() {
     assert!(run.stderr.starts_with(&format!("error: {}: ", corpus_file(BROKEN))), "{}", run.stderr);
     assert_eq!(run.stdout_text().lines().count(), 1, "molecule.cob is still described");
 }
+
+/// An ASCII file of `n` Unit chunks whose Size is one byte short, as a writer that does not count
+/// the last line break leaves every chunk: one `stale-size` warning per chunk.
+fn stale_units(n: usize) -> Vec<u8> {
+    let mut text = String::from("Caligari V00.01ALH             \n");
+    for id in 1..=n {
+        text.push_str(&format!("Unit V0.01 Id {id} Parent 0 Size 00000008\nUnits 2\n"));
+    }
+    text.push_str("END  V1.00 Id 0 Parent 0 Size        0");
+    text.into_bytes()
+}
+
+#[test]
+fn past_ten_warnings_of_one_kind_the_rest_are_counted_on_one_line_unless_all_are_asked_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("units.cob");
+    std::fs::write(&path, stale_units(25)).unwrap();
+    let path = path.display().to_string();
+
+    let run = cobweb(&["info", &path]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let lines: Vec<&str> = run.stderr.lines().collect();
+    assert_eq!(lines.len(), 11, "ten warnings and the count of the rest: {}", run.stderr);
+    assert!(lines[..10].iter().all(|l| l.contains("Size says 8")), "{}", run.stderr);
+    assert!(lines[9].contains("id 10 "), "the first ten, in file order: {}", lines[9]);
+    assert!(lines[10].contains("15 more `stale-size` warnings not shown (--all-warnings"), "{}", lines[10]);
+    // The listing itself (stdout) keeps every warning.
+    assert_eq!(run.stdout_text().matches("warning [stale-size]").count(), 25);
+
+    let all = cobweb(&["info", "--all-warnings", &path]);
+    assert_eq!(all.stderr.lines().count(), 25, "{}", all.stderr);
+    assert!(!all.stderr.contains("not shown"));
+}
