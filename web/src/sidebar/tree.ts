@@ -6,9 +6,19 @@ import { nest, type TreeNode } from './nesting';
 /** Nodes with more children than this start collapsed (a dwarf PolH has ~1500 channels). */
 const COLLAPSE_ABOVE = 24;
 
+/** Rows made in the call that shows a tree; the rest follow in slices between other tasks. */
+const FIRST_ROWS = 1500;
+/** How long one slice of rows may take before it gives the main thread back. */
+const SLICE_MS = 8;
+
 export class ChunkTree {
   private items: HTMLLIElement[] = [];
   private focused: HTMLLIElement | null = null;
+  /** What is left to make: nodes with the element their row goes in, next last. */
+  private pending: Array<[TreeNode, HTMLElement]> = [];
+  private objects: ReadonlySet<number> = new Set();
+  private building = 0;
+  private readonly template = rowTemplate();
   onSelect: (index: number) => void = () => {};
 
   constructor(private readonly root: HTMLUListElement) {
@@ -23,26 +33,65 @@ export class ChunkTree {
     });
   }
 
+  /** Lists `chunks`. A file of tens of thousands of chunks (a scene of many animated objects)
+   *  would take seconds of the main thread in one task: the first rows are made at once and
+   *  the rest in short slices, with `aria-busy` on the tree until the last is in. */
   show(chunks: readonly ChunkInfo[], objects: ReadonlySet<number>): void {
-    const fragment = document.createDocumentFragment();
-    this.items = [];
-    for (const node of nest(chunks)) fragment.append(this.item(node, objects));
-    this.root.replaceChildren(fragment);
-    this.focused = null;
+    this.clear();
+    this.objects = objects;
+    this.pending = nest(chunks).reverse().map((node) => [node, this.root]);
+    this.build(FIRST_ROWS, Infinity);
     const first = this.items[0];
     if (first) first.tabIndex = 0;
+    if (this.pending.length > 0) {
+      this.root.setAttribute('aria-busy', 'true');
+      const generation = this.building;
+      const slice = () => {
+        if (generation !== this.building) return;
+        this.build(Infinity, performance.now() + SLICE_MS);
+        if (this.pending.length > 0) setTimeout(slice, 0);
+        else this.root.removeAttribute('aria-busy');
+      };
+      setTimeout(slice, 0);
+    }
   }
 
   clear(): void {
+    this.building++;
+    this.pending = [];
+    this.root.removeAttribute('aria-busy');
     this.root.replaceChildren();
     this.items = [];
     this.focused = null;
+  }
+
+  /** Makes rows, in document order, until `rows` are made or the clock passes `until`. */
+  private build(rows: number, until: number): void {
+    const pending = this.pending;
+    for (let made = 0; pending.length > 0 && made < rows; made++) {
+      if ((made & 63) === 0 && made > 0 && performance.now() > until) return;
+      const [node, into] = pending.pop()!;
+      const item = this.item(node);
+      into.append(item);
+      const group = item.lastElementChild;
+      if (group instanceof HTMLUListElement) {
+        for (let i = node.children.length - 1; i >= 0; i--) pending.push([node.children[i]!, group]);
+      }
+    }
+  }
+
+  /** Makes every row still to come (a row cannot be selected or reached before it exists). */
+  private finish(): void {
+    if (this.pending.length === 0) return;
+    this.build(Infinity, Infinity);
+    this.root.removeAttribute('aria-busy');
   }
 
   /** Marks chunk `index` selected, opening its ancestors and scrolling it into view. */
   select(index: number | null): void {
     for (const item of this.root.querySelectorAll('[aria-selected=true]')) item.setAttribute('aria-selected', 'false');
     if (index === null) return;
+    if (!this.items[index]) this.finish();
     const item = this.items[index];
     if (!item) return;
     item.setAttribute('aria-selected', 'true');
@@ -53,39 +102,31 @@ export class ChunkTree {
     item.querySelector('.row')?.scrollIntoView({ block: 'nearest' });
   }
 
-  private item(node: TreeNode, objects: ReadonlySet<number>): HTMLLIElement {
+  /** One row, with an empty group for its children when it has any (they come after it). */
+  private item(node: TreeNode): HTMLLIElement {
     const { chunk } = node;
-    const li = document.createElement('li');
-    li.setAttribute('role', 'treeitem');
+    // A clone of a made row is several times quicker than making its seven elements anew.
+    const li = this.template.cloneNode(true) as HTMLLIElement;
     li.setAttribute('aria-level', String(node.depth + 1));
-    li.setAttribute('aria-selected', 'false');
-    li.tabIndex = -1;
-    li.dataset.testid = 'chunk';
     li.dataset.type = chunk.type;
     li.dataset.id = String(chunk.id);
     li.dataset.index = String(node.index);
-    if (objects.has(node.index)) li.dataset.object = 'true';
+    if (this.objects.has(node.index)) li.dataset.object = 'true';
     this.items[node.index] = li;
 
-    const row = document.createElement('div');
-    row.className = 'row';
+    const row = li.firstElementChild as HTMLDivElement;
     row.style.setProperty('--depth', String(node.depth));
-    const twisty = document.createElement('span');
-    twisty.className = 'twisty';
-    twisty.setAttribute('aria-hidden', 'true');
-    const type = span('type', chunk.type);
-    const version = span('version', `V${chunk.version}`);
-    const id = span('id', `#${chunk.id}`);
-    const name = span('name', chunk.name ?? '');
-    const size = span('size', formatSize(chunk.size));
-    row.append(twisty, type, version, name, id, size);
+    const [, type, version, name, id, size] = row.children as unknown as HTMLSpanElement[];
+    type!.textContent = chunk.type;
+    version!.textContent = `V${chunk.version}`;
+    name!.textContent = chunk.name ?? '';
+    id!.textContent = `#${chunk.id}`;
+    size!.textContent = formatSize(chunk.size);
     row.title = `${chunk.type} V${chunk.version} id ${chunk.id} parent ${chunk.parent}, ${chunk.size} bytes at offset ${chunk.offset}`;
-    li.append(row);
 
     if (node.children.length > 0) {
       const group = document.createElement('ul');
       group.setAttribute('role', 'group');
-      for (const child of node.children) group.append(this.item(child, objects));
       li.append(group);
       this.setExpanded(li, node.children.length <= COLLAPSE_ABOVE);
     }
@@ -153,11 +194,25 @@ export class ChunkTree {
   }
 }
 
-function span(className: string, text: string): HTMLSpanElement {
-  const element = document.createElement('span');
-  element.className = className;
-  element.textContent = text;
-  return element;
+/** A row's elements, the same for every chunk; `item` fills in a clone. */
+function rowTemplate(): HTMLLIElement {
+  const li = document.createElement('li');
+  li.setAttribute('role', 'treeitem');
+  li.setAttribute('aria-selected', 'false');
+  li.tabIndex = -1;
+  li.dataset.testid = 'chunk';
+  const row = document.createElement('div');
+  row.className = 'row';
+  const twisty = document.createElement('span');
+  twisty.className = 'twisty';
+  twisty.setAttribute('aria-hidden', 'true');
+  row.append(twisty, ...['type', 'version', 'name', 'id', 'size'].map((className) => {
+    const element = document.createElement('span');
+    element.className = className;
+    return element;
+  }));
+  li.append(row);
+  return li;
 }
 
 export function formatSize(bytes: number): string {

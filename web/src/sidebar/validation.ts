@@ -4,6 +4,7 @@
 // Everything is set as text.
 import type { CodecWarning, Inspection, ValidatorMessage, ValidatorReport } from '../codec/protocol';
 import { describePlace } from '../ui/place';
+import { capByCode, moreRow } from './capped';
 
 const SEVERITIES = ['error', 'warning', 'info', 'hint'] as const;
 
@@ -92,7 +93,7 @@ function validatorItem(message: ValidatorMessage): HTMLElement {
   return li;
 }
 
-function ourList(items: readonly CodecWarning[], kind: 'problem' | 'warning', none: string): HTMLElement {
+function ourList(items: readonly CodecWarning[], kind: 'problem' | 'warning', none: string, all = false): HTMLElement {
   if (items.length === 0) {
     const p = paragraph(none, 'muted');
     p.dataset.testid = `no-${kind}s`;
@@ -100,7 +101,8 @@ function ourList(items: readonly CodecWarning[], kind: 'problem' | 'warning', no
   }
   const list = document.createElement('ul');
   list.className = 'issues';
-  for (const item of items) {
+  const { shown, hidden } = all ? { shown: items, hidden: [] } : capByCode(items);
+  for (const item of shown) {
     const li = document.createElement('li');
     li.dataset.testid = `our-${kind}`;
     li.dataset.code = item.code;
@@ -109,6 +111,7 @@ function ourList(items: readonly CodecWarning[], kind: 'problem' | 'warning', no
     if (place) li.append(placeText(place));
     list.append(li);
   }
+  for (const [code, count] of hidden) list.append(moreRow(code, count, kind, () => list.replaceWith(ourList(items, kind, none, true))));
   return list;
 }
 
