@@ -4,7 +4,7 @@
 // the corpus has more than 1,500 chunks) and saved in the test's folder.
 import { writeFileSync } from 'node:fs';
 import type { Page, TestInfo } from '@playwright/test';
-import { expect, openViewer, settled, test } from './support/fixtures';
+import { dropFiles, expect, openViewer, settled, test } from './support/fixtures';
 
 /** One tetrahedron (PolH), then `count` chunks from `extra(i)`, then END: an ASCII file. */
 function fileOf(count: number, extra: (i: number) => string): string {
@@ -82,4 +82,19 @@ test('130,000 warnings of one kind: 50 are listed and the rest counted, all list
   await expect(list.locator('li')).toHaveCount(130_001);
   await expect(list.locator('[data-testid=more-warnings]')).toHaveCount(0);
   await expect(list.locator('li[data-code=stale-size]').last()).toContainText('130001');
+});
+
+test('a gallery card names three warnings of a kind and counts the rest', async ({ page }) => {
+  const stale = (n: number) => ({ name: `stale-${n}.cob`, bytes: new TextEncoder().encode(fileOf(n, (i) => `Unit V0.01 Id ${i + 2} Parent 1 Size 00000008\nUnits 2\n`)) });
+  await openViewer(page);
+  await dropFiles(page, [stale(20), stale(2)]);
+  const card = (name: string) => page.locator(`[data-testid=gallery] [data-testid=card][data-name="${name}"]`);
+  await expect(card('stale-20.cob')).toHaveAttribute('data-state', 'warning');
+  const warnings = card('stale-20.cob').locator('.card-warning');
+  // Three stale sizes, the rest counted, and the tetrahedron's missing material.
+  await expect(warnings.filter({ hasText: 'Size says 8' })).toHaveCount(3);
+  await expect(warnings.filter({ hasText: '17 more stale-size warnings' })).toHaveCount(1);
+  await expect(warnings).toHaveCount(5);
+  await expect(card('stale-2.cob').locator('.card-warning', { hasText: 'Size says 8' })).toHaveCount(2);
+  await expect(card('stale-2.cob').locator('.card-warning', { hasText: 'more' })).toHaveCount(0);
 });

@@ -97,7 +97,8 @@ export async function scan(request: Extract<Request, { kind: 'scan' }>): Promise
       const glb = doc.glb();
       if (!result.thumbnail) result.glb = owned(glb);
       result.triangles = (JSON.parse(doc.stats_json()) as { triangles: number }).triangles;
-      result.warnings.push(...(JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning));
+      // concat, not push(...): a spread of 130,000 warnings into one call overflows the stack.
+      result.warnings = result.warnings.concat((JSON.parse(doc.last_warnings_json()) as unknown[]).map(normalizeWarning));
     } catch (thrown) {
       result.error = failed(thrown, file.name);
     }

@@ -1,7 +1,11 @@
 // The gallery's cards: one per scanned model file, made once and then only reordered, hidden by
 // the filter or given their picture, so a gallery of hundreds stays cheap to update.
 import type { ArchiveEntry, ArchiveState } from '../state/store';
+import { capByCode } from '../ui/capped';
 import { entryOrder, folderOf, insertSorted, passes, visibleEntries } from './order';
+
+/** Warnings of one code a card lists before it counts the rest. */
+const CARD_WARNINGS_PER_CODE = 3;
 
 function text(tag: string, className: string, content: string): HTMLElement {
   const element = document.createElement(tag);
@@ -52,7 +56,10 @@ function makeCard(entry: ArchiveEntry, onOpen: (key: string) => void): HTMLLIEle
   problems.className = 'card-problems';
   const error = entry.scan?.error;
   if (error) problems.append(text('li', 'card-error', error.message));
-  for (const warning of entry.scan?.warnings ?? []) problems.append(text('li', 'card-warning', warning.message));
+  // A card names a few of each kind; the model's own lists have them all.
+  const { shown, hidden } = capByCode(entry.scan?.warnings ?? [], CARD_WARNINGS_PER_CODE);
+  for (const warning of shown) problems.append(text('li', 'card-warning', warning.message));
+  for (const [code, count] of hidden) problems.append(text('li', 'card-warning more', `${count.toLocaleString('en')} more ${code} warning${count === 1 ? '' : 's'}`));
   if (problems.childElementCount > 0) card.append(problems);
   // Anywhere on the card opens it; the button is its keyboard handle.
   card.addEventListener('click', (event) => {

@@ -24,7 +24,8 @@ export class MaterialsList {
     const list = document.createElement('ul');
     list.className = 'materials';
     list.setAttribute('aria-label', `${materials.length} material${materials.length === 1 ? '' : 's'}`);
-    list.append(...materials.map((m) => this.item(m)));
+    // One by one: a spread of 130,000 materials into one call overflows the stack.
+    for (const material of materials) list.append(this.item(material));
     this.root.replaceChildren(list);
   }
 

@@ -5,9 +5,12 @@ export function showMissingTextures(box: HTMLElement, names: readonly string[]):
   box.hidden = names.length === 0;
   const list = box.querySelector('ul');
   if (!list) return;
-  list.replaceChildren(...names.map((name) => {
+  // Appended one by one: a spread of 130,000 names into one call overflows the stack.
+  const fragment = document.createDocumentFragment();
+  for (const name of names) {
     const li = document.createElement('li');
     li.textContent = name;
-    return li;
-  }));
+    fragment.append(li);
+  }
+  list.replaceChildren(fragment);
 }

@@ -4,7 +4,7 @@
 // Everything is set as text.
 import type { CodecWarning, Inspection, ValidatorMessage, ValidatorReport } from '../codec/protocol';
 import { describePlace } from '../ui/place';
-import { capByCode, moreRow } from './capped';
+import { capByCode, moreRow } from '../ui/capped';
 
 const SEVERITIES = ['error', 'warning', 'info', 'hint'] as const;
 

@@ -2,7 +2,7 @@
 // chunks, stale sizes), each with its place; past PER_CODE of one code, the rest are counted.
 import type { CodecWarning } from '../codec/protocol';
 import { sentenceAndPlace } from '../ui/place';
-import { capByCode, moreRow } from './capped';
+import { capByCode, moreRow } from '../ui/capped';
 
 export function showWarnings(list: HTMLUListElement, warnings: readonly CodecWarning[], all = false): void {
   list.hidden = warnings.length === 0;
