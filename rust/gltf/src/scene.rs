@@ -81,25 +81,74 @@ fn readable_name(name: &cobweb_codec::Name, kind: NodeKind) -> String {
 
 /// Gives every name a numbered suffix when it is already taken.
 #[derive(Default)]
-pub struct UniqueNames(HashSet<String>);
+pub struct UniqueNames {
+    taken: HashSet<String>,
+    /// The next suffix to try for each name asked for twice: without it the k-th copy of a
+    /// name tried k candidates (20,000 objects of one name: 200 million).
+    next: HashMap<String, u64>,
+}
 
 impl UniqueNames {
     pub fn new() -> UniqueNames {
-        UniqueNames(HashSet::new())
+        UniqueNames::default()
     }
     pub fn take(&mut self, wanted: String) -> String {
-        if self.0.insert(wanted.clone()) {
+        if self.taken.insert(wanted.clone()) {
             return wanted;
         }
-        let mut n = 2;
+        let n = self.next.entry(wanted.clone()).or_insert(2);
         loop {
             let candidate = format!("{wanted}.{n}");
-            if self.0.insert(candidate.clone()) {
+            *n += 1;
+            if self.taken.insert(candidate.clone()) {
                 return candidate;
             }
-            n += 1;
         }
     }
+}
+
+/// Levels of the node tree at most. glTF readers walk it recursively: three.js's loader ran out
+/// of stack at 5,000 levels (a 750 KB file), and no trueSpace scene nests a tenth of this.
+pub const MAX_DEPTH: usize = 64;
+
+/// Hangs every node that would be deeper than [`MAX_DEPTH`] under its ancestor one level up
+/// instead, which keeps its world matrix (and so its place); one warning counts them. Nodes come
+/// after their parents, so each parent is final when its children are seen.
+fn flatten_deep(nodes: &mut [SceneNode], file: &File, warnings: &mut Vec<Warning>) {
+    let mut depth = vec![0usize; nodes.len()];
+    let mut moved = 0usize;
+    let mut first = None;
+    for n in 0..nodes.len() {
+        let Some(p) = nodes[n].parent else { continue };
+        if depth[p] + 1 < MAX_DEPTH {
+            depth[n] = depth[p] + 1;
+            continue;
+        }
+        // `p` is at MAX_DEPTH - 1 >= 1, so it has a parent; `n` becomes its sibling.
+        let Some(up) = nodes[p].parent else { continue };
+        nodes[n].parent = Some(up);
+        depth[n] = depth[p];
+        moved += 1;
+        first.get_or_insert(n);
+    }
+    let Some(n) = first else { return };
+    // The children lists again, in file order, from the parents as they now are.
+    for node in nodes.iter_mut() {
+        node.children.clear();
+    }
+    for c in 0..nodes.len() {
+        if let Some(p) = nodes[c].parent {
+            nodes[p].children.push(c);
+        }
+    }
+    warnings.push(Warning {
+        code: WarningCode::DeepNesting,
+        place: place(file, nodes[n].chunk),
+        message: format!(
+            "{moved} object{} nested more than {MAX_DEPTH} levels deep, from this one on, hang at level {MAX_DEPTH} under their ancestor there, where they were in the world (glTF readers cannot walk so deep a tree)",
+            if moved == 1 { "" } else { "s" }
+        ),
+    });
 }
 
 /// Builds the node tree. A node whose owner is not a node (a PolH under a Mat1, say) is a root.
@@ -162,6 +211,7 @@ pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
         }
         node_of_chunk.insert(i, index);
     }
+    flatten_deep(&mut nodes, file, warnings);
     let roots = (0..nodes.len()).filter(|&n| nodes[n].parent.is_none()).collect();
     Scene { nodes, roots, parents, owned }
 }

@@ -37,6 +37,8 @@ cobweb_codec::warning_codes! {
         TextureChoice = "texture-choice",
         /// A mesh with no triangle left to write (interchange formats).
         EmptyMesh = "empty-mesh",
+        /// Objects nested deeper than glTF readers can walk, hung under an ancestor.
+        DeepNesting = "deep-nesting",
     }
 }
 

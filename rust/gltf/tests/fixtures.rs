@@ -260,24 +260,18 @@ fn an_ngon_gives_n_minus_2_triangles_and_degenerate_faces_warn() {
     assert!(w.message.contains("1 degenerate"), "{}", w.message);
 }
 
-#[test]
-fn sheared_groups_keep_world_positions() {
-    // The sheared group's child: its world matrix cannot be a TRS chain; the residual goes
-    // into the vertices, so the world position of every vertex is still the file's.
-    let out = to_glb(&everything(), &NoTextures).expect("converts");
-    let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
-    let blob = gltf.blob.as_deref().expect("BIN");
-    let scene = gltf.default_scene().expect("scene");
-    type Placed = (String, [[f32; 4]; 4], Option<usize>);
-    fn walk(n: gltf::Node, parent: [[f32; 4]; 4], out: &mut Vec<Placed>) {
-        let m = mul(parent, n.transform().matrix());
-        out.push((n.name().unwrap_or("").to_string(), m, n.mesh().map(|m| m.index())));
-        for c in n.children() {
-            walk(c, m, out);
-        }
-    }
+/// A node of the default scene with its world matrix (column-major, as gltf gives it), mesh and
+/// depth (0 for the scene's own nodes).
+struct Placed {
+    name: String,
+    world: [[f32; 4]; 4],
+    mesh: Option<usize>,
+    depth: usize,
+}
+
+fn placed(gltf: &gltf::Gltf) -> Vec<Placed> {
     fn mul(a: [[f32; 4]; 4], b: [[f32; 4]; 4]) -> [[f32; 4]; 4] {
-        // gltf gives column-major [[col]]; compose as columns.
+        // Columns: r[c][row] = sum over k of a[k][row] * b[c][k].
         let mut r = [[0.0; 4]; 4];
         for c in 0..4 {
             for row in 0..4 {
@@ -286,11 +280,28 @@ fn sheared_groups_keep_world_positions() {
         }
         r
     }
-    let mut all = Vec::new();
-    for n in scene.nodes() {
-        walk(n, [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]], &mut all);
+    // A stack, not recursion: the deep-tree test walks hundreds of levels.
+    let mut out = Vec::new();
+    let mut stack: Vec<(gltf::Node, [[f32; 4]; 4], usize)> = gltf.default_scene().expect("scene").nodes().map(|n| (n, IDENTITY_COLUMNS, 0)).collect();
+    while let Some((n, parent, depth)) = stack.pop() {
+        let world = mul(parent, n.transform().matrix());
+        stack.extend(n.children().map(|c| (c, world, depth + 1)));
+        out.push(Placed { name: n.name().unwrap_or("").to_string(), world, mesh: n.mesh().map(|m| m.index()), depth });
     }
-    let (_, world, mesh) = all.iter().find(|(name, _, mesh)| name == "Box mesh" && mesh.is_some()).expect("Box mesh node");
+    out
+}
+
+const IDENTITY_COLUMNS: [[f32; 4]; 4] = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+
+#[test]
+fn sheared_groups_keep_world_positions() {
+    // The sheared group's child: its world matrix cannot be a TRS chain; the residual goes
+    // into the vertices, so the world position of every vertex is still the file's.
+    let out = to_glb(&everything(), &NoTextures).expect("converts");
+    let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
+    let blob = gltf.blob.as_deref().expect("BIN");
+    let all = placed(&gltf);
+    let Placed { world, mesh, .. } = all.iter().find(|p| p.name == "Box mesh" && p.mesh.is_some()).expect("Box mesh node");
     let mesh = gltf.meshes().nth(mesh.expect("mesh")).expect("mesh");
     let pos: Vec<[f32; 3]> = mesh.primitives().next().expect("p").reader(|_| Some(blob)).read_positions().expect("pos").collect();
     // File: world = shear × local (cm → m: × 0.01), then Z-up → Y-up.
@@ -304,4 +315,35 @@ fn sheared_groups_keep_world_positions() {
         (0..3).all(|k| (gl[k] - w[k]).abs() < 1e-5)
     });
     assert!(found, "vertex {p:?} lands at {w:?}, not at any of the file's world corners");
+}
+
+#[test]
+fn objects_nested_deeper_than_64_levels_hang_at_level_64_where_they_were_in_the_world() {
+    // 200 cubes, each the child of the one before and 1 unit further along x and 2 along y (a
+    // chain no trueSpace scene has: three.js's loader overflowed its stack on 5,000 such levels).
+    let chunks = (0..200u32)
+        .map(|i| {
+            let mut at = IDENTITY;
+            at[0][3] = i as f32;
+            at[1][3] = 2.0 * i as f32;
+            chunk(ChunkType::POLH, i + 1, i, Body::PolH(cube(&format!("C{i}"), at, [0; 6])))
+        })
+        .collect();
+    let file = File { flavour: Flavour::Binary, extras: Default::default(), chunks };
+    let out = to_glb(&file, &NoTextures).expect("converts");
+    save("fixture-deep.glb", &out.bytes);
+    let w = out.warnings.iter().find(|w| w.code == "deep-nesting").expect("a deep-nesting warning");
+    assert_eq!(w.place.chunk, Some((ChunkType::POLH, 65)), "the first object moved: the 65th");
+    assert!(w.message.starts_with("136 objects nested more than 64 levels deep"), "{}", w.message);
+
+    let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
+    let objects: Vec<Placed> = placed(&gltf).into_iter().filter(|p| p.mesh.is_none()).collect();
+    assert_eq!(objects.len(), 200);
+    assert_eq!(objects.iter().map(|p| p.depth).max(), Some(63), "64 levels of objects (each mesh node one more)");
+    for p in &objects {
+        let i: f32 = p.name[1..].parse().expect("C<i>");
+        // Z-up to Y-up: the file's (x, y, 0) is glTF's (x, 0, -y).
+        let at = [p.world[3][0], p.world[3][1], p.world[3][2]];
+        assert!((at[0] - i).abs() < 1e-3 && at[1].abs() < 1e-3 && (at[2] + 2.0 * i).abs() < 1e-3, "{} is at {at:?}", p.name);
+    }
 }
