@@ -68,7 +68,7 @@ fn print_text(info: &Info, parents: &[Option<usize>]) -> std::io::Result<()> {
             "{:>10} {:>10}  {}{} V{} id {} parent {}{}",
             chunk.offset,
             chunk.size,
-            "  ".repeat(depth),
+            indent(depth),
             chunk.kind,
             chunk.version,
             chunk.id,
@@ -86,6 +86,18 @@ fn flavour_name(flavour: Flavour) -> &'static str {
     match flavour {
         Flavour::Ascii => "ascii",
         Flavour::Binary => "binary",
+    }
+}
+
+/// Levels of the tree shown by indentation; a deeper chunk says its level instead. Two blanks a
+/// level made the listing of a 15 MB file of 100,000 nested groups 10 GB long.
+const INDENTED_LEVELS: usize = 32;
+
+fn indent(depth: usize) -> String {
+    if depth <= INDENTED_LEVELS {
+        "  ".repeat(depth)
+    } else {
+        format!("{}[level {}] ", "  ".repeat(INDENTED_LEVELS), depth + 1)
     }
 }
 

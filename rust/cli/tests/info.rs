@@ -160,3 +160,26 @@ fn past_ten_warnings_of_one_kind_the_rest_are_counted_on_one_line_unless_all_are
     assert_eq!(all.stderr.lines().count(), 25, "{}", all.stderr);
     assert!(!all.stderr.contains("not shown"));
 }
+
+#[test]
+fn a_chunk_nested_past_32_levels_says_its_level_instead_of_being_indented_further() {
+    // 100 groups, each owned by the one before: two blanks a level would make the listing of
+    // 100,000 such groups (15 MB) 10 GB long.
+    let mut text = String::from("Caligari V00.01ALH             \n");
+    for id in 1..=100u32 {
+        let body = format!("Name G{id}\ncenter 0 0 0\nx axis 1 0 0\ny axis 0 1 0\nz axis 0 0 1\nTransform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
+        text.push_str(&format!("Grou V0.01 Id {id} Parent {} Size {:08}\n{body}", id - 1, body.len() + 1));
+    }
+    text.push_str("END  V1.00 Id 0 Parent 0 Size        0");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("deep.cob");
+    std::fs::write(&path, text).unwrap();
+    let run = cobweb(&["info", &path.display().to_string()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let out = run.stdout_text();
+    let line = |name: &str| out.lines().find(|l| l.ends_with(&format!("\"{name}\""))).unwrap_or_else(|| panic!("{name}: {out}")).to_string();
+    assert!(line("G33").contains(&format!("{}Grou", " ".repeat(64))), "level 33 is indented 32 times");
+    assert!(line("G34").contains(&format!("{}[level 34] Grou", " ".repeat(64))), "{}", line("G34"));
+    assert!(line("G100").contains(&format!("{}[level 100] Grou", " ".repeat(64))), "{}", line("G100"));
+    assert!(out.lines().all(|l| l.len() < 200), "no line grows with the depth");
+}
