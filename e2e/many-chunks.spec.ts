@@ -98,3 +98,33 @@ test('a gallery card names three warnings of a kind and counts the rest', async 
   await expect(card('stale-2.cob').locator('.card-warning', { hasText: 'Size says 8' })).toHaveCount(2);
   await expect(card('stale-2.cob').locator('.card-warning', { hasText: 'more' })).toHaveCount(0);
 });
+
+test('5,000 groups each inside the one before open: the tree nests 48 levels, the scene 64, and the rest is listed', async ({ page }, info) => {
+  test.setTimeout(120_000);
+  // A 750 KB file. Nested as deep in the page, it crashed Chromium's renderer; as deep in the
+  // GLB, three.js's loader ran out of stack.
+  const group = (id: number) => {
+    const body = `Name G${id}\ncenter 0 0 0\nx axis 1 0 0\ny axis 0 1 0\nz axis 0 0 1\nTransform\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n`;
+    return `Grou V0.01 Id ${id} Parent ${id - 1} Size ${String(body.length + 1).padStart(8, '0')}\n${body}`;
+  };
+  const text = fileOf(5000, (i) => group(i + 2)).replace('Grou V0.01 Id 2 Parent 1 ', 'Grou V0.01 Id 2 Parent 0 ');
+  await openViewer(page);
+  await open(page, info, 'deep.cob', text);
+  await settled(page);
+  const rows = page.locator('[data-testid=chunk-tree] [data-testid=chunk]');
+  await expect(rows).toHaveCount(5002, { timeout: 60_000 });
+  const deepest = await page.locator('[data-testid=chunk-tree]').evaluate((tree) => {
+    let most = 0;
+    for (const li of tree.querySelectorAll('li')) {
+      let d = 0;
+      for (let p = li.parentElement?.closest('li'); p; p = p.parentElement?.closest('li')) d++;
+      most = Math.max(most, d);
+    }
+    return most;
+  });
+  expect(deepest, 'rows inside rows at most').toBeLessThan(48);
+  const last = page.locator('[data-testid=chunk-tree] [data-testid=chunk][data-id="5001"]');
+  await expect(last).toHaveAttribute('aria-level', '5000');
+  await expect(last).toHaveAttribute('data-flattened', 'true');
+  await expect(page.locator('#warnings li[data-code=deep-nesting]')).toContainText('4936 objects nested more than 64 levels deep');
+});

@@ -5,6 +5,10 @@ import { nest, type TreeNode } from './nesting';
 
 /** Nodes with more children than this start collapsed (a dwarf PolH has ~1500 channels). */
 const COLLAPSE_ABOVE = 24;
+/** Levels of nested groups at most. Chromium's renderer crashes laying out elements some 3,000
+ *  deep, and a 750 KB file can nest 5,000 chunks: rows deeper than this are listed after their
+ *  ancestor at this level, in file order, with their own level in aria-level and their title. */
+const MAX_NESTING = 48;
 
 /** Rows made in the call that shows a tree; the rest follow in slices between other tasks. */
 const FIRST_ROWS = 1500;
@@ -74,9 +78,8 @@ export class ChunkTree {
       const item = this.item(node);
       into.append(item);
       const group = item.lastElementChild;
-      if (group instanceof HTMLUListElement) {
-        for (let i = node.children.length - 1; i >= 0; i--) pending.push([node.children[i]!, group]);
-      }
+      const childrenGo = group instanceof HTMLUListElement ? group : into;
+      for (let i = node.children.length - 1; i >= 0; i--) pending.push([node.children[i]!, childrenGo]);
     }
   }
 
@@ -115,7 +118,7 @@ export class ChunkTree {
     this.items[node.index] = li;
 
     const row = li.firstElementChild as HTMLDivElement;
-    row.style.setProperty('--depth', String(node.depth));
+    row.style.setProperty('--depth', String(Math.min(node.depth, MAX_NESTING)));
     const [, type, version, name, id, size] = row.children as unknown as HTMLSpanElement[];
     type!.textContent = chunk.type;
     version!.textContent = `V${chunk.version}`;
@@ -123,8 +126,12 @@ export class ChunkTree {
     id!.textContent = `#${chunk.id}`;
     size!.textContent = formatSize(chunk.size);
     row.title = `${chunk.type} V${chunk.version} id ${chunk.id} parent ${chunk.parent}, ${chunk.size} bytes at offset ${chunk.offset}`;
+    if (node.depth >= MAX_NESTING) {
+      li.dataset.flattened = 'true';
+      row.title += `, level ${node.depth + 1}`;
+    }
 
-    if (node.children.length > 0) {
+    if (node.children.length > 0 && node.depth + 1 < MAX_NESTING) {
       const group = document.createElement('ul');
       group.setAttribute('role', 'group');
       li.append(group);
