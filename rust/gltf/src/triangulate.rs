@@ -1,13 +1,23 @@
 //! Faces → triangles. Triangles and convex quads take a fast path (the benchmark sphere is
 //! half a million quads); everything else — concave n-gons, faces with holes, collinear and
 //! repeated points — goes through spade's constrained Delaunay triangulation in the face's own
-//! plane, with the outline and hole edges as constraints and an even-odd test dropping the
-//! triangles outside the outline or inside a hole.
+//! plane (bulk-loaded past 256 corners), with the outline and hole edges as constraints. Which
+//! triangles are inside is told by a flood from the convex hull that flips side at every
+//! constraint, in time linear in the triangles; the even-odd test of each triangle against every
+//! edge decides only small faces whose constraints are in doubt (self-crossing, shared edges).
 //!
 //! Comparisons are written `!(x > y)` on purpose: NaN must fail them.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use std::collections::{HashMap, HashSet};
+
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
+
+/// Faces of more corners than this are bulk-loaded into a triangulation of their own.
+const BULK_ABOVE: usize = 256;
+/// Corners × triangles up to which a doubtful face is decided by the even-odd test (some 350
+/// corners: past that, a file of such faces would cost thousands of steps per byte).
+const EVEN_ODD_BUDGET: usize = 250_000;
 
 /// How a face came out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -143,6 +153,32 @@ impl Triangulator {
     }
 
     fn cdt_into(&mut self, rings: &[usize], out: &mut Vec<[u32; 3]>) -> Option<()> {
+        // Whether the constraints may not tell inside from outside alone: an edge that could
+        // not be added (it crosses another), or one shared by two rings.
+        let doubtful = if self.flat.len() > BULK_ABOVE { self.bulk_load(rings)? } else { self.insert_one_by_one(rings)? };
+        let parity = self.parity_by_flood(doubtful);
+        for face in self.cdt.inner_faces() {
+            let inside = match &parity {
+                Some(p) => p[face.fix().index()] == 1,
+                None => {
+                    let [a, b, c] = face.positions();
+                    inside_even_odd(&self.flat, rings, [(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0])
+                }
+            };
+            if inside {
+                let vs = face.vertices();
+                out.push([
+                    self.corner_of_handle[vs[0].fix().index()],
+                    self.corner_of_handle[vs[1].fix().index()],
+                    self.corner_of_handle[vs[2].fix().index()],
+                ]);
+            }
+        }
+        Some(())
+    }
+
+    /// The points one at a time into the reused triangulation, then the ring edges.
+    fn insert_one_by_one(&mut self, rings: &[usize]) -> Option<bool> {
         self.cdt.clear();
         self.corner_of_handle.clear();
         self.handles.clear();
@@ -154,32 +190,108 @@ impl Triangulator {
             }
             self.handles.push(h);
         }
+        let mut doubtful = false;
         let mut start = 0;
         for &len in rings {
             let end = (start + len).min(self.handles.len());
             for i in start..end {
                 let a = self.handles[i];
                 let b = self.handles[if i + 1 == end { start } else { i + 1 }];
-                if a != b && !self.cdt.exists_constraint(a, b) {
+                if a == b {
+                    continue;
+                }
+                if self.cdt.exists_constraint(a, b) {
+                    doubtful = true;
+                } else if self.cdt.try_add_constraint(a, b).is_empty() {
                     // Self-crossing outlines would make add_constraint panic; try_ refuses.
-                    self.cdt.try_add_constraint(a, b);
+                    doubtful = true;
                 }
             }
             start = end;
         }
+        Some(doubtful)
+    }
+
+    /// Big faces: spade's bulk load, which sorts the points first. One at a time, a 60,000-gon
+    /// whose corners zigzag took seconds of edge flips.
+    fn bulk_load(&mut self, rings: &[usize]) -> Option<bool> {
+        self.corner_of_handle.clear();
+        self.handles.clear();
+        // spade drops repeated points itself, shifting the indices after them; dropping them
+        // here keeps each corner's vertex known.
+        let mut first_of: HashMap<[u64; 2], usize> = HashMap::with_capacity(self.flat.len());
+        let mut unique = Vec::with_capacity(self.flat.len());
+        for (i, p) in self.flat.iter().enumerate() {
+            let k = *first_of.entry([p[0].to_bits(), p[1].to_bits()]).or_insert_with(|| {
+                unique.push(Point2::new(p[0], p[1]));
+                self.corner_of_handle.push(i as u32);
+                unique.len() - 1
+            });
+            self.handles.push(spade::handles::FixedVertexHandle::from_index(k));
+        }
+        let mut doubtful = false;
+        let mut seen = HashSet::with_capacity(self.flat.len());
+        let mut edges = Vec::with_capacity(self.flat.len());
+        let mut start = 0;
+        for &len in rings {
+            let end = (start + len).min(self.handles.len());
+            for i in start..end {
+                let (a, b) = (self.handles[i].index(), self.handles[if i + 1 == end { start } else { i + 1 }].index());
+                if a == b {
+                    continue;
+                }
+                if seen.insert((a.min(b), a.max(b))) {
+                    edges.push([a, b]);
+                } else {
+                    doubtful = true;
+                }
+            }
+            start = end;
+        }
+        self.cdt = ConstrainedDelaunayTriangulation::try_bulk_load_cdt(unique, edges, |_| doubtful = true).ok()?;
+        Some(doubtful)
+    }
+
+    /// Inside or outside for every face at once (1 inside, by face index): the region outside
+    /// every ring touches the convex hull, and each constraint edge crossed flips the side.
+    /// The even-odd test of each triangle against every edge gives the same for well-made
+    /// faces, but costs triangles × edges: 8 s for one 60,000-gon. `None` when the flood met a
+    /// face both ways, or `doubtful` said it may: then the test decides, if the face is small
+    /// enough for it, else the flood's answer stands.
+    fn parity_by_flood(&self, doubtful: bool) -> Option<Vec<u8>> {
+        const UNSEEN: u8 = u8::MAX;
+        let mut parity = vec![UNSEEN; self.cdt.num_all_faces()];
+        let mut stack = Vec::new();
+        let mut consistent = true;
+        let mut reach = |parity: &mut Vec<u8>, stack: &mut Vec<_>, face: spade::handles::FixedFaceHandle<spade::handles::InnerTag>, side: u8| {
+            let seen = &mut parity[face.index()];
+            if *seen == UNSEEN {
+                *seen = side;
+                stack.push(face);
+            } else if *seen != side {
+                consistent = false;
+            }
+        };
         for face in self.cdt.inner_faces() {
-            let [a, b, c] = face.positions();
-            let centroid = [(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0];
-            if inside_even_odd(&self.flat, rings, centroid) {
-                let vs = face.vertices();
-                out.push([
-                    self.corner_of_handle[vs[0].fix().index()],
-                    self.corner_of_handle[vs[1].fix().index()],
-                    self.corner_of_handle[vs[2].fix().index()],
-                ]);
+            for edge in face.adjacent_edges() {
+                if edge.rev().face().is_outer() {
+                    reach(&mut parity, &mut stack, face.fix(), u8::from(edge.is_constraint_edge()));
+                }
             }
         }
-        Some(())
+        while let Some(f) = stack.pop() {
+            let side = parity[f.index()];
+            for edge in self.cdt.face(f).adjacent_edges() {
+                if let Some(next) = edge.rev().face().as_inner() {
+                    reach(&mut parity, &mut stack, next.fix(), side ^ u8::from(edge.is_constraint_edge()));
+                }
+            }
+        }
+        let small = self.flat.len().saturating_mul(self.cdt.num_inner_faces()) <= EVEN_ODD_BUDGET;
+        if (doubtful || !consistent) && small {
+            return None;
+        }
+        Some(parity)
     }
 
     fn fan(&mut self, points: &[[f32; 3]], outline: usize, out: &mut Vec<[u32; 3]>) -> Outcome {

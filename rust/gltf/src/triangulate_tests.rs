@@ -128,3 +128,86 @@ fn convex_quads_split_along_the_delaunay_diagonal() {
     assert_eq!(out, vec![[1, 2, 3], [1, 3, 0]]);
     assert!(all_face_along(&pts, &out, [0.0, 0.0, 1.0]));
 }
+
+/// Shoelace area of a ring in the z = const plane.
+fn ring_area(ring: &[[f32; 3]]) -> f64 {
+    let n = ring.len();
+    (0..n).map(|i| ring[i][0] as f64 * ring[(i + 1) % n][1] as f64 - ring[(i + 1) % n][0] as f64 * ring[i][1] as f64).sum::<f64>().abs() / 2.0
+}
+
+/// A star-shaped ring of `n` corners around `centre`, radii in `r` (counter-clockwise).
+fn star(rng: &mut u64, centre: [f32; 2], n: usize, r: (f32, f32)) -> Vec<[f32; 3]> {
+    (0..n)
+        .map(|i| {
+            *rng ^= *rng << 13;
+            *rng ^= *rng >> 7;
+            *rng ^= *rng << 17;
+            let t = (*rng >> 40) as f32 / (1u64 << 24) as f32;
+            let a = i as f32 / n as f32 * std::f32::consts::TAU;
+            let radius = r.0 + (r.1 - r.0) * t;
+            [centre[0] + radius * a.cos(), centre[1] + radius * a.sin(), 0.0]
+        })
+        .collect()
+}
+
+#[test]
+fn a_60000_gon_gives_n_minus_2_triangles_covering_it() {
+    // Bulk-loaded and told inside from outside by the flood: the even-odd test of every
+    // triangle against every edge took 8 s here, and its centroids misjudged slivers (60,104).
+    let pts = regular(60_000, 1.0, 0.0);
+    let mut out = Vec::new();
+    assert_eq!(Triangulator::new().face(&pts, &[pts.len()], &mut out), Outcome::Triangulated);
+    assert_eq!(out.len(), 59_998);
+    assert!(all_face_along(&pts, &out, [0.0, 0.0, 1.0]));
+    assert!((area(&pts, &out) - ring_area(&pts)).abs() < 1e-6 * ring_area(&pts));
+}
+
+#[test]
+fn ten_thousand_holes_in_one_face_are_all_left_empty() {
+    // A 100 × 100 square with a 0.5 × 0.5 hole in every unit cell (listed the other way round,
+    // as trueSpace lists holes): 6 × holes + 2 triangles, the area 10,000 − 2,500.
+    let mut pts = vec![[0.0, 0.0, 0.0], [100.0, 0.0, 0.0], [100.0, 100.0, 0.0], [0.0, 100.0, 0.0]];
+    let mut rings = vec![4];
+    for a in 0..100 {
+        for b in 0..100 {
+            let (x, y) = (a as f32, b as f32);
+            pts.extend([[x + 0.25, y + 0.25, 0.0], [x + 0.25, y + 0.75, 0.0], [x + 0.75, y + 0.75, 0.0], [x + 0.75, y + 0.25, 0.0]]);
+            rings.push(4);
+        }
+    }
+    let mut out = Vec::new();
+    assert_eq!(Triangulator::new().face(&pts, &rings, &mut out), Outcome::Triangulated);
+    assert_eq!(out.len(), 60_002);
+    assert!((area(&pts, &out) - 7500.0).abs() < 1e-3, "{}", area(&pts, &out));
+}
+
+#[test]
+fn random_star_faces_with_star_holes_keep_exactly_the_area_between_them() {
+    // Outlines of 5 to 600 corners (past the bulk load's 256), with up to 9 holes of 3 to 40
+    // corners that cannot touch each other or the outline: the triangles must cover the
+    // outline less the holes, whichever way inside is told.
+    let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+    let mut t = Triangulator::new();
+    for case in 0..300 {
+        let n = 5 + (case * 37) % 596;
+        let mut pts = star(&mut rng, [0.0, 0.0], n, (4.0, 5.0));
+        let mut rings = vec![n];
+        let mut expected = ring_area(&pts);
+        for h in 0..(case % 10) {
+            let centre = [(h % 3) as f32 * 1.6 - 1.6, (h / 3) as f32 * 1.6 - 1.6];
+            let m = 3 + (case + h) % 38;
+            let mut hole = star(&mut rng, centre, m, (0.3, 0.7));
+            if (case + h) % 2 == 0 {
+                hole.reverse();
+            }
+            expected -= ring_area(&hole);
+            pts.extend(hole);
+            rings.push(m);
+        }
+        let mut out = Vec::new();
+        assert_eq!(t.face(&pts, &rings, &mut out), Outcome::Triangulated, "case {case}");
+        let got = area(&pts, &out);
+        assert!((got - expected).abs() < 1e-4 * expected, "case {case}: {n} corners, {} holes: area {got}, expected {expected}", rings.len() - 1);
+        assert!(all_face_along(&pts, &out, [0.0, 0.0, 1.0]), "case {case}");
+    }
+}
