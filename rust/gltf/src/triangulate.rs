@@ -13,8 +13,18 @@ use std::collections::{HashMap, HashSet};
 
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 
+use cobweb_codec::threshold::Threshold;
+
 /// Faces of more corners than this are bulk-loaded into a triangulation of their own.
-const BULK_ABOVE: usize = 256;
+static BULK_ABOVE: Threshold = Threshold::new(256);
+
+/// Fuzzing builds only: faces of more than `corners` corners are bulk-loaded (see
+/// `cobweb_codec::threshold`), so that small fuzz inputs take the big faces' path; 0 restores
+/// the usual 256.
+#[cfg(fuzzing)]
+pub fn bulk_load_above(corners: usize) {
+    BULK_ABOVE.lower(corners);
+}
 /// Corners × triangles up to which a doubtful face is decided by the even-odd test (some 350
 /// corners: past that, a file of such faces would cost thousands of steps per byte).
 const EVEN_ODD_BUDGET: usize = 250_000;
@@ -155,7 +165,7 @@ impl Triangulator {
     fn cdt_into(&mut self, rings: &[usize], out: &mut Vec<[u32; 3]>) -> Option<()> {
         // Whether the constraints may not tell inside from outside alone: an edge that could
         // not be added (it crosses another), or one shared by two rings.
-        let doubtful = if self.flat.len() > BULK_ABOVE { self.bulk_load(rings)? } else { self.insert_one_by_one(rings)? };
+        let doubtful = if self.flat.len() > BULK_ABOVE.get() { self.bulk_load(rings)? } else { self.insert_one_by_one(rings)? };
         let parity = self.parity_by_flood(doubtful);
         for face in self.cdt.inner_faces() {
             let inside = match &parity {
