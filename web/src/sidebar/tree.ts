@@ -108,7 +108,7 @@ export class ChunkTree {
   /** One row, with an empty group for its children when it has any (they come after it). */
   private item(node: TreeNode): HTMLLIElement {
     const { chunk } = node;
-    // A clone of a made row is several times quicker than making its seven elements anew.
+    // One clone of a made row, rather than its seven elements made and set up one by one.
     const li = this.template.cloneNode(true) as HTMLLIElement;
     li.setAttribute('aria-level', String(node.depth + 1));
     li.dataset.type = chunk.type;
