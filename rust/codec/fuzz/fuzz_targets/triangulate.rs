@@ -5,8 +5,10 @@
 //!   corners of the face and be at most 2 per corner, whatever the points (NaN, repeats,
 //!   self-crossing outlines, rings sharing edges);
 //! - even: a star-shaped outline around the origin (a radius of 1 to 2 per byte, the angles
-//!   evenly spaced) and, if the byte says so, a star-shaped hole of radius 0.2 to 0.6 inside
-//!   it: simple rings, so either way the triangles must cover exactly the area between them.
+//!   evenly spaced) and, if the byte says so, a star-shaped hole of radius 0.15 to 0.45 inside
+//!   it: simple rings (the outline, at least a triangle of radius 1, holds the circle of radius
+//!   0.5, and the hole reaches 0.45 at most), so either way the triangles must cover exactly the
+//!   area between them.
 #![no_main]
 
 #[cfg(fuzzing)]
@@ -71,7 +73,7 @@ fuzz_target!(|data: &[u8]| {
         let mut rings = vec![points.len()];
         let mut expected = shoelace(&points);
         if !hole.is_empty() {
-            let mut h = star(hole, 0.2, 0.4);
+            let mut h = star(hole, 0.15, 0.3);
             h.reverse();
             expected -= shoelace(&h);
             rings.push(h.len());
