@@ -125,9 +125,7 @@ fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'
         let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output))?;
         write_file(&job.output, &out.main)?;
         write_beside(&job.output, &out.beside)?;
-        // Import notes carry no place in a trueSpace file: they go out as plain warnings.
-        let place = cobweb_codec::Place::default();
-        return Ok(warnings.into_iter().map(|message| cobweb_codec::Warning { code: "import", place, message }).collect());
+        return Ok(crate::report::import_warnings(warnings));
     }
     let textures = texture_dir(&job.input.to_string_lossy());
     let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output))?;

@@ -181,11 +181,7 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         if let Some(source) = import_source(input).filter(|_| input != STDIO) {
             let bytes = read_input(input)?;
             let (out, warnings) = import_bytes(&bytes, Path::new(input), source, format, &stem_of(Path::new(output)))?;
-            if !reporter.quiet {
-                for w in &warnings {
-                    crate::report::to_stderr(&format!("warning: {name}: {w}"));
-                }
-            }
+            reporter.warnings(&name, &crate::report::import_warnings(warnings));
             write_output(output, &out.main)?;
             return write_beside(Path::new(output), &out.beside);
         }

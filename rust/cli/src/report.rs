@@ -124,8 +124,21 @@ pub fn error_line(file: &str, what: &dyn fmt::Display) -> String {
     format!("error: {file}: {what}")
 }
 
-pub fn warning_line<C>(file: &str, w: &Warning<C>) -> String {
+pub fn warning_line<C: Code>(file: &str, w: &Warning<C>) -> String {
+    if w.code.as_str() == IMPORT {
+        // An import's notes name their place in the message (`meshes[2]`, `line 12`).
+        return format!("warning: {file}: {}", w.message);
+    }
     format!("warning: {file}: {w}")
+}
+
+/// The code of an importer's notes (glTF or OBJ into trueSpace), which are plain sentences.
+pub const IMPORT: &str = "import";
+
+/// An importer's notes as warnings, so that they are printed (and counted past ten) as the
+/// others are.
+pub fn import_warnings(notes: Vec<String>) -> Vec<Warning<&'static str>> {
+    notes.into_iter().map(|message| Warning { code: IMPORT, place: Place::default(), message }).collect()
 }
 
 /// Runs `work`, turning a panic into a [`Failure::Panic`] so the caller can go on.

@@ -124,3 +124,21 @@ fn a_batch_of_glbs_becomes_cobs() {
     assert_eq!(run.code, 0, "{}", run.stderr);
     assert_eq!(std::fs::read(out_dir.join("m.cob")).unwrap()[15], b'A');
 }
+
+#[test]
+fn an_imports_notes_are_counted_past_ten_and_name_their_line_not_a_byte() {
+    // An MTL of 25 colour lines that do not read (each skipped, with a note naming its line).
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("t.obj"), "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n").unwrap();
+    let mtl: String = std::iter::once("newmtl a\n".to_string()).chain((0..25).map(|_| "Kd red green blue\n".to_string())).collect();
+    std::fs::write(dir.path().join("t.mtl"), mtl).unwrap();
+    let (obj, cob) = (dir.path().join("t.obj").display().to_string(), dir.path().join("t.cob").display().to_string());
+    for args in [vec!["convert", obj.as_str(), cob.as_str()], vec!["convert", "--to", "binary", "--out-dir", dir.path().join("out").to_str().unwrap(), obj.as_str()]] {
+        let run = cobweb(&args);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let notes: Vec<&str> = run.stderr.lines().filter(|l| l.starts_with("warning:")).collect();
+        assert_eq!(notes.len(), 11, "{args:?}: {}", run.stderr);
+        assert!(notes[0].contains("t.mtl") && notes[0].contains("line 2") && !notes[0].contains("at byte"), "{}", notes[0]);
+        assert!(notes[10].contains("15 more `import` warnings not shown"), "{}", notes[10]);
+    }
+}
