@@ -210,6 +210,8 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     let scene = doc.default_scene().or_else(|| doc.scenes().next());
     let mut roots = Vec::new();
     if let Some(scene) = scene {
+        check_forest(&doc, &scene)?;
+        within_budget(&scene)?;
         for n in scene.nodes() {
             roots.push(node(&n, &IDENTITY, &buffers, &mut warnings, 0)?);
         }
@@ -245,6 +247,64 @@ pub fn srgb(c: f32) -> f32 {
     } else {
         1.055 * c.powf(1.0 / 2.4) - 0.055
     }
+}
+
+/// Triangles an import writes at most (ten benchmark spheres). trueSpace has no instancing, so every node that uses a
+/// mesh gets its own copy: a 584 KB glTF of 2,000 nodes on one 20,000-triangle mesh wrote a
+/// 1.4 GB .cob with 4 GB of memory, and ten times the nodes would take ten times that.
+pub const MAX_TRIANGLES: usize = 10_000_000;
+
+/// glTF's nodes make disjoint trees: a node has one parent at most, a scene's roots none, and
+/// each is listed once. Checked before the nodes are walked: a 1.5 KB file whose 60 nodes each
+/// listed the next one twice made the walk 2^60 steps long, and a cycle never ended.
+fn check_forest(doc: &gltf::Document, scene: &gltf::Scene) -> Result<(), ImportError> {
+    let count = doc.nodes().len();
+    let mut parent: Vec<Option<usize>> = vec![None; count];
+    for n in doc.nodes() {
+        for c in n.children() {
+            if let Some(first) = parent[c.index()].replace(n.index()) {
+                return Err(err(format!("nodes[{}]", c.index()), format!("is a child of nodes[{first}] and again of nodes[{}]; glTF's nodes make trees, one parent each", n.index())));
+            }
+        }
+    }
+    let mut listed = vec![false; count];
+    for n in scene.nodes() {
+        if let Some(p) = parent[n.index()] {
+            return Err(err(format!("nodes[{}]", n.index()), format!("is a root of the scene and a child of nodes[{p}]")));
+        }
+        if std::mem::replace(&mut listed[n.index()], true) {
+            return Err(err(format!("nodes[{}]", n.index()), "is listed twice among the scene's roots"));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a scene whose nodes would write more than [`MAX_TRIANGLES`], before any mesh is
+/// decoded: the node where the sum passes it is named. The nodes make trees (`check_forest`),
+/// so each is met once.
+fn within_budget(scene: &gltf::Scene) -> Result<(), ImportError> {
+    let mut total = 0usize;
+    let mut stack: Vec<gltf::Node> = scene.nodes().collect();
+    while let Some(n) = stack.pop() {
+        if let Some(m) = n.mesh() {
+            total = total.saturating_add(triangles_in(&m));
+            if total > MAX_TRIANGLES {
+                return Err(err(
+                    format!("nodes[{}]", n.index()),
+                    format!("the scene's nodes use meshes of more than {MAX_TRIANGLES} triangles in all, the most an import writes (trueSpace has no instancing: each node gets its own copy of its mesh)"),
+                ));
+            }
+        }
+        stack.extend(n.children());
+    }
+    Ok(())
+}
+
+/// The triangles `m` holds, from its accessors' counts (before anything is decoded).
+fn triangles_in(m: &gltf::Mesh) -> usize {
+    m.primitives()
+        .map(|p| p.indices().map(|a| a.count()).or_else(|| p.get(&gltf::Semantic::Positions).map(|a| a.count())).unwrap_or(0) / 3)
+        .fold(0, usize::saturating_add)
 }
 
 fn node(n: &gltf::Node, parent: &ColumnMajor, buffers: &[Vec<u8>], warnings: &mut Vec<String>, depth: usize) -> Result<NodeIn, ImportError> {

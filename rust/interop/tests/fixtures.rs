@@ -213,3 +213,54 @@ fn an_image_with_neither_uri_nor_buffer_view_or_a_view_without_mime_type_is_read
     let done = to_cob(textured(r#"{"bufferView":1}"#).as_bytes(), Source::Gltf, "t", &files, Flavour::Binary).expect("converts");
     assert!(done.warnings.iter().any(|w| w.starts_with("images[0]: ")), "{:?}", done.warnings);
 }
+
+/// A scene of nodes with these children, none with a mesh.
+fn nodes_gltf(children: &[&[usize]], roots: &[usize]) -> String {
+    let nodes: Vec<String> = children.iter().map(|c| format!(r#"{{"children":{c:?}}}"#)).collect();
+    format!(r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":{roots:?}}}],"nodes":[{}]}}"#, nodes.join(","))
+}
+
+#[test]
+fn nodes_that_share_a_child_or_make_a_cycle_are_refused_before_the_walk() {
+    // 60 nodes each listing the next one twice: 1.5 KB that walked 2^60 paths (it timed out).
+    let mut chain: Vec<Vec<usize>> = (0..60).map(|i| vec![i + 1, i + 1]).collect();
+    chain.push(vec![]);
+    let chain: Vec<&[usize]> = chain.iter().map(Vec::as_slice).collect();
+    let e = fails(nodes_gltf(&chain, &[0]).as_bytes(), Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "nodes[1]");
+    assert!(e.message.contains("child of nodes[0] and again of nodes[0]"), "{e}");
+    // A cycle through the scene's root.
+    let e = fails(nodes_gltf(&[&[1], &[0]], &[0]).as_bytes(), Source::Gltf, &NoFiles);
+    assert_eq!(e.place, "nodes[0]");
+    assert!(e.message.contains("root of the scene and a child of nodes[1]"), "{e}");
+    // A root listed twice.
+    let e = fails(nodes_gltf(&[&[]], &[0, 0]).as_bytes(), Source::Gltf, &NoFiles);
+    assert!(e.message.contains("listed twice"), "{e}");
+}
+
+#[test]
+fn nodes_that_would_copy_a_mesh_past_ten_million_triangles_are_refused_before_it_is_decoded() {
+    // trueSpace has no instancing: 11 nodes on one mesh of a million triangles would be 11
+    // million written (2,000 nodes on a 20,000-triangle mesh: 584 KB in, 1.4 GB out).
+    let triangles = 1_000_000usize;
+    let mut bin = vec![0u8; 36];
+    bin[12..16].copy_from_slice(&1f32.to_le_bytes());
+    bin[28..32].copy_from_slice(&1f32.to_le_bytes());
+    bin.resize(36 + triangles * 12, 0);
+    let nodes = vec![r#"{"mesh":0}"#; 11].join(",");
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0,1,2,3,4,5,6,7,8,9,10]}}],"nodes":[{nodes}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"indices":1}}]}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},
+{{"bufferView":1,"componentType":5125,"count":{},"type":"SCALAR"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":{}}}],
+"buffers":[{{"byteLength":{},"uri":"big.bin"}}]}}"#,
+        triangles * 3,
+        triangles * 12,
+        bin.len()
+    );
+    let files = FileSet(vec![("big.bin".into(), bin)]);
+    let e = fails(json.as_bytes(), Source::Gltf, &files);
+    assert!(e.place.starts_with("nodes["), "{e}");
+    assert!(e.message.contains("more than 10000000 triangles"), "{e}");
+}
