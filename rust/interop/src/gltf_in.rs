@@ -249,9 +249,10 @@ pub fn srgb(c: f32) -> f32 {
     }
 }
 
-/// Triangles an import writes at most (ten benchmark spheres). trueSpace has no instancing, so every node that uses a
-/// mesh gets its own copy: a 584 KB glTF of 2,000 nodes on one 20,000-triangle mesh wrote a
-/// 1.4 GB .cob with 4 GB of memory, and ten times the nodes would take ten times that.
+/// Triangles an import writes at most, unless the file holds more itself (ten benchmark
+/// spheres). trueSpace has no instancing, so every node that uses a mesh gets its own copy: a
+/// 584 KB glTF of 2,000 nodes on one 20,000-triangle mesh wrote a 1.4 GB .cob with 4 GB of
+/// memory, and ten times the nodes would take ten times that.
 pub const MAX_TRIANGLES: usize = 10_000_000;
 
 /// glTF's nodes make disjoint trees: a node has one parent at most, a scene's roots none, and
@@ -279,23 +280,29 @@ fn check_forest(doc: &gltf::Document, scene: &gltf::Scene) -> Result<(), ImportE
     Ok(())
 }
 
-/// Refuses a scene whose nodes would write more than [`MAX_TRIANGLES`], before any mesh is
-/// decoded: the node where the sum passes it is named. The nodes make trees (`check_forest`),
-/// so each is met once.
+/// Refuses a scene whose nodes would write more than [`MAX_TRIANGLES`] triangles, or twice
+/// what its meshes hold each once if that is more (a single scan of 20 million converts),
+/// before any mesh is decoded. The nodes make trees (`check_forest`), so each is met once.
 fn within_budget(scene: &gltf::Scene) -> Result<(), ImportError> {
-    let mut total = 0usize;
+    let (mut written, mut held) = (0usize, 0usize);
+    let mut counted = std::collections::HashSet::new();
     let mut stack: Vec<gltf::Node> = scene.nodes().collect();
     while let Some(n) = stack.pop() {
         if let Some(m) = n.mesh() {
-            total = total.saturating_add(triangles_in(&m));
-            if total > MAX_TRIANGLES {
-                return Err(err(
-                    format!("nodes[{}]", n.index()),
-                    format!("the scene's nodes use meshes of more than {MAX_TRIANGLES} triangles in all, the most an import writes (trueSpace has no instancing: each node gets its own copy of its mesh)"),
-                ));
+            let t = triangles_in(&m);
+            written = written.saturating_add(t);
+            if counted.insert(m.index()) {
+                held = held.saturating_add(t);
             }
         }
         stack.extend(n.children());
+    }
+    let most = MAX_TRIANGLES.max(held.saturating_mul(2));
+    if written > most {
+        return Err(err(
+            format!("scenes[{}]", scene.index()),
+            format!("its nodes use meshes of {written} triangles in all, more than the {most} an import writes for meshes of {held} (trueSpace has no instancing: each node gets its own copy of its mesh)"),
+        ));
     }
     Ok(())
 }

@@ -261,6 +261,6 @@ fn nodes_that_would_copy_a_mesh_past_ten_million_triangles_are_refused_before_it
     );
     let files = FileSet(vec![("big.bin".into(), bin)]);
     let e = fails(json.as_bytes(), Source::Gltf, &files);
-    assert!(e.place.starts_with("nodes["), "{e}");
-    assert!(e.message.contains("more than 10000000 triangles"), "{e}");
+    assert_eq!(e.place, "scenes[0]");
+    assert!(e.message.contains("11000000 triangles in all, more than the 10000000 an import writes for meshes of 1000000"), "{e}");
 }
