@@ -10,7 +10,8 @@ pub struct Place {
     pub chunk: Option<(ChunkType, u32)>,
     /// Byte offset from the start of the file.
     pub offset: u64,
-    /// 1-based line and column, for ASCII input (0 when binary).
+    /// 1-based line and column, for ASCII input (0 when binary). Column 0 on a line means the
+    /// line as a whole (a chunk's header line, for what concerns the whole chunk).
     pub line: u32,
     pub column: u32,
 }
@@ -20,8 +21,10 @@ impl std::fmt::Display for Place {
         if let Some((kind, id)) = self.chunk {
             write!(f, "chunk {} id {} ", kind.display().trim_end(), id)?;
         }
-        if self.line > 0 {
+        if self.line > 0 && self.column > 0 {
             write!(f, "at line {} column {}", self.line, self.column)
+        } else if self.line > 0 {
+            write!(f, "at line {}", self.line)
         } else {
             write!(f, "at byte {}", self.offset)
         }
@@ -388,7 +391,17 @@ impl serde::Serialize for WarningCode {
 
 #[cfg(test)]
 mod tests {
-    use super::WarningCode;
+    use super::{Place, WarningCode};
+    use crate::model::ChunkType;
+
+    #[test]
+    fn a_place_names_the_column_only_when_it_has_one() {
+        let chunk = Some((ChunkType(*b"PolH"), 7));
+        assert_eq!(Place { chunk, offset: 90, line: 4, column: 3 }.to_string(), "chunk PolH id 7 at line 4 column 3");
+        // A warning about the whole chunk points at its header line, not at a column 0.
+        assert_eq!(Place { chunk, offset: 90, line: 4, column: 0 }.to_string(), "chunk PolH id 7 at line 4");
+        assert_eq!(Place { chunk, offset: 90, line: 0, column: 0 }.to_string(), "chunk PolH id 7 at byte 90");
+    }
 
     #[test]
     fn every_warning_code_parses_back_from_its_text() {
