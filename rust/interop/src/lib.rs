@@ -14,8 +14,10 @@ pub mod image_out;
 pub mod import;
 pub mod mtl_in;
 pub mod obj_in;
+pub mod obj_lines;
 pub mod obj_out;
 pub mod stl_out;
+pub mod text_in;
 pub mod triangles;
 
 pub use import::{DirectoryFiles, FileSet, FileSource, ImportError, NoFiles};

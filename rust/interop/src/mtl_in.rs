@@ -13,7 +13,10 @@ use tobj::Material;
 /// The materials of `bytes` and where each name is (the last of a name wins, as in tobj),
 /// and a warning per line not read as written. `file` names the library in warnings.
 pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Material>, HashMap<String, usize>) {
-    let text = String::from_utf8_lossy(bytes);
+    let (text, latin1) = crate::text_in::decode(bytes);
+    if latin1 {
+        warnings.push(crate::text_in::latin1_warning(file));
+    }
     let mut materials: Vec<Material> = Vec::new();
     let mut before_any = 0usize;
     for (n, raw) in text.lines().enumerate() {

@@ -16,14 +16,22 @@ pub struct Read {
 const IDENTITY: ColumnMajor = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 
 pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
-    if let Some((line, what)) = locate(bytes) {
-        return Err(ImportError::new(format!("line {line}"), what));
+    let (text, latin1) = crate::text_in::decode(bytes);
+    let cleaned = crate::obj_lines::clean(&text);
+    // With every face left out, why the first was is the error.
+    if let (0, Some((line, what))) = (cleaned.faces, &cleaned.first_left_out) {
+        return Err(ImportError::new(format!("line {line}"), what.clone()));
     }
     let mut warnings = Vec::new();
+    if latin1 {
+        warnings.push(crate::text_in::latin1_warning("the OBJ file"));
+    }
+    warnings.extend(cleaned.notes);
+    let text = cleaned.text;
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let missing_mtl = std::cell::RefCell::new(Vec::new());
     let mtl_warnings = std::cell::RefCell::new(Vec::new());
-    let loaded = tobj::load_obj_buf(&mut BufReader::new(bytes), &options, |path| {
+    let loaded = tobj::load_obj_buf(&mut BufReader::new(text.as_bytes()), &options, |path| {
         let name = path.to_string_lossy().into_owned();
         match files.find(&name) {
             Some(mtl) => Ok(crate::mtl_in::read(&mtl, &name, &mut mtl_warnings.borrow_mut())),
@@ -116,52 +124,4 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         }
     }
     Ok(Read { scene: SceneIn { roots, materials: materials_in, images }, warnings })
-}
-
-/// The first face corner that names a vertex, UV or normal the file does not define: OBJ
-/// indices are 1-based, or count back from the last one defined so far when negative. Checked
-/// before tobj reads the file, which says only that an index is out of range, not where, and
-/// computes with them unchecked (an index near 2^64 wraps past its own bounds check).
-fn locate(bytes: &[u8]) -> Option<(usize, String)> {
-    let text = String::from_utf8_lossy(bytes);
-    // Which list a line adds to: positions, texture coordinates, normals.
-    let list = |word: Option<&str>| ["v", "vt", "vn"].iter().position(|&kind| Some(kind) == word);
-    let mut totals = [0i64; 3];
-    for line in text.lines() {
-        if let Some(k) = list(line.split_whitespace().next()) {
-            totals[k] += 1;
-        }
-    }
-    let mut counts = [0i64; 3];
-    for (n, line) in text.lines().enumerate() {
-        let mut words = line.split_whitespace();
-        let first = words.next();
-        if let Some(k) = list(first) {
-            counts[k] += 1;
-            continue;
-        }
-        match first {
-            Some("f") | Some("l") | Some("p") => {
-                for corner in words {
-                    for (k, field) in corner.split('/').enumerate().take(3) {
-                        if field.is_empty() {
-                            continue;
-                        }
-                        let what = ["vertex", "texture coordinate", "normal"][k];
-                        let Ok(i) = field.parse::<i64>() else {
-                            return Some((n + 1, format!("`{corner}` is not a face corner")));
-                        };
-                        if i == 0 || i > totals[k] {
-                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but the file defines {}", totals[k])));
-                        }
-                        if i < -counts[k] {
-                            return Some((n + 1, format!("the face corner `{corner}` names {what} {i}, but only {} are defined before this line", counts[k])));
-                        }
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    None
 }

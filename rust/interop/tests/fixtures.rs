@@ -74,11 +74,31 @@ fn a_glb_that_is_not_json_names_gltf() {
 }
 
 #[test]
-fn an_obj_face_past_the_vertices_names_its_line() {
+fn an_obj_face_past_the_vertices_is_left_out_with_a_note_naming_its_line() {
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
-    let e = fails(obj.as_bytes(), Source::Obj, &NoFiles);
-    assert_eq!(e.place, "line 5");
-    assert!(e.message.contains("vertex 9") && e.message.contains("the file defines 3"), "{e}");
+    let done = to_cob(obj.as_bytes(), Source::Obj, "out", &NoFiles, Flavour::Binary).expect("converts");
+    assert_eq!(done.counts.faces, 1);
+    let note = done.warnings.iter().find(|w| w.starts_with("line 5:")).expect("a note on line 5");
+    assert!(note.contains("vertex 9") && note.contains("the file defines 3") && note.contains("left out"), "{note}");
+    // With no face left, why the first went is the error.
+    let e = fails(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", Source::Obj, &NoFiles);
+    assert_eq!(e.place, "line 4");
+    assert!(e.message.contains("vertex 9"), "{e}");
+}
+
+#[test]
+fn an_obj_written_on_western_windows_with_continued_lines_and_lines_tobj_refuses_converts_with_its_names() {
+    // Latin-1 `Würfel` (tobj reads UTF-8 only: one such byte, even in a comment, lost the
+    // file), a face continued over two lines (`\`), `vt u` (v defaults to 0) and a vertex
+    // weight of 0: each refused the whole file before.
+    let obj = b"# f\xfcr trueSpace\r\no W\xfcrfel\r\nv 0 0 0\r\nv 1 0 0\r\nv 1 1 0 0\r\nv 0 1 0\r\nvt 0.5\r\nf 1/1 2/1 \\\r\n 3/1 4/1\r\n";
+    let done = to_cob(obj, Source::Obj, "w", &NoFiles, Flavour::Ascii).expect("converts");
+    assert_eq!(done.counts.faces, 2, "the quad, as two triangles");
+    let text = String::from_utf8_lossy(&done.files[0].bytes).into_owned();
+    let latin1: Vec<u8> = done.files[0].bytes.windows(8).find(|w| w.starts_with(b"Name W")).expect("a Name line").to_vec();
+    assert_eq!(&latin1[..], b"Name W\xfcr", "the name goes back as the byte it was; {}", &text[..200.min(text.len())]);
+    assert!(done.warnings.iter().any(|w| w.contains("not UTF-8")), "{:?}", done.warnings);
+    assert!(done.warnings.iter().any(|w| w.starts_with("line 5:") && w.contains("weight")), "{:?}", done.warnings);
 }
 
 #[test]

@@ -1,0 +1,184 @@
+//! What tobj is given of an OBJ file. tobj refuses the whole file over one line it cannot read
+//! (`vt 0.5`, which the OBJ document allows; `v 1 x 0`; a weight of 0; a face corner naming a
+//! vertex the file lacks; `usemtl` without a name), and says only what kind of line it was, not
+//! where. Each such line is made readable here, or left out, with a note that names it: a
+//! forgiving reader keeps the rest of a 100,000-face file over one bad line.
+//!
+//! Index checks also keep tobj from computing with indices it does not check: it multiplies
+//! an index by 3 unchecked, so one near 2^64 wraps past its own bounds check.
+
+use std::borrow::Cow;
+
+use crate::text_in::logical_lines;
+
+pub struct Cleaned<'a> {
+    /// The text for tobj, one logical line per line; borrowed when nothing had to change.
+    pub text: Cow<'a, str>,
+    /// A note per line changed or left out, naming it.
+    pub notes: Vec<String>,
+    /// Faces (`f` lines) tobj is given.
+    pub faces: usize,
+    /// The first face left out: its line and why.
+    pub first_left_out: Option<(usize, String)>,
+}
+
+enum Edit {
+    Replace(String),
+    Drop,
+}
+
+/// Which list a line adds to: positions, texture coordinates, normals.
+fn list(word: Option<&str>) -> Option<usize> {
+    ["v", "vt", "vn"].iter().position(|&kind| Some(kind) == word)
+}
+
+pub fn clean(text: &str) -> Cleaned<'_> {
+    let mut totals = [0i64; 3];
+    let mut continued = false;
+    for (_, line) in logical_lines(text) {
+        continued |= matches!(line, Cow::Owned(_));
+        if let Some(k) = list(line.split_whitespace().next()) {
+            totals[k] += 1;
+        }
+    }
+    let mut counts = [0i64; 3];
+    let (mut edits, mut notes, mut faces, mut first_left_out) = (Vec::new(), Vec::new(), 0usize, None);
+    for (index, (n, line)) in logical_lines(text).enumerate() {
+        let mut words = line.split_whitespace();
+        let first = words.next();
+        if let Some(k) = list(first) {
+            counts[k] += 1;
+            let words: Vec<&str> = words.take(8).collect();
+            if let Some((edit, note)) = numbers(k, &words) {
+                edits.push((index, edit));
+                if let Some(note) = note {
+                    notes.push(format!("line {n}: `{}` {note}", line.trim()));
+                }
+            }
+            continue;
+        }
+        match first {
+            Some("f") | Some("l") => match corners_in_range(words, &totals, &counts) {
+                Ok(()) => faces += usize::from(first == Some("f")),
+                Err(why) => {
+                    notes.push(format!("line {n}: {why}; the {} is left out", if first == Some("f") { "face" } else { "line" }));
+                    if first == Some("f") && first_left_out.is_none() {
+                        first_left_out = Some((n, why));
+                    }
+                    edits.push((index, Edit::Drop));
+                }
+            },
+            Some("usemtl") if words.next().is_none() => {
+                notes.push(format!("line {n}: `usemtl` without a name; the faces after it keep the material before it"));
+                edits.push((index, Edit::Drop));
+            }
+            _ => {}
+        }
+    }
+    let text = if edits.is_empty() && !continued {
+        Cow::Borrowed(text)
+    } else {
+        let mut out = String::with_capacity(text.len());
+        let mut edits = edits.into_iter().peekable();
+        for (index, (_, line)) in logical_lines(text).enumerate() {
+            match edits.next_if(|(at, _)| *at == index) {
+                Some((_, Edit::Replace(with))) => out.push_str(&with),
+                Some((_, Edit::Drop)) => {}
+                None => out.push_str(&line),
+            }
+            out.push('\n');
+        }
+        Cow::Owned(out)
+    };
+    Cleaned { text, notes, faces, first_left_out }
+}
+
+/// The line tobj is given instead of a `v`, `vt` or `vn` line with `words` after its keyword,
+/// and a note when what it says had to be assumed; `None` when tobj reads the line as it is.
+fn numbers(k: usize, words: &[&str]) -> Option<(Edit, Option<&'static str>)> {
+    let parsed: Vec<Option<f32>> = words.iter().map(|w| w.parse::<f32>().ok()).collect();
+    let need = [3, 2, 3][k];
+    let whole = parsed.len() >= need && parsed[..need].iter().all(Option::is_some);
+    let keyword = ["v", "vt", "vn"][k];
+    // The first `need` numbers as written, 0 for each missing or unreadable one.
+    let taken = |upto: usize| -> String {
+        let mut s = String::from(keyword);
+        for i in 0..upto {
+            s.push(' ');
+            s.push_str(if parsed.get(i).copied().flatten().is_some() { words[i] } else { "0" });
+        }
+        s
+    };
+    match k {
+        0 => match (whole, parsed.len()) {
+            (true, 3) => None,
+            // A weight: tobj divides by it, as assimp does.
+            (true, 4) if parsed[3].is_some_and(|w| w != 0.0 && w.is_finite()) => None,
+            (true, 4) => Some((Edit::Replace(taken(3)), Some("has a weight of 0 or one that is not a number; it is left out"))),
+            // Colours (x y z r g b): not carried, and tobj refuses a file where some vertices
+            // have them and some do not.
+            (true, 6) => Some((Edit::Replace(taken(3)), None)),
+            (true, _) => Some((Edit::Replace(taken(3)), Some("has numbers past the position other than a weight or a colour; they are left out"))),
+            (false, _) => Some((Edit::Replace(taken(3)), Some("is not a position of three numbers; what is missing or unreadable is taken as 0"))),
+        },
+        1 => match (whole, parsed.first()) {
+            (true, _) => None,
+            // `vt u`: the OBJ document's v defaults to 0.
+            (false, Some(Some(_))) if parsed.len() == 1 => Some((Edit::Replace(taken(2)), None)),
+            _ => Some((Edit::Replace(taken(2)), Some("is not a texture coordinate; what is missing or unreadable is taken as 0"))),
+        },
+        _ => match whole {
+            true => None,
+            false => Some((Edit::Replace(taken(3)), Some("is not a normal of three numbers; what is missing or unreadable is taken as 0"))),
+        },
+    }
+}
+
+/// Whether every corner of a face or line names a vertex, UV and normal the file defines: OBJ
+/// indices are 1-based, or count back from the last one defined so far when negative.
+fn corners_in_range<'w>(words: impl Iterator<Item = &'w str>, totals: &[i64; 3], counts: &[i64; 3]) -> Result<(), String> {
+    for corner in words {
+        for (k, field) in corner.split('/').enumerate().take(3) {
+            if field.is_empty() {
+                continue;
+            }
+            let what = ["vertex", "texture coordinate", "normal"][k];
+            let Ok(i) = field.parse::<i64>() else {
+                return Err(format!("`{corner}` is not a face corner"));
+            };
+            if i == 0 || i > totals[k] {
+                return Err(format!("the face corner `{corner}` names {what} {i}, but the file defines {}", totals[k]));
+            }
+            if i < -counts[k] {
+                return Err(format!("the face corner `{corner}` names {what} {i}, but only {} are defined before this line", counts[k]));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clean;
+
+    #[test]
+    fn lines_tobj_would_refuse_are_made_readable_or_left_out_each_with_a_note_naming_it() {
+        let text = "v 0 0 0\nv 1 x 0\nv 1 1 0 0\nv 0 1 0 1 0.5 0.25\nv 2 2 2 2\nvt 0.5\nvt\nvn 0 0\nusemtl\nf 1 2 3\nf 0 1 2\nf 1 2 9\nl 1 2\n";
+        let c = clean(text);
+        assert_eq!(c.text, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 2 2 2\nvt 0.5 0\nvt 0 0\nvn 0 0 0\n\nf 1 2 3\n\n\nl 1 2\n");
+        assert_eq!(c.faces, 1);
+        assert_eq!(c.first_left_out, Some((11, "the face corner `0` names vertex 0, but the file defines 5".to_string())));
+        let lines: Vec<&str> = c.notes.iter().map(|n| n.split(':').next().unwrap()).collect();
+        // Not the colours (dropped silently: not carried) nor `vt 0.5` (allowed).
+        assert_eq!(lines, ["line 2", "line 3", "line 7", "line 8", "line 9", "line 11", "line 12"]);
+        assert!(c.notes[5].ends_with("the face is left out"), "{}", c.notes[5]);
+    }
+
+    #[test]
+    fn a_file_tobj_reads_as_it_is_is_passed_on_as_it_is() {
+        let text = "o a\nv 0 0 0\nv 1 0 0 1\nv 0 1 0\nvt 0 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 -1/1/1\n";
+        let c = clean(text);
+        assert!(matches!(c.text, std::borrow::Cow::Borrowed(_)));
+        assert!(c.notes.is_empty());
+    }
+}
