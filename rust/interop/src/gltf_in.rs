@@ -88,8 +88,11 @@ fn check_position_accessors(root: &gltf::json::Root) -> Result<(), ImportError> 
 fn parse(bytes: &[u8]) -> Result<gltf::Gltf, ImportError> {
     check_glb_header(bytes)?;
     let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| err("glTF", e.to_string()))?;
-    let root = unchecked.document.into_json();
+    let mut root = unchecked.document.into_json();
     check_position_accessors(&root)?;
+    // Read by `gltf_accessor` (integer positions, normals and UVs); the `gltf` crate would
+    // refuse the file for requiring an extension it does not know.
+    root.extensions_required.retain(|e| e != "KHR_mesh_quantization");
     let document = gltf::Document::from_json(root).map_err(|e| err("glTF", e.to_string()))?;
     Ok(gltf::Gltf { document, blob: unchecked.blob })
 }
@@ -99,7 +102,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     let mut warnings = Vec::new();
     let doc = &gltf.document;
     for ext in doc.extensions_required() {
-        if ext != "KHR_lights_punctual" {
+        if !matches!(ext, "KHR_lights_punctual" | "KHR_texture_transform") {
             return Err(err("extensionsRequired", format!("the extension {ext} is required and not supported")));
         }
     }
@@ -123,22 +126,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         }
     }
     for a in doc.accessors() {
-        let place = format!("accessors[{}]", a.index());
-        if a.sparse().is_some() {
-            return Err(err(place, "sparse accessors are not supported"));
-        }
-        let Some(view) = a.view() else {
-            if a.count() > 0 {
-                return Err(err(place, "has no bufferView (an all-zero accessor), which is not supported"));
-            }
-            continue;
-        };
-        let size = a.size();
-        let stride = view.stride().unwrap_or(size);
-        let need = (a.count() as u128).checked_sub(1).map_or(0, |n| n * stride as u128 + size as u128) + a.offset() as u128;
-        if need > view.length() as u128 {
-            return Err(err(place, format!("{} elements need {need} bytes; its bufferView {} has {}", a.count(), view.index(), view.length())));
-        }
+        crate::gltf_accessor::check(&a)?;
     }
     let mut images = Vec::new();
     // Read from the JSON, not `Image::source`, which unwraps a missing `uri` and a missing
@@ -364,17 +352,26 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
             Ok(())
         };
         use gltf::accessor::{DataType as T, Dimensions as D};
-        check("POSITION", p.get(&gltf::Semantic::Positions), &[D::Vec3], &[T::F32])?;
-        check("NORMAL", p.get(&gltf::Semantic::Normals), &[D::Vec3], &[T::F32])?;
-        check("TEXCOORD_0", p.get(&gltf::Semantic::TexCoords(0)), &[D::Vec2], &[T::F32, T::U8, T::U16])?;
+        // The base colour texture's UV set, which a texture transform may change.
+        let texture = p.material().pbr_metallic_roughness().base_color_texture();
+        let transform = texture.as_ref().and_then(|t| t.texture_transform());
+        let set = transform.as_ref().and_then(|x| x.tex_coord()).or(texture.as_ref().map(|t| t.tex_coord())).unwrap_or(0);
+        let uv_semantic = format!("TEXCOORD_{set}");
+        // The types glTF allows, with KHR_mesh_quantization's integers.
+        check("POSITION", p.get(&gltf::Semantic::Positions), &[D::Vec3], &[T::F32, T::I8, T::U8, T::I16, T::U16])?;
+        check("NORMAL", p.get(&gltf::Semantic::Normals), &[D::Vec3], &[T::F32, T::I8, T::I16])?;
+        check(&uv_semantic, p.get(&gltf::Semantic::TexCoords(set)), &[D::Vec2], &[T::F32, T::I8, T::U8, T::I16, T::U16])?;
         check("indices", p.indices(), &[D::Scalar], &[T::U8, T::U16, T::U32])?;
-        let Some(positions) = reader.read_positions() else {
+        let Some(positions) = p.get(&gltf::Semantic::Positions) else {
             warnings.push(format!("{place}: no POSITION; left out"));
             continue;
         };
-        let positions: Vec<[f32; 3]> = positions.collect();
-        let normals = reader.read_normals().map(|n| n.collect::<Vec<_>>());
-        let uvs = reader.read_tex_coords(0).map(|t| t.into_f32().collect::<Vec<_>>());
+        let positions: Vec<[f32; 3]> = crate::gltf_accessor::floats(&positions, buffers)?;
+        let normals = p.get(&gltf::Semantic::Normals).map(|a| crate::gltf_accessor::floats(&a, buffers)).transpose()?;
+        let mut uvs = p.get(&gltf::Semantic::TexCoords(set)).map(|a| crate::gltf_accessor::floats::<2>(&a, buffers)).transpose()?;
+        if let (Some(uvs), Some(x)) = (uvs.as_mut(), &transform) {
+            transform_uvs(uvs, x.offset(), x.rotation(), x.scale());
+        }
         let indices: Vec<u32> = match reader.read_indices() {
             Some(i) => i.into_u32().collect(),
             None => (0..positions.len() as u32).collect(),
@@ -399,9 +396,31 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
     Ok(MeshIn { parts })
 }
 
+/// KHR_texture_transform baked into the UVs: uv' = T · R · S · uv, as the extension says, with
+/// R turning counter-clockwise in glTF's UV space (v down): u' = cos·u + sin·v. The GLSL in the
+/// extension's text turns the other way (KhronosGroup/glTF#1563); its sample model, Blender's,
+/// Babylon's and three.js's importers all turn this way.
+fn transform_uvs(uvs: &mut [[f32; 2]], offset: [f32; 2], rotation: f32, scale: [f32; 2]) {
+    let (sin, cos) = rotation.sin_cos();
+    for uv in uvs {
+        let (u, v) = (uv[0] * scale[0], uv[1] * scale[1]);
+        *uv = [cos * u + sin * v + offset[0], -sin * u + cos * v + offset[1]];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_texture_transform_scales_then_rotates_then_offsets_the_uvs() {
+        // The extension's own example: a quarter turn maps (1, 0) to (0, −1).
+        let mut uvs = [[1.0, 0.0], [0.5, 0.5]];
+        transform_uvs(&mut uvs, [0.25, 0.5], std::f32::consts::FRAC_PI_2, [2.0, 1.0]);
+        let close = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
+        assert!(close(uvs[0], [0.25, -1.5]), "{:?}", uvs[0]);
+        assert!(close(uvs[1], [0.75, -0.5]), "{:?}", uvs[1]);
+    }
 
     #[test]
     fn srgb_undoes_the_exports_linear_conversion() {

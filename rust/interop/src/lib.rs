@@ -9,6 +9,7 @@
 //! written by the codec's own writers in either flavour, textures beside it ([`image_out`]).
 
 pub mod cob_build;
+pub mod gltf_accessor;
 pub mod gltf_in;
 pub mod image_out;
 pub mod import;

@@ -284,3 +284,88 @@ fn nodes_that_would_copy_a_mesh_past_ten_million_triangles_are_refused_before_it
     assert_eq!(e.place, "scenes[0]");
     assert!(e.message.contains("11000000 triangles in all, more than the 10000000 an import writes for meshes of 1000000"), "{e}");
 }
+
+/// The round trip's world positions and UVs (glTF → .cob → our own GLB, whose nodes turn
+/// trueSpace's Z up to glTF's Y up), each sorted.
+fn positions_and_uvs(imported: &cobweb_interop::Imported) -> (Vec<[f32; 3]>, Vec<[f32; 2]>) {
+    let file = cobweb_codec::read(&imported.files[0].bytes).expect("reads back").file;
+    // Beside its texture, or the export leaves the UVs out.
+    let dir = crate::common::temp_dir();
+    crate::common::write_all(dir.path(), &imported.files);
+    let glb = cobweb_gltf::to_glb(&file, &cobweb_gltf::DirectoryResolver::new(dir.path())).expect("GLB").bytes;
+    let g = gltf::Gltf::from_slice(&glb).expect("our GLB is valid");
+    let blob = g.blob.clone().unwrap_or_default();
+    let round = |x: f32| (x * 1e4).round() / 1e4 + 0.0;
+    let (mut positions, mut uvs) = (Vec::new(), Vec::new());
+    fn walk<'a>(n: gltf::Node<'a>, parent: [[f32; 4]; 4], out: &mut Vec<([[f32; 4]; 4], gltf::Mesh<'a>)>) {
+        let m = n.transform().matrix();
+        let world: [[f32; 4]; 4] = std::array::from_fn(|c| std::array::from_fn(|r| (0..4).map(|k| parent[k][r] * m[c][k]).sum()));
+        if let Some(mesh) = n.mesh() {
+            out.push((world, mesh));
+        }
+        n.children().for_each(|c| walk(c, world, out));
+    }
+    let mut meshes = Vec::new();
+    let identity = std::array::from_fn(|c| std::array::from_fn(|r| if c == r { 1.0 } else { 0.0 }));
+    g.document.default_scene().expect("a scene").nodes().for_each(|n| walk(n, identity, &mut meshes));
+    for (w, mesh) in meshes {
+        for p in mesh.primitives() {
+            let r = p.reader(|_| Some(&blob[..]));
+            positions.extend(r.read_positions().expect("POSITION").map(|v| std::array::from_fn(|i| round(w[0][i] * v[0] + w[1][i] * v[1] + w[2][i] * v[2] + w[3][i]))));
+            uvs.extend(r.read_tex_coords(0).map(|t| t.into_f32().map(|v| v.map(round)).collect::<Vec<_>>()).unwrap_or_default());
+        }
+    }
+    positions.sort_by(|a: &[f32; 3], b| a.partial_cmp(b).unwrap());
+    uvs.sort_by(|a: &[f32; 2], b| a.partial_cmp(b).unwrap());
+    (positions, uvs)
+}
+
+#[test]
+fn quantized_positions_a_sparse_accessor_and_a_texture_transform_on_the_second_uv_set_are_read() {
+    // What gltfpack writes by default (KHR_mesh_quantization: u16 positions, i8 normals, u8 UVs),
+    // a sparse substitution, and a base colour texture on TEXCOORD_1 moved by
+    // KHR_texture_transform (scale ½, offset (½, 0)). Each was refused, read as the wrong bytes
+    // or ignored before.
+    let mut bin = Vec::new();
+    for p in [[0u16, 0, 0, 0], [65535, 0, 0, 0], [0, 65535, 0, 0]] {
+        p.iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes())); // 0..24, stride 8
+    }
+    bin.extend_from_slice(&[0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0]); // 24..36 normals, stride 4
+    bin.extend_from_slice(&[0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0]); // 36..48 TEXCOORD_1, stride 4
+    bin.extend_from_slice(&[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]); // 48..72 TEXCOORD_0
+    bin.extend_from_slice(&1u16.to_le_bytes()); // 72..74 sparse index: vertex 1
+    bin.extend_from_slice(&[0, 0]);
+    [0u16, 0, 65535].iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes())); // 76..82 its value
+    bin.extend_from_slice(&[0, 0]);
+    [0u16, 1, 2].iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes())); // 84..90 indices
+    let uri = format!("data:application/octet-stream;base64,{}", base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &bin));
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"extensionsUsed":["KHR_mesh_quantization","KHR_texture_transform"],"extensionsRequired":["KHR_mesh_quantization"],
+"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{{"mesh":0}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1,"TEXCOORD_1":2,"TEXCOORD_0":3}},"indices":4,"material":0}}]}}],
+"materials":[{{"pbrMetallicRoughness":{{"baseColorTexture":{{"index":0,"texCoord":1,"extensions":{{"KHR_texture_transform":{{"offset":[0.5,0],"scale":[0.5,0.5]}}}}}}}}}}],
+"textures":[{{"source":0}}],"images":[{{"uri":"t.png"}}],
+"accessors":[
+ {{"bufferView":0,"componentType":5123,"normalized":true,"count":3,"type":"VEC3","min":[0,0,0],"max":[65535,65535,0],
+   "sparse":{{"count":1,"indices":{{"bufferView":5,"componentType":5123}},"values":{{"bufferView":6}}}}}},
+ {{"bufferView":1,"componentType":5120,"normalized":true,"count":3,"type":"VEC3"}},
+ {{"bufferView":2,"componentType":5121,"normalized":true,"count":3,"type":"VEC2"}},
+ {{"bufferView":3,"componentType":5126,"count":3,"type":"VEC2"}},
+ {{"bufferView":4,"componentType":5123,"count":3,"type":"SCALAR"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":24,"byteStride":8}},{{"buffer":0,"byteOffset":24,"byteLength":12,"byteStride":4}},
+ {{"buffer":0,"byteOffset":36,"byteLength":12,"byteStride":4}},{{"buffer":0,"byteOffset":48,"byteLength":24}},{{"buffer":0,"byteOffset":84,"byteLength":6}},
+ {{"buffer":0,"byteOffset":72,"byteLength":2}},{{"buffer":0,"byteOffset":76,"byteLength":6}}],
+"buffers":[{{"byteLength":{},"uri":"{uri}"}}]}}"#,
+        bin.len()
+    );
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([0, 255, 0, 255])).write_to(&mut png, image::ImageFormat::Png).expect("PNG");
+    let files = FileSet(vec![("t.png".into(), png.into_inner())]);
+    let done = to_cob(json.as_bytes(), Source::Gltf, "q", &files, Flavour::Binary).expect("converts");
+    let (positions, uvs) = positions_and_uvs(&done);
+    // u16 65535 is 1.0; the sparse value moved vertex 1 from (1, 0, 0) to (0, 0, 1).
+    assert_eq!(positions, [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]);
+    // TEXCOORD_1's (0,0) (1,0) (0,1) halved and moved right by ½ (TEXCOORD_0 is all zeros).
+    assert_eq!(uvs, [[0.5, 0.0], [0.5, 0.5], [1.0, 0.0]]);
+}
+
