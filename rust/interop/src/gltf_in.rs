@@ -102,7 +102,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     let mut warnings = Vec::new();
     let doc = &gltf.document;
     for ext in doc.extensions_required() {
-        if !matches!(ext, "KHR_lights_punctual" | "KHR_texture_transform") {
+        if !matches!(ext, "KHR_lights_punctual" | "KHR_texture_transform" | "KHR_materials_pbrSpecularGlossiness") {
             return Err(err("extensionsRequired", format!("the extension {ext} is required and not supported")));
         }
     }
@@ -180,8 +180,14 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         .materials()
         .map(|m| {
             let pbr = m.pbr_metallic_roughness();
-            let c = pbr.base_color_factor();
-            let texture = pbr.base_color_texture().and_then(|t| image_index.get(t.texture().source().index()).copied().flatten());
+            // The specular-glossiness workflow (Sketchfab's exports of 2018–2020), where a file
+            // gives it, in preference to its metallic-roughness fallback as the extension asks.
+            let gloss = m.pbr_specular_glossiness();
+            let (c, metallic, roughness) = match &gloss {
+                Some(g) => (g.diffuse_factor(), 0.0, 1.0 - g.glossiness_factor()),
+                None => (pbr.base_color_factor(), pbr.metallic_factor(), pbr.roughness_factor()),
+            };
+            let texture = base_texture(&m).and_then(|t| image_index.get(t.texture().source().index()).copied().flatten());
             if m.alpha_mode() == gltf::material::AlphaMode::Mask {
                 warnings.push(format!("materials[{}]: alpha mask is written as plain opacity", m.index().unwrap_or(0)));
             }
@@ -189,8 +195,8 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                 name: m.name().unwrap_or("material").to_string(),
                 color: [srgb(c[0]), srgb(c[1]), srgb(c[2])],
                 alpha: if m.alpha_mode() == gltf::material::AlphaMode::Opaque { 1.0 } else { c[3] },
-                metallic: pbr.metallic_factor(),
-                roughness: pbr.roughness_factor(),
+                metallic,
+                roughness,
                 texture,
             }
         })
@@ -353,7 +359,7 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
         };
         use gltf::accessor::{DataType as T, Dimensions as D};
         // The base colour texture's UV set, which a texture transform may change.
-        let texture = p.material().pbr_metallic_roughness().base_color_texture();
+        let texture = base_texture(&p.material());
         let transform = texture.as_ref().and_then(|t| t.texture_transform());
         let set = transform.as_ref().and_then(|x| x.tex_coord()).or(texture.as_ref().map(|t| t.tex_coord())).unwrap_or(0);
         let uv_semantic = format!("TEXCOORD_{set}");
@@ -394,6 +400,15 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
         parts.push(PartIn { material: p.material().index(), positions, normals, uvs, triangles });
     }
     Ok(MeshIn { parts })
+}
+
+/// The texture that colours a material: the specular-glossiness diffuse texture where the
+/// material has that workflow, else the base colour texture.
+fn base_texture<'a>(m: &gltf::Material<'a>) -> Option<gltf::texture::Info<'a>> {
+    match m.pbr_specular_glossiness() {
+        Some(g) => g.diffuse_texture(),
+        None => m.pbr_metallic_roughness().base_color_texture(),
+    }
 }
 
 /// KHR_texture_transform baked into the UVs: uv' = T · R · S · uv, as the extension says, with

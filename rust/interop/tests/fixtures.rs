@@ -369,3 +369,34 @@ fn quantized_positions_a_sparse_accessor_and_a_texture_transform_on_the_second_u
     assert_eq!(uvs, [[0.5, 0.0], [0.5, 0.5], [1.0, 0.0]]);
 }
 
+
+#[test]
+fn a_specular_glossiness_material_gives_its_diffuse_colour_and_texture() {
+    // KHR_materials_pbrSpecularGlossiness (Sketchfab's exports of 2018–2020): the colour and the
+    // texture are in the extension, the metallic-roughness fallback is plain white. Before, the
+    // material came out white and untextured.
+    let bin = triangle_bin();
+    let uri = format!("data:application/octet-stream;base64,{}", base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &bin));
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"extensionsUsed":["KHR_materials_pbrSpecularGlossiness"],"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{{"mesh":0}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":2}},"indices":1,"material":0}}]}}],
+"materials":[{{"name":"gloss","extensions":{{"KHR_materials_pbrSpecularGlossiness":{{"diffuseFactor":[0.2,0.4,0.6,1],"diffuseTexture":{{"index":0}},"glossinessFactor":0.75}}}}}}],
+"textures":[{{"source":0}}],"images":[{{"uri":"leaf.png"}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},
+{{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}},{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC2"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":6}}],
+"buffers":[{{"byteLength":44,"uri":"{uri}"}}]}}"#
+    );
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([0, 255, 0, 255])).write_to(&mut png, image::ImageFormat::Png).expect("PNG");
+    let files = FileSet(vec![("leaf.png".into(), png.into_inner())]);
+    let done = to_cob(json.as_bytes(), Source::Gltf, "g", &files, Flavour::Binary).expect("converts");
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let m = file.chunks.iter().find_map(|c| match &c.body {
+        cobweb_codec::Body::Material(m) => Some(m.clone()),
+        _ => None,
+    }).expect("a Mat1");
+    let want = [0.2f32, 0.4, 0.6].map(cobweb_interop::gltf_in::srgb);
+    assert!(m.color.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-3), "{:?} against {want:?}", m.color);
+    assert_eq!(m.texture.as_ref().map(|t| t.path.as_slice()), Some(&b"leaf.bmp"[..]));
+}
