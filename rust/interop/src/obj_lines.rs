@@ -43,6 +43,9 @@ pub fn clean(text: &str) -> Cleaned<'_> {
     }
     let mut counts = [0i64; 3];
     let (mut edits, mut notes, mut faces, mut first_left_out) = (Vec::new(), Vec::new(), 0usize, None);
+    // A face naming a vertex defined further down: tobj needs it defined before the object
+    // ends (it refuses the file otherwise, naming no line).
+    let mut ahead = false;
     for (index, (n, line)) in logical_lines(text).enumerate() {
         let mut words = line.split_whitespace();
         let first = words.next();
@@ -59,7 +62,10 @@ pub fn clean(text: &str) -> Cleaned<'_> {
         }
         match first {
             Some("f") | Some("l") => match corners_in_range(words, &totals, &counts) {
-                Ok(()) => faces += usize::from(first == Some("f")),
+                Ok(later) => {
+                    faces += usize::from(first == Some("f"));
+                    ahead |= later;
+                }
                 Err(why) => {
                     notes.push(format!("line {n}: {why}; the {} is left out", if first == Some("f") { "face" } else { "line" }));
                     if first == Some("f") && first_left_out.is_none() {
@@ -75,19 +81,30 @@ pub fn clean(text: &str) -> Cleaned<'_> {
             _ => {}
         }
     }
-    let text = if edits.is_empty() && !continued {
+    let text = if edits.is_empty() && !continued && !ahead {
         Cow::Borrowed(text)
     } else {
-        let mut out = String::with_capacity(text.len());
+        // With a face ahead of its vertices, every vertex line goes first and relative
+        // (negative) indices become absolute, which reads as the file means.
+        let (mut out, mut rest) = (String::with_capacity(text.len()), String::new());
+        let mut counts = [0i64; 3];
         let mut edits = edits.into_iter().peekable();
         for (index, (_, line)) in logical_lines(text).enumerate() {
-            match edits.next_if(|(at, _)| *at == index) {
-                Some((_, Edit::Replace(with))) => out.push_str(&with),
-                Some((_, Edit::Drop)) => {}
-                None => out.push_str(&line),
+            let first = line.split_whitespace().next();
+            let kind = list(first);
+            if let Some(k) = kind {
+                counts[k] += 1;
             }
-            out.push('\n');
+            let to = if ahead && kind.is_none() { &mut rest } else { &mut out };
+            match edits.next_if(|(at, _)| *at == index) {
+                Some((_, Edit::Replace(with))) => to.push_str(&with),
+                Some((_, Edit::Drop)) => {}
+                None if ahead && matches!(first, Some("f") | Some("l")) => to.push_str(&absolute(&line, &counts)),
+                None => to.push_str(&line),
+            }
+            to.push('\n');
         }
+        out.push_str(&rest);
         Cow::Owned(out)
     };
     Cleaned { text, notes, faces, first_left_out }
@@ -134,9 +151,31 @@ fn numbers(k: usize, words: &[&str]) -> Option<(Edit, Option<&'static str>)> {
     }
 }
 
+/// A face or line with its relative (negative) indices made absolute, `counts` being how many
+/// of each list were defined before it.
+fn absolute(line: &str, counts: &[i64; 3]) -> String {
+    let mut words = line.split_whitespace();
+    let mut out = String::from(words.next().unwrap_or_default());
+    for corner in words {
+        out.push(' ');
+        let fields: Vec<String> = corner
+            .split('/')
+            .enumerate()
+            .map(|(k, f)| match f.parse::<i64>() {
+                Ok(i) if i < 0 && k < 3 => (counts[k] + i + 1).to_string(),
+                _ => f.to_string(),
+            })
+            .collect();
+        out.push_str(&fields.join("/"));
+    }
+    out
+}
+
 /// Whether every corner of a face or line names a vertex, UV and normal the file defines: OBJ
-/// indices are 1-based, or count back from the last one defined so far when negative.
-fn corners_in_range<'w>(words: impl Iterator<Item = &'w str>, totals: &[i64; 3], counts: &[i64; 3]) -> Result<(), String> {
+/// indices are 1-based, or count back from the last one defined so far when negative. `Ok(true)`
+/// when one is defined further down.
+fn corners_in_range<'w>(words: impl Iterator<Item = &'w str>, totals: &[i64; 3], counts: &[i64; 3]) -> Result<bool, String> {
+    let mut later = false;
     for corner in words {
         for (k, field) in corner.split('/').enumerate().take(3) {
             if field.is_empty() {
@@ -152,9 +191,10 @@ fn corners_in_range<'w>(words: impl Iterator<Item = &'w str>, totals: &[i64; 3],
             if i < -counts[k] {
                 return Err(format!("the face corner `{corner}` names {what} {i}, but only {} are defined before this line", counts[k]));
             }
+            later |= i > counts[k];
         }
     }
-    Ok(())
+    Ok(later)
 }
 
 #[cfg(test)]
@@ -172,6 +212,15 @@ mod tests {
         // Not the colours (dropped silently: not carried) nor `vt 0.5` (allowed).
         assert_eq!(lines, ["line 2", "line 3", "line 7", "line 8", "line 9", "line 11", "line 12"]);
         assert!(c.notes[5].ends_with("the face is left out"), "{}", c.notes[5]);
+    }
+
+    #[test]
+    fn faces_ahead_of_their_vertices_get_every_vertex_first_and_absolute_indices() {
+        // The first object's face names vertices defined in the second: tobj ends the object at
+        // `o b`, before they exist, and refused the file.
+        let c = clean("o a\nf 1 2 3\no b\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nf 1 -1 2\n");
+        assert_eq!(c.text, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\no a\nf 1 2 3\no b\nf 1 2 3\nf 1 4 2\n");
+        assert!(c.notes.is_empty());
     }
 
     #[test]

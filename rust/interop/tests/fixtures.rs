@@ -119,6 +119,10 @@ fn an_obj_corner_index_near_two_to_the_64_is_refused_naming_its_line_before_tobj
 fn an_obj_face_naming_a_vertex_defined_after_it_converts_as_tobj_reads_it() {
     let done = to_cob(b"v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n", Source::Obj, "late", &NoFiles, Flavour::Binary).expect("converts");
     assert_eq!(done.counts.faces, 1);
+    // Defined only in the next object: tobj ended the first object before they existed and
+    // refused the file, naming no line.
+    let done = to_cob(b"o a\nf 1 2 3\no b\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n", Source::Obj, "late", &NoFiles, Flavour::Binary).expect("converts");
+    assert_eq!((done.counts.objects, done.counts.faces), (2, 2));
 }
 
 #[test]
