@@ -22,6 +22,25 @@ pub struct Cleaned<'a> {
     pub first_left_out: Option<(usize, String)>,
 }
 
+/// Notes kept, one per line; past them a count. A hostile 40 MB file of `v x` lines would
+/// otherwise make 10 million notes, a gigabyte of text.
+pub const MAX_NOTES: usize = 100;
+
+#[derive(Default)]
+struct Notes {
+    list: Vec<String>,
+    more: usize,
+}
+
+impl Notes {
+    fn push(&mut self, note: String) {
+        match self.list.len() < MAX_NOTES {
+            true => self.list.push(note),
+            false => self.more += 1,
+        }
+    }
+}
+
 enum Edit {
     Replace(String),
     Drop,
@@ -42,63 +61,38 @@ pub fn clean(text: &str) -> Cleaned<'_> {
         }
     }
     let mut counts = [0i64; 3];
-    let (mut edits, mut notes, mut faces, mut first_left_out) = (Vec::new(), Vec::new(), 0usize, None);
+    let (mut changed, mut notes, mut faces, mut first_left_out) = (false, Notes::default(), 0usize, None);
     // A face naming a vertex defined further down: tobj needs it defined before the object
     // ends (it refuses the file otherwise, naming no line).
     let mut ahead = false;
-    for (index, (n, line)) in logical_lines(text).enumerate() {
-        let mut words = line.split_whitespace();
-        let first = words.next();
-        if let Some(k) = list(first) {
-            counts[k] += 1;
-            let words: Vec<&str> = words.take(8).collect();
-            if let Some((edit, note)) = numbers(k, &words) {
-                edits.push((index, edit));
-                if let Some(note) = note {
-                    notes.push(format!("line {n}: `{}` {note}", line.trim()));
-                }
-            }
-            continue;
+    for (n, line) in logical_lines(text) {
+        let seen = look(&line, &totals, &mut counts);
+        changed |= seen.edit.is_some();
+        ahead |= seen.ahead;
+        faces += usize::from(seen.face);
+        if let Some(why) = seen.why {
+            notes.push(format!("line {n}: {why}"));
         }
-        match first {
-            Some("f") | Some("l") => match corners_in_range(words, &totals, &counts) {
-                Ok(later) => {
-                    faces += usize::from(first == Some("f"));
-                    ahead |= later;
-                }
-                Err(why) => {
-                    notes.push(format!("line {n}: {why}; the {} is left out", if first == Some("f") { "face" } else { "line" }));
-                    if first == Some("f") && first_left_out.is_none() {
-                        first_left_out = Some((n, why));
-                    }
-                    edits.push((index, Edit::Drop));
-                }
-            },
-            Some("usemtl") if words.next().is_none() => {
-                notes.push(format!("line {n}: `usemtl` without a name; the faces after it keep the material before it"));
-                edits.push((index, Edit::Drop));
-            }
-            _ => {}
+        if let (Some(why), None) = (seen.face_left_out, &first_left_out) {
+            first_left_out = Some((n, why));
         }
     }
-    let text = if edits.is_empty() && !continued && !ahead {
+    // The edits are worked out again rather than kept: kept, a hostile file of bad lines would
+    // hold a string per line.
+    let text = if !changed && !continued && !ahead {
         Cow::Borrowed(text)
     } else {
         // With a face ahead of its vertices, every vertex line goes first and relative
         // (negative) indices become absolute, which reads as the file means.
         let (mut out, mut rest) = (String::with_capacity(text.len()), String::new());
         let mut counts = [0i64; 3];
-        let mut edits = edits.into_iter().peekable();
-        for (index, (_, line)) in logical_lines(text).enumerate() {
+        for (_, line) in logical_lines(text) {
             let first = line.split_whitespace().next();
-            let kind = list(first);
-            if let Some(k) = kind {
-                counts[k] += 1;
-            }
-            let to = if ahead && kind.is_none() { &mut rest } else { &mut out };
-            match edits.next_if(|(at, _)| *at == index) {
-                Some((_, Edit::Replace(with))) => to.push_str(&with),
-                Some((_, Edit::Drop)) => {}
+            let seen = look(&line, &totals, &mut counts);
+            let to = if ahead && list(first).is_none() { &mut rest } else { &mut out };
+            match seen.edit {
+                Some(Edit::Replace(with)) => to.push_str(&with),
+                Some(Edit::Drop) => {}
                 None if ahead && matches!(first, Some("f") | Some("l")) => to.push_str(&absolute(&line, &counts)),
                 None => to.push_str(&line),
             }
@@ -107,7 +101,57 @@ pub fn clean(text: &str) -> Cleaned<'_> {
         out.push_str(&rest);
         Cow::Owned(out)
     };
+    let more = notes.more;
+    let mut notes = notes.list;
+    if more > 0 {
+        notes.push(format!("{more} more lines were changed or left out in the same ways (the first {MAX_NOTES} are listed)"));
+    }
     Cleaned { text, notes, faces, first_left_out }
+}
+
+/// What one logical line needs.
+struct Seen {
+    edit: Option<Edit>,
+    /// Why it was changed or left out, for a note.
+    why: Option<String>,
+    /// A face tobj is given.
+    face: bool,
+    /// A face left out, and why.
+    face_left_out: Option<String>,
+    /// A corner names a vertex defined further down.
+    ahead: bool,
+}
+
+/// What `line` needs, `counts` being how many of each list came before it (counted on).
+fn look(line: &str, totals: &[i64; 3], counts: &mut [i64; 3]) -> Seen {
+    let mut seen = Seen { edit: None, why: None, face: false, face_left_out: None, ahead: false };
+    let mut words = line.split_whitespace();
+    let first = words.next();
+    if let Some(k) = list(first) {
+        counts[k] += 1;
+        let words: Vec<&str> = words.take(8).collect();
+        if let Some((edit, note)) = numbers(k, &words) {
+            seen.edit = Some(edit);
+            seen.why = note.map(|note| format!("`{}` {note}", line.trim()));
+        }
+        return seen;
+    }
+    match first {
+        Some(kind @ ("f" | "l")) => match corners_in_range(words, totals, counts) {
+            Ok(later) => (seen.face, seen.ahead) = (kind == "f", later),
+            Err(why) => {
+                seen.why = Some(format!("{why}; the {} is left out", if kind == "f" { "face" } else { "line" }));
+                seen.face_left_out = (kind == "f").then_some(why);
+                seen.edit = Some(Edit::Drop);
+            }
+        },
+        Some("usemtl") if words.next().is_none() => {
+            seen.why = Some("`usemtl` without a name; the faces after it keep the material before it".into());
+            seen.edit = Some(Edit::Drop);
+        }
+        _ => {}
+    }
+    seen
 }
 
 /// The line tobj is given instead of a `v`, `vt` or `vn` line with `words` after its keyword,
@@ -221,6 +265,15 @@ mod tests {
         let c = clean("o a\nf 1 2 3\no b\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nf 1 -1 2\n");
         assert_eq!(c.text, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\no a\nf 1 2 3\no b\nf 1 2 3\nf 1 4 2\n");
         assert!(c.notes.is_empty());
+    }
+
+    #[test]
+    fn past_a_hundred_notes_the_rest_are_counted() {
+        let text = "v x\n".repeat(1000) + "f 1 2 3\n";
+        let c = clean(&text);
+        assert_eq!(c.notes.len(), super::MAX_NOTES + 1);
+        assert!(c.notes[0].starts_with("line 1:") && c.notes[99].starts_with("line 100:"), "{}", c.notes[99]);
+        assert!(c.notes[100].starts_with("900 more lines"), "{}", c.notes[100]);
     }
 
     #[test]
