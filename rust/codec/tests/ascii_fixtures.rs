@@ -325,3 +325,28 @@ fn kept_text_that_would_read_as_a_chunk_header_is_refused_by_the_writer() {
     assert_eq!(e.kind(), ErrorKind::CannotWrite);
     assert_eq!(e.place.chunk, Some((ChunkType(*b"Zzzz"), 9)));
 }
+
+#[test]
+fn msvc_forms_of_nan_and_infinity_read_as_those_values_and_go_back_as_written() {
+    // trueSpace is an MSVC program: a degenerate object's NaNs and infinities come out of its
+    // printf as `-1.#IND00`, `1.#QNAN0`, `1.#INF00`. Read as text they lost the vertex (and so
+    // every face after it named the wrong one) or the whole centre.
+    let f = file(vec![chunk(b"PolH", 0, 8, 10, 0, Body::PolH(square_with_hole(8))), end()]);
+    let written = text(&ascii::write(&f).unwrap().bytes);
+    let first_vertex = written.lines().skip_while(|l| !l.starts_with("World Vertices")).nth(1).expect("a vertex line").to_string();
+    let center = written.lines().find(|l| l.starts_with("center")).expect("a center line").to_string();
+    let edited = written.replacen(&first_vertex, "1.#QNAN0 -1.#IND00 1.#INF00", 1).replacen(&center, "center 0 -1.#INF 0", 1);
+    let read = ascii::read(edited.as_bytes()).expect("reads");
+    // Only the Size the edit made stale is said.
+    assert!(read.warnings.iter().all(|w| w.code == WarningCode::StaleSize), "{:?}", read.warnings);
+    let Body::PolH(m) = &read.file.chunks[0].body else { panic!() };
+    assert_eq!(m.vertices[0].map(f32::to_bits), [0x7fc0_0000, 0xffc0_0000, f32::INFINITY.to_bits()]);
+    assert_eq!(m.node.axes.center[1], f32::NEG_INFINITY);
+    let Body::PolH(want) = &f.chunks[0].body else { panic!() };
+    assert_eq!(m.vertices.len(), want.vertices.len());
+    // Back as written, and the bits through binary.
+    assert_eq!(text(&ascii::write(&read.file).unwrap().bytes), edited);
+    let through = binary::read(&binary::write(&read.file).unwrap().bytes).unwrap().file;
+    let Body::PolH(b) = &through.chunks[0].body else { panic!() };
+    assert_eq!(b.vertices[0].map(f32::to_bits), m.vertices[0].map(f32::to_bits));
+}

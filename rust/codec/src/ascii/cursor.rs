@@ -154,7 +154,8 @@ impl<'a> Cursor<'a> {
         }
     }
 
-    /// A float; integers, `e-006` exponents, `inf`, `nan` and our `nan:7fc00001` form accepted.
+    /// A float; integers, `e-006` exponents, `inf`, `nan`, our `nan:7fc00001` form and MSVC's
+    /// `1.#QNAN0`, `-1.#IND00`, `1.#INF00` accepted.
     #[inline]
     pub fn f32(&mut self) -> Result<f32, Error> {
         self.skip_ws();
@@ -167,6 +168,12 @@ impl<'a> Cursor<'a> {
             Ok((v, n)) if n > 0 => {
                 if v.is_nan() {
                     return self.nan_tail(n);
+                }
+                if s.get(n) == Some(&b'#') {
+                    if let Some((v, n)) = super::decimal::msvc_special(s) {
+                        self.pos += n;
+                        return Ok(v);
+                    }
                 }
                 self.pos += n;
                 Ok(v)

@@ -64,6 +64,31 @@ fn take_digits(s: &[u8], p: &mut usize, m: &mut u64) -> usize {
     *p - start
 }
 
+/// MSVC's printf forms of the special values, which trueSpace (an MSVC program) writes for a
+/// degenerate object's NaNs and infinities: `1.#INF00`, `-1.#IND00` (the indefinite NaN,
+/// sign bit set), `1.#QNAN0`, `1.#SNAN0`, as `%f`, `%g` (`1.#INF`) or `%e` (`1.#INF00e+000`)
+/// print them. The value and the bytes the form takes, or `None`.
+pub fn msvc_special(s: &[u8]) -> Option<(f32, usize)> {
+    let neg = s.first() == Some(&b'-');
+    let p = usize::from(neg || s.first() == Some(&b'+'));
+    let rest = s.get(p..)?.strip_prefix(b"1.#")?;
+    let (bits, word) = [(0x7f80_0000u32, &b"INF"[..]), (0x7fc0_0000, b"IND"), (0x7fc0_0000, b"QNAN"), (0x7fa0_0000, b"SNAN")]
+        .into_iter()
+        .find(|(_, w)| rest.starts_with(w))?;
+    let mut n = p + 3 + word.len();
+    while s.get(n).is_some_and(u8::is_ascii_digit) {
+        n += 1;
+    }
+    // `%e`: an exponent after the digits.
+    if matches!(s.get(n), Some(b'e' | b'E')) && matches!(s.get(n + 1), Some(b'+' | b'-')) && s.get(n + 2).is_some_and(u8::is_ascii_digit) {
+        n += 2;
+        while s.get(n).is_some_and(u8::is_ascii_digit) {
+            n += 1;
+        }
+    }
+    Some((f32::from_bits(bits | if neg { 0x8000_0000 } else { 0 }), n))
+}
+
 /// Whether the shortcut, where it reads `s`, reads what fast-float reads (the fuzz check).
 pub fn agrees_with_fast_float(s: &[u8]) -> bool {
     match plain_f32(s) {
@@ -74,7 +99,21 @@ pub fn agrees_with_fast_float(s: &[u8]) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::plain_f32;
+    use super::{msvc_special, plain_f32};
+
+    #[test]
+    fn msvc_forms_of_infinity_and_nan_read_as_those_values() {
+        let bits = |s: &str| msvc_special(s.as_bytes()).map(|(v, n)| (v.to_bits(), n));
+        assert_eq!(bits("1.#INF00 2"), Some((f32::INFINITY.to_bits(), 8)));
+        assert_eq!(bits("-1.#INF"), Some((f32::NEG_INFINITY.to_bits(), 7)));
+        assert_eq!(bits("-1.#IND00"), Some((0xffc0_0000, 9)));
+        assert_eq!(bits("1.#QNAN0\n"), Some((0x7fc0_0000, 8)));
+        assert_eq!(bits("1.#SNAN"), Some((0x7fa0_0000, 7)));
+        assert_eq!(bits("1.#INF00e+000 "), Some((f32::INFINITY.to_bits(), 13)));
+        assert_eq!(bits("1.#INF00e+"), Some((f32::INFINITY.to_bits(), 8)), "no exponent digits: not part of it");
+        assert_eq!(bits("2.#INF"), None);
+        assert_eq!(bits("1.#NAN"), None);
+    }
 
     fn fast_float(s: &str) -> Option<(f32, usize)> {
         fast_float2::parse_partial::<f32, _>(s.as_bytes()).ok().filter(|(_, n)| *n > 0)

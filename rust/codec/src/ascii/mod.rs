@@ -27,7 +27,7 @@
 //! Raw chunks from a binary file cannot be written as ASCII: they are dropped, each with a
 //! `dropped-chunk` warning.
 
-mod decimal;
+pub(crate) mod decimal;
 pub(crate) mod cursor;
 pub(crate) mod fields;
 pub(crate) mod node;

@@ -303,6 +303,9 @@ fn split_param_name(line: &[u8]) -> Option<(Vec<u8>, &[u8])> {
 fn one_f32(s: &[u8]) -> Option<f32> {
     let s = s.trim_ascii();
     let (v, n) = fast_float2::parse_partial::<f32, _>(s).ok()?;
+    if s.get(n) == Some(&b'#') {
+        return crate::ascii::decimal::msvc_special(s).filter(|&(_, m)| m == s.len()).map(|(v, _)| v);
+    }
     if v.is_nan() {
         if let Some(h) = s[n..].strip_prefix(b":") {
             return u32::from_str_radix(std::str::from_utf8(h).ok()?, 16).ok().map(f32::from_bits);
