@@ -44,6 +44,26 @@ test('the CRLF-damaged dwarf is refused with the byte offset of its bad chunk', 
   assert.match(err.message, new RegExp(`byte ${err.offset}`));
 });
 
+test('a binary file whose LF bytes a text-mode transfer made CR LF opens as it was, saying so', () => {
+  // FTP's ASCII mode on the binary dwarf: every 0x0A byte became 0x0D 0x0A.
+  const path = corpusFiles().find((x) => label(x) === 'assimp/dwarf.cob');
+  const bytes = readFileSync(path);
+  const lfs = bytes.filter((b) => b === 10).length;
+  const damagedCopy = new Uint8Array(bytes.length + lfs);
+  let k = 0;
+  for (const b of bytes) {
+    if (b === 10) damagedCopy[k++] = 13;
+    damagedCopy[k++] = b;
+  }
+  const doc = Document.open('dwarf.ftp.cob', damagedCopy);
+  const info = JSON.parse(doc.info_json());
+  assert.equal(info.chunks.length, JSON.parse(Document.open('dwarf.cob', bytes).info_json()).chunks.length);
+  assert.ok(info.warnings.some((w) => w.code === 'crlf' && w.message.includes('text-mode transfer')), JSON.stringify(info.warnings.slice(0, 3)));
+  // The hex view's bytes are the repaired file's, where the spans point.
+  assert.deepEqual([...doc.chunk_source(0).subarray(0, 4)], [...bytes.subarray(32, 36)]);
+  assert.deepEqual([...doc.source()], [...bytes]);
+});
+
 test('a file that is not a Caligari file is refused with a code', () => {
   const err = thrown(() => Document.open('x.cob', new TextEncoder().encode('PK\u0003\u0004 not a model')));
   assert.equal(err.code, 'not-caligari');

@@ -28,6 +28,9 @@ pub use model::*;
 pub struct Decoded {
     pub file: File,
     pub warnings: Vec<Warning>,
+    /// The bytes the file was read from when they are not the input's: a binary file damaged
+    /// by a text-mode transfer, with the damage undone. Spans and places refer to these.
+    pub repaired: Option<Vec<u8>>,
 }
 
 /// Bytes written from a model, with what could not be written (dropped chunks).
@@ -93,9 +96,17 @@ pub fn check_layout(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>
 fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout) -> Result<Decoded, Error> {
     let mut ticker = progress::Ticker::new(progress, bytes.len());
     let mut decoded = match flavour_of(bytes)? {
-        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker, layout),
-        Flavour::Binary => binary::read_ticked(bytes, &mut ticker),
-    }?;
+        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker, layout)?,
+        Flavour::Binary => match binary::transfer::undo(bytes) {
+            Some((fixed, crs)) => {
+                let mut decoded = binary::read_ticked(&fixed, &mut ticker)?;
+                decoded.warnings.insert(0, binary::transfer::warning(crs));
+                decoded.repaired = Some(fixed);
+                decoded
+            }
+            None => binary::read_ticked(bytes, &mut ticker)?,
+        },
+    };
     // Said at open time, so that the other flavour's export can be offered or refused up front.
     let bound = crossing::bound_chunks(&decoded.file, crossing::other(decoded.file.flavour));
     decoded.warnings.extend(bound);

@@ -89,3 +89,26 @@ fn truespace_7_materials_keep_kd_and_truespace_6_ones_do_not() {
         .collect();
     assert_eq!(paths, ["dwarf.jpg", "axe.jpg"]);
 }
+
+#[test]
+fn a_binary_file_whose_lf_bytes_a_text_mode_transfer_made_cr_lf_reads_as_it_was_with_a_warning() {
+    // FTP's ASCII mode on a binary file: every 0x0A byte became 0x0D 0x0A. Before, the read
+    // stopped at byte 32 with an error naming the damage.
+    for name in BINARY_FILES {
+        let bytes = corpus_file(name);
+        let mut damaged = Vec::new();
+        for &b in &bytes {
+            if b == b'\n' {
+                damaged.push(b'\r');
+            }
+            damaged.push(b);
+        }
+        let read = cobweb_codec::read(&damaged).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let clean = cobweb_codec::read(&bytes).expect("the file itself");
+        assert_eq!(read.file, clean.file, "{name}");
+        assert_eq!(read.repaired.as_deref(), Some(&bytes[..]), "{name}: the repaired bytes are the file's own");
+        assert_eq!(read.warnings[0].code, cobweb_codec::WarningCode::Crlf, "{name}: {:?}", read.warnings);
+        assert_eq!(read.warnings.len(), clean.warnings.len() + 1, "{name}: {:?}", read.warnings);
+        assert!(clean.repaired.is_none());
+    }
+}

@@ -29,7 +29,7 @@ fn info_names_channels_and_reports_orphans_as_warnings() {
     let d = read(&corpus_file("assimp/dwarf.cob")).unwrap();
     let info = info::info("dwarf.cob", &d);
     assert_eq!(info.chunks.iter().filter(|c| c.name.as_deref() == Some("AnimationSet0")).count(), 1481);
-    let orphan = Decoded { file: file(vec![chunk(b"Unit", 0, 1, 2, 77, Body::Unit(Unit { units: 1 })), end()]), warnings: vec![] };
+    let orphan = Decoded { file: file(vec![chunk(b"Unit", 0, 1, 2, 77, Body::Unit(Unit { units: 1 })), end()]), warnings: vec![], repaired: None };
     let info = info::info("x.cob", &orphan);
     assert_eq!(info.warnings.len(), 1);
     assert_eq!(info.warnings[0].code, "orphan-parent");

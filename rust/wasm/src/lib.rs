@@ -103,7 +103,9 @@ impl Document {
         Document::open("sample.cob", bytes)
     }
 
-    fn new(name: String, source: Vec<u8>, decoded: Decoded) -> Document {
+    fn new(name: String, source: Vec<u8>, mut decoded: Decoded) -> Document {
+        // A binary file's text-mode damage undone: the chunks' spans are in these bytes.
+        let source = decoded.repaired.take().unwrap_or(source);
         let checked = vec![false; decoded.file.chunks.len()];
         Document { name, source, decoded, checked, images: Vec::new(), folder: String::new(), last_warnings: Vec::new(), last_stats: Stats::default() }
     }
@@ -112,7 +114,7 @@ impl Document {
         self.name.clone()
     }
 
-    /// The file's own bytes, as opened.
+    /// The file's own bytes, as opened (a binary file's text-mode damage undone).
     pub fn source(&self) -> Vec<u8> {
         self.source.clone()
     }

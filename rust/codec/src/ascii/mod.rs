@@ -157,7 +157,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
         let n = file.chunks.len();
         layout::check(&mut file, bytes, 0..n);
     }
-    Ok(Decoded { file, warnings })
+    Ok(Decoded { file, warnings, repaired: None })
 }
 
 /// Whether this chunk's size counts the `\r`s of its body; `None` when it cannot tell (no `\r`,

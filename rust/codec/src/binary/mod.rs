@@ -7,6 +7,7 @@ pub mod header;
 pub(crate) mod node;
 pub(crate) mod out;
 mod read;
+pub(crate) mod transfer;
 mod write;
 
 use crate::model::ChunkType;

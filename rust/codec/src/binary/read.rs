@@ -97,7 +97,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         after_end: bytes.get(pos..).unwrap_or(&[]).to_vec(),
         line_breaks: LineBreaks::Lf,
     };
-    Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings })
+    Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings, repaired: None })
 }
 
 /// The error for a header whose type is not four printable characters. The usual cause is that
