@@ -5,7 +5,7 @@ import { chunkRows, dropFiles, expect, fromCorpus, hideGrid, openViewer, settled
 import { readFileSync } from 'node:fs';
 import { corpusFile } from './support/codec';
 
-test('the damaged dwarf gives a banner with its byte offset and the previous model stays', async ({ page }) => {
+test('a truncated dwarf gives a banner with its byte offset and the previous model stays', async ({ page }) => {
   await openViewer(page);
   await hideGrid(page);
   const molecule = fromCorpus('molecule.cob')[0]!;
@@ -15,9 +15,13 @@ test('the damaged dwarf gives a banner with its byte offset and the previous mod
   expect(await chunkRows(page)).toBe(rows);
   const before = await viewPixels(page);
 
-  const damaged = fromCorpus(DAMAGED)[0]!;
+  // Cut inside a chunk: a chunk's size runs past the end. (The CRLF-damaged dwarf of the
+  // corpus opens now, its damaged channels kept as they are.)
+  const dwarf = fromCorpus('dwarf.cob')[0]!;
+  const damaged = { name: 'dwarf.truncated.cob', bytes: dwarf.bytes.slice(0, 500_000) };
+  expect(openError(DAMAGED.split('/').pop()!, fromCorpus(DAMAGED)[0]!.bytes), 'the CRLF-damaged dwarf opens').toBeNull();
   const expected = openError(damaged.name, damaged.bytes);
-  expect(expected, 'the codec rejects the damaged file').not.toBeNull();
+  expect(expected, 'the codec rejects the truncated file').not.toBeNull();
   await dropFiles(page, [damaged]);
   await settled(page, 'error');
   const banner = page.locator('[data-testid=error]');

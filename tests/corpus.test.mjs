@@ -36,11 +36,21 @@ test('the dwarf has its 1481 animation channels', () => {
   assert.equal(types(dwarf).filter((t) => t === 'Chan').length, 1481);
 });
 
-test('the CRLF-damaged dwarf is refused with the byte offset of its bad chunk', () => {
-  const err = thrown(() => Document.open('dwarf.broken.cob', readFileSync(damaged)));
-  assert.equal(err.file, 'dwarf.broken.cob');
-  assert.ok(err.offset > 0 && err.offset <= 332390, `offset ${err.offset}`);
-  assert.match(err.message, /dwarf\.broken\.cob/);
+test('the CRLF-damaged dwarf opens, its four shortened channels kept as they are, and converts', () => {
+  const doc = Document.open('dwarf.broken.cob', readFileSync(damaged));
+  const info = JSON.parse(doc.info_json());
+  const stale = info.warnings.filter((w) => w.code === 'stale-size');
+  assert.equal(stale.length, 4, JSON.stringify(info.warnings.slice(0, 4)));
+  assert.match(stale[0].message, /CR LF into LF/);
+  assert.equal(info.chunks.filter((c) => c.type === 'Chan').length, 1481);
+  assert.ok(doc.glb().length > 100_000);
+});
+
+test('a truncated dwarf is refused with the byte offset of the chunk that runs past the end', () => {
+  const dwarf = corpusFiles().find((x) => label(x) === 'assimp/dwarf.cob');
+  const err = thrown(() => Document.open('dwarf.cut.cob', readFileSync(dwarf).subarray(0, 500_000)));
+  assert.equal(err.file, 'dwarf.cut.cob');
+  assert.ok(err.offset > 32 && err.offset < 500_000, `offset ${err.offset}`);
   assert.match(err.message, new RegExp(`byte ${err.offset}`));
 });
 

@@ -83,8 +83,3 @@ fn every_truncation_of_a_real_ascii_file_is_handled_without_panic() {
     assert!(accepted > 300);
 }
 
-#[test]
-fn the_damaged_binary_dwarf_is_refused_with_an_offset() {
-    let e = read(&corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob")).unwrap_err();
-    assert!(e.place.offset > 32, "{e}");
-}

@@ -55,16 +55,48 @@ fn big_endian_and_unknown_flavours_are_refused_as_unsupported() {
 }
 
 #[test]
-fn the_crlf_damaged_dwarf_is_refused_at_its_first_bad_chunk_header() {
+fn a_chunk_a_byte_longer_than_its_size_is_read_to_the_next_real_header() {
+    // A byte more in the molecule's thumbnail, as a partial text-mode transfer that made one
+    // LF CR LF leaves it.
+    let bytes = corpus_file("assimp/molecule.cob");
+    let at = 32 + 20 + 10;
+    let mut damaged = bytes.clone();
+    damaged.insert(at, b'\r');
+    let d = read(&damaged).expect("opens");
+    let stale = d.warnings.iter().find(|w| w.code == WarningCode::StaleSize).expect("a stale-size warning");
+    assert!(stale.message.contains("1 byte later") && stale.message.contains("LF into CR LF"), "{}", stale.message);
+    assert!(matches!(d.file.chunks[0].body, Body::Raw(_)));
+    assert_eq!(d.file.chunks.len(), read(&bytes).unwrap().file.chunks.len());
+    assert!(binary::write(&d.file).expect("writes").bytes == damaged);
+}
+
+#[test]
+fn the_crlf_damaged_dwarf_opens_with_its_four_shortened_channels_kept_as_they_are() {
+    // A real file from the wild: a text-mode transfer turned CR LF into LF in four channels,
+    // each body now a byte shorter than its size. Before, the read stopped at the first.
     let bytes = corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob");
-    let e = read(&bytes).unwrap_err();
-    assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
-    assert_eq!(e.place.offset, 332390);
-    // The chunk whose body ran into the damaged header.
-    assert_eq!(e.place.chunk, Some((ChunkType::CHAN, 245783648)));
-    assert!(e.message.contains("han\\x00"), "{}", e.message);
-    assert!(e.message.contains("332389") && e.message.contains("CR LF"), "{}", e.message);
-    assert!(e.to_string().starts_with("chunk Chan id 245783648 at byte 332390: "), "{e}");
+    let d = read(&bytes).expect("opens");
+    let clean = read(&corpus_file("assimp/dwarf.cob")).expect("the dwarf");
+    assert_eq!(d.file.chunks.len(), clean.file.chunks.len());
+    let stale: Vec<_> = d.warnings.iter().filter(|w| w.code == WarningCode::StaleSize).collect();
+    assert_eq!(stale.len(), 4, "{:?}", d.warnings);
+    assert_eq!(stale[0].place.chunk, Some((ChunkType::CHAN, 245783648)));
+    assert!(stale[0].message.contains("1 byte earlier, at byte 332389") && stale[0].message.contains("CR LF into LF"), "{}", stale[0].message);
+    // Those four are kept as they are; every other chunk reads as the undamaged dwarf's.
+    let mut raw = 0;
+    for (a, b) in d.file.chunks.iter().zip(&clean.file.chunks) {
+        assert_eq!(a.header, b.header);
+        match &a.body {
+            Body::Raw(r) => {
+                raw += 1;
+                assert_eq!(r.data.len() as i64, a.span.declared_size - 1);
+            }
+            body => assert_eq!(body, &b.body),
+        }
+    }
+    assert_eq!(raw, 4);
+    // Nothing of the file is lost: it writes back byte for byte, stale sizes and all.
+    assert!(binary::write(&d.file).expect("writes").bytes == bytes);
 }
 
 #[test]

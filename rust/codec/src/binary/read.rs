@@ -67,7 +67,20 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             }
             Some(end as usize)
         };
-        let (body, body_end) = decode(bytes, &head, body_start, end, &mut warnings)?;
+        let moved = end.map(|e| (e, resync(bytes, body_start, e, (head.kind, head.id), size, &mut warnings))).filter(|(a, b)| a != b).map(|(_, b)| b);
+        let (body, body_end) = match moved {
+            // A body cut or lengthened by the damage: kept as it is, and written back with the
+            // size it had (see `write`), so that nothing of the file is lost or changed.
+            Some(end) => {
+                warnings.push(Warning {
+                    code: WarningCode::UndecodedChunk,
+                    place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
+                    message: format!("{} V{}.{:02}: its body is not as long as its size says, so it is kept as it is, not read", head.kind, head.major, head.minor),
+                });
+                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end)
+            }
+            None => decode(bytes, &head, body_start, end, &mut warnings)?,
+        };
         chunks.push(Chunk {
             header: head,
             span: Span {
@@ -98,6 +111,38 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         line_breaks: LineBreaks::Lf,
     };
     Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings, repaired: None })
+}
+
+/// Where the body of a chunk whose size says it ends at `end` really ends. A body a few bytes
+/// shorter or longer than its size, with a real chunk header right there instead of at `end`,
+/// is the mark of a text-mode transfer inside the file (CR LF made LF or the reverse; a whole
+/// file made CR LF is undone before, in transfer.rs): the body is taken to that header, with a
+/// `stale-size` warning, and the walk goes on. Such a body rarely matches its layout any more
+/// and is then kept as it is (`undecoded-chunk`), the rest of the file read: the damaged dwarf
+/// of the corpus opens with 4 of its 1,481 channels kept undecoded instead of not at all.
+fn resync(bytes: &[u8], body_start: usize, end: usize, chunk: (ChunkType, u32), size: u32, warnings: &mut Vec<Warning>) -> usize {
+    let real = |p: usize| plausible_header(bytes, p) && p + CHUNK_HEADER_LEN <= bytes.len() && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]));
+    // A known header where the size says, or the file's end: nothing to look for. (A type we do
+    // not know there is looked past too, but kept when no known header is near.)
+    if end == bytes.len() || bytes.len() < end + 4 || real(end) {
+        return end;
+    }
+    for k in 1..=8usize {
+        let (p, how) = if end >= body_start + k && real(end - k) {
+            (end - k, format!("{k} byte{} earlier, at byte {}: the file looks damaged by a text-mode transfer that turned CR LF into LF", if k == 1 { "" } else { "s" }, end - k))
+        } else if real(end + k) {
+            (end + k, format!("{k} byte{} later, at byte {}: the file looks damaged by a text-mode transfer that turned LF into CR LF", if k == 1 { "" } else { "s" }, end + k))
+        } else {
+            continue;
+        };
+        warnings.push(Warning {
+            code: WarningCode::StaleSize,
+            place: Place { chunk: Some(chunk), offset: (body_start - CHUNK_HEADER_LEN) as u64, ..Place::default() },
+            message: format!("its size says {size} bytes, but the next chunk header starts {how}; the chunk is read to there"),
+        });
+        return p;
+    }
+    end
 }
 
 /// The error for a header whose type is not four printable characters. The usual cause is that

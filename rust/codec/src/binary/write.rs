@@ -59,10 +59,20 @@ pub fn write(file: &File) -> Result<Written, Error> {
             .filter(|&s| s != UNKNOWN_SIZE)
             .ok_or_else(|| Error::too_large(place(start), "body size", len as u64, u64::from(UNKNOWN_SIZE - 1), format!("its body is {len} bytes; a chunk holds less than 4 GiB")))?;
         let size = if chunk.span.declared_size == -1 && unsized_ok(&chunk.body) { UNKNOWN_SIZE } else { size };
+        let size = stale_size_kept(chunk).unwrap_or(size);
         buf[start + 16..start + 20].copy_from_slice(&size.to_le_bytes());
     }
     buf.extend_from_slice(&file.extras.after_end);
     Ok(Written { bytes: buf, warnings })
+}
+
+/// The size a raw chunk was read with when it was not its body's length (a body a text-mode
+/// transfer cut or lengthened, read to the next real header): written back as it was, so that
+/// the file goes back byte for byte. Only for a chunk whose span is exactly its header and data.
+fn stale_size_kept(chunk: &Chunk) -> Option<u32> {
+    let Body::Raw(Raw { flavour: Flavour::Binary, data }) = &chunk.body else { return None };
+    let declared = u32::try_from(chunk.span.declared_size).ok().filter(|&s| s != UNKNOWN_SIZE)?;
+    (declared as usize != data.len() && chunk.span.len == (CHUNK_HEADER_LEN + data.len()) as u64).then_some(declared)
 }
 
 fn ascii_only(body: &Body) -> bool {
