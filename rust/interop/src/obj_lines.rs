@@ -164,9 +164,9 @@ fn numbers(k: usize, words: &[&str]) -> Option<(Edit, Option<&'static str>)> {
     // The first `need` numbers as written, 0 for each missing or unreadable one.
     let taken = |upto: usize| -> String {
         let mut s = String::from(keyword);
-        for i in 0..upto {
+        for (i, word) in words.iter().chain(std::iter::repeat(&"0")).take(upto).enumerate() {
             s.push(' ');
-            s.push_str(if parsed.get(i).copied().flatten().is_some() { words[i] } else { "0" });
+            s.push_str(if parsed.get(i).copied().flatten().is_some() { word } else { "0" });
         }
         s
     };

@@ -30,7 +30,7 @@ pub fn logical_lines(text: &str) -> impl Iterator<Item = (usize, Cow<'_, str>)> 
             return Some((n + 1, Cow::Borrowed(first)));
         };
         let mut joined = String::from(head);
-        while let Some((_, next)) = physical.next() {
+        for (_, next) in physical.by_ref() {
             joined.push(' ');
             match next.strip_suffix('\\') {
                 Some(more) => joined.push_str(more),
