@@ -93,23 +93,34 @@ fn a_caligari_output_keeps_the_input_flavour_unless_told() {
 }
 
 #[test]
-fn the_damaged_dwarf_is_rejected_with_the_offset_of_its_bad_chunk() {
+fn a_truncated_dwarf_is_rejected_with_the_offset_of_the_chunk_that_runs_past_the_end() {
     let dir = tempfile::tempdir().unwrap();
-    let target = out(&dir, "broken.glb");
-    let run = cobweb(&["convert", &corpus_file(BROKEN), &target]);
+    let input = out(&dir, "cut.cob");
+    std::fs::write(&input, cobweb_testkit::truncated_dwarf()).unwrap();
+    let target = out(&dir, "cut.glb");
+    let run = cobweb(&["convert", &input, &target]);
     assert_eq!(run.code, 1);
     let line = run.stderr.lines().find(|l| l.starts_with("error: ")).expect("an error line");
-    assert!(line.starts_with(&format!("error: {}: chunk ", corpus_file(BROKEN))), "{line}");
-    // The CRLF damage is inside the Chan chunk at byte 331799, whose declared size ends at
-    // 332390, where the next header is garbage: the reader must point into that range.
+    assert!(line.starts_with(&format!("error: {input}: chunk ")), "{line}");
     let offset: u64 = line
         .split("at byte ")
         .nth(1)
         .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
         .and_then(|n| n.parse().ok())
         .unwrap_or_else(|| panic!("no byte offset in {line}"));
-    assert!((331_799..=332_390).contains(&offset), "{line}");
+    assert!((32..500_000).contains(&offset) && line.contains("truncated"), "{line}");
     assert!(!std::path::Path::new(&target).exists(), "nothing is written for a bad input");
+}
+
+#[test]
+fn the_crlf_damaged_dwarf_converts_with_warnings_naming_the_damage() {
+    // Refused before: a text-mode transfer made CR LF into LF in four of its channels.
+    let dir = tempfile::tempdir().unwrap();
+    let target = out(&dir, "broken.glb");
+    let run = cobweb(&["convert", &corpus_file(BROKEN), &target]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(run.stderr.contains("at byte 331799") && run.stderr.contains("CR LF into LF"), "{}", run.stderr);
+    glb_json(&std::fs::read(&target).expect("the GLB"));
 }
 
 #[test]

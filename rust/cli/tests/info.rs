@@ -122,9 +122,12 @@ fn text_output_lists_the_tree() {
 
 #[test]
 fn the_damaged_file_is_an_error_and_the_rest_still_print() {
-    let run = cobweb(&["info", "--json", &corpus_file(BROKEN), &corpus_file("molecule.cob")]);
+    let dir = tempfile::tempdir().unwrap();
+    let cut = dir.path().join("cut.cob").display().to_string();
+    std::fs::write(&cut, cobweb_testkit::truncated_dwarf()).unwrap();
+    let run = cobweb(&["info", "--json", &cut, &corpus_file("molecule.cob")]);
     assert_eq!(run.code, 1);
-    assert!(run.stderr.starts_with(&format!("error: {}: ", corpus_file(BROKEN))), "{}", run.stderr);
+    assert!(run.stderr.starts_with(&format!("error: {cut}: ")), "{}", run.stderr);
     assert_eq!(run.stdout_text().lines().count(), 1, "molecule.cob is still described");
 }
 

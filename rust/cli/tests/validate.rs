@@ -25,9 +25,12 @@ fn quiet_validate_of_good_files_prints_nothing() {
 
 #[test]
 fn the_damaged_file_is_invalid() {
-    let run = cobweb(&["validate", &corpus_file("molecule.cob"), &corpus_file(BROKEN)]);
+    let dir = tempfile::tempdir().unwrap();
+    let cut = dir.path().join("cut.cob").display().to_string();
+    std::fs::write(&cut, cobweb_testkit::truncated_dwarf()).unwrap();
+    let run = cobweb(&["validate", &corpus_file("molecule.cob"), &cut]);
     assert_eq!(run.code, 1);
-    assert!(run.stderr.starts_with(&format!("error: {}: chunk ", corpus_file(BROKEN))), "{}", run.stderr);
+    assert!(run.stderr.starts_with(&format!("error: {cut}: chunk ")), "{}", run.stderr);
 }
 
 fn chunk(kind: ChunkType, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {

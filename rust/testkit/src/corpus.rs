@@ -52,5 +52,14 @@ pub const TRUESPACE: [&str; 8] = [
     "spider_6_6_ascii.cob",
 ];
 
-/// The damaged copy of the dwarf kept under `assimp/history/`.
+/// The damaged copy of the dwarf kept under `assimp/history/` (a text-mode transfer made CR LF
+/// into LF in four channels). It opens: those chunks are read to the next real header.
 pub const BROKEN: &str = "history/dwarf.broken-pre-a50b94d.cob";
+
+/// A binary file the reader refuses: the dwarf cut at byte 500,000, inside a chunk whose size
+/// runs past the end.
+pub fn truncated_dwarf() -> Vec<u8> {
+    let mut bytes = std::fs::read(assimp().join("dwarf.cob")).expect("the dwarf");
+    bytes.truncate(500_000);
+    bytes
+}
