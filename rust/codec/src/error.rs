@@ -350,7 +350,7 @@ warning_codes! {
     pub enum WarningCode {
         /// The binary header's padding is not trueSpace's 13 spaces and a newline (kept).
         OddHeader = "odd-header",
-        /// The file went through a CR LF conversion (ASCII; read anyway).
+        /// The file went through a CR LF conversion (ASCII: read anyway; binary: undone).
         Crlf = "crlf",
         /// An ASCII Size field does not point at the next chunk header (hand-edited file).
         StaleSize = "stale-size",

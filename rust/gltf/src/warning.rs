@@ -39,6 +39,9 @@ cobweb_codec::warning_codes! {
         EmptyMesh = "empty-mesh",
         /// Objects nested deeper than glTF readers can walk, hung under an ancestor.
         DeepNesting = "deep-nesting",
+        /// A name with characters trueSpace cannot store (one byte each, Latin-1), written
+        /// with `?` for them (import into trueSpace).
+        NameChanged = "name-changed",
     }
 }
 

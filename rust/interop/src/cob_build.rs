@@ -43,10 +43,12 @@ struct Builder<'a> {
     next_id: u32,
     warnings: Vec<Warning>,
     counts: BuiltCounts,
+    /// Names already said to change (a group and its mesh share one).
+    renamed: std::collections::HashSet<String>,
 }
 
 pub fn build(scene: &SceneIn) -> Built {
-    let mut b = Builder { scene, chunks: Vec::new(), next_id: 1, warnings: Vec::new(), counts: BuiltCounts::default() };
+    let mut b = Builder { scene, chunks: Vec::new(), next_id: 1, warnings: Vec::new(), counts: BuiltCounts::default(), renamed: Default::default() };
     for root in &scene.roots {
         b.node(root, 0, true);
     }
@@ -106,12 +108,28 @@ fn latin1(s: &str) -> String {
     s.chars().map(|c| if (c as u32) < 256 { c } else { '?' }).collect()
 }
 
+/// The warning for a name [`latin1`] changes (`Куб`, `キューブ`: common in models of today).
+fn name_changed(name: &str) -> Option<Warning> {
+    let stored = latin1(name);
+    (stored != name).then(|| Warning {
+        code: WarningCode::NameChanged,
+        place: Place::default(),
+        message: format!("the name `{name}` has characters trueSpace cannot store (one byte each, Latin-1); it is written as `{stored}`"),
+    })
+}
+
 impl Builder<'_> {
     fn chunk(&mut self, kind: ChunkType, major: u16, minor: u16, parent: u32, body: Body) -> u32 {
         let id = self.next_id;
         self.next_id += 1;
         self.chunks.push(Chunk::new(ChunkHeader { kind, major, minor, id, parent }, Span::default(), body));
         id
+    }
+
+    fn say_renamed(&mut self, name: &str) {
+        if let Some(w) = name_changed(name).filter(|_| self.renamed.insert(name.to_string())) {
+            self.warnings.push(w);
+        }
     }
 
     fn unit(&mut self, owner: u32) {
@@ -125,6 +143,7 @@ impl Builder<'_> {
         }
         // A node holding more than its mesh (children, a light) becomes a group around them.
         let (owner, top) = if things > 1 || (node.mesh.is_none() && node.light.is_none()) {
+            self.say_renamed(&node.name);
             let id = self.chunk(ChunkType::GROU, 0, 1, parent, Body::Group(Group { node: prefix(&node.name, &node.world) }));
             if top {
                 self.unit(id);
@@ -142,6 +161,7 @@ impl Builder<'_> {
                 LightType::Point => LightKind::Local,
                 LightType::Spot => LightKind::Spot,
             };
+            self.say_renamed(&node.name);
             let body = Light { node: prefix(&node.name, &node.world), kind, shadows: 0, shadow_type: None, shadow_resolution: None, shadow_sharpness: None, color: light.color, angle: light.angle, hotspot: light.hotspot, falloff: 0 };
             let id = self.chunk(ChunkType::LGHT, 0, 4, owner, Body::Light(body));
             if top {
@@ -234,6 +254,7 @@ impl Builder<'_> {
         if uvs.is_empty() {
             uvs.push([0.0, 0.0]);
         }
+        self.say_renamed(name);
         let mesh = PolyMesh { node: prefix(name, world), vertices, uvs, faces, corners, draw_flags: Some(0), radiosity_quality: None };
         let face_count = mesh.faces.len();
         let used: Vec<bool> = (0..numbers.len()).map(|n| mesh.faces.iter().any(|f| f.material as usize == n)).collect();

@@ -404,3 +404,19 @@ fn a_specular_glossiness_material_gives_its_diffuse_colour_and_texture() {
     assert!(m.color.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-3), "{:?} against {want:?}", m.color);
     assert_eq!(m.texture.as_ref().map(|t| t.path.as_slice()), Some(&b"leaf.bmp"[..]));
 }
+
+#[test]
+fn a_name_truespace_cannot_store_is_written_with_question_marks_and_said_once() {
+    // One byte a character: `Куб` (Cyrillic) cannot be stored; `Würfel` (Latin-1) can.
+    let obj = "o Куб\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no Würfel\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n";
+    let done = to_cob(obj.as_bytes(), Source::Obj, "names", &NoFiles, Flavour::Binary).expect("converts");
+    let said: Vec<&String> = done.warnings.iter().filter(|w| w.contains("cannot store")).collect();
+    assert_eq!(said.len(), 1, "{:?}", done.warnings);
+    assert!(said[0].contains("`Куб`") && said[0].contains("`???`"), "{}", said[0]);
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let names: Vec<String> = file.chunks.iter().filter_map(|c| match &c.body {
+        cobweb_codec::Body::PolH(m) => Some(m.node.name.text.clone()),
+        _ => None,
+    }).collect();
+    assert_eq!(names, ["???", "Würfel"]);
+}
