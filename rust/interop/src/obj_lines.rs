@@ -129,8 +129,12 @@ fn look(line: &str, totals: &[i64; 3], counts: &mut [i64; 3]) -> Seen {
     let first = words.next();
     if let Some(k) = list(first) {
         counts[k] += 1;
-        let words: Vec<&str> = words.take(8).collect();
-        if let Some((edit, note)) = numbers(k, &words) {
+        // On the stack: this runs for every vertex line of the file.
+        let (mut held, mut n) = ([""; 8], 0);
+        for w in words.take(8) {
+            (held[n], n) = (w, n + 1);
+        }
+        if let Some((edit, note)) = numbers(k, &held[..n]) {
             seen.edit = Some(edit);
             seen.why = note.map(|note| format!("`{}` {note}", line.trim()));
         }
@@ -157,7 +161,11 @@ fn look(line: &str, totals: &[i64; 3], counts: &mut [i64; 3]) -> Seen {
 /// The line tobj is given instead of a `v`, `vt` or `vn` line with `words` after its keyword,
 /// and a note when what it says had to be assumed; `None` when tobj reads the line as it is.
 fn numbers(k: usize, words: &[&str]) -> Option<(Edit, Option<&'static str>)> {
-    let parsed: Vec<Option<f32>> = words.iter().map(|w| w.parse::<f32>().ok()).collect();
+    let mut all = [None; 8];
+    for (p, w) in all.iter_mut().zip(words) {
+        *p = w.parse::<f32>().ok();
+    }
+    let parsed = &all[..words.len().min(8)];
     let need = [3, 2, 3][k];
     let whole = parsed.len() >= need && parsed[..need].iter().all(Option::is_some);
     let keyword = ["v", "vt", "vn"][k];

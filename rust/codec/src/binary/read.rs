@@ -121,28 +121,51 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
 /// and is then kept as it is (`undecoded-chunk`), the rest of the file read: the damaged dwarf
 /// of the corpus opens with 4 of its 1,481 channels kept undecoded instead of not at all.
 fn resync(bytes: &[u8], body_start: usize, end: usize, chunk: (ChunkType, u32), size: u32, warnings: &mut Vec<Warning>) -> usize {
-    let real = |p: usize| plausible_header(bytes, p) && p + CHUNK_HEADER_LEN <= bytes.len() && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]));
     // A known header where the size says, or the file's end: nothing to look for. (A type we do
     // not know there is looked past too, but kept when no known header is near.)
-    if end == bytes.len() || bytes.len() < end + 4 || real(end) {
+    if end == bytes.len() || bytes.len() < end + 4 || known_header_at(bytes, end) {
         return end;
     }
-    for k in 1..=8usize {
-        let (p, how) = if end >= body_start + k && real(end - k) {
-            (end - k, format!("{k} byte{} earlier, at byte {}: the file looks damaged by a text-mode transfer that turned CR LF into LF", if k == 1 { "" } else { "s" }, end - k))
-        } else if real(end + k) {
-            (end + k, format!("{k} byte{} later, at byte {}: the file looks damaged by a text-mode transfer that turned LF into CR LF", if k == 1 { "" } else { "s" }, end + k))
-        } else {
-            continue;
-        };
-        warnings.push(Warning {
-            code: WarningCode::StaleSize,
-            place: Place { chunk: Some(chunk), offset: (body_start - CHUNK_HEADER_LEN) as u64, ..Place::default() },
-            message: format!("its size says {size} bytes, but the next chunk header starts {how}; the chunk is read to there"),
-        });
-        return p;
+    let Some((p, shift)) = shifted_header(bytes, end, Some(body_start)) else { return end };
+    let k = shift.unsigned_abs();
+    let how = if shift < 0 { "earlier" } else { "later" };
+    warnings.push(Warning {
+        code: WarningCode::StaleSize,
+        place: Place { chunk: Some(chunk), offset: (body_start - CHUNK_HEADER_LEN) as u64, ..Place::default() },
+        message: format!(
+            "its size says {size} bytes, but the next chunk header starts {k} byte{} {how}, at byte {p}: {}; the chunk is read to there",
+            plural(k),
+            damage(shift)
+        ),
+    });
+    p
+}
+
+/// Whether a chunk header of a type we know starts at `p`.
+fn known_header_at(bytes: &[u8], p: usize) -> bool {
+    plausible_header(bytes, p) && p + CHUNK_HEADER_LEN <= bytes.len() && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]))
+}
+
+/// The nearest known chunk header up to 8 bytes before or after `at` (before only from
+/// `lowest` on, and not at all without it), earlier first at each distance: where it starts,
+/// and how far off (negative when earlier).
+fn shifted_header(bytes: &[u8], at: usize, lowest: Option<usize>) -> Option<(usize, isize)> {
+    (1..=8usize).find_map(|k| {
+        let earlier = at.checked_sub(k).filter(|&p| lowest.is_some_and(|low| p >= low) && known_header_at(bytes, p));
+        earlier.map(|p| (p, -(k as isize))).or_else(|| known_header_at(bytes, at + k).then_some((at + k, k as isize)))
+    })
+}
+
+/// What a body `shift` bytes off its size says happened to the file.
+fn damage(shift: isize) -> &'static str {
+    match shift < 0 {
+        true => "the file looks damaged by a text-mode transfer that turned CR LF into LF",
+        false => "the file looks damaged by a text-mode transfer that turned LF into CR LF",
     }
-    end
+}
+
+fn plural(k: usize) -> &'static str {
+    if k == 1 { "" } else { "s" }
 }
 
 /// The error for a header whose type is not four printable characters. The usual cause is that
@@ -150,33 +173,26 @@ fn resync(bytes: &[u8], body_start: usize, end: usize, chunk: (ChunkType, u32), 
 /// into LF, or the reverse): look for a real header a few bytes off and say so.
 fn garbage_header(bytes: &[u8], pos: usize, prev: Option<(ChunkType, u32, u64)>) -> Error {
     let shown = ChunkType([bytes[pos], bytes[pos + 1], bytes[pos + 2], bytes[pos + 3]]).display();
-    let real = |p: usize| {
-        plausible_header(bytes, p)
-            && p + CHUNK_HEADER_LEN <= bytes.len()
-            && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]))
-    };
-    let mut hint = String::new();
-    for k in 1..=8usize {
-        let earlier = pos.checked_sub(k).filter(|&p| prev.is_some_and(|(_, _, off)| p as u64 > off + 20));
-        if let Some(p) = earlier.filter(|&p| real(p)) {
-            hint = format!(
-                "; a {} chunk header starts {k} byte{} earlier, at byte {p}, so this chunk's body is {k} byte{} shorter than its size field says: the file looks damaged by a text-mode transfer that turned CR LF into LF",
+    let hint = match shifted_header(bytes, pos, prev.map(|(_, _, off)| off as usize + 21)) {
+        Some((p, shift)) if shift < 0 => {
+            let k = shift.unsigned_abs();
+            format!(
+                "; a {} chunk header starts {k} byte{} earlier, at byte {p}, so this chunk's body is {k} byte{} shorter than its size field says: {}",
                 String::from_utf8_lossy(&bytes[p..p + 4]),
-                if k == 1 { "" } else { "s" },
-                if k == 1 { "" } else { "s" },
-            );
-            break;
+                plural(k),
+                plural(k),
+                damage(shift)
+            )
         }
-        if real(pos + k) {
-            hint = format!(
-                "; a {} chunk header starts {k} byte{} later, at byte {}, so this chunk's body is longer than its size field says: the file looks damaged by a text-mode transfer that turned LF into CR LF",
-                String::from_utf8_lossy(&bytes[pos + k..pos + k + 4]),
-                if k == 1 { "" } else { "s" },
-                pos + k
-            );
-            break;
-        }
-    }
+        Some((p, shift)) => format!(
+            "; a {} chunk header starts {} byte{} later, at byte {p}, so this chunk's body is longer than its size field says: {}",
+            String::from_utf8_lossy(&bytes[p..p + 4]),
+            shift,
+            plural(shift.unsigned_abs()),
+            damage(shift)
+        ),
+        None => String::new(),
+    };
     let (chunk, what) = match prev {
         Some((kind, id, off)) => (
             Some((kind, id)),
