@@ -258,15 +258,20 @@ impl<'a> Builder<'a> {
             Some((_, s)) => FaceShading { mode: s.normals, class: if s.procedural.is_some() { n as u32 + 1 } else { 0 } },
             None => FaceShading { mode: fallback.normals, class: 0 },
         };
-        // UVs only when some texture of this object was really found (else they go unused).
+        // UVs when a material of this object names a texture, found or not: archives often
+        // lost the image, and a user who finds it again needs the mapping. An object with no
+        // texture at all goes without (trueSpace keeps UVs on every object; unused, they would
+        // only split vertices).
         let mut with_uvs = false;
         for (k, s) in mats.values() {
             let mat_place = chunk_place(self.file, *k);
             if let Some(t) = &s.texture {
-                with_uvs |= self.images.texture(&mut self.root, self.resolver, &t.path, None, mat_place, &mut self.warnings).is_some();
+                self.images.texture(&mut self.root, self.resolver, &t.path, None, mat_place, &mut self.warnings);
+                with_uvs = true;
             }
             if let Some((t, amp)) = &s.bump {
-                with_uvs |= self.images.texture(&mut self.root, self.resolver, &t.path, Some(*amp), mat_place, &mut self.warnings).is_some();
+                self.images.texture(&mut self.root, self.resolver, &t.path, Some(*amp), mat_place, &mut self.warnings);
+                with_uvs = true;
             }
         }
         let vertex_channels: Vec<&cobweb_codec::Channel> = self

@@ -72,7 +72,7 @@ impl Images {
                 warnings.push(Warning {
                     code: WarningCode::MissingTexture,
                     place,
-                    message: format!("texture \"{shown}\" was not found (looked for \"{}\"); the material keeps its colour", key.0),
+                    message: format!("texture \"{shown}\" was not found (looked for \"{}\"); the material keeps its colour, the mesh its UVs", key.0),
                 });
                 None
             }

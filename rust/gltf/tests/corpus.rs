@@ -89,7 +89,7 @@ fn dwarf_with_its_textures_embeds_them() {
 }
 
 #[test]
-fn dwarf_without_textures_warns_and_still_converts() {
+fn dwarf_without_textures_warns_keeps_its_uvs_and_still_converts() {
     let out = to_glb(&read("dwarf.cob"), &NoTextures).expect("converts anyway");
     let missing: Vec<&str> = out.warnings.iter().filter(|w| w.code == "missing-texture").map(|w| w.message.as_str()).collect();
     assert_eq!(missing.len(), 2, "{missing:?}");
@@ -97,6 +97,26 @@ fn dwarf_without_textures_warns_and_still_converts() {
     let doc = json_of(&out.bytes);
     assert!(doc["images"].is_null());
     assert!(doc["materials"].as_array().expect("materials").iter().all(|m| m["pbrMetallicRoughness"]["baseColorTexture"].is_null()));
+    // The images are lost, the mapping is not: the same positions and UVs as with the textures
+    // found, so that a user who finds them again can apply them.
+    let textured = to_glb(&read("dwarf.cob"), &textures()).expect("converts");
+    let attributes = |bytes: &[u8]| -> Vec<(Vec<[f32; 3]>, Vec<[f32; 2]>)> {
+        let gltf = gltf::Gltf::from_slice(bytes).expect("parses");
+        let blob = gltf.blob.as_deref().expect("BIN");
+        let mut out = Vec::new();
+        for mesh in gltf.meshes() {
+            for p in mesh.primitives() {
+                let reader = p.reader(|_| Some(blob));
+                let uvs = reader.read_tex_coords(0).expect("TEXCOORD_0").into_f32().collect();
+                out.push((reader.read_positions().expect("positions").collect(), uvs));
+            }
+        }
+        out
+    };
+    let (without, with) = (attributes(&out.bytes), attributes(&textured.bytes));
+    assert_eq!(without.len(), 2);
+    assert!(without.iter().all(|(p, uv)| !p.is_empty() && uv.len() == p.len()));
+    assert_eq!(without, with);
 }
 
 #[test]
