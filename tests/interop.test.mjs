@@ -11,7 +11,9 @@ import { validate } from './validator.mjs';
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { corpusFiles, label, open, Document, thrown } from './wasm.mjs';
+import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
+import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
+import { corpus, corpusFiles, label, open, textures, Document, thrown } from './wasm.mjs';
 import { import_to_cob } from '../web/src/wasm/pkg/cobweb_wasm.js';
 
 // GLTFExporter reads its Blobs with FileReader, which Node lacks: the two calls it makes.
@@ -43,6 +45,29 @@ for (const path of corpusFiles()) {
     assert.equal(stl.length, 84 + 50 * count);
   });
 }
+
+test("a tiled texture's repeat and offset reach three.js through the OBJ and MTL the WASM build writes", () => {
+  // The ASCII dwarf with its textures repeated 4 × 2 and shifted by half in V, as trueSpace's
+  // shader panel writes them (each ShBx now two bytes over its Size, read with a warning).
+  const text = readFileSync(join(corpus, 'assimp', 'dwarf_ascii.cob'), 'latin1')
+    .replaceAll('S repeat: float 1\n', 'S repeat: float 4\n')
+    .replaceAll('T repeat: float 1\n', 'T repeat: float 2\n')
+    .replaceAll('T offset: float 0\n', 'T offset: float 0.5\n');
+  const doc = Document.open('tiled.cob', Buffer.from(text, 'latin1'));
+  for (const name of ['dwarf.jpg', 'axe.jpg']) doc.add_texture(name, readFileSync(join(textures, name)));
+  const [obj, mtl] = doc.obj('tiled').map((f) => Buffer.from(f.bytes).toString('utf8'));
+  const creator = new MTLLoader().parse(mtl, '');
+  const maps = Object.values(creator.materialsInfo).map((m) => creator.getTextureParams(m.map_kd, {}));
+  assert.deepEqual(maps.map((t) => t.url).sort(), ['axe.jpg', 'dwarf.jpg']);
+  for (const t of maps) {
+    assert.deepEqual([t.scale.x, t.scale.y, t.offset.x, t.offset.y], [4, 2, 0, 0.5]);
+  }
+  // And OBJLoader finds the UVs those placements apply to, under both materials.
+  const meshes = new OBJLoader().parse(obj).children.filter((c) => c.isMesh);
+  assert.deepEqual(meshes.flatMap((m) => [m.material].flat().map((x) => x.name)).sort(), Object.keys(creator.materialsInfo).sort());
+  for (const m of meshes) assert.equal(m.geometry.attributes.uv.count, m.geometry.attributes.position.count);
+  doc.free();
+});
 
 /** Two meshes, three materials, a hierarchy with a translation, rotation and scale. */
 function threeScene() {

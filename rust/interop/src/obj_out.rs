@@ -4,7 +4,8 @@
 //! (what Blender's and three.js's OBJ readers expect); UVs and normals as the glTF export has
 //! them. Materials: Kd the colour, Ka = ka × colour, Ks = ks × white (× colour for metal, 0 for
 //! flat), Ns from the highlight size through the same roughness the glTF export uses, d the
-//! opacity, map_Kd the texture file (copied beside the .obj when it is found).
+//! opacity, map_Kd the texture file (copied beside the .obj when it is found) with its offset
+//! and repeat as `-o` and `-s`.
 
 use std::fmt::Write as _;
 
@@ -134,7 +135,23 @@ fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &
             wanted
         }
     };
-    let _ = writeln!(mtl, "map_Kd {map}");
+    let _ = writeln!(mtl, "map_Kd {}{map}", placement(texture));
+}
+
+/// trueSpace's texture offset and repeat as MTL's `-o` and `-s` options (with a blank after),
+/// or nothing for the default placement. OBJ's V runs up as trueSpace's does, so the numbers go
+/// as they are (t = uv·repeat + offset), as three.js's and Blender's MTL readers apply them.
+fn placement(t: &cobweb_gltf::material::TextureRef) -> String {
+    let fix = |v: f32, d: f32| if v.is_finite() { v } else { d };
+    let (offset, repeat) = ([fix(t.offset[0], 0.0), fix(t.offset[1], 0.0)], [fix(t.repeat[0], 1.0), fix(t.repeat[1], 1.0)]);
+    let mut out = String::new();
+    if offset != [0.0, 0.0] {
+        let _ = write!(out, "-o {} {} 0 ", offset[0], offset[1]);
+    }
+    if repeat != [1.0, 1.0] {
+        let _ = write!(out, "-s {} {} 1 ", repeat[0], repeat[1]);
+    }
+    out
 }
 
 /// The last component of a stored path, its case kept (a reader on a case-sensitive system

@@ -52,6 +52,33 @@ fn the_dwarf_obj_carries_its_textures_and_names_them_in_the_mtl() {
     assert!(mtl.contains("\nKd ") && mtl.contains("\nNs ") && mtl.contains("\nd "), "{mtl}");
 }
 
+#[test]
+fn a_tiled_texture_keeps_its_repeat_and_offset_in_the_mtl_and_assimp_still_finds_the_file() {
+    // The ASCII dwarf with its textures' placement edited as trueSpace's shader panel writes
+    // it: repeated 4 × 2 and shifted by half in V (each `ShBx` now two bytes over its Size,
+    // which the reader takes with a warning).
+    let text = std::fs::read_to_string(corpus().join("dwarf_ascii.cob")).expect("dwarf_ascii.cob")
+        .replace("S repeat: float 1\n", "S repeat: float 4\n")
+        .replace("T repeat: float 1\n", "T repeat: float 2\n")
+        .replace("T offset: float 0\n", "T offset: float 0.5\n");
+    let file = cobweb_codec::read(text.as_bytes()).expect("reads").file;
+    let exported = cobweb_interop::obj_out::to_obj(&file, "dwarf", &DirectoryResolver::new(corpus())).expect("OBJ");
+    let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
+    let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_Kd")).collect();
+    assert_eq!(maps, ["map_Kd -o 0 0.5 0 -s 4 2 1 axe.jpg", "map_Kd -o 0 0.5 0 -s 4 2 1 dwarf.jpg"]);
+    // assimp skips the options and finds the same images: its own export names them alone.
+    let dir = temp_dir();
+    write_all(dir.path(), &exported.files);
+    assimp_export(&dir.path().join("dwarf.obj"), &dir.path().join("back.obj"));
+    let back = std::fs::read_to_string(dir.path().join("back.mtl")).expect("assimp's .mtl");
+    let mut names: Vec<&str> = back.lines().filter_map(|l| l.trim().strip_prefix("map_Kd ")).collect();
+    names.sort();
+    assert_eq!(names, ["axe.jpg", "dwarf.jpg"], "{back}");
+    // The untouched dwarf needs no options.
+    let plain = cobweb_interop::obj_out::to_obj(&read("dwarf.cob"), "dwarf", &DirectoryResolver::new(corpus())).expect("OBJ");
+    assert!(!String::from_utf8_lossy(&plain.files[1].bytes).contains(" -s "));
+}
+
 /// World-space bounds straight from the model: each PolH's vertices through its own
 /// object-to-world matrix, Z up turned to Y up, units to metres. Independent of the mesh code.
 fn model_bounds_y_up(file: &cobweb_codec::File) -> ([f64; 3], [f64; 3]) {

@@ -55,6 +55,13 @@ fn assimp_info_with(path: &Path, flags: &[&str]) -> Vec<AssimpMesh> {
     meshes
 }
 
+/// `assimp export INPUT OUTPUT`: what assimp made of a file, written in a format of its own
+/// choosing by extension. Panics with assimp's output when it fails.
+pub fn assimp_export(input: &Path, output: &Path) {
+    let out = assimp_command().arg("export").arg(input).arg(output).output().expect("assimp runs");
+    assert!(out.status.success(), "assimp could not export {}:\n{}{}", input.display(), String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+}
+
 pub fn temp_dir() -> tempfile::TempDir {
     tempfile::tempdir().expect("temp dir")
 }
