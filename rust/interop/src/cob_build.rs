@@ -263,7 +263,7 @@ impl Builder<'_> {
             self.unit(id);
         }
         for (number, source) in numbers.iter().enumerate() {
-            let fallback = MaterialIn { name: "default".into(), color: [0.8, 0.8, 0.8], alpha: 1.0, metallic: 0.0, roughness: 0.6, texture: None };
+            let fallback = MaterialIn { name: "default".into(), color: [0.8, 0.8, 0.8], alpha: 1.0, metallic: 0.0, roughness: 0.6, texture: None, placement: Default::default() };
             let m = source.and_then(|i| self.scene.materials.get(i)).unwrap_or(&fallback);
             let texture = m.texture.and_then(|i| self.scene.images.get(i)).map(|img| img.name.clone());
             let (material, shader_box) = material(number as u16, m, texture.as_deref(), bend[number]);
@@ -328,7 +328,7 @@ fn material(number: u16, m: &MaterialIn, texture: Option<&str>, bend: Option<f32
     material.ks = ks;
     material.exp = clamp01((roughness - 0.3) / 0.7);
     if let Some(t) = texture {
-        material.texture = Some(TextureMap { flags: 0x02, path: t.as_bytes().to_vec(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
+        material.texture = Some(TextureMap { flags: 0x02, path: t.as_bytes().to_vec(), offset: m.placement.offset, repeat: m.placement.repeat });
     }
     let exponent = (2.0 / roughness.clamp(0.05, 1.0).powi(4) - 2.0).clamp(0.0, 1000.0);
     let float = |name: &str, v: f32| ShaderParam { name: name.as_bytes().to_vec(), value: ShaderValue::Float(v) };
@@ -339,10 +339,10 @@ fn material(number: u16, m: &MaterialIn, texture: Option<&str>, bend: Option<f32
             "caligari texture",
             vec![
                 ShaderParam { name: b"file name".to_vec(), value: ShaderValue::String(t.as_bytes().to_vec()) },
-                float("S repeat", 1.0),
-                float("T repeat", 1.0),
-                float("S offset", 0.0),
-                float("T offset", 0.0),
+                float("S repeat", m.placement.repeat[0]),
+                float("T repeat", m.placement.repeat[1]),
+                float("S offset", m.placement.offset[0]),
+                float("T offset", m.placement.offset[1]),
                 ShaderParam { name: b"animate".to_vec(), value: ShaderValue::Bool(0) },
                 ShaderParam { name: b"filter".to_vec(), value: ShaderValue::Bool(0) },
             ],

@@ -198,6 +198,8 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                 metallic,
                 roughness,
                 texture,
+                // KHR_texture_transform is baked into the UVs instead (it may rotate).
+                placement: Default::default(),
             }
         })
         .collect();

@@ -47,6 +47,21 @@ pub struct MaterialIn {
     pub roughness: f32,
     /// Index into [`SceneIn::images`].
     pub texture: Option<usize>,
+    /// Where the texture sits on the UVs, as trueSpace keeps it: t = uv·repeat + offset.
+    pub placement: Placement,
+}
+
+/// A texture's offset and repeat (V up, as trueSpace and OBJ have it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    pub offset: [f32; 2],
+    pub repeat: [f32; 2],
+}
+
+impl Default for Placement {
+    fn default() -> Placement {
+        Placement { offset: [0.0, 0.0], repeat: [1.0, 1.0] }
+    }
 }
 
 pub struct ImageIn {

@@ -10,9 +10,13 @@ use std::collections::HashMap;
 
 use tobj::Material;
 
+use crate::import::Placement;
+
 /// The materials of `bytes` and where each name is (the last of a name wins, as in tobj),
-/// and a warning per line not read as written. `file` names the library in warnings.
-pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Material>, HashMap<String, usize>) {
+/// and a warning per line not read as written. `file` names the library in warnings. A
+/// `map_Kd` placed otherwise than once over the UVs (`-s`, `-o`) puts its placement in
+/// `placements` under the material's name: tobj's Material has no place for it.
+pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>, placements: &mut HashMap<String, Placement>) -> (Vec<Material>, HashMap<String, usize>) {
     let (text, latin1) = crate::text_in::decode(bytes);
     if latin1 {
         warnings.push(crate::text_in::latin1_warning(file));
@@ -73,6 +77,12 @@ pub fn read(bytes: &[u8], file: &str, warnings: &mut Vec<String>) -> (Vec<Materi
             },
             "map_ka" | "map_kd" | "map_ks" | "map_bump" | "bump" | "map_ns" | "map_d" => match texture_name(rest) {
                 Some(name) => {
+                    if lower == "map_kd" {
+                        match placement(rest) {
+                            Some(p) => placements.insert(m.name.clone(), p),
+                            None => placements.remove(&m.name),
+                        };
+                    }
                     *match lower.as_str() {
                         "map_ka" => &mut m.ambient_texture,
                         "map_kd" => &mut m.diffuse_texture,
@@ -127,23 +137,51 @@ fn number(rest: &str) -> Option<f32> {
     rest.split_whitespace().next()?.parse().ok()
 }
 
-/// The file name after a texture statement's options (`-s 2 2 1`, `-clamp on`, `-bm 0.5`):
-/// each option's arguments are the numbers and on/off words after it. The rest is the name,
+/// The file name after a texture statement's options (`-s 2 2 1`, `-clamp on`, `-bm 0.5`),
 /// spaces included.
 fn texture_name(rest: &str) -> Option<&str> {
+    let name = options(rest).1.trim();
+    (!name.is_empty()).then_some(name)
+}
+
+/// A texture statement's options, each with its arguments (the numbers and on/off words after
+/// it), and what follows them.
+fn options(rest: &str) -> (Vec<(&str, Vec<&str>)>, &str) {
+    let mut found = Vec::new();
     let mut s = rest.trim_start();
     while s.starts_with('-') && s[1..].starts_with(|c: char| c.is_ascii_alphabetic()) {
+        let option = s.split_whitespace().next().unwrap_or("");
         s = after_word(s);
+        let mut arguments = Vec::new();
         loop {
             let word = s.split_whitespace().next().unwrap_or("");
             if word.is_empty() || !(word.parse::<f32>().is_ok() || word == "on" || word == "off" || (word.len() == 1 && "rgbmlz".contains(word))) {
                 break;
             }
+            arguments.push(word);
             s = after_word(s);
         }
+        found.push((option, arguments));
     }
-    let name = s.trim();
-    (!name.is_empty()).then_some(name)
+    (found, s)
+}
+
+/// The `-s u [v [w]]` (scale, v and w default 1) and `-o u [v [w]]` (offset, default 0)
+/// among a texture statement's options, when either is there and not the default.
+fn placement(rest: &str) -> Option<Placement> {
+    let mut p = Placement::default();
+    for (option, arguments) in options(rest).0 {
+        let (target, default) = match option {
+            "-s" => (&mut p.repeat, 1.0),
+            "-o" => (&mut p.offset, 0.0),
+            _ => continue,
+        };
+        let number = |k: usize| arguments.get(k).and_then(|w| w.parse::<f32>().ok()).filter(|v| v.is_finite());
+        if let Some(u) = number(0) {
+            *target = [u, number(1).unwrap_or(default)];
+        }
+    }
+    (p != Placement::default()).then_some(p)
 }
 
 fn after_word(s: &str) -> &str {
@@ -162,7 +200,7 @@ mod tests {
 
     fn one(mtl: &str) -> (Material, Vec<String>) {
         let mut warnings = Vec::new();
-        let (mut m, names) = read(mtl.as_bytes(), "a.mtl", &mut warnings);
+        let (mut m, names) = read(mtl.as_bytes(), "a.mtl", &mut warnings, &mut HashMap::new());
         assert_eq!(names.len(), m.len());
         (m.remove(0), warnings)
     }
@@ -201,6 +239,22 @@ mod tests {
     }
 
     #[test]
+    fn a_diffuse_map_scaled_or_offset_gives_its_placement_with_mtl_defaults_for_what_is_left_out() {
+        let placed = |mtl: &str| {
+            let mut placements = HashMap::new();
+            read(mtl.as_bytes(), "a.mtl", &mut Vec::new(), &mut placements);
+            placements.get("m").copied()
+        };
+        assert_eq!(placed("newmtl m\nmap_Kd -s 4 2 1 -o 0.25 0.5 0 tiles.png\n"), Some(Placement { offset: [0.25, 0.5], repeat: [4.0, 2.0] }));
+        assert_eq!(placed("newmtl m\nmap_Kd -blendu on -s 3 tiles.png\n"), Some(Placement { offset: [0.0, 0.0], repeat: [3.0, 1.0] }));
+        assert_eq!(placed("newmtl m\nmap_Kd -o -0.5 tiles.png\n"), Some(Placement { offset: [-0.5, 0.0], repeat: [1.0, 1.0] }));
+        // The default placement, other maps' options and a later plain map_Kd give none.
+        assert_eq!(placed("newmtl m\nmap_Kd -s 1 1 1 tiles.png\n"), None);
+        assert_eq!(placed("newmtl m\nmap_bump -s 4 4 1 bumps.png\nmap_Kd tiles.png\n"), None);
+        assert_eq!(placed("newmtl m\nmap_Kd -s 4 4 1 tiles.png\nmap_Kd tiles.png\n"), None);
+    }
+
+    #[test]
     fn texture_options_are_not_part_of_the_file_name_and_spaces_in_it_are() {
         for (line, name) in [
             ("map_Kd -s 2 2 1 -o 0.5 0 wood grain.png", "wood grain.png"),
@@ -226,7 +280,7 @@ mod tests {
     #[test]
     fn lines_before_any_material_and_a_nameless_material_are_said() {
         let mut warnings = Vec::new();
-        let (m, names) = read(b"Kd 1 0 0\nillum 2\nnewmtl\nKd 0 1 0\nnewmtl b\nnewmtl b\nKd 0 0 1\n", "x.mtl", &mut warnings);
+        let (m, names) = read(b"Kd 1 0 0\nillum 2\nnewmtl\nKd 0 1 0\nnewmtl b\nnewmtl b\nKd 0 0 1\n", "x.mtl", &mut warnings, &mut HashMap::new());
         assert_eq!(m.len(), 3);
         assert_eq!((m[0].name.as_str(), m[0].diffuse), ("material1", Some([0.0, 1.0, 0.0])));
         // The later of two of one name is the one faces get, as in tobj.

@@ -31,10 +31,11 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let missing_mtl = std::cell::RefCell::new(Vec::new());
     let mtl_warnings = std::cell::RefCell::new(Vec::new());
+    let placements = std::cell::RefCell::new(std::collections::HashMap::new());
     let loaded = tobj::load_obj_buf(&mut BufReader::new(text.as_bytes()), &options, |path| {
         let name = path.to_string_lossy().into_owned();
         match files.find(&name) {
-            Some(mtl) => Ok(crate::mtl_in::read(&mtl, &name, &mut mtl_warnings.borrow_mut())),
+            Some(mtl) => Ok(crate::mtl_in::read(&mtl, &name, &mut mtl_warnings.borrow_mut(), &mut placements.borrow_mut())),
             None => {
                 missing_mtl.borrow_mut().push(name);
                 Err(tobj::LoadError::OpenFileFailed)
@@ -54,6 +55,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
             Vec::new()
         }
     };
+    let placements = placements.into_inner();
     let mut images: Vec<ImageIn> = Vec::new();
     let materials_in = materials
         .iter()
@@ -86,6 +88,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                 alpha: m.dissolve.unwrap_or(1.0),
                 metallic: 0.0,
                 roughness,
+                placement: placements.get(&m.name).copied().filter(|_| texture.is_some()).unwrap_or_default(),
                 texture,
             }
         })

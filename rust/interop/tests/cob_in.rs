@@ -145,6 +145,40 @@ fn a_png_texture_is_written_beside_the_cob_as_bmp() {
 }
 
 #[test]
+fn an_obj_texture_tiled_with_mtl_options_is_tiled_in_the_cob_its_glb_and_the_obj_out_again() {
+    let mut bmp = std::io::Cursor::new(Vec::new());
+    image::RgbImage::from_pixel(2, 2, image::Rgb([200, 100, 0])).write_to(&mut bmp, image::ImageFormat::Bmp).expect("BMP");
+    let mtl = "newmtl floor\nKd 1 1 1\nmap_Kd -s 4 2 1 -o 0.25 0.5 0 tiles.bmp\n";
+    let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl floor\nf 1/1 2/2 3/3\n";
+    let files = cobweb_interop::FileSet(vec![("a.mtl".into(), mtl.into()), ("tiles.bmp".into(), bmp.into_inner())]);
+    for flavour in [Flavour::Binary, Flavour::Ascii] {
+        let imported = to_cob(obj.as_bytes(), Source::Obj, "a", &files, flavour).expect("COB");
+        let file = cobweb_codec::read(&imported.files[0].bytes).expect("read").file;
+        // trueSpace's own places for it: the Mat1 texture and the ShBx texture map's parameters.
+        let texture = file.chunks.iter().find_map(|c| match &c.body {
+            cobweb_codec::Body::Material(m) => m.texture.clone(),
+            _ => None,
+        }).expect("a textured Mat1");
+        assert_eq!((texture.offset, texture.repeat), ([0.25, 0.5], [4.0, 2.0]), "{flavour:?}");
+        let shbx = file.chunks.iter().find_map(|c| match &c.body {
+            cobweb_codec::Body::ShaderBox(s) => Some(s.clone()),
+            _ => None,
+        }).expect("a ShBx");
+        let float = |name: &str| shbx.records[0].params.iter().find(|p| p.name == name.as_bytes()).map(|p| p.value.clone());
+        assert_eq!(float("S repeat"), Some(cobweb_codec::ShaderValue::Float(4.0)));
+        assert_eq!(float("T offset"), Some(cobweb_codec::ShaderValue::Float(0.5)));
+        // The GLB tiles it as KHR_texture_transform; the OBJ out writes the same options.
+        let images = cobweb_gltf::TextureSet::new(vec![cobweb_gltf::Image { name: "tiles.bmp".into(), bytes: imported.files[1].bytes.clone() }]);
+        let glb = cobweb_gltf::to_glb(&file, &images).expect("GLB");
+        let doc = gltf::Gltf::from_slice(&glb.bytes).expect("parses");
+        let transform = doc.materials().next().and_then(|m| m.pbr_metallic_roughness().base_color_texture()).and_then(|t| t.texture_transform()).expect("a texture transform");
+        assert_eq!((transform.scale(), transform.offset()), ([4.0, 2.0], [0.25, 1.0 - 2.0 - 0.5]));
+        let out = cobweb_interop::obj_out::to_obj(&file, "b", &images).expect("OBJ");
+        assert!(String::from_utf8_lossy(&out.files[1].bytes).contains("map_Kd -o 0.25 0.5 0 -s 4 2 1 tiles.bmp\n"));
+    }
+}
+
+#[test]
 fn smooth_normals_give_an_autofacet_angle() {
     // Two triangles folded 90° along a shared edge, with the edge normals averaged.
     let s = std::f32::consts::FRAC_1_SQRT_2;
