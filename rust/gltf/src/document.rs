@@ -262,18 +262,8 @@ impl<'a> Builder<'a> {
         // lost the image, and a user who finds it again needs the mapping. An object with no
         // texture at all goes without (trueSpace keeps UVs on every object; unused, they would
         // only split vertices).
-        let mut with_uvs = false;
-        for (k, s) in mats.values() {
-            let mat_place = chunk_place(self.file, *k);
-            if let Some(t) = &s.texture {
-                self.images.texture(&mut self.root, self.resolver, &t.path, None, mat_place, &mut self.warnings);
-                with_uvs = true;
-            }
-            if let Some((t, amp)) = &s.bump {
-                self.images.texture(&mut self.root, self.resolver, &t.path, Some(*amp), mat_place, &mut self.warnings);
-                with_uvs = true;
-            }
-        }
+        // The textures themselves are found when the materials the faces use are made.
+        let with_uvs = mats.values().any(|(_, s)| s.texture.is_some() || s.bump.is_some());
         let vertex_channels: Vec<&cobweb_codec::Channel> = self
             .scene
             .children_of(self.file, chunk, |b| match b {

@@ -10,7 +10,7 @@ use cobweb_codec::Place;
 
 use crate::material::{Spec, TextureRef};
 use crate::resolve::base_name;
-use crate::texture::{self, Embedded};
+use crate::texture::{self, Coverage, Embedded};
 use crate::TextureResolver;
 
 /// sRGB display value → linear, as glTF factors and vertex colours are linear.
@@ -26,11 +26,40 @@ pub fn linear3(c: [f32; 3]) -> [f32; 3] {
     c.map(linear)
 }
 
+/// What a texture is for.
+#[derive(Clone, Copy, Debug)]
+pub enum Role {
+    Colour,
+    /// A colour texture over the object's colour (sRGB), which shows where it is transparent.
+    Overlay([f32; 3]),
+    /// A bump map of this amplitude, made a normal map.
+    Bump(f32),
+}
+
+#[derive(Clone, PartialEq, Eq, Hash)]
+enum RoleKey {
+    Colour,
+    Overlay([u32; 3]),
+    Bump,
+}
+
+impl Role {
+    fn key(self) -> RoleKey {
+        match self {
+            Role::Colour => RoleKey::Colour,
+            Role::Overlay(c) => RoleKey::Overlay(c.map(f32::to_bits)),
+            Role::Bump(_) => RoleKey::Bump,
+        }
+    }
+}
+
 /// Images found so far and the textures over them.
 pub struct Images {
     /// Embedded image bytes in glTF image order (placed in the buffer or as data URIs at the end).
     pub embedded: Vec<Embedded>,
-    by_key: HashMap<(String, bool), Option<json::Index<json::Texture>>>,
+    by_key: HashMap<(String, RoleKey), Option<json::Index<json::Texture>>>,
+    /// What each colour texture's alpha does, by texture index.
+    coverage: HashMap<u32, Coverage>,
     sampler: Option<json::Index<json::texture::Sampler>>,
     pub used_transform: bool,
     /// Base names of the textures the resolver did not have, in the order first named.
@@ -39,7 +68,7 @@ pub struct Images {
 
 impl Images {
     pub fn new() -> Images {
-        Images { embedded: Vec::new(), by_key: HashMap::new(), sampler: None, used_transform: false, missing: Vec::new() }
+        Images { embedded: Vec::new(), by_key: HashMap::new(), coverage: HashMap::new(), sampler: None, used_transform: false, missing: Vec::new() }
     }
 
     fn sampler(&mut self, root: &mut json::Root) -> json::Index<json::texture::Sampler> {
@@ -56,13 +85,24 @@ impl Images {
         })
     }
 
-    /// The texture for a path (a bump map when `bump` is Some(amplitude)), or None with a
-    /// warning when the resolver has no such file or it is not an image we can read.
-    pub fn texture(&mut self, root: &mut json::Root, resolver: &dyn TextureResolver, path: &[u8], bump: Option<f32>, place: Place, warnings: &mut Vec<Warning>) -> Option<json::Index<json::Texture>> {
-        let key = (base_name(path), bump.is_some());
+    /// The texture for a path in a role, or None with a warning when the resolver has no such
+    /// file or it is not an image we can read.
+    pub fn texture(&mut self, root: &mut json::Root, resolver: &dyn TextureResolver, path: &[u8], role: Role, place: Place, warnings: &mut Vec<Warning>) -> Option<json::Index<json::Texture>> {
+        let plain = (base_name(path), RoleKey::Colour);
+        let key = (plain.0.clone(), role.key());
         if let Some(found) = self.by_key.get(&key) {
             return *found;
         }
+        // An overlay of an image without alpha is the plain texture.
+        if let (Role::Overlay(_), Some(&found)) = (role, self.by_key.get(&plain)) {
+            if found.is_none_or(|i| !matches!(self.coverage(i), Coverage::Cutout | Coverage::Blended)) {
+                return found;
+            }
+        }
+        let bump = match role {
+            Role::Bump(amplitude) => Some(amplitude),
+            _ => None,
+        };
         let shown = String::from_utf8_lossy(path).into_owned();
         let made = match resolver.find(path) {
             None => {
@@ -80,9 +120,10 @@ impl Images {
                 if let Some(note) = resolver.choice(path) {
                     warnings.push(Warning { code: WarningCode::TextureChoice, place, message: note });
                 }
-                let converted = match bump {
-                    Some(amp) => texture::normal_map(&image.name, &image.bytes, amp),
-                    None => texture::embed(&image.name, &image.bytes),
+                let converted = match role {
+                    Role::Bump(amp) => texture::normal_map(&image.name, &image.bytes, amp),
+                    Role::Colour => texture::embed(&image.name, &image.bytes),
+                    Role::Overlay(under) => texture::embed_over(&image.name, &image.bytes, under),
                 };
                 match converted {
                     Err(e) => {
@@ -100,15 +141,34 @@ impl Images {
                             extensions: None,
                             extras: None,
                         });
+                        if embedded.alpha == Coverage::AllClear {
+                            warnings.push(Warning {
+                                code: WarningCode::TextureAlphaIgnored,
+                                place,
+                                message: format!("texture \"{shown}\" has an alpha channel that is clear everywhere, which would hide the surface; taken as opaque"),
+                            });
+                        }
+                        let alpha = embedded.alpha;
                         self.embedded.push(embedded);
                         let sampler = self.sampler(root);
-                        Some(root.push(json::Texture { name: None, sampler: Some(sampler), source, extensions: None, extras: None }))
+                        let index = root.push(json::Texture { name: None, sampler: Some(sampler), source, extensions: None, extras: None });
+                        self.coverage.insert(index.value() as u32, alpha);
+                        Some(index)
                     }
                 }
             }
         };
+        // An overlay that needed no compositing serves plain use too.
+        if matches!(role, Role::Overlay(_)) && made.is_some_and(|i| !matches!(self.coverage(i), Coverage::Cutout | Coverage::Blended)) && !self.by_key.contains_key(&plain) {
+            self.by_key.insert(plain, made);
+        }
         self.by_key.insert(key, made);
         made
+    }
+
+    /// What the alpha of the texture `index` (made by [`Images::texture`]) does.
+    pub fn coverage(&self, index: json::Index<json::Texture>) -> Coverage {
+        self.coverage.get(&(index.value() as u32)).copied().unwrap_or(Coverage::Opaque)
     }
 
     fn info(&mut self, index: json::Index<json::Texture>, placement: &TextureRef) -> json::texture::Info {
@@ -161,8 +221,11 @@ pub fn push(
     place: Place,
     warnings: &mut Vec<Warning>,
 ) -> json::Index<json::Material> {
-    let color_texture = spec.texture.as_ref().and_then(|t| images.texture(root, resolver, &t.path, None, place, warnings).map(|i| (i, t.clone())));
-    let normal_texture = spec.bump.as_ref().and_then(|(t, amp)| images.texture(root, resolver, &t.path, Some(*amp), place, warnings).map(|i| (i, t.clone())));
+    let color_texture = spec.texture.as_ref().and_then(|t| {
+        let role = if t.overlay { Role::Overlay(spec.base_color) } else { Role::Colour };
+        images.texture(root, resolver, &t.path, role, place, warnings).map(|i| (i, t.clone()))
+    });
+    let normal_texture = spec.bump.as_ref().and_then(|(t, amp)| images.texture(root, resolver, &t.path, Role::Bump(*amp), place, warnings).map(|i| (i, t.clone())));
     // A texture map replaces the colour in trueSpace, as baked colours do.
     let base = if color_texture.is_some() || baked { [1.0, 1.0, 1.0] } else { linear3(spec.base_color) };
     let mut ext = json::extensions::material::Material::default();
@@ -185,10 +248,22 @@ pub fn push(
         used.specular = true;
     }
     let any_ext = ext.unlit.is_some() || ext.ior.is_some() || ext.specular.is_some();
-    let blend = spec.alpha < 1.0;
+    // A texture's alpha is the surface's transparency where it is not an overlay (trueSpace
+    // then shows the object's colour through it, which glTF cannot: its colour shows as is).
+    let coverage = match &color_texture {
+        Some((i, t)) if !t.overlay => images.coverage(*i),
+        _ => Coverage::Opaque,
+    };
+    let mode = if spec.alpha < 1.0 || coverage == Coverage::Blended {
+        json::material::AlphaMode::Blend
+    } else if coverage == Coverage::Cutout {
+        json::material::AlphaMode::Mask
+    } else {
+        json::material::AlphaMode::Opaque
+    };
     root.push(json::Material {
-        alpha_cutoff: None,
-        alpha_mode: Valid(if blend { json::material::AlphaMode::Blend } else { json::material::AlphaMode::Opaque }),
+        alpha_cutoff: (mode == json::material::AlphaMode::Mask).then_some(json::material::AlphaCutoff(0.5)),
+        alpha_mode: Valid(mode),
         double_sided: false,
         name: Some(name),
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {

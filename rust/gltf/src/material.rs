@@ -19,6 +19,9 @@ pub struct TextureRef {
     pub path: Vec<u8>,
     pub offset: [f32; 2],
     pub repeat: [f32; 2],
+    /// Mat1's TXTR_OVERLAY: the object's colour shows where the texture is transparent
+    /// (else the object is transparent there).
+    pub overlay: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -90,9 +93,9 @@ pub fn spec(m: &Material, shader_box: Option<&ShaderBox>) -> Spec {
         unlit: false,
         specular: None,
         ior: (m.ior.is_finite() && m.ior > 1.0 && (m.ior - 1.5).abs() > 1e-3).then_some(m.ior.min(10.0)),
-        texture: m.texture.as_ref().filter(|t| !t.path.is_empty()).map(|t| TextureRef { path: t.path.clone(), offset: t.offset, repeat: t.repeat }),
+        texture: m.texture.as_ref().filter(|t| !t.path.is_empty()).map(|t| TextureRef { path: t.path.clone(), offset: t.offset, repeat: t.repeat, overlay: t.flags & 0x01 != 0 }),
         bump: m.bump.as_ref().filter(|b| !b.map.path.is_empty()).map(|b| {
-            (TextureRef { path: b.map.path.clone(), offset: b.map.offset, repeat: b.map.repeat }, b.amplitude)
+            (TextureRef { path: b.map.path.clone(), offset: b.map.offset, repeat: b.map.repeat, overlay: false }, b.amplitude)
         }),
         procedural: m.procedural.clone(),
         normals: match m.facet {
@@ -127,10 +130,13 @@ fn apply_shader_box(s: &mut Spec, sb: &ShaderBox) {
                 if names_match(r, &["texture"]) {
                     if let Some(ShaderValue::String(path)) = param(r, "file name") {
                         if !path.is_empty() {
+                            // The shader box has no overlay switch; Mat1's, when it has one.
+                            let overlay = s.texture.as_ref().is_some_and(|t| t.overlay);
                             s.texture = Some(TextureRef {
                                 path: path.clone(),
                                 offset: [float(r, "S offset").unwrap_or(0.0), float(r, "T offset").unwrap_or(0.0)],
                                 repeat: [float(r, "S repeat").unwrap_or(1.0), float(r, "T repeat").unwrap_or(1.0)],
+                                overlay,
                             });
                         }
                     }

@@ -9,6 +9,46 @@ use image::{DynamicImage, ImageFormat};
 pub struct Embedded {
     pub mime: &'static str,
     pub bytes: Vec<u8>,
+    pub alpha: Coverage,
+}
+
+/// What an image's alpha channel does to a surface it covers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Coverage {
+    /// No alpha channel, or every pixel opaque.
+    Opaque,
+    /// Pixels opaque or clear (leaves, fences, lettering), edges apart: glTF's MASK.
+    Cutout,
+    /// Partly transparent pixels make much of what is not opaque (glass, smoke): BLEND.
+    Blended,
+    /// An alpha channel clear everywhere, which would hide the whole surface: a writer that
+    /// filled the channel with zeros, not a picture meant to be invisible. Taken as opaque.
+    AllClear,
+}
+
+impl Coverage {
+    /// Of a decoded image: partly transparent pixels (alpha 9–246) are counted against the
+    /// clear ones; a cut-out's antialiased edge is a thin line beside its clear area.
+    pub fn of(img: &DynamicImage) -> Coverage {
+        if !img.color().has_alpha() {
+            return Coverage::Opaque;
+        }
+        let (mut opaque, mut clear, mut partial) = (0u64, 0u64, 0u64);
+        for p in img.to_rgba8().pixels() {
+            match p[3] {
+                255 => opaque += 1,
+                0..=8 => clear += 1,
+                247..=254 => opaque += 1,
+                _ => partial += 1,
+            }
+        }
+        match (opaque, clear, partial) {
+            (_, 0, 0) => Coverage::Opaque,
+            (0, _, 0) => Coverage::AllClear,
+            (_, c, p) if p > c => Coverage::Blended,
+            _ => Coverage::Cutout,
+        }
+    }
 }
 
 fn format_of(name: &str, bytes: &[u8]) -> Option<ImageFormat> {
@@ -53,15 +93,35 @@ fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
 pub fn embed(name: &str, bytes: &[u8]) -> Result<Embedded, String> {
     match format_of(name, bytes) {
         Some(ImageFormat::Png) => {
-            load(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
-            Ok(Embedded { mime: "image/png", bytes: bytes.to_vec() })
+            let img = load(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
+            Ok(Embedded { mime: "image/png", bytes: bytes.to_vec(), alpha: Coverage::of(&img) })
         }
         Some(ImageFormat::Jpeg) => {
             load(bytes, ImageFormat::Jpeg).map_err(|e| format!("{name}: {e}"))?;
-            Ok(Embedded { mime: "image/jpeg", bytes: bytes.to_vec() })
+            Ok(Embedded { mime: "image/jpeg", bytes: bytes.to_vec(), alpha: Coverage::Opaque })
         }
-        _ => Ok(Embedded { mime: "image/png", bytes: png(&decode(name, bytes)?)? }),
+        _ => {
+            let img = decode(name, bytes)?;
+            Ok(Embedded { mime: "image/png", bytes: png(&img)?, alpha: Coverage::of(&img) })
+        }
     }
+}
+
+/// [`embed`] for a texture trueSpace lays over the object's colour (TXTR_OVERLAY): where it is
+/// transparent, `under` (sRGB) shows. glTF has no such mode, so an image with alpha is
+/// composited over the colour into an opaque one; one without is embedded as it is.
+pub fn embed_over(name: &str, bytes: &[u8], under: [f32; 3]) -> Result<Embedded, String> {
+    let img = decode(name, bytes)?;
+    if !matches!(Coverage::of(&img), Coverage::Cutout | Coverage::Blended) {
+        return embed(name, bytes);
+    }
+    let under = under.map(|c| if c.is_finite() { c.clamp(0.0, 1.0) * 255.0 } else { 0.0 });
+    let mut out = image::RgbImage::new(img.width(), img.height());
+    for (o, p) in out.pixels_mut().zip(img.to_rgba8().pixels()) {
+        let a = f32::from(p[3]) / 255.0;
+        *o = image::Rgb(std::array::from_fn(|k| (f32::from(p[k]) * a + under[k] * (1.0 - a)).round() as u8));
+    }
+    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))?, alpha: Coverage::Opaque })
 }
 
 /// A bump (height) map → a normal map (OpenGL convention, +Y up the image, as glTF wants).
@@ -84,7 +144,7 @@ pub fn normal_map(name: &str, bytes: &[u8], amplitude: f32) -> Result<Embedded, 
             out.put_pixel(x as u32, y as u32, image::Rgb(n.map(|c| ((c * 0.5 + 0.5) * 255.0).round() as u8)));
         }
     }
-    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))? })
+    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))?, alpha: Coverage::Opaque })
 }
 
 #[cfg(test)]

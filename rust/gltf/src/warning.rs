@@ -33,6 +33,8 @@ cobweb_codec::warning_codes! {
         BadUv = "bad-uv",
         /// Holes with no face before them.
         OrphanHole = "orphan-hole",
+        /// A texture whose alpha channel is clear everywhere, taken as opaque.
+        TextureAlphaIgnored = "texture-alpha-ignored",
         /// Several files matched a texture's name; says which one was used.
         TextureChoice = "texture-choice",
         /// A mesh with no triangle left to write (interchange formats).

@@ -196,6 +196,82 @@ fn a_scene_with_everything_converts_with_extensions() {
     assert!(out.warnings.iter().any(|w| w.code == "missing-material"), "faces naming material 7");
 }
 
+/// An 8×8 RGBA image in `format`: red inside a disc, outside it the alpha `outside` and
+/// (`gradient`) alpha rising across the image instead.
+fn alpha_image(format: image::ImageFormat, outside: u8, gradient: bool) -> Vec<u8> {
+    let img = image::RgbaImage::from_fn(8, 8, |x, y| {
+        let inside = (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
+        let a = if gradient { (x * 32 + 16) as u8 } else if inside { 255 } else { outside };
+        image::Rgba([220, 20, 20, a])
+    });
+    let mut out = std::io::Cursor::new(Vec::new());
+    image::DynamicImage::ImageRgba8(img).write_to(&mut out, format).expect("encode");
+    out.into_inner()
+}
+
+#[test]
+fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colour_through() {
+    // One cube per case, each with a Mat1 `t:` texture (flags 2 = TXTR_USE; 3 adds OVERLAY).
+    let cases: [(&str, u8, &str); 6] = [
+        ("leaf.tga", 2, "MASK"),
+        ("glass.png", 2, "BLEND"),
+        ("zeroed.tga", 2, "OPAQUE"),
+        ("label.tga", 3, "OPAQUE"),
+        ("bricks.bmp", 2, "OPAQUE"),
+        ("photo.jpg", 2, "OPAQUE"),
+    ];
+    let mut chunks = Vec::new();
+    for (k, (name, flags, _)) in cases.iter().enumerate() {
+        let id = 100 + 10 * k as u32;
+        let mut t = IDENTITY;
+        t[0][3] = 3.0 * k as f32;
+        chunks.push(chunk(ChunkType::POLH, id, 0, Body::PolH(cube(name, t, [0; 6]))));
+        let mut m = material(0, Shader::Phong, Facet::Faceted);
+        m.texture = Some(TextureMap { flags: *flags, path: format!("C:\\maps\\{name}").into_bytes(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
+        chunks.push(chunk(ChunkType::MAT1, id + 1, id, Body::Material(m)));
+    }
+    chunks.push(Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End, original: None });
+    let file = File { flavour: Flavour::Binary, chunks, extras: Default::default() };
+    use image::ImageFormat::{Bmp, Jpeg, Png, Tga};
+    // A 32-bit TGA whose writer left every alpha byte 0.
+    let mut zeroed = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_pixel(8, 8, image::Rgba([90, 90, 200, 0])).write_to(&mut zeroed, Tga).expect("TGA");
+    let zeroed = zeroed.into_inner();
+    let images = TextureSet::new(vec![
+        Image { name: "leaf.tga".into(), bytes: alpha_image(Tga, 0, false) },
+        Image { name: "glass.png".into(), bytes: alpha_image(Png, 0, true) },
+        Image { name: "zeroed.tga".into(), bytes: zeroed },
+        Image { name: "label.tga".into(), bytes: alpha_image(Tga, 0, false) },
+        Image { name: "bricks.bmp".into(), bytes: image_bytes(Bmp, true) },
+        Image { name: "photo.jpg".into(), bytes: image_bytes(Jpeg, true) },
+    ]);
+    let out = to_glb(&file, &images).expect("converts");
+    save("fixture-texture-alpha.glb", &out.bytes);
+    let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
+    let blob = gltf.blob.as_deref().expect("BIN");
+    for (name, _, mode) in &cases {
+        let node = gltf.nodes().find(|n| n.name() == Some(name)).unwrap_or_else(|| panic!("{name}"));
+        let mesh = node.mesh().or_else(|| node.children().find_map(|c| c.mesh())).expect("mesh");
+        let material = mesh.primitives().next().expect("primitive").material();
+        assert_eq!(format!("{:?}", material.alpha_mode()).to_uppercase(), *mode, "{name}");
+        assert_eq!(material.alpha_cutoff(), (*mode == "MASK").then_some(0.5), "{name}");
+        // The overlay's clear pixels are the material's colour (0.6, 0.4, 0.2), its disc red.
+        if *name == "label.tga" {
+            let texture = material.pbr_metallic_roughness().base_color_texture().expect("texture").texture();
+            let gltf::image::Source::View { view, .. } = texture.source().source() else { panic!("embedded") };
+            let png = &blob[view.offset()..view.offset() + view.length()];
+            let img = image::load_from_memory(png).expect("PNG");
+            assert!(!img.color().has_alpha(), "{name}: composited to an opaque image");
+            let img = img.to_rgb8();
+            assert_eq!(img.get_pixel(0, 0).0, [153, 102, 51], "{name} corner");
+            assert_eq!(img.get_pixel(4, 4).0, [220, 20, 20], "{name} disc");
+        }
+    }
+    let ignored: Vec<&str> = out.warnings.iter().filter(|w| w.code == "texture-alpha-ignored").map(|w| w.message.as_str()).collect();
+    assert_eq!(ignored.len(), 1, "{ignored:?}");
+    assert!(ignored[0].contains("zeroed.tga"));
+}
+
 #[test]
 fn the_marble_is_baked_into_vertex_colours() {
     let out = to_glb(&everything(), &NoTextures).expect("converts");
