@@ -34,11 +34,51 @@ fn ranked<T>(mut items: Vec<(String, u8, T)>) -> HashMap<String, Vec<T>> {
     by_name
 }
 
-fn choice_note(path: &[u8], names: &[String]) -> Option<String> {
+fn choice_note(path: &[u8], names: &[String], how: Option<&str>) -> Option<String> {
     let (used, others) = names.split_first()?;
-    (!others.is_empty()).then(|| {
-        format!("texture \"{}\": {} files match; used {used} (also found: {})", String::from_utf8_lossy(path), names.len(), others.join(", "))
-    })
+    let shown = String::from_utf8_lossy(path);
+    match how {
+        Some(how) => Some(format!("texture \"{shown}\": no file of that name; used {used} ({how})")),
+        None => (!others.is_empty()).then(|| format!("texture \"{shown}\": {} files match; used {used} (also found: {})", names.len(), others.join(", "))),
+    }
+}
+
+/// The image formats a texture may have been converted to: what [`crate::texture`] reads.
+const IMAGE_EXTENSIONS: &[&str] = &["bmp", "tga", "jpg", "jpeg", "png"];
+
+/// The candidates for a stored texture name among `by_name` (keyed by [`base_name`]), and how
+/// they were found when not by the name itself: the same name in another image format
+/// (archives often converted BMPs to JPEG and left the models as they were), or for a DOS
+/// short name (`WOODGR~1.BMP`, as Windows 95 gave long names to 16-bit programs and to
+/// files copied through them) the long name it stands for: its first letters, spaces and
+/// dots left out, the extension's first three, and the `~N`th such name in order.
+fn lookup<'a, T>(by_name: &'a HashMap<String, Vec<T>>, path: &[u8]) -> Option<(&'a [T], Option<&'static str>)> {
+    let wanted = base_name(path);
+    if let Some(found) = by_name.get(&wanted) {
+        return Some((found, None));
+    }
+    let (stem, ext) = wanted.rsplit_once('.').unwrap_or((&wanted, ""));
+    for other in IMAGE_EXTENSIONS.iter().filter(|e| **e != ext) {
+        if let Some(found) = by_name.get(&format!("{stem}.{other}")) {
+            return Some((found, Some("the same name in another image format")));
+        }
+    }
+    let (prefix, n) = stem.split_once('~')?;
+    let n: usize = n.parse().ok().filter(|&n| n > 0)?;
+    if prefix.is_empty() || prefix.len() > 6 || ext.len() > 3 {
+        return None;
+    }
+    let mut longer: Vec<&String> = by_name
+        .keys()
+        .filter(|key| {
+            let (s, e) = key.rsplit_once('.').unwrap_or((key, ""));
+            let squeezed: String = s.chars().filter(|c| *c != ' ' && *c != '.').collect();
+            squeezed.len() > prefix.len() && squeezed.starts_with(prefix) && e.get(..e.len().min(3)) == Some(ext)
+        })
+        .collect();
+    longer.sort();
+    let key = longer.get(n - 1).or(longer.first())?;
+    Some((by_name.get(*key)?, Some("the long name this DOS short name stands for")))
 }
 
 /// Images the caller already holds (the viewer: the files the user dropped, named by their path
@@ -77,7 +117,7 @@ impl TextureSet {
 
 impl TextureResolver for TextureSet {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        let image = self.by_name.get(&base_name(path))?.first()?;
+        let image = lookup(&self.by_name, path)?.0.first()?;
         // The path in the drop only ranks same-named files: the glTF names the image by its file
         // name, as the CLI's DirectoryResolver does, so both give the same bytes.
         let name = image.name.rsplit(['/', '\\']).next().unwrap_or(&image.name).to_string();
@@ -85,8 +125,9 @@ impl TextureResolver for TextureSet {
     }
 
     fn choice(&self, path: &[u8]) -> Option<String> {
-        let names: Vec<String> = self.by_name.get(&base_name(path))?.iter().map(|i| i.name.clone()).collect();
-        choice_note(path, &names)
+        let (found, how) = lookup(&self.by_name, path)?;
+        let names: Vec<String> = found.iter().map(|i| i.name.clone()).collect();
+        choice_note(path, &names, how)
     }
 }
 
@@ -131,14 +172,15 @@ impl DirectoryResolver {
 
 impl TextureResolver for DirectoryResolver {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        let p = self.by_name.get(&base_name(path))?.first()?;
+        let p = lookup(&self.by_name, path)?.0.first()?;
         let bytes = std::fs::read(p).ok()?;
         Some(Image { name: p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(), bytes })
     }
 
     fn choice(&self, path: &[u8]) -> Option<String> {
-        let names: Vec<String> = self.by_name.get(&base_name(path))?.iter().map(|p| p.display().to_string()).collect();
-        choice_note(path, &names)
+        let (found, how) = lookup(&self.by_name, path)?;
+        let names: Vec<String> = found.iter().map(|p| p.display().to_string()).collect();
+        choice_note(path, &names, how)
     }
 }
 
@@ -153,6 +195,27 @@ mod tests {
         assert!(set.find(b"/home/x/WOOD.bmp").is_some());
         assert!(set.find(b"C:wood.bmp").is_some());
         assert!(set.find(b"D:\\other\\stone.bmp").is_none());
+    }
+
+    #[test]
+    fn a_texture_converted_to_another_format_or_named_by_its_dos_short_name_is_found_and_said() {
+        let image = |name: &str, b: u8| Image { name: name.into(), bytes: vec![b] };
+        let set = TextureSet::new(vec![image("Wood.jpg", 1), image("Wood Grain Dark.bmp", 2), image("wood grain light.bmp", 3), image("stone.TGA", 4)]);
+        assert_eq!(set.find(b"D:\\tS\\Textures\\WOOD.BMP").unwrap().bytes, [1]);
+        let note = set.choice(b"D:\\tS\\Textures\\WOOD.BMP").expect("a note");
+        assert!(note.contains("no file of that name; used Wood.jpg (the same name in another image format)"), "{note}");
+        // `WOODGR~1` and `~2`: the long names in order; a number past them takes the first.
+        assert_eq!(set.find(b"C:\\TRUESP~1\\TEXTURES\\WOODGR~1.BMP").unwrap().bytes, [2]);
+        assert_eq!(set.find(b"WOODGR~2.BMP").unwrap().bytes, [3]);
+        assert_eq!(set.find(b"WOODGR~7.BMP").unwrap().bytes, [2]);
+        assert!(set.choice(b"WOODGR~2.BMP").expect("a note").contains("used wood grain light.bmp (the long name this DOS short name stands for)"));
+        // Both at once: a short name whose file became a JPEG is not guessed.
+        assert!(set.find(b"WOODGR~1.JPG").is_none());
+        assert!(set.find(b"STONE~1.TGA").is_none(), "stone is not longer than its short name");
+        assert!(set.find(b"marble.bmp").is_none());
+        // The name itself wins, without a note.
+        assert_eq!(set.find(b"stone.tga").unwrap().bytes, [4]);
+        assert!(set.choice(b"stone.tga").is_none());
     }
 
     #[test]
