@@ -6,11 +6,12 @@ use std::path::{Path, PathBuf};
 
 use crate::{Image, TextureResolver};
 
-/// The last component of a stored path, lower-cased, for matching. Bytes are taken as
-/// Latin-1 (trueSpace wrote paths in the Windows code page) so no byte is lost.
+/// The last component of a path, lower-cased, for matching: a stored path's bytes or a file
+/// name's UTF-8 alike. Bytes that are not UTF-8 are taken as Latin-1 (trueSpace wrote paths in
+/// the Windows code page), so a stored `\xC9corce.bmp` meets the file `Écorce.bmp` on disk.
 pub fn base_name(path: &[u8]) -> String {
     let start = path.iter().rposition(|&b| b == b'\\' || b == b'/' || b == b':').map_or(0, |i| i + 1);
-    path[start..].iter().map(|&b| char::from(b).to_ascii_lowercase()).collect::<String>().trim().to_string()
+    cobweb_codec::serde_text::to_text(&path[start..]).to_lowercase().trim().to_string()
 }
 
 /// The folder part of a name such as `models/textures/Tech01.BMP` (`/` or `\\`), lower-cased.
@@ -162,7 +163,8 @@ impl DirectoryResolver {
             files.sort();
             for p in files {
                 if let Some(name) = p.file_name() {
-                    items.push((base_name(name.to_string_lossy().as_bytes()), rank, p));
+                    // The raw bytes: a name unzipped from an old archive may be Latin-1, not UTF-8.
+                    items.push((base_name(name.as_encoded_bytes()), rank, p));
                 }
             }
         }
@@ -216,6 +218,28 @@ mod tests {
         // The name itself wins, without a note.
         assert_eq!(set.find(b"stone.tga").unwrap().bytes, [4]);
         assert!(set.choice(b"stone.tga").is_none());
+    }
+
+    #[test]
+    fn an_accented_name_stored_in_latin_1_finds_its_utf_8_file() {
+        let set = TextureSet::new(vec![Image { name: "textures/Écorce.BMP".into(), bytes: vec![1] }]);
+        assert_eq!(set.find(b"D:\\Bois\\\xc9CORCE.bmp").map(|i| i.bytes), Some(vec![1]), "Latin-1, as trueSpace wrote it");
+        assert_eq!(set.find("écorce.bmp".as_bytes()).map(|i| i.bytes), Some(vec![1]), "UTF-8, as other writers do");
+        assert!(set.find(b"ecorce.bmp").is_none());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_file_named_in_latin_1_on_disk_is_found_by_the_cli() {
+        use std::os::unix::ffi::OsStrExt;
+        // As `unzip` leaves a name from an archive made on Western Windows: one byte 0xE9.
+        let dir = std::env::temp_dir().join(format!("cobweb-gltf-latin1-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        std::fs::write(dir.join(std::ffi::OsStr::from_bytes(b"\xe9corce.bmp")), b"bark").expect("write");
+        let r = DirectoryResolver::new(&dir);
+        assert_eq!(r.find(b"C:\\\xc9CORCE.BMP").map(|i| i.bytes), Some(b"bark".to_vec()));
+        assert_eq!(r.find("écorce.bmp".as_bytes()).map(|i| i.bytes), Some(b"bark".to_vec()));
+        std::fs::remove_dir_all(&dir).ok();
     }
 
     #[test]

@@ -14,7 +14,7 @@ use cobweb_codec::*;
 use cobweb_gltf::{Warning, WarningCode};
 use cobweb_gltf::math::{self, Mat4};
 
-use crate::import::{ColumnMajor, LightType, MaterialIn, NodeIn, PartIn, SceneIn};
+use crate::import::{ColumnMajor, ImageIn, LightType, MaterialIn, NodeIn, PartIn, SceneIn};
 
 /// What the built file holds, for checks against what a reader finds.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -106,6 +106,35 @@ fn prefix(name: &str, world: &ColumnMajor) -> NodePrefix {
 /// Names are stored one byte per char (Latin-1); others become `?` rather than failing the write.
 fn latin1(s: &str) -> String {
     s.chars().map(|c| if (c as u32) < 256 { c } else { '?' }).collect()
+}
+
+/// A texture file name as trueSpace stores it: one byte a character, Latin-1 (as it wrote
+/// paths in Western Windows' code page, and as Windows maps them back to the file's name).
+/// [`storable_image_names`] has made every name fit.
+fn stored_path(name: &str) -> Vec<u8> {
+    name.chars().map(|c| u8::try_from(u32::from(c)).unwrap_or(b'?')).collect()
+}
+
+/// Renames the images whose names trueSpace cannot store (`кора.png`) to `texture1.png`...,
+/// unique among the others whatever their case, since a file named `???.png` would be no name
+/// at all; the warnings say which.
+pub fn storable_image_names(images: &mut [ImageIn]) -> Vec<String> {
+    let mut warnings = Vec::new();
+    let mut taken: std::collections::HashSet<String> = images.iter().map(|i| i.name.to_lowercase()).collect();
+    let mut next = 1;
+    for image in images.iter_mut().filter(|i| latin1(&i.name) != i.name) {
+        let ext = image.name.rsplit_once('.').map(|(_, e)| e).filter(|e| latin1(e) == *e).unwrap_or("bmp").to_string();
+        let name = loop {
+            let candidate = format!("texture{next}.{ext}");
+            next += 1;
+            if taken.insert(candidate.to_lowercase()) {
+                break candidate;
+            }
+        };
+        warnings.push(format!("the texture name `{}` has characters trueSpace cannot store (one byte each, Latin-1); the image is written as {name}", image.name));
+        image.name = name;
+    }
+    warnings
 }
 
 /// The warning for a name [`latin1`] changes (`Куб`, `キューブ`: common in models of today).
@@ -328,7 +357,7 @@ fn material(number: u16, m: &MaterialIn, texture: Option<&str>, bend: Option<f32
     material.ks = ks;
     material.exp = clamp01((roughness - 0.3) / 0.7);
     if let Some(t) = texture {
-        material.texture = Some(TextureMap { flags: 0x02, path: t.as_bytes().to_vec(), offset: m.placement.offset, repeat: m.placement.repeat });
+        material.texture = Some(TextureMap { flags: 0x02, path: stored_path(t), offset: m.placement.offset, repeat: m.placement.repeat });
     }
     let exponent = (2.0 / roughness.clamp(0.05, 1.0).powi(4) - 2.0).clamp(0.0, 1000.0);
     let float = |name: &str, v: f32| ShaderParam { name: name.as_bytes().to_vec(), value: ShaderValue::Float(v) };
@@ -338,7 +367,7 @@ fn material(number: u16, m: &MaterialIn, texture: Option<&str>, bend: Option<f32
             0,
             "caligari texture",
             vec![
-                ShaderParam { name: b"file name".to_vec(), value: ShaderValue::String(t.as_bytes().to_vec()) },
+                ShaderParam { name: b"file name".to_vec(), value: ShaderValue::String(stored_path(t)) },
                 float("S repeat", m.placement.repeat[0]),
                 float("T repeat", m.placement.repeat[1]),
                 float("S offset", m.placement.offset[0]),

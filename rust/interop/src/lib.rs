@@ -87,7 +87,7 @@ impl Source {
 /// (`stem.cob`, or `stem.scn` when there are lights), `files` gives what the model refers to.
 /// Nothing is produced unless the whole model converts.
 pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, flavour: cobweb_codec::Flavour) -> Result<Imported, ImportError> {
-    let (scene, mut warnings) = match source {
+    let (mut scene, mut warnings) = match source {
         Source::Gltf => {
             let r = gltf_in::read(bytes, files)?;
             (r.scene, r.warnings)
@@ -97,6 +97,7 @@ pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, 
             (r.scene, r.warnings)
         }
     };
+    warnings.extend(cob_build::storable_image_names(&mut scene.images));
     let mut built = cob_build::build(&scene);
     if flavour == cobweb_codec::Flavour::Ascii {
         cob_build::integer_free_colours(&mut built.file);

@@ -179,6 +179,34 @@ fn an_obj_texture_tiled_with_mtl_options_is_tiled_in_the_cob_its_glb_and_the_obj
 }
 
 #[test]
+fn texture_names_are_stored_in_latin_1_and_one_trueSpace_cannot_store_is_renamed() {
+    let bmp = || {
+        let mut out = std::io::Cursor::new(Vec::new());
+        image::RgbImage::from_pixel(2, 2, image::Rgb([90, 60, 30])).write_to(&mut out, image::ImageFormat::Bmp).expect("BMP");
+        out.into_inner()
+    };
+    let mtl = "newmtl bark\nmap_Kd Écorce.bmp\nnewmtl moss\nmap_Kd мох.bmp\n";
+    let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl bark\nf 1/1 2/2 3/3\nusemtl moss\nf 2/2 4/4 3/3\n";
+    let files = cobweb_interop::FileSet(vec![("a.mtl".into(), mtl.into()), ("Écorce.bmp".into(), bmp()), ("мох.bmp".into(), bmp())]);
+    for flavour in [Flavour::Binary, Flavour::Ascii] {
+        let imported = to_cob(obj.as_bytes(), Source::Obj, "a", &files, flavour).expect("COB");
+        let names: Vec<&str> = imported.files.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, ["a.cob", "Écorce.bmp", "texture1.bmp"], "{flavour:?}");
+        assert!(imported.warnings.iter().any(|w| w.contains("`мох.bmp`") && w.contains("texture1.bmp")), "{:?}", imported.warnings);
+        // One byte a character, as trueSpace on Western Windows wrote and reads them.
+        let cob = &imported.files[0].bytes;
+        assert!(cob.windows(10).any(|w| w == b"\xc9corce.bmp"), "{flavour:?}: Latin-1 in the file");
+        assert!(!cob.windows(11).any(|w| w == "Écorce.bmp".as_bytes()), "{flavour:?}: not UTF-8");
+        // Read back beside the images as written, both textures are found.
+        let file = cobweb_codec::read(cob).expect("read").file;
+        let images = cobweb_gltf::TextureSet::new(imported.files[1..].iter().map(|f| cobweb_gltf::Image { name: f.name.clone(), bytes: f.bytes.clone() }).collect());
+        let glb = cobweb_gltf::to_glb(&file, &images).expect("GLB");
+        assert!(!glb.warnings.iter().any(|w| w.code == "missing-texture"), "{:?}", glb.warnings);
+        assert_eq!(glb.stats.textures, 2);
+    }
+}
+
+#[test]
 fn smooth_normals_give_an_autofacet_angle() {
     // Two triangles folded 90° along a shared edge, with the edge normals averaged.
     let s = std::f32::consts::FRAC_1_SQRT_2;
