@@ -128,6 +128,12 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     for a in doc.accessors() {
         crate::gltf_accessor::check(&a)?;
     }
+    // Images that a material shows with their alpha: kept with it for trueSpace.
+    let see_through: std::collections::HashSet<usize> = doc
+        .materials()
+        .filter(|m| m.alpha_mode() != gltf::material::AlphaMode::Opaque)
+        .filter_map(|m| base_texture(&m).map(|t| t.texture().source().index()))
+        .collect();
     let mut images = Vec::new();
     // Read from the JSON, not `Image::source`, which unwraps a missing `uri` and a missing
     // `mimeType` beside a `bufferView` (both required by glTF; its validation checks neither).
@@ -150,7 +156,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                 continue;
             }
         };
-        match image_out::for_truespace(&name, bytes) {
+        match image_out::for_truespace(&name, bytes, see_through.contains(&index)) {
             Ok(image) => images.push(Some(image)),
             Err(e) => {
                 warnings.push(format!("{place}: {e}; the material keeps its colour"));
@@ -189,7 +195,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
             };
             let texture = base_texture(&m).and_then(|t| image_index.get(t.texture().source().index()).copied().flatten());
             if m.alpha_mode() == gltf::material::AlphaMode::Mask {
-                warnings.push(format!("materials[{}]: alpha mask is written as plain opacity", m.index().unwrap_or(0)));
+                warnings.push(format!("materials[{}]: an alpha mask has no cutoff in trueSpace; its texture's alpha is kept, which trueSpace shows as transparency", m.index().unwrap_or(0)));
             }
             MaterialIn {
                 name: m.name().unwrap_or("material").to_string(),

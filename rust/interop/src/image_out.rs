@@ -1,7 +1,8 @@
 //! Textures as trueSpace can read them: JPEG, BMP and TGA are kept as they are; anything else
-//! (PNG, ...) is decoded and written as a 24-bit BMP under the same stem.
+//! (PNG, ...) is decoded and written as a 24-bit BMP under the same stem, or as a 32-bit TGA
+//! when its alpha is to be kept (trueSpace shows a texture's alpha as transparency).
 
-use cobweb_gltf::texture::load;
+use cobweb_gltf::texture::{load, Coverage};
 
 use crate::import::ImageIn;
 
@@ -12,8 +13,9 @@ fn stem_and_ext(name: &str) -> (&str, String) {
     }
 }
 
-/// The file name is the base name of `name` (a URI path or an image name).
-pub fn for_truespace(name: &str, bytes: Vec<u8>) -> Result<ImageIn, String> {
+/// The file name is the base name of `name` (a URI path or an image name). `keep_alpha`: the
+/// image's transparent parts are meant to be (a glTF MASK or BLEND material uses it).
+pub fn for_truespace(name: &str, bytes: Vec<u8>, keep_alpha: bool) -> Result<ImageIn, String> {
     let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
     let base = if base.is_empty() { "texture" } else { base };
     let (stem, ext) = stem_and_ext(base);
@@ -32,6 +34,15 @@ pub fn for_truespace(name: &str, bytes: Vec<u8>) -> Result<ImageIn, String> {
             let format = image::guess_format(&bytes).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
             let decoded = load(&bytes, format).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
             let mut out = std::io::Cursor::new(Vec::new());
+            if keep_alpha && matches!(Coverage::of(&decoded), Coverage::Cutout | Coverage::Blended) {
+                // Uncompressed, which every TGA reader of trueSpace's time takes.
+                let rgba = decoded.to_rgba8();
+                image::codecs::tga::TgaEncoder::new(&mut out)
+                    .disable_rle()
+                    .encode(&rgba, rgba.width(), rgba.height(), image::ExtendedColorType::Rgba8)
+                    .map_err(|e| format!("{base} cannot be written as TGA ({e})"))?;
+                return Ok(ImageIn { name: format!("{stem}.tga"), bytes: out.into_inner() });
+            }
             decoded.to_rgb8().write_to(&mut out, image::ImageFormat::Bmp).map_err(|e| format!("{base} cannot be written as BMP ({e})"))?;
             Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
         }

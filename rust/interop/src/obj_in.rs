@@ -66,7 +66,8 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                     warnings.push(format!("material {}: texture {t} was not found", m.name));
                     return None;
                 };
-                match image_out::for_truespace(t, bytes) {
+                // MTL has no alpha mode (only `d` and `map_d`): a PNG's alpha is not taken as meant.
+                match image_out::for_truespace(t, bytes, false) {
                     Ok(image) => Some(match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
                         Some(i) => i,
                         None => {

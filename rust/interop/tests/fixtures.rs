@@ -406,6 +406,49 @@ fn a_specular_glossiness_material_gives_its_diffuse_colour_and_texture() {
 }
 
 #[test]
+fn a_masked_materials_png_keeps_its_alpha_as_a_tga_and_comes_back_out_masked() {
+    // A glTF leaf (alphaMode MASK, a PNG clear around a disc) and an opaque material over the
+    // same kind of PNG: the first image goes to trueSpace as a 32-bit TGA (it shows a texture's
+    // alpha as transparency), the second as a 24-bit BMP as before; the .cob's own GLB is MASK.
+    let bin = triangle_bin();
+    let uri = format!("data:application/octet-stream;base64,{}", base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &bin));
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0,1]}}],"nodes":[{{"mesh":0,"name":"leaf"}},{{"mesh":1,"name":"card"}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":2}},"indices":1,"material":0}}]}},{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":2}},"indices":1,"material":1}}]}}],
+"materials":[{{"name":"leaf","alphaMode":"MASK","pbrMetallicRoughness":{{"baseColorTexture":{{"index":0}}}}}},{{"name":"card","pbrMetallicRoughness":{{"baseColorTexture":{{"index":1}}}}}}],
+"textures":[{{"source":0}},{{"source":1}}],"images":[{{"uri":"leaf.png"}},{{"uri":"card.png"}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},
+{{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}},{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC2"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":6}}],
+"buffers":[{{"byteLength":44,"uri":"{uri}"}}]}}"#
+    );
+    let disc = || {
+        let img = image::RgbaImage::from_fn(8, 8, |x, y| image::Rgba([30, 160, 40, if (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0 { 255 } else { 0 }]));
+        let mut png = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut png, image::ImageFormat::Png).expect("PNG");
+        png.into_inner()
+    };
+    let files = FileSet(vec![("leaf.png".into(), disc()), ("card.png".into(), disc())]);
+    let done = to_cob(json.as_bytes(), Source::Gltf, "g", &files, Flavour::Binary).expect("converts");
+    let names: Vec<&str> = done.files.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(names, ["g.cob", "leaf.tga", "card.bmp"]);
+    let tga = image::load_from_memory_with_format(&done.files[1].bytes, image::ImageFormat::Tga).expect("a TGA");
+    assert_eq!(tga.color(), image::ColorType::Rgba8);
+    assert_eq!(tga.to_rgba8().get_pixel(0, 0)[3], 0, "clear outside the disc");
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let images = cobweb_gltf::TextureSet::new(done.files[1..].iter().map(|f| cobweb_gltf::Image { name: f.name.clone(), bytes: f.bytes.clone() }).collect());
+    let glb = cobweb_gltf::to_glb(&file, &images).expect("GLB");
+    let doc = gltf::Gltf::from_slice(&glb.bytes).expect("parses");
+    let mode_of = |name: &str| {
+        let node = doc.nodes().find(|n| n.name() == Some(name)).unwrap_or_else(|| panic!("{name}"));
+        let mesh = node.mesh().or_else(|| node.children().find_map(|c| c.mesh())).expect("mesh");
+        mesh.primitives().next().expect("primitive").material().alpha_mode()
+    };
+    assert_eq!(mode_of("leaf"), gltf::material::AlphaMode::Mask);
+    assert_eq!(mode_of("card"), gltf::material::AlphaMode::Opaque);
+}
+
+#[test]
 fn a_name_truespace_cannot_store_is_written_with_question_marks_and_said_once() {
     // One byte a character: `Куб` (Cyrillic) cannot be stored; `Würfel` (Latin-1) can.
     let obj = "o Куб\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no Würfel\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n";
