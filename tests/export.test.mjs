@@ -57,3 +57,20 @@ test('a hand-laid ASCII file, viewed first, exports byte for byte and shows its 
   const notes = JSON.parse(fresh.last_warnings_json()).filter((w) => w.code === 'normalised-chunk');
   assert.ok(notes.some((w) => /OLay/.test(w.message)), `the binary export names the chunks it lays out anew (${notes.length})`);
 });
+
+test('an ASCII file with classic Mac OS line breaks (CR alone) opens, and exports as it came', () => {
+  // Every `\n` of the ASCII spider made `\r`, as a Mac's text conversion did: refused at the
+  // header before; now read as line breaks, the viewer's bytes are the LF form its spans point
+  // into, and the ASCII export gives the CR file back byte for byte.
+  const path = corpusFiles().find((p) => p.endsWith('spider_4_3_ascii.cob'));
+  const lf = readFileSync(path);
+  const cr = Buffer.from(lf.map((b) => (b === 10 ? 13 : b)));
+  const doc = reopen('spider.mac.cob', cr);
+  const info = JSON.parse(doc.info_json());
+  assert.ok(info.warnings.some((w) => w.code === 'cr-line-breaks'), JSON.stringify(info.warnings.slice(0, 3)));
+  assert.equal(info.chunks.length, JSON.parse(reopen('spider.cob', lf).info_json()).chunks.length);
+  assert.ok(Buffer.from(doc.source()).equals(lf), 'the hex view shows the LF form');
+  assert.ok(Buffer.from(doc.export('ascii')).equals(cr), 'ASCII export gives the CR file back');
+  assert.ok(Buffer.from(doc.export('binary')).equals(Buffer.from(reopen('spider.cob', lf).export('binary'))));
+  assert.ok(doc.glb().length > 1000);
+});

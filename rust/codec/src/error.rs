@@ -352,6 +352,8 @@ warning_codes! {
         OddHeader = "odd-header",
         /// The file went through a CR LF conversion (ASCII: read anyway; binary: undone).
         Crlf = "crlf",
+        /// An ASCII file whose lines end in `\r` alone (classic Mac OS): read as `\n`.
+        CrLineBreaks = "cr-line-breaks",
         /// An ASCII Size field does not point at the next chunk header (hand-edited file).
         StaleSize = "stale-size",
         /// A chunk type we do not know; kept verbatim.

@@ -29,7 +29,8 @@ pub struct Decoded {
     pub file: File,
     pub warnings: Vec<Warning>,
     /// The bytes the file was read from when they are not the input's: a binary file damaged
-    /// by a text-mode transfer, with the damage undone. Spans and places refer to these.
+    /// by a text-mode transfer, with the damage undone, or an ASCII file's `\r` line breaks
+    /// made `\n`. Spans and places refer to these.
     pub repaired: Option<Vec<u8>>,
 }
 
@@ -96,7 +97,16 @@ pub fn check_layout(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>
 fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout) -> Result<Decoded, Error> {
     let mut ticker = progress::Ticker::new(progress, bytes.len());
     let mut decoded = match flavour_of(bytes)? {
-        Flavour::Ascii => ascii::read_ticked(bytes, &mut ticker, layout)?,
+        Flavour::Ascii => match ascii::cr_only(bytes) {
+            Some(fixed) => {
+                let mut decoded = ascii::read_ticked(&fixed, &mut ticker, layout)?;
+                decoded.file.extras.line_breaks = LineBreaks::Cr;
+                decoded.warnings.insert(0, ascii::cr_only_warning());
+                decoded.repaired = Some(fixed);
+                decoded
+            }
+            None => ascii::read_ticked(bytes, &mut ticker, layout)?,
+        },
         Flavour::Binary => match binary::transfer::undo(bytes) {
             Some((fixed, crs)) => {
                 let mut decoded = binary::read_ticked(&fixed, &mut ticker)?;

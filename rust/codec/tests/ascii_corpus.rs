@@ -106,6 +106,31 @@ fn every_ascii_corpus_file_converted_to_crlf_reads_to_the_same_model() {
 }
 
 #[test]
+fn every_ascii_corpus_file_with_cr_line_breaks_reads_to_the_same_model_and_goes_back_byte_for_byte() {
+    // Classic Mac OS's text conversion: every line break a lone `\r` (refused at the header
+    // before). The file reads as its LF self, says so, and keeps its breaks for the way back.
+    for f in ASCII_FILES {
+        let lf_bytes = load(f);
+        let lf = read(&lf_bytes).unwrap().file;
+        let cr: Vec<u8> = lf_bytes.iter().map(|&b| if b == b'\n' { b'\r' } else { b }).collect();
+        let d = read(&cr).unwrap_or_else(|e| panic!("{f} with CR line breaks: {e}"));
+        assert!(d.warnings.iter().any(|w| w.code == "cr-line-breaks"), "{f}");
+        assert_eq!(d.repaired.as_deref(), Some(&lf_bytes[..]), "{f}: read from its LF form");
+        assert_eq!(d.file.chunks.len(), lf.chunks.len(), "{f}");
+        for (a, b) in d.file.chunks.iter().zip(&lf.chunks) {
+            assert_eq!((a.header, &a.body, a.original.is_some()), (b.header, &b.body, b.original.is_some()), "{f}");
+        }
+        assert_eq!(d.file.extras.line_breaks, LineBreaks::Cr, "{f}");
+        assert!(write(&d.file, Flavour::Ascii).unwrap().bytes == cr, "{f}: the CR copy is not written back byte for byte");
+        assert!(write(&d.file, Flavour::Binary).unwrap().bytes == write(&lf, Flavour::Binary).unwrap().bytes, "{f}: its binary form is the LF file's");
+    }
+    // A file with both (a CR inside a line of an LF file) is not one of these.
+    let mut mixed = load("assimp/spider_4_3_ascii.cob");
+    mixed[31] = b'\r';
+    assert!(read(&mixed).is_err() || read(&mixed).unwrap().file.extras.line_breaks != LineBreaks::Cr);
+}
+
+#[test]
 fn truespaces_own_ascii_files_are_rewritten_byte_for_byte() {
     // Numbers go out as trueSpace prints them (%g, %f for vertices) wherever that is exact.
     for f in ["assimp/dwarf_ascii.cob", "assimp/spider_4_3_ascii.cob", "assimp/spider_6_6_ascii.cob", "assimp/history/molecule_ascii.pre-5819.cob"] {

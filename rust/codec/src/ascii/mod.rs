@@ -328,9 +328,37 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
     }
 }
 
+/// The bytes of an ASCII file whose lines end in `\r` alone, as classic Mac OS's text
+/// conversion leaves them, with each `\r` made `\n`; `None` for any other file. Told by the
+/// header's line break (byte 31) and by no `\n` anywhere: then every `\r` was one, and turning
+/// them back gives the file byte for byte.
+pub fn cr_only(bytes: &[u8]) -> Option<Vec<u8>> {
+    if bytes.get(31) != Some(&b'\r') || bytes.get(32) == Some(&b'\n') || bytes.contains(&b'\n') {
+        return None;
+    }
+    Some(bytes.iter().map(|&b| if b == b'\r' { b'\n' } else { b }).collect())
+}
+
+pub fn cr_only_warning() -> Warning {
+    warn(WarningCode::CrLineBreaks, Place { chunk: None, offset: 31, line: 1, column: 32 }, "the file's lines end in CR alone (a classic Mac OS text conversion); read as line breaks, and written back as they were")
+}
+
 pub fn write(file: &File) -> Result<Written, Error> {
+    let mut written = write_lines(file)?;
+    if file.extras.line_breaks == LineBreaks::Cr {
+        // The reader made every `\r` a `\n` and the file had no `\n`: this is the way back.
+        for b in &mut written.bytes {
+            if *b == b'\n' {
+                *b = b'\r';
+            }
+        }
+    }
+    Ok(written)
+}
+
+fn write_lines(file: &File) -> Result<Written, Error> {
     let (crlf, sizes_count_cr) = match file.extras.line_breaks {
-        LineBreaks::Lf => (false, false),
+        LineBreaks::Lf | LineBreaks::Cr => (false, false),
         LineBreaks::Crlf { sizes_count_cr } => (true, sizes_count_cr),
     };
     let nl: &[u8] = if crlf { b"\r\n" } else { b"\n" };

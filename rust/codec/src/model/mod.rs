@@ -66,6 +66,8 @@ pub enum LineBreaks {
         /// The chunk sizes count the `\r`s (a program that writes CRLF itself, not a conversion).
         sizes_count_cr: bool,
     },
+    /// `\r` alone (classic Mac OS's text conversion): read as `\n`, and written back as `\r`.
+    Cr,
 }
 
 /// A four-character chunk type such as `PolH`.
