@@ -173,6 +173,13 @@ pub fn build(file: &File, warnings: &mut Vec<Warning>) -> Scene {
         let Some((kind, prefix)) = node_of(&c.body) else { continue };
         let parent = parents[i].and_then(|p| node_of_chunk.get(&p).copied());
         let own_world = math::from_transform(&prefix.transform);
+        if prefix.transform[..3].iter().flatten().any(|v| !v.is_finite()) {
+            warnings.push(Warning {
+                code: WarningCode::BadTransform,
+                place: place(file, i),
+                message: format!("the transform of {} holds NaN or infinite numbers (trueSpace writes them for a degenerate object); those entries are taken from the identity", readable_name(&prefix.name, kind)),
+            });
+        }
         let conv = match parent {
             // A child's file matrix is already object-to-world, so its root's conversion
             // applies to it unchanged.

@@ -19,6 +19,8 @@ cobweb_codec::warning_codes! {
         MissingTexture = "missing-texture",
         /// A texture file that could not be decoded.
         BadTexture = "bad-texture",
+        /// A node transform with NaN or infinite entries, taken from the identity.
+        BadTransform = "bad-transform",
         /// A `Unit` value we do not know; metres assumed.
         UnknownUnit = "unknown-unit",
         /// Per-vertex animation that does not fit morph targets.

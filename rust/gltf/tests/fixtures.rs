@@ -273,6 +273,37 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
 }
 
 #[test]
+fn a_transform_holding_nan_is_said_and_its_node_placed_as_the_identity_would() {
+    // `-1.#IND00` in a degenerate object's matrix, as trueSpace (MSVC's printf) writes it.
+    let mut t = IDENTITY;
+    t[0][1] = f32::NAN;
+    t[2][3] = f32::INFINITY;
+    let file = File {
+        flavour: Flavour::Binary,
+        chunks: vec![
+            chunk(ChunkType::POLH, 1, 0, Body::PolH(cube("Broken", t, [0; 6]))),
+            chunk(ChunkType::MAT1, 2, 1, Body::Material(material(0, Shader::Phong, Facet::Faceted))),
+            Chunk { header: ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 }, span: Span::default(), body: Body::End, original: None },
+        ],
+        extras: Default::default(),
+    };
+    let out = to_glb(&file, &NoTextures).expect("converts");
+    save("fixture-nan-transform.glb", &out.bytes);
+    let said: Vec<&str> = out.warnings.iter().filter(|w| w.code == "bad-transform").map(|w| w.message.as_str()).collect();
+    assert_eq!(said.len(), 1, "{:?}", out.warnings);
+    assert!(said[0].contains("Broken"), "{}", said[0]);
+    let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
+    for node in gltf.nodes() {
+        assert!(node.transform().matrix().iter().flatten().all(|v| v.is_finite()), "{:?}", node.name());
+    }
+    let clean = to_glb(&File { chunks: file.chunks.iter().cloned().map(|mut c| {
+        if let Body::PolH(m) = &mut c.body { m.node.transform = IDENTITY; }
+        c
+    }).collect(), ..file.clone() }, &NoTextures).expect("converts");
+    assert!(!clean.warnings.iter().any(|w| w.code == "bad-transform"));
+}
+
+#[test]
 fn the_marble_is_baked_into_vertex_colours() {
     let out = to_glb(&everything(), &NoTextures).expect("converts");
     let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
