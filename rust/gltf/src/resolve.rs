@@ -135,8 +135,9 @@ impl TextureResolver for TextureSet {
 /// Folders below the input's where trueSpace users keep textures.
 const TEXTURE_FOLDERS: &[&str] = &["textures", "texture", "maps", "images"];
 
-/// Files beside the input file (the CLI), and in its texture subfolders (`textures`, `maps`,
-/// `images`, any case), where trueSpace projects and the corpus keep them. Read when asked for.
+/// Files beside the input file (the CLI), in its texture subfolders (`textures`, `maps`,
+/// `images`, any case), where trueSpace projects and the corpus keep them, and in its parent's
+/// (a `models/` folder beside `textures/`), in that order of preference. Read when asked for.
 pub struct DirectoryResolver {
     by_name: HashMap<String, Vec<PathBuf>>,
 }
@@ -145,15 +146,22 @@ impl DirectoryResolver {
     pub fn new(dir: impl AsRef<Path>) -> DirectoryResolver {
         let dir = dir.as_ref();
         let mut folders = vec![(dir.to_path_buf(), 0u8)];
-        if let Ok(entries) = std::fs::read_dir(dir) {
+        let texture_folders_in = |d: &Path, rank: u8, folders: &mut Vec<(PathBuf, u8)>| {
+            let Ok(entries) = std::fs::read_dir(d) else { return };
             let mut subs: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
             subs.sort();
             for p in subs {
                 let name = p.file_name().map(|n| n.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
-                if TEXTURE_FOLDERS.contains(&name.as_str()) {
-                    folders.push((p, 1));
+                if TEXTURE_FOLDERS.contains(&name.as_str()) && !folders.iter().any(|(f, _)| *f == p) {
+                    folders.push((p, rank));
                 }
             }
+        };
+        texture_folders_in(dir, 1, &mut folders);
+        // Game mods and CDs keep models and textures side by side (`meshes/`, `textures/`).
+        let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+        if let Some(parent) = absolute.parent() {
+            texture_folders_in(parent, 2, &mut folders);
         }
         let mut items = Vec::new();
         for (d, rank) in folders {
@@ -239,6 +247,20 @@ mod tests {
         let r = DirectoryResolver::new(&dir);
         assert_eq!(r.find(b"C:\\\xc9CORCE.BMP").map(|i| i.bytes), Some(b"bark".to_vec()));
         assert_eq!(r.find("écorce.bmp".as_bytes()).map(|i| i.bytes), Some(b"bark".to_vec()));
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn the_cli_finds_a_texture_in_a_textures_folder_beside_the_models_folder_last() {
+        let dir = std::env::temp_dir().join(format!("cobweb-gltf-sibling-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("meshes")).expect("temp dir");
+        std::fs::create_dir_all(dir.join("Textures")).expect("temp dir");
+        std::fs::write(dir.join("Textures").join("bark.bmp"), b"sibling").expect("write");
+        std::fs::write(dir.join("Textures").join("leaf.bmp"), b"sibling").expect("write");
+        std::fs::write(dir.join("meshes").join("leaf.bmp"), b"beside").expect("write");
+        let r = DirectoryResolver::new(dir.join("meshes"));
+        assert_eq!(r.find(b"..\\textures\\BARK.BMP").map(|i| i.bytes), Some(b"sibling".to_vec()));
+        assert_eq!(r.find(b"leaf.bmp").map(|i| i.bytes), Some(b"beside".to_vec()), "the file beside the model first");
         std::fs::remove_dir_all(&dir).ok();
     }
 
