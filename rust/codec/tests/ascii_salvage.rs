@@ -130,6 +130,22 @@ fn a_value_that_does_not_read_takes_a_default_with_a_warning_and_the_rest_is_rea
 }
 
 #[test]
+fn a_colour_or_placement_separated_by_blanks_or_semicolons_is_read_and_said() {
+    // `rgb 0.78 0.11 0.07` as other writers and hand edits leave it: the colour was lost to
+    // the default grey before, which lost the material's look to one line.
+    for (rgb, offset) in [("0.784314 0.117647 0.0784314", "0 0"), ("0.784314;0.117647;0.0784314", "0;0"), ("0.784314 ,0.117647, 0.0784314", "0, 0")] {
+        let bytes = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", &format!("rgb {rgb}")).replace("offset 0,0", &format!("offset {offset}")));
+        let d = assert_recovered(&bytes, TECH01);
+        let said: Vec<&Warning> = d.warnings.iter().filter(|w| w.code == "salvaged-field" && w.message.contains("not separated by commas")).collect();
+        let irregular = usize::from(!rgb.contains(',')) + usize::from(!offset.contains(','));
+        assert_eq!(said.len(), irregular, "{rgb:?}: {:?}", d.warnings);
+        if let Some(w) = said.first() {
+            assert_eq!(w.place.line, 47, "{w}");
+        }
+    }
+}
+
+#[test]
 fn a_shader_string_without_quotes_is_the_rest_of_the_line() {
     let bytes = with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"));
     let d = assert_recovered(&bytes, TECH01);

@@ -358,6 +358,32 @@ impl<'a> Cursor<'a> {
         Ok(out)
     }
 
+    /// `a,b,c` as [`Cursor::f32_list`], or with `;` or blanks alone between the numbers, on
+    /// one line (hand edits and other writers): the numbers, and whether a separator was not a
+    /// comma.
+    pub fn f32_list_loose<const N: usize>(&mut self) -> Result<([f32; N], bool), Error> {
+        let mut out = [0.0; N];
+        let mut irregular = false;
+        for (i, v) in out.iter_mut().enumerate() {
+            if i > 0 {
+                let before = self.pos;
+                self.skip_blanks();
+                if self.eat(b",") {
+                } else if self.eat(b";") {
+                    irregular = true;
+                } else if self.pos > before && self.bytes().first().is_some_and(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.')) {
+                    irregular = true;
+                } else {
+                    self.pos = before;
+                    return Err(self.expected("`,`"));
+                }
+                self.skip_blanks();
+            }
+            *v = self.f32()?;
+        }
+        Ok((out, irregular))
+    }
+
     /// The rest of the current line after blanks, without its line ending; moves past it.
     pub fn rest_of_line(&mut self) -> &'a [u8] {
         self.skip_blanks();

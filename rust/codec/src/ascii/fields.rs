@@ -90,6 +90,23 @@ impl<'c, 'a> Fields<'c, 'a> {
         self.value(label, what, default, read)
     }
 
+    /// `label a,b,c`: N numbers. Tolerant: `;` or blanks between them are read too, with a
+    /// warning (the colour is plain to read; a default would lose it).
+    pub fn list<const N: usize>(&mut self, label: &[u8], what: &str, default: [f32; N]) -> Result<[f32; N], Error> {
+        if self.mode == Mode::Strict {
+            return self.field(label, what, default, |c| c.f32_list::<N>());
+        }
+        let at = std::cell::Cell::new(0usize);
+        let (v, irregular) = self.field(label, what, (default, false), |c| {
+            at.set(c.pos);
+            c.f32_list_loose::<N>()
+        })?;
+        if irregular {
+            self.warn(WarningCode::SalvagedField, at.get(), format!("{what} (`{}`): numbers not separated by commas; read as {v:?}", show(label)));
+        }
+        Ok(v)
+    }
+
     /// `label value` that may be absent (`kd`, `reserved`, `Flags:`): `None` when the label is
     /// not next. A value that does not read is an error (strict) or `None` with a warning.
     pub fn optional<T>(&mut self, label: &[u8], what: &str, read: impl FnOnce(&mut Cursor<'a>) -> Result<T, Error>) -> Result<Option<T>, Error> {

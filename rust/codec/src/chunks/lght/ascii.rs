@@ -88,7 +88,7 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>, minor: u16) -> (Light, Field
     let resolution = f.optional(b"resolution", "the shadow resolution", |c| c.i16("the shadow resolution")).expect(tolerant);
     let sharpness = f.optional(b"sharpness", "the shadow sharpness", |c| c.i16("the shadow sharpness")).expect(tolerant);
     let (shadow_type, shadow_resolution, shadow_sharpness) = shadow_fields(&mut f, at, minor, shadows, [shadow_type, resolution, sharpness]);
-    let color = f.field(b"rgb", "the colour", [1.0; 3], |c| c.f32_list::<3>()).expect(tolerant);
+    let color = f.list::<3>(b"rgb", "the colour", [1.0; 3]).expect(tolerant);
     let angle = f.field(b"angle", "the cone angle", 0.0, |c| c.f32()).expect(tolerant);
     let hotspot = f.field(b"hotspot", "the hotspot", 0.0, |c| c.f32()).expect(tolerant);
     let falloff = f.field(b"falloff", "the falloff", 0, |c| c.i16("the falloff")).expect(tolerant);

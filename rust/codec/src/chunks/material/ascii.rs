@@ -35,7 +35,7 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
     let number = f.field(b"mat#", "the material number", d.number, |c| c.u16("the material number"))?;
     let shader = f.field(b"shader:", "the shader", d.shader, shader_from)?;
     let (facet, auto_angle) = f.field(b"facet:", "the facet", (d.facet, d.auto_angle), facet_from)?;
-    let color = f.field(b"rgb", "the colour", d.color, |c| c.f32_list::<3>())?;
+    let color = f.list::<3>(b"rgb", "the colour", d.color)?;
     let alpha = f.field(b"alpha", "the alpha", d.alpha, |c| c.f32())?;
     let ka = f.field(b"ka", "the ambient factor", d.ka, |c| c.f32())?;
     let ks = f.field(b"ks", "the specular factor", d.ks, |c| c.f32())?;
@@ -63,36 +63,36 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
             let reserved = reserved(f)?;
             let mut colors = [[0.0; 4]; 4];
             for (i, col) in colors.iter_mut().enumerate() {
-                *col = f.field(format!("rgba{}", i + 1).as_bytes(), "a granite colour", [0.5, 0.5, 0.5, 1.0], |c| c.f32_list::<4>())?;
+                *col = f.list::<4>(format!("rgba{}", i + 1).as_bytes(), "a granite colour", [0.5, 0.5, 0.5, 1.0])?;
             }
             let mut amounts = [0.0; 4];
             for (i, a) in amounts.iter_mut().enumerate() {
                 *a = f.field(format!("amount{}", i + 1).as_bytes(), "a granite amount", 0.25, |c| c.f32())?;
             }
             let sharpness = f.field(b"sharpness", "the sharpness", 0.5, |c| c.f32())?;
-            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let scale = f.list::<3>(b"scale", "the scale", [1.0; 3])?;
             let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Granite(Granite { reserved, colors, amounts, sharpness, scale, seed }));
         } else if f.eat(b"marble:") {
             let reserved = reserved(f)?;
-            let stone = f.field(b"stonergba", "the stone colour", [0.9, 0.9, 0.9, 1.0], |c| c.f32_list::<4>())?;
-            let vein = f.field(b"veinrgba", "the vein colour", [0.3, 0.3, 0.3, 1.0], |c| c.f32_list::<4>())?;
+            let stone = f.list::<4>(b"stonergba", "the stone colour", [0.9, 0.9, 0.9, 1.0])?;
+            let vein = f.list::<4>(b"veinrgba", "the vein colour", [0.3, 0.3, 0.3, 1.0])?;
             let sharpness = f.field(b"sharpness", "the sharpness", 0.5, |c| c.f32())?;
-            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let scale = f.list::<3>(b"scale", "the scale", [1.0; 3])?;
             let turbulence = f.field(b"turbulence", "the turbulence", 0, |c| c.i16("the turbulence"))?;
             let grain = f.field(b"grain", "the grain", 0, |c| c.i16("the grain"))?;
             let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Marble(Marble { reserved, stone, vein, sharpness, scale, turbulence, grain, seed }));
         } else if f.eat(b"wood:") {
             let reserved = reserved(f)?;
-            let spring = f.field(b"springrgba", "the spring-wood colour", [0.8, 0.6, 0.4, 1.0], |c| c.f32_list::<4>())?;
-            let summer = f.field(b"summerrgba", "the summer-wood colour", [0.5, 0.3, 0.2, 1.0], |c| c.f32_list::<4>())?;
+            let spring = f.list::<4>(b"springrgba", "the spring-wood colour", [0.8, 0.6, 0.4, 1.0])?;
+            let summer = f.list::<4>(b"summerrgba", "the summer-wood colour", [0.5, 0.3, 0.2, 1.0])?;
             let ratio = f.field(b"ldratio", "the light/dark ratio", 0.5, |c| c.f32())?;
             let ring_density = f.field(b"rdensity", "the ring density", 1.0, |c| c.f32())?;
             let ring_width_variation = f.field(b"rwidthvar", "the ring width variation", 0.0, |c| c.f32())?;
             let ring_shape_variation = f.field(b"rshapevar", "the ring shape variation", 0.0, |c| c.f32())?;
-            let center = f.field(b"center", "the centre", [0.0; 3], |c| c.f32_list::<3>())?;
-            let scale = f.field(b"scale", "the scale", [1.0; 3], |c| c.f32_list::<3>())?;
+            let center = f.list::<3>(b"center", "the centre", [0.0; 3])?;
+            let scale = f.list::<3>(b"scale", "the scale", [1.0; 3])?;
             let grain = f.field(b"grain", "the grain", 0, |c| c.i16("the grain"))?;
             let seed = f.field(b"seed", "the seed", 0, |c| c.i16("the seed"))?;
             m.procedural = Some(Procedural::Wood(Wood {
@@ -123,8 +123,8 @@ fn reserved(f: &mut Fields) -> Result<u8, Error> {
 }
 
 fn offset_repeats(f: &mut Fields, map: &str) -> Result<(Vec2, Vec2), Error> {
-    let offset = f.field(b"offset", &format!("the {map}'s offset"), [0.0; 2], |c| c.f32_list::<2>())?;
-    let repeat = f.field(b"repeats", &format!("the {map}'s repeats"), [1.0; 2], |c| c.f32_list::<2>())?;
+    let offset = f.list::<2>(b"offset", &format!("the {map}'s offset"), [0.0; 2])?;
+    let repeat = f.list::<2>(b"repeats", &format!("the {map}'s repeats"), [1.0; 2])?;
     Ok((offset, repeat))
 }
 
