@@ -146,6 +146,20 @@ fn a_colour_or_placement_separated_by_blanks_or_semicolons_is_read_and_said() {
 }
 
 #[test]
+fn a_shader_and_facet_in_capitals_are_read_as_written() {
+    // `Metal` was taken as the default Phong with a warning: a chrome part came out plastic.
+    let bytes = with("Mat1", |b| b.replace("shader: phong  facet: auto32", "shader: Metal  facet: AUTO45"));
+    let d = ascii::read(&bytes).expect("opens");
+    let m = material(&d);
+    assert_eq!((m.shader, m.facet, m.auto_angle), (Shader::Metal, Facet::Auto, 45));
+    assert_eq!(m.color, [0.784314, 0.117647, 0.0784314]);
+    assert!(!d.warnings.iter().any(|w| w.code == "salvaged-field"), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes, "written back as it was");
+    let smooth = with("Mat1", |b| b.replace("facet: auto32", "facet: Smooth"));
+    assert_eq!(material(&ascii::read(&smooth).unwrap()).facet, Facet::Smooth);
+}
+
+#[test]
 fn a_shader_string_without_quotes_is_the_rest_of_the_line() {
     let bytes = with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"));
     let d = assert_recovered(&bytes, TECH01);

@@ -216,7 +216,8 @@ fn hex_byte(t: &[u8]) -> Option<u8> {
 fn shader_from(c: &mut Cursor) -> Result<Shader, Error> {
     let at = c.pos;
     let t = token(c);
-    Ok(match t {
+    // Any case (`Phong`, `METAL`: hand edits): the text itself is kept for the write-back.
+    Ok(match &t.to_ascii_lowercase()[..] {
         b"flat" => Shader::Flat,
         b"phong" => Shader::Phong,
         b"metal" => Shader::Metal,
@@ -237,7 +238,8 @@ fn shader_from(c: &mut Cursor) -> Result<Shader, Error> {
 /// `faceted,30`, `smooth,30`, `0x78,30` (an unknown facet byte).
 fn facet_from(c: &mut Cursor) -> Result<(Facet, u8), Error> {
     let at = c.pos;
-    let t = token(c);
+    let lower = token(c).to_ascii_lowercase();
+    let t = &lower[..];
     let (word, angle) = match t.iter().position(|&b| b == b',') {
         Some(i) => (&t[..i], Some(&t[i + 1..])),
         None => (t, None),
