@@ -24,6 +24,9 @@ pub enum Coverage {
     /// An alpha channel clear everywhere, which would hide the whole surface: a writer that
     /// filled the channel with zeros, not a picture meant to be invisible. Taken as opaque.
     AllClear,
+    /// An overlay's image composited over its object's colour ([`embed_over`]): opaque, and
+    /// not the image as it is.
+    Composited,
 }
 
 impl Coverage {
@@ -121,7 +124,7 @@ pub fn embed_over(name: &str, bytes: &[u8], under: [f32; 3]) -> Result<Embedded,
         let a = f32::from(p[3]) / 255.0;
         *o = image::Rgb(std::array::from_fn(|k| (f32::from(p[k]) * a + under[k] * (1.0 - a)).round() as u8));
     }
-    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))?, alpha: Coverage::Opaque })
+    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))?, alpha: Coverage::Composited })
 }
 
 /// A bump (height) map → a normal map (OpenGL convention, +Y up the image, as glTF wants).

@@ -212,20 +212,22 @@ fn alpha_image(format: image::ImageFormat, outside: u8, gradient: bool) -> Vec<u
 #[test]
 fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colour_through() {
     // One cube per case, each with a Mat1 `t:` texture (flags 2 = TXTR_USE; 3 adds OVERLAY).
-    let cases: [(&str, u8, &str); 6] = [
-        ("leaf.tga", 2, "MASK"),
-        ("glass.png", 2, "BLEND"),
-        ("zeroed.tga", 2, "OPAQUE"),
-        ("label.tga", 3, "OPAQUE"),
-        ("bricks.bmp", 2, "OPAQUE"),
-        ("photo.jpg", 2, "OPAQUE"),
+    // The label twice: as an overlay (composited) and, after it, plainly (cut out as it is).
+    let cases: [(&str, &str, u8, &str); 7] = [
+        ("leaf", "leaf.tga", 2, "MASK"),
+        ("glass", "glass.png", 2, "BLEND"),
+        ("zeroed", "zeroed.tga", 2, "OPAQUE"),
+        ("label", "label.tga", 3, "OPAQUE"),
+        ("bricks", "bricks.bmp", 2, "OPAQUE"),
+        ("photo", "photo.jpg", 2, "OPAQUE"),
+        ("sticker", "label.tga", 2, "MASK"),
     ];
     let mut chunks = Vec::new();
-    for (k, (name, flags, _)) in cases.iter().enumerate() {
+    for (k, (object, name, flags, _)) in cases.iter().enumerate() {
         let id = 100 + 10 * k as u32;
         let mut t = IDENTITY;
         t[0][3] = 3.0 * k as f32;
-        chunks.push(chunk(ChunkType::POLH, id, 0, Body::PolH(cube(name, t, [0; 6]))));
+        chunks.push(chunk(ChunkType::POLH, id, 0, Body::PolH(cube(object, t, [0; 6]))));
         let mut m = material(0, Shader::Phong, Facet::Faceted);
         m.texture = Some(TextureMap { flags: *flags, path: format!("C:\\maps\\{name}").into_bytes(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
         chunks.push(chunk(ChunkType::MAT1, id + 1, id, Body::Material(m)));
@@ -249,14 +251,14 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
     save("fixture-texture-alpha.glb", &out.bytes);
     let gltf = gltf::Gltf::from_slice(&out.bytes).expect("parses");
     let blob = gltf.blob.as_deref().expect("BIN");
-    for (name, _, mode) in &cases {
+    for (name, _, _, mode) in &cases {
         let node = gltf.nodes().find(|n| n.name() == Some(name)).unwrap_or_else(|| panic!("{name}"));
         let mesh = node.mesh().or_else(|| node.children().find_map(|c| c.mesh())).expect("mesh");
         let material = mesh.primitives().next().expect("primitive").material();
         assert_eq!(format!("{:?}", material.alpha_mode()).to_uppercase(), *mode, "{name}");
         assert_eq!(material.alpha_cutoff(), (*mode == "MASK").then_some(0.5), "{name}");
         // The overlay's clear pixels are the material's colour (0.6, 0.4, 0.2), its disc red.
-        if *name == "label.tga" {
+        if *name == "label" {
             let texture = material.pbr_metallic_roughness().base_color_texture().expect("texture").texture();
             let gltf::image::Source::View { view, .. } = texture.source().source() else { panic!("embedded") };
             let png = &blob[view.offset()..view.offset() + view.length()];
@@ -265,6 +267,12 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
             let img = img.to_rgb8();
             assert_eq!(img.get_pixel(0, 0).0, [153, 102, 51], "{name} corner");
             assert_eq!(img.get_pixel(4, 4).0, [220, 20, 20], "{name} disc");
+        }
+        if *name == "sticker" {
+            let texture = material.pbr_metallic_roughness().base_color_texture().expect("texture").texture();
+            let gltf::image::Source::View { view, .. } = texture.source().source() else { panic!("embedded") };
+            let img = image::load_from_memory(&blob[view.offset()..view.offset() + view.length()]).expect("PNG");
+            assert_eq!(img.to_rgba8().get_pixel(0, 0)[3], 0, "{name}: the image as it is, not the overlay's composite");
         }
     }
     let ignored: Vec<&str> = out.warnings.iter().filter(|w| w.code == "texture-alpha-ignored").map(|w| w.message.as_str()).collect();
