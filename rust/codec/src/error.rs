@@ -352,6 +352,8 @@ warning_codes! {
         OddHeader = "odd-header",
         /// The file went through a CR LF conversion (ASCII: read anyway; binary: undone).
         Crlf = "crlf",
+        /// A thumbnail read as best it could be (rows missing, sizes disagreeing), or not at all.
+        BadThumbnail = "bad-thumbnail",
         /// An ASCII file whose lines end in `\r` alone (classic Mac OS): read as `\n`.
         CrLineBreaks = "cr-line-breaks",
         /// An ASCII Size field does not point at the next chunk header (hand-edited file).

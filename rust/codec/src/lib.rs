@@ -117,6 +117,20 @@ fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layo
             None => binary::read_ticked(bytes, &mut ticker)?,
         },
     };
+    // A thumbnail that shows only in part, or not at all, is said when the file opens: the
+    // viewer and the gallery show what there is without a word.
+    for c in &decoded.file.chunks {
+        if let Body::Thumbnail(t) = &c.body {
+            let note = match thumbnail::decode_noting(t) {
+                Ok((_, note)) => note,
+                Err(e) => Some(format!("the thumbnail cannot be shown: {}", e.message)),
+            };
+            if let Some(message) = note {
+                let place = Place { chunk: Some((c.header.kind, c.header.id)), offset: c.span.offset, line: if decoded.file.flavour == Flavour::Ascii { c.span.line } else { 0 }, column: 0 };
+                decoded.warnings.push(Warning { code: WarningCode::BadThumbnail, place, message });
+            }
+        }
+    }
     // Said at open time, so that the other flavour's export can be offered or refused up front.
     let bound = crossing::bound_chunks(&decoded.file, crossing::other(decoded.file.flavour));
     decoded.warnings.extend(bound);

@@ -89,12 +89,64 @@ fn a_thumbnail_is_flipped_to_top_row_first_and_bgr_becomes_rgb() {
 }
 
 #[test]
-fn a_thumbnail_that_inflates_beyond_its_declared_size_is_refused() {
-    let big = vec![7u8; 1 << 20];
-    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 8, zipped: zlib(&big) };
+fn a_thumbnail_is_shown_as_far_as_its_bytes_go_and_what_was_assumed_is_said() {
+    let note = |t: &Thumbnail| thumbnail::decode_noting(t).map(|(rgb, note)| (rgb.pixels, note.unwrap_or_default()));
+    // Running on past its rows (1 MB of 7s for a 1 x 2 image): the rows, the rest left out.
+    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 8, zipped: zlib(&vec![7u8; 1 << 20]) };
+    let (pixels, said) = note(&t).expect("shown");
+    assert_eq!(pixels, [7; 6]);
+    assert!(said.contains("runs on"), "{said}");
+    // A declared size that disagrees with pixels that are all there: read, and said.
+    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 12, zipped: zlib(&[1, 2, 3, 0, 4, 5, 6, 0]) };
+    let (pixels, said) = note(&t).expect("shown");
+    assert_eq!(pixels, [6, 5, 4, 3, 2, 1]);
+    assert!(said.contains("declares 12"), "{said}");
+    // Rows packed without BMP's padding (3 bytes, not 4).
+    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 6, zipped: zlib(&[1, 2, 3, 4, 5, 6]) };
+    let (pixels, said) = note(&t).expect("shown");
+    assert_eq!(pixels, [6, 5, 4, 3, 2, 1]);
+    assert!(said.contains("not padded"), "{said}");
+    // Cut short after the bottom row: the top row is black.
+    let zipped = zlib(&[1, 2, 3, 0, 4, 5, 6, 0]);
+    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 8, zipped: zlib(&[1, 2, 3, 0]) };
+    let (pixels, said) = note(&t).expect("shown");
+    assert_eq!(pixels, [0, 0, 0, 3, 2, 1]);
+    assert!(said.contains("1 of its 2 rows"), "{said}");
+    // A zlib stream damaged half way: what inflated before the damage.
+    let mut cut = zipped.clone();
+    cut.truncate(cut.len() - 6);
+    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 8, zipped: cut };
+    let (pixels, said) = note(&t).expect("shown");
+    assert_eq!(pixels, [0, 0, 0, 3, 2, 1]);
+    assert!(said.contains("zlib data is damaged") && said.contains("1 of its 2 rows"), "{said}");
+    // 32-bit rows (BGRX).
+    let mut h32 = bmp_header(1, 1);
+    h32[14] = 32;
+    let t = Thumbnail { header: h32, raw_size: 4, zipped: zlib(&[10, 20, 30, 0]) };
+    assert_eq!(note(&t).expect("shown"), (vec![30, 20, 10], String::new()));
+    // Nothing to show: no whole row, or more pixels than the compressed bytes can hold.
+    let t = Thumbnail { header: bmp_header(2, 2), raw_size: 16, zipped: zlib(&[1, 2]) };
     assert_eq!(thumbnail::decode(&t).unwrap_err().kind(), ErrorKind::BadBody);
-    let t = Thumbnail { header: bmp_header(1, 2), raw_size: 12, zipped: zlib(&[0; 12]) };
-    assert!(thumbnail::decode(&t).unwrap_err().message.contains("declares"));
+    let t = Thumbnail { header: bmp_header(4000, 4000), raw_size: 48_000_000, zipped: zlib(&[0; 16]) };
+    assert!(thumbnail::decode(&t).unwrap_err().message.contains("more than its"));
     let t = Thumbnail { header: bmp_header(100_000, 100_000), raw_size: 8, zipped: vec![] };
     assert!(thumbnail::decode(&t).is_err());
+}
+
+#[test]
+fn a_damaged_thumbnail_is_said_when_the_file_opens_and_an_intact_one_is_not() {
+    let bytes = std::fs::read(common::corpus().join("assimp").join("dwarf.cob")).expect("dwarf.cob");
+    let d = read(&bytes).expect("reads");
+    assert!(!d.warnings.iter().any(|w| w.code == "bad-thumbnail"), "{:?}", d.warnings);
+    let mut file = d.file;
+    for c in &mut file.chunks {
+        if let Body::Thumbnail(t) = &mut c.body {
+            t.zipped.truncate(t.zipped.len() / 2);
+        }
+    }
+    let damaged = write(&file, Flavour::Binary).expect("writes").bytes;
+    let d = read(&damaged).expect("still reads");
+    let w = d.warnings.iter().find(|w| w.code == "bad-thumbnail").expect("a bad-thumbnail warning");
+    assert_eq!(w.place.chunk.map(|c| c.0), Some(ChunkType::BITM));
+    assert!(w.message.contains("rows"), "{w}");
 }

@@ -21,7 +21,17 @@ fn err(message: impl Into<String>) -> Error {
     Error::new(ErrorKind::BadBody, Place { chunk: Some((crate::ChunkType::BITM, 0)), ..Place::default() }, message)
 }
 
+/// [`decode_noting`] without its note.
 pub fn decode(t: &Thumbnail) -> Result<Rgb, Error> {
+    decode_noting(t).map(|(rgb, _)| rgb)
+}
+
+/// The thumbnail as RGB, read as a forgiving viewer would: 24- or 32-bit rows, padded to four
+/// bytes as BMP wants or packed, a declared pixel size that disagrees with the pixels, a zlib
+/// stream cut short or running on (the rows it holds, the rest black). The note says what was
+/// assumed; an error, why nothing can be shown. Allocation is bounded by what the compressed
+/// bytes can inflate to.
+pub fn decode_noting(t: &Thumbnail) -> Result<(Rgb, Option<String>), Error> {
     let h = &t.header;
     if h.len() < 40 {
         return Err(err(format!("the thumbnail header is {} bytes; a BITMAPINFOHEADER is 40", h.len())));
@@ -29,41 +39,63 @@ pub fn decode(t: &Thumbnail) -> Result<Rgb, Error> {
     let i32_at = |i: usize| i32::from_le_bytes([h[i], h[i + 1], h[i + 2], h[i + 3]]);
     let u16_at = |i: usize| u16::from_le_bytes([h[i], h[i + 1]]);
     let (width, height, bits, compression) = (i32_at(4), i32_at(8), u16_at(14), i32_at(16));
-    if bits != 24 || compression != 0 {
-        return Err(err(format!("the thumbnail is {bits}-bit with compression {compression}; only uncompressed 24-bit is known")));
-    }
+    let bpp = match (bits, compression) {
+        (24, 0) => 3,
+        // BI_RGB or BI_BITFIELDS with the usual masks: B, G, R and a byte left over.
+        (32, 0 | 3) => 4,
+        _ => return Err(err(format!("the thumbnail is {bits}-bit with compression {compression}; only uncompressed 24- and 32-bit are known"))),
+    };
     let w = u32::try_from(width).ok().filter(|w| (1..=MAX_SIDE).contains(w));
     let rows = height.unsigned_abs();
     let (Some(w), true) = (w, (1..=MAX_SIDE).contains(&rows)) else {
         return Err(err(format!("the thumbnail claims {width} x {height} pixels")));
     };
-    let stride = (w as usize * 3 + 3) & !3;
+    let packed = w as usize * bpp;
+    let stride = (packed + 3) & !3;
     let need = stride * rows as usize;
-    if t.raw_size as usize != need {
-        return Err(err(format!(
-            "the thumbnail declares {} bytes of pixels but {w} x {rows} pixels in 24-bit rows take {need}",
-            t.raw_size
-        )));
+    // Deflate packs at most about 1032 bytes into one: more pixels than that cannot be there.
+    if need > t.zipped.len().saturating_mul(1032).saturating_add(1 << 16) {
+        return Err(err(format!("the thumbnail claims {w} x {rows} pixels, more than its {} compressed bytes can hold", t.zipped.len())));
     }
-    let mut raw = Vec::with_capacity(need);
-    // One byte more than declared, to notice a stream that would inflate beyond it.
-    flate2::read::ZlibDecoder::new(&t.zipped[..])
-        .take(need as u64 + 1)
-        .read_to_end(&mut raw)
-        .map_err(|e| err(format!("the thumbnail's zlib data is damaged: {e}")))?;
-    if raw.len() != need {
-        return Err(err(format!("the thumbnail inflates to {} bytes, not the {need} it declares", raw.len())));
+    let mut raw = Vec::with_capacity(need.min(t.zipped.len().saturating_mul(64)));
+    // One byte more than the rows take, to notice a stream that runs on.
+    let damaged = flate2::read::ZlibDecoder::new(&t.zipped[..]).take(need as u64 + 1).read_to_end(&mut raw).err();
+    let mut notes = Vec::new();
+    if let Some(e) = &damaged {
+        notes.push(format!("its zlib data is damaged ({e})"));
     }
-    let mut pixels = Vec::with_capacity(w as usize * 3 * rows as usize);
+    if t.raw_size as usize != need && raw.len() != t.raw_size as usize {
+        notes.push(format!("it declares {} bytes of pixels, where {w} x {rows} take {need}", t.raw_size));
+    }
+    // Rows packed without BMP's padding, when that is exactly what inflated.
+    let row_len = if raw.len() < need && raw.len() == packed * rows as usize && packed != stride {
+        notes.push("its rows are not padded to four bytes".into());
+        packed
+    } else {
+        stride
+    };
+    if raw.len() > need {
+        notes.push(format!("its data runs on past the {need} bytes its {w} x {rows} pixels take; the rest is left out"));
+        raw.truncate(need);
+    }
+    let whole_rows = raw.len() / row_len;
+    if whole_rows == 0 {
+        return Err(err(format!("the thumbnail inflates to {} bytes, less than one row of {w} pixels", raw.len())));
+    }
+    if whole_rows < rows as usize {
+        notes.push(format!("it holds {whole_rows} of its {rows} rows; the rest are shown black"));
+    }
+    let mut pixels = vec![0u8; w as usize * 3 * rows as usize];
     let bottom_up = height > 0;
-    for r in 0..rows as usize {
-        let src_row = if bottom_up { rows as usize - 1 - r } else { r };
-        let row = &raw[src_row * stride..src_row * stride + w as usize * 3];
-        for bgr in row.chunks_exact(3) {
-            pixels.extend_from_slice(&[bgr[2], bgr[1], bgr[0]]);
+    for src_row in 0..whole_rows {
+        let r = if bottom_up { rows as usize - 1 - src_row } else { src_row };
+        let row = &raw[src_row * row_len..src_row * row_len + packed];
+        for (out, bgr) in pixels[r * w as usize * 3..(r + 1) * w as usize * 3].chunks_exact_mut(3).zip(row.chunks_exact(bpp)) {
+            out.copy_from_slice(&[bgr[2], bgr[1], bgr[0]]);
         }
     }
-    Ok(Rgb { width: w, height: rows, pixels })
+    let note = (!notes.is_empty()).then(|| format!("the thumbnail was read as best it could be: {}", notes.join("; ")));
+    Ok((Rgb { width: w, height: rows, pixels }, note))
 }
 
 /// The inverse of [`decode`]: a 24-bit bottom-up BITMAPINFOHEADER image, zlib-compressed, as
