@@ -146,6 +146,22 @@ fn a_colour_or_placement_separated_by_blanks_or_semicolons_is_read_and_said() {
 }
 
 #[test]
+fn a_colour_typed_in_0_to_255_is_scaled_and_said_and_one_just_past_1_is_not() {
+    let bytes = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 200,30,20"));
+    let d = ascii::read(&bytes).expect("opens");
+    let m = material(&d);
+    assert_eq!(m.color, [200.0 / 255.0, 30.0 / 255.0, 20.0 / 255.0]);
+    let w = d.warnings.iter().find(|w| w.code == "salvaged-field" && w.message.contains("0–255")).expect("said");
+    assert_eq!(w.place.line, 47, "{w}");
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes, "written back as typed");
+    // Over-bright by hand, not another scale: kept as it is.
+    let bright = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 1.5,0.5,0.5"));
+    assert_eq!(material(&ascii::read(&bright).unwrap()).color, [1.5, 0.5, 0.5]);
+    let white = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 1,1,1"));
+    assert_eq!(material(&ascii::read(&white).unwrap()).color, [1.0, 1.0, 1.0]);
+}
+
+#[test]
 fn a_shader_and_facet_in_capitals_are_read_as_written() {
     // `Metal` was taken as the default Phong with a warning: a chrome part came out plastic.
     let bytes = with("Mat1", |b| b.replace("shader: phong  facet: auto32", "shader: Metal  facet: AUTO45"));

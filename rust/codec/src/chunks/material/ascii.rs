@@ -35,7 +35,19 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
     let number = f.field(b"mat#", "the material number", d.number, |c| c.u16("the material number"))?;
     let shader = f.field(b"shader:", "the shader", d.shader, shader_from)?;
     let (facet, auto_angle) = f.field(b"facet:", "the facet", (d.facet, d.auto_angle), facet_from)?;
-    let color = f.list::<3>(b"rgb", "the colour", d.color)?;
+    f.c.skip_ws();
+    let at = f.c.pos;
+    let mut color = f.list::<3>(b"rgb", "the colour", d.color)?;
+    // `rgb 255,128,0`: whole numbers past 1 are a hand edit in the 0–255 scale the shader
+    // box's colours use (trueSpace's own are 0–1). The tolerant read scales them and says so.
+    if color.iter().any(|&c| c > 1.0) && color.iter().all(|&c| c.fract() == 0.0 && (0.0..=255.0).contains(&c)) {
+        if !f.tolerant() {
+            return Err(f.c.err(ErrorKind::BadBody, "a colour in 0–255"));
+        }
+        let scaled = color.map(|c| c / 255.0);
+        f.warn(WarningCode::SalvagedField, at, format!("the colour (`rgb`) {color:?} is in 0–255, not trueSpace's 0–1; read as {scaled:?}"));
+        color = scaled;
+    }
     let alpha = f.field(b"alpha", "the alpha", d.alpha, |c| c.f32())?;
     let ka = f.field(b"ka", "the ambient factor", d.ka, |c| c.f32())?;
     let ks = f.field(b"ks", "the specular factor", d.ks, |c| c.f32())?;
