@@ -176,6 +176,29 @@ fn a_shader_and_facet_in_capitals_are_read_as_written() {
 }
 
 #[test]
+fn shader_parameters_typed_in_other_case_spelling_or_words_keep_their_values() {
+    // Each of these lines was skipped, so the texture (`file name`) was lost with it.
+    let bytes = with("ShBx", |b| {
+        b.replace("file name: string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "file name: String 'D:\\Source\\T3dcodeII\\tech01.bmp'")
+            .replace("S repeat: float 1", "S repeat: Float 1")
+            .replace("animate: bool 0", "animate: bool false")
+            .replace("filter: bool 0", "filter: boolean 0")
+    });
+    let d = ascii::read(&bytes).expect("opens");
+    assert_eq!(shader_file_name(&d), TECH01);
+    let Body::ShaderBox(b) = &of(&d, ChunkType::SHBX).body else { panic!("ShBx") };
+    let value = |name: &[u8]| b.records[0].params.iter().find(|p| p.name == name).map(|p| p.value.clone());
+    assert_eq!(value(b"S repeat"), Some(ShaderValue::Float(1.0)));
+    assert_eq!(value(b"animate"), Some(ShaderValue::Bool(0)));
+    assert_eq!(value(b"filter"), Some(ShaderValue::Bool(0)));
+    assert_eq!(b.records[0].params.len(), 7);
+    let said = d.warnings.iter().filter(|w| w.code == "salvaged-field").count();
+    assert_eq!(said, 4, "{:?}", d.warnings);
+    assert!(!d.warnings.iter().any(|w| w.code == "skipped-text"), "{:?}", d.warnings);
+    assert!(ascii::write(&d.file).unwrap().bytes == bytes, "written back as it was");
+}
+
+#[test]
 fn a_shader_string_without_quotes_is_the_rest_of_the_line() {
     let bytes = with("ShBx", |b| b.replace("string \"D:\\Source\\T3dcodeII\\tech01.bmp\"", "string assets/tech01.bmp"));
     let d = assert_recovered(&bytes, TECH01);

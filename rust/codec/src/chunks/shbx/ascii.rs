@@ -187,13 +187,68 @@ fn parse_param_loose(line: &[u8]) -> Option<(ShaderParam, String)> {
     if let Ok(p) = parse_param(trimmed) {
         return Some((p, "blanks after the value dropped".into()));
     }
+    if let Some(read) = other_type_word(trimmed) {
+        return Some(read);
+    }
     let (name, after) = split_param_name(trimmed)?;
     let text = after.strip_prefix(b"string")?;
     let text = text.trim_ascii();
+    // 'single quotes', as other languages write strings: a path in them is the path inside.
+    if let Some(inner) = text.strip_prefix(b"'").and_then(|t| t.strip_suffix(b"'")) {
+        let assumed = format!("the string is in single quotes; read as \"{}\"", show(inner));
+        return Some((ShaderParam { name, value: ShaderValue::String(inner.to_vec()) }, assumed));
+    }
     let text = text.strip_prefix(b"\"").unwrap_or(text);
     let text = text.strip_suffix(b"\"").unwrap_or(text);
     let assumed = format!("the string has no quotes around it; took the rest of the line, \"{}\"", show(text));
     Some((ShaderParam { name, value: ShaderValue::String(text.to_vec()) }, assumed))
+}
+
+/// A parameter whose type is written in another case or spelling (`Float`, `String`, `colour`,
+/// `boolean`), or a bool given as a word (`true`, `off`): read as trueSpace's own form.
+fn other_type_word(line: &[u8]) -> Option<(ShaderParam, String)> {
+    let mut from = 0;
+    while let Some(k) = find(&line[from..], b": ") {
+        let k = from + k;
+        let after = &line[k + 2..];
+        let word = after.split(|&b| b == b' ').next().unwrap_or(b"");
+        let lower = word.to_ascii_lowercase();
+        let canon: &[u8] = match &lower[..] {
+            b"colour" => b"color",
+            b"boolean" => b"bool",
+            w => w,
+        };
+        if TYPES.contains(&canon) {
+            let rest = &after[word.len()..];
+            let name = line[..k].to_vec();
+            if canon == b"bool" {
+                let value = match &rest.trim_ascii().to_ascii_lowercase()[..] {
+                    b"true" | b"yes" | b"on" => Some(1),
+                    b"false" | b"no" | b"off" => Some(0),
+                    _ => None,
+                };
+                if let Some(v) = value {
+                    return Some((ShaderParam { name, value: ShaderValue::Bool(v) }, format!("`{}` read as `bool {v}`", show(after.trim_ascii()))));
+                }
+            }
+            if word != canon {
+                let mut rebuilt = line[..k + 2].to_vec();
+                rebuilt.extend_from_slice(canon);
+                rebuilt.extend_from_slice(rest);
+                let said = format!("the type `{}` read as `{}`", show(word), show(canon));
+                if let Ok(p) = parse_param(&rebuilt) {
+                    return Some((p, said));
+                }
+                // Its value may be irregular too (`String 'a.bmp'`); the rebuilt line has
+                // trueSpace's type word, so this goes one level deep.
+                if let Some((p, more)) = parse_param_loose(&rebuilt) {
+                    return Some((p, format!("{said}; {more}")));
+                }
+            }
+        }
+        from = k + 1;
+    }
+    None
 }
 
 fn c_err(c: &Cursor, at: usize, msg: String) -> Error {
