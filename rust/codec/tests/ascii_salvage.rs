@@ -176,6 +176,15 @@ fn a_shader_and_facet_in_capitals_are_read_as_written() {
 }
 
 #[test]
+fn a_texture_path_in_quotes_without_its_length_is_the_path_inside() {
+    // `texture: "tech01.bmp"` kept its quotes in the path, so no file matched it.
+    let bytes = with("Mat1", |b| b.replace("texture: 30D:\\Source\\T3dcodeII\\tech01.bmp ", "texture: \"D:\\Source\\T3dcodeII\\tech01.bmp\""));
+    let d = assert_recovered(&bytes, TECH01);
+    let w = d.warnings.iter().find(|w| w.message.contains("in quotes")).expect("said");
+    assert_eq!(w.place.line, 49, "{w}");
+}
+
+#[test]
 fn shader_parameters_typed_in_other_case_spelling_or_words_keep_their_values() {
     // Each of these lines was skipped, so the texture (`file name`) was lost with it.
     let bytes = with("ShBx", |b| {

@@ -155,8 +155,19 @@ fn path(f: &mut Fields, what: &str) -> Result<Vec<u8>, Error> {
     let at = c.pos;
     let counted = c.bytes().first().is_some_and(u8::is_ascii_digit);
     if !counted {
+        let line = c.rest_of_line();
+        // `texture: "wood.bmp"`, quoted as a shader box's file name is: the path inside.
+        if let Some(inner) = line.trim_ascii_end().strip_prefix(b"\"").and_then(|t| t.strip_suffix(b"\"")) {
+            if !tolerant {
+                c.pos = at;
+                return Err(c.err(ErrorKind::BadBody, "a path in quotes"));
+            }
+            f.read += 1;
+            f.warn(WarningCode::SalvagedField, at, format!("{what} is in quotes, without its length; read as \"{}\"", show(inner)));
+            return Ok(inner.to_vec());
+        }
         f.read += 1;
-        return Ok(c.rest_of_line().to_vec());
+        return Ok(line.to_vec());
     }
     if !tolerant {
         return Err(c.err(ErrorKind::BadBody, "the path's length does not match the text that follows it"));
