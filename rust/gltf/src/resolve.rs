@@ -11,7 +11,8 @@ use crate::{Image, TextureResolver};
 /// the Windows code page), so a stored `\xC9corce.bmp` meets the file `Écorce.bmp` on disk.
 pub fn base_name(path: &[u8]) -> String {
     let start = path.iter().rposition(|&b| b == b'\\' || b == b'/' || b == b':').map_or(0, |i| i + 1);
-    cobweb_codec::serde_text::to_text(&path[start..]).to_lowercase().trim().to_string()
+    // Quotes a hand edit left around a name are no part of it.
+    cobweb_codec::serde_text::to_text(&path[start..]).to_lowercase().trim().trim_matches(['"', '\'']).trim().to_string()
 }
 
 /// The folder part of a name such as `models/textures/Tech01.BMP` (`/` or `\\`), lower-cased.
@@ -205,6 +206,8 @@ mod tests {
         assert!(set.find(b"/home/x/WOOD.bmp").is_some());
         assert!(set.find(b"C:wood.bmp").is_some());
         assert!(set.find(b"D:\\other\\stone.bmp").is_none());
+        assert!(set.find(b"\"D:\\tS\\Wood.bmp\"").is_some(), "quotes are no part of a name");
+        assert!(set.find(b"'wood.bmp' ").is_some());
     }
 
     #[test]
