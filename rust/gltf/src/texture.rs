@@ -37,13 +37,16 @@ impl Coverage {
             return Coverage::Opaque;
         }
         let (mut opaque, mut clear, mut partial) = (0u64, 0u64, 0u64);
-        for p in img.to_rgba8().pixels() {
-            match p[3] {
-                255 => opaque += 1,
-                0..=8 => clear += 1,
-                247..=254 => opaque += 1,
-                _ => partial += 1,
-            }
+        let mut count = |a: u8| match a {
+            0..=8 => clear += 1,
+            247..=255 => opaque += 1,
+            _ => partial += 1,
+        };
+        // The usual layouts in place: a copy of a big texture would stay in a WASM memory.
+        match img {
+            DynamicImage::ImageRgba8(b) => b.pixels().for_each(|p| count(p[3])),
+            DynamicImage::ImageLumaA8(b) => b.pixels().for_each(|p| count(p[1])),
+            other => other.to_rgba8().pixels().for_each(|p| count(p[3])),
         }
         match (opaque, clear, partial) {
             (_, 0, 0) => Coverage::Opaque,
