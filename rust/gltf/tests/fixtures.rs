@@ -213,7 +213,7 @@ fn alpha_image(format: image::ImageFormat, outside: u8, gradient: bool) -> Vec<u
 fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colour_through() {
     // One cube per case, each with a Mat1 `t:` texture (flags 2 = TXTR_USE; 3 adds OVERLAY).
     // The label twice: as an overlay (composited) and, after it, plainly (cut out as it is).
-    let cases: [(&str, &str, u8, &str); 7] = [
+    let cases: [(&str, &str, u8, &str); 8] = [
         ("leaf", "leaf.tga", 2, "MASK"),
         ("glass", "glass.png", 2, "BLEND"),
         ("zeroed", "zeroed.tga", 2, "OPAQUE"),
@@ -221,6 +221,8 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
         ("bricks", "bricks.bmp", 2, "OPAQUE"),
         ("photo", "photo.jpg", 2, "OPAQUE"),
         ("sticker", "label.tga", 2, "MASK"),
+        // GIF, which 3DS models brought into trueSpace named (trueSpace 3 could not show it).
+        ("flag", "flag.gif", 2, "MASK"),
     ];
     let mut chunks = Vec::new();
     for (k, (object, name, flags, _)) in cases.iter().enumerate() {
@@ -246,6 +248,7 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
         Image { name: "label.tga".into(), bytes: alpha_image(Tga, 0, false) },
         Image { name: "bricks.bmp".into(), bytes: image_bytes(Bmp, true) },
         Image { name: "photo.jpg".into(), bytes: image_bytes(Jpeg, true) },
+        Image { name: "flag.gif".into(), bytes: alpha_image(image::ImageFormat::Gif, 0, false) },
     ]);
     let out = to_glb(&file, &images).expect("converts");
     save("fixture-texture-alpha.glb", &out.bytes);
