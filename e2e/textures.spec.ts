@@ -89,3 +89,44 @@ test('images dropped alone become textures of the model on screen', async ({ pag
   expect(distance).toBeGreaterThan(12);
   await expect(page.locator('#model-list option')).toHaveCount(2);
 });
+
+/** An uncompressed 32-bit TGA, 8 × 8: a green disc, and outside it `outside` as alpha. */
+function discTga(outside: number): Uint8Array {
+  const out = new Uint8Array(18 + 8 * 8 * 4);
+  out[2] = 2;
+  out[12] = 8;
+  out[14] = 8;
+  out[16] = 32;
+  out[17] = 8;
+  for (let y = 0; y < 8; y++) {
+    for (let x = 0; x < 8; x++) {
+      const inside = (x - 3.5) ** 2 + (y - 3.5) ** 2 < 9;
+      out.set([40, 170, 30, inside ? 255 : outside], 18 + (y * 8 + x) * 4);
+    }
+  }
+  return out;
+}
+
+test("a leaf texture's clear background is cut out of the surface on screen", async ({ page }) => {
+  // A quad (both windings) textured with a TGA opaque inside a disc: with the disc's background
+  // clear, the surface shows the disc alone (alphaMode MASK); with it opaque, the whole square.
+  const obj = 'mtllib leaf.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3 4/4\nf 4/4 3/3 2/2 1/1\n';
+  const files = (alpha: number) => [
+    { name: 'leaf.obj', bytes: new TextEncoder().encode(obj) },
+    { name: 'leaf.mtl', bytes: new TextEncoder().encode('newmtl leaf\nKd 1 1 1\nmap_Kd leaf.tga\n') },
+    { name: 'leaf.tga', bytes: discTga(alpha) },
+  ];
+  await openViewer(page, '?autoplay=0');
+  await hideGrid(page);
+  await dropFiles(page, files(255));
+  await settled(page);
+  const square = await viewPixels(page);
+  await dropFiles(page, files(0));
+  await settled(page);
+  const disc = await viewPixels(page);
+  expect(square.covered).toBeGreaterThan(0.01);
+  // The disc covers 28 of the 64 texels (0.44); filtering blurs its edge a little.
+  const ratio = disc.covered / square.covered;
+  expect(ratio, `disc ${disc.covered}, square ${square.covered}`).toBeGreaterThan(0.25);
+  expect(ratio, `disc ${disc.covered}, square ${square.covered}`).toBeLessThan(0.7);
+});
