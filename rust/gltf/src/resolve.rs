@@ -141,6 +141,8 @@ const TEXTURE_FOLDERS: &[&str] = &["textures", "texture", "maps", "images"];
 /// (a `models/` folder beside `textures/`), in that order of preference. Read when asked for.
 pub struct DirectoryResolver {
     by_name: HashMap<String, Vec<PathBuf>>,
+    /// The input's folder and its parent: where a stored path's folders are followed from.
+    roots: Vec<PathBuf>,
 }
 
 impl DirectoryResolver {
@@ -161,8 +163,10 @@ impl DirectoryResolver {
         texture_folders_in(dir, 1, &mut folders);
         // Game mods and CDs keep models and textures side by side (`meshes/`, `textures/`).
         let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+        let mut roots = vec![dir.to_path_buf()];
         if let Some(parent) = absolute.parent() {
             texture_folders_in(parent, 2, &mut folders);
+            roots.push(parent.to_path_buf());
         }
         let mut items = Vec::new();
         for (d, rank) in folders {
@@ -177,19 +181,61 @@ impl DirectoryResolver {
                 }
             }
         }
-        DirectoryResolver { by_name: ranked(items) }
+        DirectoryResolver { by_name: ranked(items), roots }
     }
+
+    /// A file the stored path's own folders lead to (`textures\\cars\\red.bmp`, `..\\maps\\a.bmp`),
+    /// from the input's folder or its parent, each name matched in any case: for textures in
+    /// folders deeper than the ones searched by name.
+    fn along_path(&self, path: &[u8]) -> Option<PathBuf> {
+        let text = cobweb_codec::serde_text::to_text(path);
+        let text = text.trim().trim_matches(['"', '\'']);
+        let text = text.rsplit_once(':').map_or(text, |(_, rest)| rest);
+        let parts: Vec<&str> = text.split(['\\', '/']).filter(|p| !p.is_empty() && *p != ".").collect();
+        if parts.len() < 2 || parts.len() > 16 {
+            return None;
+        }
+        for root in &self.roots {
+            for start in 0..parts.len() - 1 {
+                let rest = &parts[start..];
+                if rest.contains(&"..") {
+                    continue;
+                }
+                if let Some(found) = follow(root, rest) {
+                    return Some(found);
+                }
+            }
+        }
+        None
+    }
+}
+
+/// `root` / `parts`, each part matched in any case; the file, if that is one.
+fn follow(root: &Path, parts: &[&str]) -> Option<PathBuf> {
+    let mut at = root.to_path_buf();
+    for part in parts {
+        let want = base_name(part.as_bytes());
+        let entry = std::fs::read_dir(&at).ok()?.filter_map(|e| e.ok()).find(|e| base_name(e.file_name().as_encoded_bytes()) == want)?;
+        at = entry.path();
+    }
+    at.is_file().then_some(at)
 }
 
 impl TextureResolver for DirectoryResolver {
     fn find(&self, path: &[u8]) -> Option<Image> {
-        let p = lookup(&self.by_name, path)?.0.first()?;
-        let bytes = std::fs::read(p).ok()?;
+        let p = match lookup(&self.by_name, path) {
+            Some((found, _)) => found.first()?.clone(),
+            None => self.along_path(path)?,
+        };
+        let bytes = std::fs::read(&p).ok()?;
         Some(Image { name: p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(), bytes })
     }
 
     fn choice(&self, path: &[u8]) -> Option<String> {
-        let (found, how) = lookup(&self.by_name, path)?;
+        let Some((found, how)) = lookup(&self.by_name, path) else {
+            let p = self.along_path(path)?;
+            return Some(format!("texture \"{}\": found at {}, following the folders the model names", String::from_utf8_lossy(path), p.display()));
+        };
         let names: Vec<String> = found.iter().map(|p| p.display().to_string()).collect();
         choice_note(path, &names, how)
     }
@@ -264,6 +310,23 @@ mod tests {
         let r = DirectoryResolver::new(dir.join("meshes"));
         assert_eq!(r.find(b"..\\textures\\BARK.BMP").map(|i| i.bytes), Some(b"sibling".to_vec()));
         assert_eq!(r.find(b"leaf.bmp").map(|i| i.bytes), Some(b"beside".to_vec()), "the file beside the model first");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn the_cli_follows_the_folders_a_stored_path_names_below_the_model_or_beside_it() {
+        let dir = std::env::temp_dir().join(format!("cobweb-gltf-folders-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("mod").join("Models")).expect("temp dir");
+        std::fs::create_dir_all(dir.join("mod").join("Models").join("Skins").join("Cars")).expect("temp dir");
+        std::fs::create_dir_all(dir.join("mod").join("art").join("metal")).expect("temp dir");
+        std::fs::write(dir.join("mod").join("Models").join("Skins").join("Cars").join("Red.BMP"), b"red").expect("write");
+        std::fs::write(dir.join("mod").join("art").join("metal").join("steel.bmp"), b"steel").expect("write");
+        let r = DirectoryResolver::new(dir.join("mod").join("Models"));
+        assert_eq!(r.find(b"C:\\tS\\skins\\cars\\red.bmp").map(|i| i.bytes), Some(b"red".to_vec()));
+        assert_eq!(r.find(b"..\\ART\\Metal\\steel.bmp").map(|i| i.bytes), Some(b"steel".to_vec()));
+        assert!(r.choice(b"skins/cars/red.bmp").expect("a note").contains("following the folders"));
+        assert!(r.find(b"red.bmp").is_none(), "a bare name is searched by name only");
+        assert!(r.find(b"cars\\blue.bmp").is_none());
         std::fs::remove_dir_all(&dir).ok();
     }
 
