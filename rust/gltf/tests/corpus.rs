@@ -100,7 +100,8 @@ fn dwarf_without_textures_warns_keeps_its_uvs_and_still_converts() {
     // The images are lost, the mapping is not: the same positions and UVs as with the textures
     // found, so that a user who finds them again can apply them.
     let textured = to_glb(&read("dwarf.cob"), &textures()).expect("converts");
-    let attributes = |bytes: &[u8]| -> Vec<(Vec<[f32; 3]>, Vec<[f32; 2]>)> {
+    type PositionsAndUvs = Vec<(Vec<[f32; 3]>, Vec<[f32; 2]>)>;
+    let attributes = |bytes: &[u8]| -> PositionsAndUvs {
         let gltf = gltf::Gltf::from_slice(bytes).expect("parses");
         let blob = gltf.blob.as_deref().expect("BIN");
         let mut out = Vec::new();

@@ -179,7 +179,7 @@ fn an_obj_texture_tiled_with_mtl_options_is_tiled_in_the_cob_its_glb_and_the_obj
 }
 
 #[test]
-fn texture_names_are_stored_in_latin_1_and_one_trueSpace_cannot_store_is_renamed() {
+fn texture_names_are_stored_in_latin_1_and_one_truespace_cannot_store_is_renamed() {
     let bmp = || {
         let mut out = std::io::Cursor::new(Vec::new());
         image::RgbImage::from_pixel(2, 2, image::Rgb([90, 60, 30])).write_to(&mut out, image::ImageFormat::Bmp).expect("BMP");

@@ -368,10 +368,9 @@ impl<'a> Cursor<'a> {
             if i > 0 {
                 let before = self.pos;
                 self.skip_blanks();
+                let blanks_then_number = self.pos > before && self.bytes().first().is_some_and(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
                 if self.eat(b",") {
-                } else if self.eat(b";") {
-                    irregular = true;
-                } else if self.pos > before && self.bytes().first().is_some_and(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.')) {
+                } else if blanks_then_number || self.eat(b";") {
                     irregular = true;
                 } else {
                     self.pos = before;
