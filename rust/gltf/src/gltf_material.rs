@@ -158,8 +158,9 @@ impl Images {
                 }
             }
         };
-        // An overlay that needed no compositing is the image as it is: it serves plain use too.
-        if matches!(role, Role::Overlay(_)) && made.is_some_and(|i| !matches!(self.coverage(i), Coverage::Cutout | Coverage::Blended | Coverage::Composited)) && !self.by_key.contains_key(&plain) {
+        // An overlay that needed no compositing is the image as it is, and one not found or not
+        // readable is so plainly too (said once): either serves plain use too.
+        if matches!(role, Role::Overlay(_)) && made.is_none_or(|i| !matches!(self.coverage(i), Coverage::Cutout | Coverage::Blended | Coverage::Composited)) && !self.by_key.contains_key(&plain) {
             self.by_key.insert(plain, made);
         }
         self.by_key.insert(key, made);

@@ -213,7 +213,7 @@ fn alpha_image(format: image::ImageFormat, outside: u8, gradient: bool) -> Vec<u
 fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colour_through() {
     // One cube per case, each with a Mat1 `t:` texture (flags 2 = TXTR_USE; 3 adds OVERLAY).
     // The label twice: as an overlay (composited) and, after it, plainly (cut out as it is).
-    let cases: [(&str, &str, u8, &str); 8] = [
+    let cases: [(&str, &str, u8, &str); 10] = [
         ("leaf", "leaf.tga", 2, "MASK"),
         ("glass", "glass.png", 2, "BLEND"),
         ("zeroed", "zeroed.tga", 2, "OPAQUE"),
@@ -223,6 +223,9 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
         ("sticker", "label.tga", 2, "MASK"),
         // GIF, which 3DS models brought into trueSpace named (trueSpace 3 could not show it).
         ("flag", "flag.gif", 2, "MASK"),
+        // One image missing, as an overlay and then plainly: said once.
+        ("lost", "gone.tga", 3, "OPAQUE"),
+        ("lost again", "gone.tga", 2, "OPAQUE"),
     ];
     let mut chunks = Vec::new();
     for (k, (object, name, flags, _)) in cases.iter().enumerate() {
@@ -278,6 +281,8 @@ fn a_textures_alpha_cuts_out_or_blends_the_surface_and_an_overlay_shows_the_colo
             assert_eq!(img.to_rgba8().get_pixel(0, 0)[3], 0, "{name}: the image as it is, not the overlay's composite");
         }
     }
+    let missing: Vec<&str> = out.warnings.iter().filter(|w| w.code == "missing-texture").map(|w| w.message.as_str()).collect();
+    assert_eq!(missing.len(), 1, "{missing:?}");
     let ignored: Vec<&str> = out.warnings.iter().filter(|w| w.code == "texture-alpha-ignored").map(|w| w.message.as_str()).collect();
     assert_eq!(ignored.len(), 1, "{ignored:?}");
     assert!(ignored[0].contains("zeroed.tga"));
