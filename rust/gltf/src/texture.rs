@@ -97,20 +97,17 @@ fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
 /// PNG/JPEG unchanged (after checking they decode: a broken file must warn, not reach the
 /// viewer); other formats converted to PNG.
 pub fn embed(name: &str, bytes: &[u8]) -> Result<Embedded, String> {
-    match format_of(name, bytes) {
-        Some(ImageFormat::Png) => {
-            let img = load(bytes, ImageFormat::Png).map_err(|e| format!("{name}: {e}"))?;
-            Ok(Embedded { mime: "image/png", bytes: bytes.to_vec(), alpha: Coverage::of(&img) })
-        }
-        Some(ImageFormat::Jpeg) => {
-            load(bytes, ImageFormat::Jpeg).map_err(|e| format!("{name}: {e}"))?;
-            Ok(Embedded { mime: "image/jpeg", bytes: bytes.to_vec(), alpha: Coverage::Opaque })
-        }
-        _ => {
-            let img = decode(name, bytes)?;
-            Ok(Embedded { mime: "image/png", bytes: png(&img)?, alpha: Coverage::of(&img) })
-        }
-    }
+    embedded(name, bytes, &decode(name, bytes)?)
+}
+
+/// [`embed`] of an image already decoded from `bytes`.
+fn embedded(name: &str, bytes: &[u8], img: &DynamicImage) -> Result<Embedded, String> {
+    let alpha = Coverage::of(img);
+    Ok(match format_of(name, bytes) {
+        Some(ImageFormat::Png) => Embedded { mime: "image/png", bytes: bytes.to_vec(), alpha },
+        Some(ImageFormat::Jpeg) => Embedded { mime: "image/jpeg", bytes: bytes.to_vec(), alpha },
+        _ => Embedded { mime: "image/png", bytes: png(img)?, alpha },
+    })
 }
 
 /// [`embed`] for a texture trueSpace lays over the object's colour (TXTR_OVERLAY): where it is
@@ -119,7 +116,7 @@ pub fn embed(name: &str, bytes: &[u8]) -> Result<Embedded, String> {
 pub fn embed_over(name: &str, bytes: &[u8], under: [f32; 3]) -> Result<Embedded, String> {
     let img = decode(name, bytes)?;
     if !matches!(Coverage::of(&img), Coverage::Cutout | Coverage::Blended) {
-        return embed(name, bytes);
+        return embedded(name, bytes, &img);
     }
     let under = under.map(|c| if c.is_finite() { c.clamp(0.0, 1.0) * 255.0 } else { 0.0 });
     let mut out = image::RgbImage::new(img.width(), img.height());
