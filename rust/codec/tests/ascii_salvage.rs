@@ -159,6 +159,27 @@ fn a_colour_typed_in_0_to_255_is_scaled_and_said_and_one_just_past_1_is_not() {
     assert_eq!(material(&ascii::read(&bright).unwrap()).color, [1.5, 0.5, 0.5]);
     let white = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 1,1,1"));
     assert_eq!(material(&ascii::read(&white).unwrap()).color, [1.0, 1.0, 1.0]);
+    // Typed with a point, whole numbers past 1 are an over-bright colour, not 0–255.
+    let pointed = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 2.0,0,0"));
+    assert_eq!(material(&ascii::read(&pointed).unwrap()).color, [2.0, 0.0, 0.0]);
+}
+
+/// Found by the round-trip property: a model's over-bright colour of whole numbers (here from a
+/// binary file or an import) was written `rgb -0,2,-0` and read back as 0–255.
+#[test]
+fn an_over_bright_whole_colour_is_written_so_that_it_reads_back_as_itself() {
+    let bytes = with("Mat1", |b| b.replace("rgb 0.784314,0.117647,0.0784314", "rgb 1,1,1"));
+    let mut d = ascii::read(&bytes).expect("opens");
+    for c in &mut d.file.chunks {
+        if let Body::Material(m) = &mut c.body {
+            m.color = [-0.0, 2.0, 255.0];
+            c.original = None;
+        }
+    }
+    let written = ascii::write(&d.file).unwrap().bytes;
+    let back = ascii::read(&written).expect("opens");
+    assert_eq!(material(&back).color, [-0.0, 2.0, 255.0]);
+    assert!(!back.warnings.iter().any(|w| w.message.contains("0–255")), "{:?}", back.warnings);
 }
 
 #[test]

@@ -38,9 +38,11 @@ fn read_fields(f: &mut Fields, is_procedural_chunk: bool) -> Result<Material, Er
     f.c.skip_ws();
     let at = f.c.pos;
     let mut color = f.list::<3>(b"rgb", "the colour", d.color)?;
-    // `rgb 255,128,0`: whole numbers past 1 are a hand edit in the 0–255 scale the shader
-    // box's colours use (trueSpace's own are 0–1). The tolerant read scales them and says so.
-    if color.iter().any(|&c| c > 1.0) && color.iter().all(|&c| c.fract() == 0.0 && (0.0..=255.0).contains(&c)) {
+    // `rgb 255,128,0`: whole numbers past 1, typed without a point, are a hand edit in the 0–255
+    // scale the shader box's colours use (trueSpace's own are 0–1). The tolerant read scales them
+    // and says so. Our writer puts a point in an over-bright whole colour so that it reads back.
+    let typed = &f.c.file()[at..f.c.pos];
+    if looks_0_to_255(&color) && !typed.iter().any(|b| matches!(b, b'.' | b'e' | b'E')) {
         if !f.tolerant() {
             return Err(f.c.err(ErrorKind::BadBody, "a colour in 0–255"));
         }
@@ -294,6 +296,11 @@ fn facet_byte(b: u8) -> Facet {
     }
 }
 
+/// Whole numbers past 1: what a colour typed in 0–255 holds.
+fn looks_0_to_255(color: &[f32; 3]) -> bool {
+    color.iter().any(|&c| c > 1.0) && color.iter().all(|&c| c.fract() == 0.0 && (0.0..=255.0).contains(&c))
+}
+
 pub fn write(o: &mut Out, m: &Material) -> Result<(), String> {
     o.s("mat# ").i(i64::from(m.number)).nl();
     o.s("shader: ");
@@ -314,7 +321,15 @@ pub fn write(o: &mut Out, m: &Material) -> Result<(), String> {
         Facet::Other(b) => o.s(&format!("0x{b:02x},{a}")),
     };
     o.nl();
-    o.s("rgb ").fs(&m.color, ",").nl();
+    if looks_0_to_255(&m.color) {
+        o.s("rgb ");
+        for (i, &v) in m.color.iter().enumerate() {
+            o.s(if i > 0 { "," } else { "" }).f(v).s(".0");
+        }
+        o.nl();
+    } else {
+        o.s("rgb ").fs(&m.color, ",").nl();
+    }
     o.s("alpha ").f(m.alpha).s("  ka ").f(m.ka).s("  ks ").f(m.ks).s("  exp ").f(m.exp).s("  ior ").f(m.ior);
     if let Some(kd) = m.kd {
         o.s("  kd ").f(kd);
