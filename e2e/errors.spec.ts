@@ -5,7 +5,7 @@ import { chunkRows, dropFiles, expect, fromCorpus, hideGrid, openViewer, settled
 import { readFileSync } from 'node:fs';
 import { corpusFile } from './support/codec';
 
-test('a truncated dwarf gives a banner with its byte offset and the previous model stays', async ({ page }) => {
+test('a dwarf cut inside its first chunk gives a banner with its byte offset and the previous model stays', async ({ page }) => {
   await openViewer(page);
   await hideGrid(page);
   const molecule = fromCorpus('molecule.cob')[0]!;
@@ -15,10 +15,11 @@ test('a truncated dwarf gives a banner with its byte offset and the previous mod
   expect(await chunkRows(page)).toBe(rows);
   const before = await viewPixels(page);
 
-  // Cut inside a chunk: a chunk's size runs past the end. (The CRLF-damaged dwarf of the
-  // corpus opens now, its damaged channels kept as they are.)
+  // Cut inside its first chunk, the thumbnail: nothing before the cut to show. (A file cut
+  // later opens what comes before the cut, and the CRLF-damaged dwarf of the corpus opens,
+  // its damaged channels kept as they are.)
   const dwarf = fromCorpus('dwarf.cob')[0]!;
-  const damaged = { name: 'dwarf.truncated.cob', bytes: dwarf.bytes.slice(0, 500_000) };
+  const damaged = { name: 'dwarf.truncated.cob', bytes: dwarf.bytes.slice(0, 600) };
   expect(openError(DAMAGED.split('/').pop()!, fromCorpus(DAMAGED)[0]!.bytes), 'the CRLF-damaged dwarf opens').toBeNull();
   const expected = openError(damaged.name, damaged.bytes);
   expect(expected, 'the codec rejects the truncated file').not.toBeNull();
@@ -38,6 +39,23 @@ test('a truncated dwarf gives a banner with its byte offset and the previous mod
   await dropFiles(page, fromCorpus('spider_6_6.cob'));
   await settled(page);
   await expect(banner).toBeHidden();
+});
+
+test('a dwarf whose download stopped shows what came before the cut and says where it was cut', async ({ page }) => {
+  await openViewer(page);
+  await hideGrid(page);
+  const dwarf = fromCorpus('dwarf.cob')[0]!;
+  const cut = { name: 'dwarf.cut.cob', bytes: dwarf.bytes.slice(0, 500_000) };
+  expect(openError(cut.name, cut.bytes), 'the codec opens the cut file').toBeNull();
+  await dropFiles(page, [cut]);
+  await settled(page);
+  await expect(page.locator('[data-testid=error]')).toBeHidden();
+  expect(await chunkRows(page)).toBe(infoOf(cut.name, cut.bytes).chunks.length);
+  expect((await viewPixels(page)).covered, 'the dwarf is on screen').toBeGreaterThan(0.005);
+  const said = page.locator('#warnings li[data-code=truncated]');
+  await expect(said).toHaveCount(1);
+  await expect(said).toContainText('499643');
+  await expect(said).toContainText('708 chunks before it are read');
 });
 
 test('an object named with HTML shows the name as text', async ({ page }) => {

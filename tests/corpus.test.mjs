@@ -3,6 +3,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { corpusFiles, damaged, label, open, thrown, Document } from './wasm.mjs';
+import { validate } from './validator.mjs';
 
 for (const path of corpusFiles()) {
   test(`info of ${label(path)} lists every chunk, END last`, () => {
@@ -46,12 +47,31 @@ test('the CRLF-damaged dwarf opens, its four shortened channels kept as they are
   assert.ok(doc.glb().length > 100_000);
 });
 
-test('a truncated dwarf is refused with the byte offset of the chunk that runs past the end', () => {
+test('a truncated dwarf opens what comes before the cut, says where, and its GLB is valid glTF', async () => {
+  // A download that stopped at byte 500,000, inside a channel.
+  const dwarf = readFileSync(corpusFiles().find((x) => label(x) === 'assimp/dwarf.cob'));
+  const cut = dwarf.subarray(0, 500_000);
+  const doc = Document.open('dwarf.cut.cob', cut);
+  const info = JSON.parse(doc.info_json());
+  const said = info.warnings.find((w) => w.code === 'truncated');
+  assert.ok(said, JSON.stringify(info.warnings.slice(0, 3)));
+  assert.equal(said.offset, 499_643);
+  assert.equal(said.type, 'Chan');
+  assert.match(said.message, /the 708 chunks before it are read/);
+  assert.equal(info.chunks.length, 708);
+  const glb = doc.glb();
+  assert.ok(JSON.parse(doc.stats_json()).triangles > 1000);
+  await validate(glb, 'dwarf.cut.glb');
+  // Nothing the user gave is lost: the binary export is the cut file, byte for byte.
+  assert.deepEqual(Buffer.from(doc.export('binary')), Buffer.from(cut));
+});
+
+test('a dwarf cut inside its first chunk is refused with that chunk and its byte offset', () => {
   const dwarf = corpusFiles().find((x) => label(x) === 'assimp/dwarf.cob');
-  const err = thrown(() => Document.open('dwarf.cut.cob', readFileSync(dwarf).subarray(0, 500_000)));
+  const err = thrown(() => Document.open('dwarf.cut.cob', readFileSync(dwarf).subarray(0, 600)));
   assert.equal(err.file, 'dwarf.cut.cob');
-  assert.ok(err.offset > 32 && err.offset < 500_000, `offset ${err.offset}`);
-  assert.match(err.message, new RegExp(`byte ${err.offset}`));
+  assert.equal(err.offset, 32);
+  assert.match(err.message, /chunk BitM id 0 at byte 32: .*truncated/);
 });
 
 test('a binary file whose LF bytes a text-mode transfer made CR LF opens as it was, saying so', () => {

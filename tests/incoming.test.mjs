@@ -67,7 +67,8 @@ test('a file too big for the codec memory is an out-of-memory error naming it', 
 
 test('a truncated file read this way gets the same error as through open', () => {
   const path = corpusFiles().find((p) => /dwarf\.cob$/.test(p));
-  const bytes = readFileSync(path).subarray(0, 5000);
+  // Cut inside its first chunk: nothing before the cut to show.
+  const bytes = readFileSync(path).subarray(0, 600);
   const message = (fn) => {
     try {
       fn();

@@ -18,7 +18,7 @@ fn a_folder_with_one_bad_file_converts_the_rest_and_exits_1() {
     copy("dwarf.cob", &input.join("a/dwarf.cob"));
     copy("molecule_ascii.cob", &input.join("b/Molecule.COB"));
     copy("spider_6_6.cob", &input.join("spider.scn"));
-    std::fs::write(input.join("b/broken.cob"), cobweb_testkit::truncated_dwarf()).unwrap();
+    std::fs::write(input.join("b/broken.cob"), cobweb_testkit::unreadable_dwarf()).unwrap();
     std::fs::write(input.join("notes.txt"), "not a model").unwrap();
     let out_dir = work.path().join("out");
 

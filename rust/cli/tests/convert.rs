@@ -93,23 +93,35 @@ fn a_caligari_output_keeps_the_input_flavour_unless_told() {
 }
 
 #[test]
-fn a_truncated_dwarf_is_rejected_with_the_offset_of_the_chunk_that_runs_past_the_end() {
+fn an_unreadable_dwarf_is_rejected_with_the_offset_of_the_chunk_that_runs_past_the_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = out(&dir, "cut.cob");
+    std::fs::write(&input, cobweb_testkit::unreadable_dwarf()).unwrap();
+    let target = out(&dir, "cut.glb");
+    let run = cobweb(&["convert", &input, &target]);
+    assert_eq!(run.code, 1);
+    let line = run.stderr.lines().find(|l| l.starts_with("error: ")).expect("an error line");
+    assert!(line.starts_with(&format!("error: {input}: chunk BitM id 0 at byte 32: ")) && line.contains("truncated"), "{line}");
+    assert!(!std::path::Path::new(&target).exists(), "nothing is written for a bad input");
+}
+
+#[test]
+fn a_truncated_dwarf_converts_what_comes_before_the_cut_and_names_the_chunk_and_offset() {
     let dir = tempfile::tempdir().unwrap();
     let input = out(&dir, "cut.cob");
     std::fs::write(&input, cobweb_testkit::truncated_dwarf()).unwrap();
     let target = out(&dir, "cut.glb");
     let run = cobweb(&["convert", &input, &target]);
-    assert_eq!(run.code, 1);
-    let line = run.stderr.lines().find(|l| l.starts_with("error: ")).expect("an error line");
-    assert!(line.starts_with(&format!("error: {input}: chunk ")), "{line}");
-    let offset: u64 = line
-        .split("at byte ")
-        .nth(1)
-        .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("no byte offset in {line}"));
-    assert!((32..500_000).contains(&offset) && line.contains("truncated"), "{line}");
-    assert!(!std::path::Path::new(&target).exists(), "nothing is written for a bad input");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let line = run.stderr.lines().find(|l| l.contains("truncated")).expect("a warning line");
+    assert!(line.starts_with(&format!("warning: {input}: chunk Chan id 246229832 at byte 499643: ")), "{line}");
+    assert!(line.contains("the 708 chunks before it are read"), "{line}");
+    let json = glb_json(&std::fs::read(&target).expect("the GLB"));
+    assert!(!json["meshes"].as_array().unwrap().is_empty(), "the dwarf's meshes, which come before the cut");
+    // Written back as binary, the cut file is the same bytes.
+    let back = out(&dir, "back.cob");
+    assert_eq!(cobweb(&["convert", "--quiet", &input, &back]).code, 0);
+    assert!(std::fs::read(&back).unwrap() == cobweb_testkit::truncated_dwarf());
 }
 
 #[test]

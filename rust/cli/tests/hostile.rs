@@ -18,17 +18,26 @@ fn run_all_commands(path: &str) -> Vec<i32> {
 }
 
 #[test]
-fn truncated_binary_files_are_errors() {
+fn truncated_binary_files_are_errors_until_a_whole_chunk_is_there_then_open_but_do_not_validate() {
     let dwarf = std::fs::read(corpus_file("dwarf.cob")).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    // Inside the header, inside the first chunk header, inside the mesh, inside a Chan, inside END.
-    for len in [0, 10, 31, 40, 5_000, 331_900, dwarf.len() - 5] {
+    // Inside the header, inside the first chunk header, inside the thumbnail: nothing to show.
+    for len in [0, 10, 31, 40, 600] {
         let path = dir.path().join(format!("cut{len}.cob"));
         std::fs::write(&path, &dwarf[..len]).unwrap();
         let codes = run_all_commands(path.to_str().unwrap());
         assert!(codes.iter().all(|&c| c == 1), "cut at {len}: {codes:?}");
         let run = cobweb(&["info", path.to_str().unwrap()]);
         assert!(run.stderr.starts_with(&format!("error: {}: ", path.display())), "{}", run.stderr);
+    }
+    // Inside a channel, inside the mesh, inside END: what comes before opens; it is not valid.
+    for len in [5_000, 331_900, dwarf.len() - 5] {
+        let path = dir.path().join(format!("cut{len}.cob"));
+        std::fs::write(&path, &dwarf[..len]).unwrap();
+        let codes = run_all_commands(path.to_str().unwrap());
+        assert_eq!(codes, [0, 1, 0, 0], "cut at {len}: info, validate, convert, convert to ASCII");
+        let run = cobweb(&["info", path.to_str().unwrap()]);
+        assert!(run.stderr.contains(&format!("warning: {}: chunk ", path.display())) && run.stderr.contains("truncated"), "{}", run.stderr);
     }
 }
 

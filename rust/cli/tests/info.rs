@@ -124,7 +124,7 @@ fn text_output_lists_the_tree() {
 fn the_damaged_file_is_an_error_and_the_rest_still_print() {
     let dir = tempfile::tempdir().unwrap();
     let cut = dir.path().join("cut.cob").display().to_string();
-    std::fs::write(&cut, cobweb_testkit::truncated_dwarf()).unwrap();
+    std::fs::write(&cut, cobweb_testkit::unreadable_dwarf()).unwrap();
     let run = cobweb(&["info", "--json", &cut, &corpus_file("molecule.cob")]);
     assert_eq!(run.code, 1);
     assert!(run.stderr.starts_with(&format!("error: {cut}: ")), "{}", run.stderr);

@@ -30,7 +30,13 @@ fn the_damaged_file_is_invalid() {
     std::fs::write(&cut, cobweb_testkit::truncated_dwarf()).unwrap();
     let run = cobweb(&["validate", &corpus_file("molecule.cob"), &cut]);
     assert_eq!(run.code, 1);
-    assert!(run.stderr.starts_with(&format!("error: {cut}: chunk ")), "{}", run.stderr);
+    let first_error = run.stderr.lines().find(|l| l.starts_with("error: ")).unwrap_or_default();
+    assert!(first_error.starts_with(&format!("error: {cut}: chunk Chan id 246229832 at byte 499643: ")) && first_error.contains("truncated"), "{}", run.stderr);
+    assert!(!run.stderr.lines().any(|l| l.starts_with("warning:") && l.contains("truncated")), "said once, as an error: {}", run.stderr);
+    std::fs::write(&cut, cobweb_testkit::unreadable_dwarf()).unwrap();
+    let run = cobweb(&["validate", &cut]);
+    assert_eq!(run.code, 1);
+    assert!(run.stderr.starts_with(&format!("error: {cut}: chunk BitM id 0 at byte 32: ")), "{}", run.stderr);
 }
 
 fn chunk(kind: ChunkType, minor: u16, id: u32, parent: u32, body: Body) -> Chunk {

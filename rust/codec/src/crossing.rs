@@ -44,7 +44,12 @@ pub fn bound_chunks(file: &File, flavour: Flavour) -> Vec<Warning> {
         })
         .collect();
     let after = &file.extras.after_end;
-    if flavour == Flavour::Ascii && !ascii::after_end_fits(after) {
+    if flavour == Flavour::Ascii && !after.is_empty() && !ascii::ends_with_end(file) {
+        let last = file.chunks.last();
+        let place = Place { chunk: last.map(|c| (c.header.kind, c.header.id)), offset: last.map_or(0, |c| c.span.offset + c.span.len), ..Place::default() };
+        let message = format!("the {} bytes after the last chunk read (the file is cut short or damaged there) are not understood, so an ASCII copy leaves them out", after.len());
+        bound.push(Warning::new(WarningCode::FlavourBound, place, message));
+    } else if flavour == Flavour::Ascii && !ascii::after_end_fits(after) {
         let end = file.chunks.last().filter(|c| c.header.kind == crate::model::ChunkType::END);
         let place = Place { chunk: end.map(|c| (c.header.kind, c.header.id)), offset: end.map_or(0, |c| c.span.offset + c.span.len), ..Place::default() };
         let message = format!("the {} bytes after the END chunk cannot follow it on its line in ASCII; an ASCII copy puts them on a line of their own", after.len());

@@ -368,6 +368,10 @@ warning_codes! {
         MissingEnd = "missing-end",
         /// Bytes after the `END ` chunk (kept and written back).
         TrailingData = "trailing-data",
+        /// A binary file that ends inside a chunk: what comes before is read, the rest kept.
+        Truncated = "truncated",
+        /// A binary chunk header too damaged to read on from: what comes before is read, the rest kept.
+        DamagedHeader = "damaged-header",
         /// A parent id that names no earlier chunk that can own children.
         OrphanParent = "orphan-parent",
         /// A chunk the other flavour cannot hold: writing that flavour drops it or fails.

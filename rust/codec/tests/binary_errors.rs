@@ -113,21 +113,112 @@ fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
 }
 
 #[test]
-fn a_size_beyond_the_end_of_the_file_is_a_bad_chunk_header() {
+fn a_first_chunk_whose_size_runs_past_the_end_is_an_error_as_nothing_can_be_shown() {
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"Unit", 1, 3, 5000, &[2, 0]));
     let e = read(&f).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!((e.place.chunk, e.place.offset), (Some((ChunkType::UNIT, 3)), 32));
+    assert!(e.message.contains("truncated"), "{}", e.message);
 }
 
+/// What a download that stopped leaves: the chunks before the cut are read, the bytes after the
+/// last whole chunk are kept and go back as they came.
 #[test]
-fn a_file_ending_inside_a_chunk_header_is_truncated() {
+fn a_file_ending_inside_a_chunk_header_keeps_the_chunks_before_it_and_the_rest_as_bytes() {
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"Unit", 1, 3, 2, &[2, 0]));
     f.extend_from_slice(&END[..9]);
-    let e = read(&f).unwrap_err();
-    assert_eq!((e.kind(), e.place.offset), (ErrorKind::Truncated, 32 + 22));
+    let d = read(&f).unwrap();
+    assert_eq!(d.file.chunks.len(), 1);
+    assert_eq!(d.file.chunks[0].body, Body::Unit(Unit { units: 2 }));
+    let w = d.warnings.iter().find(|w| w.code == "truncated").expect("said");
+    assert_eq!(w.place.offset, 32 + 22, "{w}");
+    assert!(w.message.contains("the 9 bytes from here on are kept"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f, "written back as it came");
+    // ASCII cannot hold the 9 bytes: said at open time and when writing, and the rest is written.
+    assert!(d.warnings.iter().any(|w| w.code == "flavour-bound" && w.message.contains("the 9 bytes after the last chunk")), "{:?}", d.warnings);
+    let a = ascii::write(&d.file).unwrap();
+    assert!(a.warnings.iter().any(|w| w.code == "dropped-chunk" && w.message.contains("9 bytes")), "{:?}", a.warnings);
+    assert_eq!(ascii::read(&a.bytes).unwrap().file.chunks[0].body, Body::Unit(Unit { units: 2 }));
+}
+
+/// A two-quad mesh of five vertices and two UVs, after a Unit.
+fn unit_and_mesh() -> (Vec<u8>, usize) {
+    let mesh = cobweb_testkit::mesh_of(
+        8,
+        node("Cut", 0),
+        vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [2.0, 0.0, 0.0]],
+        vec![[0.0, 0.0], [1.0, 1.0]],
+        vec![(0, 0, vec![(0, 0), (1, 1), (2, 1), (3, 0)]), (0, 0, vec![(1, 0), (4, 1), (2, 1)])],
+        0,
+        0,
+    );
+    let f = file(vec![chunk(b"Unit", 0, 1, 1, 0, Body::Unit(Unit { units: 2 })), chunk(b"PolH", 0, 8, 2, 0, Body::PolH(mesh)), end()]);
+    let bytes = binary::write(&f).unwrap().bytes;
+    let mesh_at = 32 + 22;
+    (bytes, mesh_at)
+}
+
+#[test]
+fn a_mesh_the_files_end_cuts_into_shows_its_vertices_and_the_faces_before_the_cut() {
+    let (whole, mesh_at) = unit_and_mesh();
+    // Cut 10 bytes into the second face (a triangle: 5 bytes of head, 24 of corners), then at
+    // every byte of the mesh: never an error, never more than what the bytes hold.
+    let faces_end = whole.len() - 20 - 4;
+    let cut = &whole[..faces_end - 14];
+    let d = read(cut).unwrap();
+    let Body::PolH(m) = &d.file.chunks[1].body else { panic!("{:?}", d.file.chunks[1].body) };
+    assert_eq!((m.vertices.len(), m.uvs.len(), m.faces.len()), (5, 2, 1));
+    assert_eq!(m.faces[0].corner_count, 4);
+    let w = d.warnings.iter().find(|w| w.code == "truncated").expect("said");
+    assert_eq!((w.place.chunk, w.place.offset), (Some((ChunkType::POLH, 2)), mesh_at as u64), "{w}");
+    assert!(w.message.contains("all 5 vertices and 2 UVs, 1 of 2 faces"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, cut, "the cut bytes go back as they came");
+    // An ASCII copy holds the mesh as read, which reads back whole, and says so.
+    assert!(d.warnings.iter().any(|w| w.code == "flavour-bound" && w.place.chunk == Some((ChunkType::POLH, 2))), "{:?}", d.warnings);
+    let a = ascii::write(&d.file).unwrap();
+    assert!(a.warnings.iter().any(|w| w.code == "normalised-chunk" && w.message.contains("1 of 2 faces")), "{:?}", a.warnings);
+    let back = ascii::read(&a.bytes).unwrap();
+    assert_eq!(&back.file.chunks[1].body, &d.file.chunks[1].body);
+    for len in mesh_at + 1..whole.len() {
+        let d = read(&whole[..len]).unwrap_or_else(|e| panic!("cut at {len}: {e}"));
+        assert_eq!(binary::write(&d.file).unwrap().bytes, &whole[..len], "cut at {len}");
+        if let Some(Body::PolH(m)) = d.file.chunks.get(1).map(|c| &c.body) {
+            assert!(m.vertices.len() <= 5 && m.faces.len() <= 2, "cut at {len}");
+        }
+    }
+}
+
+#[test]
+fn a_damaged_chunk_header_mid_file_is_kept_as_it_is_and_reading_goes_on() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 3, 2, &[2, 0]));
+    f.extend(raw_chunk(b"\x00\x01Mt", 8, 4, 6, b"abcdef"));
+    f.extend(raw_chunk(b"Unit", 1, 5, 2, &[3, 0]));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    let bodies: Vec<_> = d.file.chunks.iter().map(|c| &c.body).collect();
+    assert_eq!(bodies[0], &Body::Unit(Unit { units: 2 }));
+    assert_eq!(bodies[1], &Body::Raw(Raw { flavour: Flavour::Binary, data: b"abcdef".to_vec() }));
+    assert_eq!(bodies[2], &Body::Unit(Unit { units: 3 }));
+    assert_eq!(bodies[3], &Body::End);
+    let w = d.warnings.iter().find(|w| w.code == "damaged-header").expect("said");
+    assert_eq!(w.place.offset, 32 + 22, "{w}");
+    assert!(w.message.contains("reading goes on from there"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+#[test]
+fn a_damaged_size_field_is_read_to_the_next_chunk_header_and_written_back_as_it_came() {
+    let (whole, mesh_at) = unit_and_mesh();
+    let mut f = whole.clone();
+    f[mesh_at + 16..mesh_at + 20].copy_from_slice(&9_999_999u32.to_le_bytes());
+    let d = read(&f).unwrap();
+    assert_eq!(d.file.chunks[1].body, read(&whole).unwrap().file.chunks[1].body, "the mesh is read whole");
+    let w = d.warnings.iter().find(|w| w.code == "damaged-header").expect("said");
+    assert!(w.message.contains("9999999") && w.message.contains("read to there"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
 }
 
 #[test]

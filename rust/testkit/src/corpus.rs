@@ -56,10 +56,18 @@ pub const TRUESPACE: [&str; 8] = [
 /// into LF in four channels). It opens: those chunks are read to the next real header.
 pub const BROKEN: &str = "history/dwarf.broken-pre-a50b94d.cob";
 
-/// A binary file the reader refuses: the dwarf cut at byte 500,000, inside a chunk whose size
-/// runs past the end.
+/// The dwarf cut at byte 500,000, inside a channel whose size runs past the end, as a download
+/// that stopped leaves it: the 708 chunks before the cut open, with a `truncated` warning.
 pub fn truncated_dwarf() -> Vec<u8> {
     let mut bytes = std::fs::read(assimp().join("dwarf.cob")).expect("the dwarf");
     bytes.truncate(500_000);
+    bytes
+}
+
+/// A binary file the reader refuses: the dwarf cut at byte 600, inside its first chunk (the
+/// thumbnail), so that nothing before the cut can be shown.
+pub fn unreadable_dwarf() -> Vec<u8> {
+    let mut bytes = std::fs::read(assimp().join("dwarf.cob")).expect("the dwarf");
+    bytes.truncate(600);
     bytes
 }

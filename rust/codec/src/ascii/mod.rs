@@ -389,6 +389,10 @@ fn write_lines(file: &File) -> Result<Written, Error> {
                 continue;
             }
         }
+        if let Some(original) = chunk.original.as_ref().filter(|o| o.raw.flavour != Flavour::Ascii) {
+            let message = format!("{} id {} was {}", h.kind.display().trim_end(), h.id, original.normalised.join("; "));
+            warnings.push(warn(WarningCode::NormalisedChunk, place, message));
+        }
         let mut o = Out::default();
         let res = match &chunk.original {
             // A salvaged chunk's text is what the user gave: it goes back as it was.
@@ -420,6 +424,11 @@ fn write_lines(file: &File) -> Result<Written, Error> {
         bytes.extend_from_slice(&o.buf);
     }
     let after = &file.extras.after_end;
+    if !after.is_empty() && !ends_with_end(file) {
+        let message = format!("the {} bytes a cut or damaged binary file ends with are not understood, so they cannot be written as ASCII; they were left out", after.len());
+        warnings.push(warn(WarningCode::DroppedChunk, Place::default(), message));
+        return Ok(Written { bytes, warnings });
+    }
     if !after_end_fits(after) {
         // Bytes from a binary file glued to `Size        0` would break the END line: they go
         // on a line of their own (the reader said so at open time).
@@ -427,6 +436,12 @@ fn write_lines(file: &File) -> Result<Written, Error> {
     }
     bytes.extend_from_slice(after);
     Ok(Written { bytes, warnings })
+}
+
+/// Whether the file's last chunk is `END ` (after it, kept bytes are the file's own tail; without
+/// it, the unread rest of a binary file cut short).
+pub(crate) fn ends_with_end(file: &File) -> bool {
+    file.chunks.last().is_some_and(|c| c.header.kind == ChunkType::END)
 }
 
 /// Whether bytes kept after END can follow `Size        0` as they are: the rest of that line
@@ -464,6 +479,9 @@ fn body(o: &mut Out, body: &Body) -> Result<(), String> {
 /// Whether [`write`] writes this chunk as it is: `Err` says what it would drop or refuse. A
 /// mesh's lists are not printed for the check; only its name and axes can fail.
 pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
+    if let Some(original) = chunk.original.as_ref().filter(|o| o.raw.flavour != Flavour::Ascii) {
+        return Err(format!("it was {}, not its bytes", original.normalised.join("; ")));
+    }
     let mut o = Out::default();
     match &chunk.body {
         Body::Raw(r) if r.flavour != Flavour::Ascii => Err("it holds binary data we do not interpret, which ASCII cannot hold".into()),

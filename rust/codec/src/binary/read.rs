@@ -34,36 +34,55 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         }
         let prev = chunks.last().map(|c| (c.header.kind, c.header.id, c.span.offset));
         let Some(h) = bytes.get(pos..pos + CHUNK_HEADER_LEN) else {
-            return Err(Error::new(
+            let e = Error::new(
                 ErrorKind::Truncated,
                 Place { chunk: prev.map(|p| (p.0, p.1)), offset: pos as u64, ..Place::default() },
                 format!(
                     "the file ends {} bytes into the next chunk header (a header is 20 bytes): it is truncated",
                     bytes.len() - pos
                 ),
-            ));
+            );
+            stop_early(e, WarningCode::Truncated, &chunks, bytes.len() - pos, &mut warnings)?;
+            break;
         };
-        if !valid_type(&h[..4]) {
-            return Err(garbage_header(bytes, pos, prev));
-        }
         let u16_at = |i: usize| u16::from_le_bytes([h[i], h[i + 1]]);
         let u32_at = |i: usize| u32::from_le_bytes([h[i], h[i + 1], h[i + 2], h[i + 3]]);
         let head = ChunkHeader { kind: ChunkType([h[0], h[1], h[2], h[3]]), major: u16_at(4), minor: u16_at(6), id: u32_at(8), parent: u32_at(12) };
         let size = u32_at(16);
         let body_start = pos + CHUNK_HEADER_LEN;
+        if !valid_type(&h[..4]) {
+            let e = garbage_header(bytes, pos, prev);
+            match next_chunk(bytes, body_start).filter(|_| size != UNKNOWN_SIZE) {
+                Some(next) => chunks.push(past_damage(bytes, pos, head, size, next, e, &mut warnings)),
+                None => {
+                    stop_early(e, WarningCode::DamagedHeader, &chunks, bytes.len() - pos, &mut warnings)?;
+                    break;
+                }
+            }
+            pos = chunks.last().map_or(pos, |c| c.span.offset as usize + c.span.len as usize);
+            continue;
+        }
         let end = if size == UNKNOWN_SIZE {
             None
         } else {
             let end = body_start as u64 + u64::from(size);
             if end > bytes.len() as u64 {
-                return Err(Error::new(
-                    ErrorKind::BadChunkHeader,
-                    Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
-                    format!(
-                        "its size field says {size} bytes but only {} remain in the file: the file is truncated or the header is damaged",
-                        bytes.len() - body_start
-                    ),
-                ));
+                let place = Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() };
+                let said = format!("its size field says {size} bytes but only {} remain in the file", bytes.len() - body_start);
+                if let Some(next) = next_chunk(bytes, body_start) {
+                    let e = Error::new(ErrorKind::BadChunkHeader, place, format!("{said}: its size field is damaged"));
+                    chunks.push(past_damage(bytes, pos, head, size, next, e, &mut warnings));
+                    pos = next;
+                    continue;
+                }
+                if let Some(chunk) = cut_mesh(bytes, pos, &head, size, &said, &mut warnings) {
+                    chunks.push(chunk);
+                    pos = bytes.len();
+                    break;
+                }
+                let e = Error::new(ErrorKind::BadChunkHeader, place, format!("{said}: the file is truncated"));
+                stop_early(e, WarningCode::Truncated, &chunks, bytes.len() - pos, &mut warnings)?;
+                break;
             }
             Some(end as usize)
         };
@@ -111,6 +130,87 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         line_breaks: LineBreaks::Lf,
     };
     Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings, repaired: None })
+}
+
+/// A binary file cut short (a download or copy that stopped) or damaged past reading further:
+/// the chunks before the place stay readable, and the bytes from there on are kept, unread, and
+/// written back after them, so that the file goes back as it came. With nothing read before
+/// it, there is nothing to show, and the error is the answer.
+fn stop_early(e: Error, code: WarningCode, chunks: &[Chunk], kept: usize, warnings: &mut Vec<Warning>) -> Result<(), Error> {
+    if chunks.is_empty() {
+        return Err(e);
+    }
+    let n = chunks.len();
+    let message = format!(
+        "{}; the {n} chunk{} before it {} read, and the {kept} byte{} from here on are kept as they are and written back",
+        e.message,
+        plural(n),
+        if n == 1 { "is" } else { "are" },
+        plural(kept)
+    );
+    warnings.push(Warning { code, place: e.place, message });
+    Ok(())
+}
+
+/// Where the next chunk starts after damage at `from`: the first header of a type and version we
+/// know whose size ends at the file's end or at another header of a type we know. (The scan is
+/// linear, and each damage is scanned past once.)
+fn next_chunk(bytes: &[u8], from: usize) -> Option<usize> {
+    (from..bytes.len().saturating_sub(CHUNK_HEADER_LEN - 1)).find(|&p| {
+        let h = &bytes[p..p + CHUNK_HEADER_LEN];
+        let kind = ChunkType([h[0], h[1], h[2], h[3]]);
+        let size = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
+        let end = (p + CHUNK_HEADER_LEN) as u64 + u64::from(size);
+        size != UNKNOWN_SIZE
+            && known_version(kind, u16::from_le_bytes([h[4], h[5]]), u16::from_le_bytes([h[6], h[7]]))
+            && (end == bytes.len() as u64 || (end < bytes.len() as u64 && known_header_at(bytes, end as usize)))
+    })
+}
+
+/// A damaged chunk, from its header at `pos` to the next chunk at `next`: typed when its body
+/// reads as its layout there (a size field hit by the damage), kept as it is otherwise; its
+/// bytes are written back as they came either way.
+fn past_damage(bytes: &[u8], pos: usize, head: ChunkHeader, size: u32, next: usize, e: Error, warnings: &mut Vec<Warning>) -> Chunk {
+    let start = pos + CHUNK_HEADER_LEN;
+    let span = Span { offset: pos as u64, line: 0, declared_size: i64::from(size), len: (next - pos) as u64 };
+    let mut scratch = Vec::new();
+    let typed = valid_type(&head.kind.0).then(|| decode(bytes, &head, start, Some(next), &mut scratch).ok()).flatten().filter(|(b, _)| !matches!(b, Body::Raw(_)));
+    let how = if typed.is_some() { "read to there" } else { "kept as they are" };
+    warnings.push(Warning {
+        code: WarningCode::DamagedHeader,
+        place: e.place,
+        message: format!(
+            "{}; the {} bytes to the next chunk header, at byte {next}, are {how} and written back as they came, and reading goes on from there",
+            e.message,
+            next - pos
+        ),
+    });
+    match typed {
+        Some((body, _)) => {
+            let note = format!("read to the next chunk header, at byte {next}, its size field being damaged");
+            let original = Original { raw: Raw { flavour: Flavour::Binary, data: bytes[pos..next].to_vec() }, normalised: vec![note] };
+            Chunk { header: head, span, body, original: Some(Box::new(original)) }
+        }
+        None => Chunk { header: head, span, body: Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[start..next].to_vec() }), original: None },
+    }
+}
+
+/// A mesh chunk the file's end cuts into: what it holds before the cut, typed, for the viewer;
+/// its bytes, to the file's end, kept as the chunk's original and written back as they are.
+fn cut_mesh(bytes: &[u8], pos: usize, head: &ChunkHeader, size: u32, said: &str, warnings: &mut Vec<Warning>) -> Option<Chunk> {
+    if head.kind != ChunkType(*b"PolH") || !known_version(head.kind, head.major, head.minor) {
+        return None;
+    }
+    let mut cur = Cursor::new(bytes, pos + CHUNK_HEADER_LEN, bytes.len(), (head.kind, head.id));
+    let (mesh, read) = polh::binary::read_cut(&mut cur, head.minor)?;
+    warnings.push(Warning {
+        code: WarningCode::Truncated,
+        place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
+        message: format!("{said}: the file is truncated; read: {read}; the chunk's bytes are kept as they are and written back"),
+    });
+    let span = Span { offset: pos as u64, line: 0, declared_size: i64::from(size), len: (bytes.len() - pos) as u64 };
+    let original = Original { raw: Raw { flavour: Flavour::Binary, data: bytes[pos..].to_vec() }, normalised: vec![format!("cut short by the file's end; written with what was read ({read})")] };
+    Some(Chunk { header: *head, span, body: Body::PolH(mesh), original: Some(Box::new(original)) })
 }
 
 /// Where the body of a chunk whose size says it ends at `end` really ends. A body a few bytes

@@ -28,6 +28,11 @@ pub fn write(file: &File) -> Result<Written, Error> {
             });
             continue;
         }
+        if let Some(original) = chunk.original.as_ref().filter(|o| o.raw.flavour == Flavour::Binary) {
+            // A chunk the file's end cut into: its bytes, header and all, go back as they came.
+            buf.extend_from_slice(&original.raw.data);
+            continue;
+        }
         check_body_matches(h, &chunk.body).map_err(|m| Error::cannot_write(place(buf.len()), m))?;
         if let Some(original) = &chunk.original {
             let what = if original.normalised.is_empty() { "its text was irregular".to_string() } else { original.normalised.join("; ") };

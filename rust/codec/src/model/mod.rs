@@ -48,7 +48,8 @@ pub struct FileExtras {
     #[serde(serialize_with = "serde_text::byte_count_opt")]
     pub header_padding: Option<Vec<u8>>,
     /// Everything after the `END ` chunk: binary bytes after its 20-byte header, or the ASCII
-    /// text after `Size        0` (a final newline an editor added, say).
+    /// text after `Size        0` (a final newline an editor added, say). In a binary file cut
+    /// short or damaged past reading on (no `END `), the bytes from where reading stopped.
     #[serde(serialize_with = "serde_text::byte_count")]
     pub after_end: Vec<u8>,
     /// How an ASCII file ends its lines, so that the ASCII writer ends them the same way.
@@ -166,7 +167,8 @@ pub struct Chunk {
 /// A salvaged chunk's text as it was in the file, and what a typed rewrite of it normalises.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Original {
-    /// The body text from the header line's newline up to the next chunk header.
+    /// The body text from the header line's newline up to the next chunk header; or, for a
+    /// binary chunk the file's end cuts into, its bytes from its header to the file's end.
     pub raw: Raw,
     /// What the typed body holds differently from the text (one phrase each, with its line), for
     /// the warning a conversion to the other flavour gives.

@@ -32,13 +32,20 @@ pub fn read(cur: &mut Cursor, minor: u16) -> Result<PolyMesh, Error> {
 }
 
 fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner>), Error> {
+    let (faces, corners, done) = read_faces_upto(cur, nf);
+    done.map(|()| (faces, corners))
+}
+
+/// The faces up to the first that runs past the chunk's end, and that face's error: a face is
+/// pushed whole or not at all, so a cut list holds every face before the cut.
+fn read_faces_upto(cur: &mut Cursor, nf: usize) -> (Vec<FaceEntry>, Vec<Corner>, Result<(), Error>) {
     let start = cur.pos();
     let data = &cur.file()[start..start + cur.remaining()];
     let mut faces = Vec::with_capacity(nf);
     // Quads dominate real meshes; a guess bounded by the bytes that remain.
     let mut corners: Vec<Corner> = Vec::with_capacity((nf * 4).min(data.len() / 8));
     let mut p = 0usize;
-    crate::batches::try_in_batches(0..nf, |batch| {
+    let done = crate::batches::try_in_batches(0..nf, |batch| {
         for index in batch {
             let short = |p: usize| {
                 let place = crate::Place { offset: (start + p) as u64, ..cur.place() };
@@ -65,9 +72,47 @@ fn read_faces(cur: &mut Cursor, nf: usize) -> Result<(Vec<FaceEntry>, Vec<Corner
             faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
         }
         Ok(())
-    })?;
+    });
     cur.set_pos(start + p);
-    Ok((faces, corners))
+    (faces, corners, done)
+}
+
+/// A mesh whose chunk the file's end cuts short (a download or copy that stopped): its node and
+/// the vertices, UVs and whole faces before the cut, with the fields after it as a mesh without
+/// them has them. `None` when even the node prefix is cut. The string says what was read.
+pub fn read_cut(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> {
+    let node = read_prefix(cur).ok()?;
+    let (has_flags, has_radiosity) = tail(minor);
+    let mut mesh = PolyMesh {
+        node,
+        vertices: vec![],
+        uvs: vec![],
+        faces: vec![],
+        corners: vec![],
+        draw_flags: has_flags.then_some(0),
+        radiosity_quality: has_radiosity.then_some(0),
+    };
+    let list = |cur: &mut Cursor, size: usize, what: &str| -> Option<(usize, usize)> {
+        let declared = cur.u32(what).ok()? as usize;
+        Some((declared, declared.min(cur.remaining() / size)))
+    };
+    let said = |n: usize, of: usize, what: &str| format!("{n} of {of} {what}");
+    let Some((nv, v)) = list(cur, 12, "vertex count") else { return Some((mesh, "no vertices".into())) };
+    mesh.vertices = cur.vec3_array(v, "vertices").ok()?;
+    if v < nv {
+        return Some((mesh, said(v, nv, "vertices")));
+    }
+    let Some((nuv, uv)) = list(cur, 8, "UV count") else { return Some((mesh, format!("all {nv} vertices, no UVs"))) };
+    mesh.uvs = cur.vec2_array(uv, "UVs").ok()?;
+    if uv < nuv {
+        return Some((mesh, format!("all {nv} vertices, {}", said(uv, nuv, "UVs"))));
+    }
+    let Some((nf, _)) = list(cur, 3, "face count") else { return Some((mesh, format!("all {nv} vertices and {nuv} UVs, no faces"))) };
+    let (faces, corners, _) = read_faces_upto(cur, nf.min(cur.remaining() / 3));
+    let cut_in = if faces.len() < nf { said(faces.len(), nf, "faces") } else { format!("all {nf} faces; what follows them taken as 0") };
+    let read = format!("all {nv} vertices and {nuv} UVs, {cut_in}");
+    (mesh.faces, mesh.corners) = (faces, corners);
+    Some((mesh, read))
 }
 
 /// Whether the mesh's optional tail fields are the ones its version stores.
