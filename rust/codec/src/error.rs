@@ -368,6 +368,8 @@ warning_codes! {
         MissingEnd = "missing-end",
         /// Bytes after the `END ` chunk (kept and written back).
         TrailingData = "trailing-data",
+        /// A binary chunk with bytes after its version's layout: its fields read, its bytes kept.
+        ExtraBytes = "extra-bytes",
         /// A binary file that ends inside a chunk: what comes before is read, the rest kept.
         Truncated = "truncated",
         /// A binary chunk header too damaged to read on from: what comes before is read, the rest kept.

@@ -253,15 +253,57 @@ fn a_known_type_in_an_unknown_version_is_kept_raw_with_a_warning() {
     assert_eq!(binary::write(&d.file).unwrap().bytes, f);
 }
 
+/// What a later trueSpace, or a writer's padding, leaves: bytes after every field the version
+/// has (here 8 after a Mat1 V0.06's last). The fields are read, so that the material is not lost,
+/// and the chunk goes back as it came.
 #[test]
-fn a_body_longer_than_its_layout_is_kept_raw_with_a_warning() {
+fn a_body_longer_than_its_layout_is_read_and_its_bytes_kept() {
+    let m = Material::plain(3, Shader::Phong, Facet::Auto, [0.2, 0.4, 0.6]);
+    let f = file(vec![chunk(b"Mat1", 0, 6, 4, 0, Body::Material(m.clone())), end()]);
+    let mut bytes = binary::write(&f).unwrap().bytes;
+    let at = bytes.len() - END.len();
+    bytes.splice(at..at, [1, 2, 3, 4, 5, 6, 7, 8]);
+    let size = u32::from_le_bytes(bytes[48..52].try_into().unwrap()) + 8;
+    bytes[48..52].copy_from_slice(&size.to_le_bytes());
+    let d = read(&bytes).unwrap();
+    assert_eq!(d.file.chunks[0].body, Body::Material(m.clone()));
+    let w = d.warnings.iter().find(|w| w.code == "extra-bytes").expect("said");
+    assert_eq!((w.place.chunk, w.place.offset), (Some((ChunkType(*b"Mat1"), 4)), at as u64), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
+    // An ASCII copy holds the fields, and says what it leaves out.
+    let a = ascii::write(&d.file).unwrap();
+    assert!(a.warnings.iter().any(|w| w.code == "normalised-chunk" && w.message.contains("without the 8 bytes")), "{:?}", a.warnings);
+    assert_eq!(ascii::read(&a.bytes).unwrap().file.chunks[0].body, Body::Material(m));
+    // A Unit with a byte to spare, the same way.
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"Unit", 1, 4, 3, &[2, 0, 9]));
     f.extend_from_slice(END);
     let d = read(&f).unwrap();
-    assert_eq!(d.warnings[0].code, "undecoded-chunk");
-    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Binary, data: vec![2, 0, 9] }));
+    assert_eq!(d.file.chunks[0].body, Body::Unit(Unit { units: 2 }));
     assert_eq!(binary::write(&d.file).unwrap().bytes, f);
+}
+
+/// A shader box with a parameter type we have no layout for (a later trueSpace's) after the
+/// texture map's file name: the name is read, so the texture is not lost, and the box goes back
+/// as it came.
+#[test]
+fn a_shader_box_parameter_of_an_unknown_type_keeps_what_comes_before_it() {
+    let record = |class: u8, name: &[u8], params: Vec<ShaderParam>| ShaderRecord { class, name: name.to_vec(), long_name: None, params, flags: Some(3) };
+    let file_name = ShaderParam { name: b"file name".to_vec(), value: ShaderValue::String(b"wood.bmp".to_vec()) };
+    let unknown = ShaderParam { name: b"blur".to_vec(), value: ShaderValue::Other { type_code: 12, data: vec![0, 0, 128, 63, 1] } };
+    let boxed = ShaderBox {
+        records: vec![record(0, b"caligari texture", vec![file_name.clone(), unknown]), record(1, b"none", vec![]), record(2, b"matte", vec![]), record(3, b"none", vec![])],
+    };
+    let f = file(vec![chunk(b"ShBx", 0, 4, 9, 0, Body::ShaderBox(boxed)), end()]);
+    let bytes = binary::write(&f).unwrap().bytes;
+    let d = read(&bytes).unwrap();
+    let Body::ShaderBox(read_box) = &d.file.chunks[0].body else { panic!("{:?}", d.file.chunks[0].body) };
+    assert_eq!(read_box.records.len(), 1);
+    assert_eq!(read_box.records[0].name, b"caligari texture");
+    assert_eq!(read_box.records[0].params, [file_name]);
+    let w = d.warnings.iter().find(|w| w.code == "extra-bytes").expect("said");
+    assert_eq!(w.place.chunk, Some((ChunkType(*b"ShBx"), 9)), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
 }
 
 #[test]
@@ -272,6 +314,20 @@ fn an_unknown_chunk_with_size_minus_one_cannot_be_skipped_and_is_an_error() {
     let e = read(&f).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!(e.place.chunk, Some((ChunkType(*b"Scen"), 5)));
+}
+
+#[test]
+fn an_unknown_chunk_with_size_minus_one_after_others_keeps_them_and_its_bytes() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 4, 2, &[2, 0]));
+    f.extend(raw_chunk(b"Scen", 1, 5, u32::MAX, b"whatever"));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    assert_eq!(d.file.chunks.len(), 1);
+    let w = d.warnings.iter().find(|w| w.code == "damaged-header").expect("said");
+    assert_eq!((w.place.chunk, w.place.offset), (Some((ChunkType(*b"Scen"), 5)), 32 + 22), "{w}");
+    assert!(w.message.contains("its end cannot be found"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f);
 }
 
 #[test]

@@ -92,8 +92,8 @@ fn the_same_fact_has_the_same_warning_code_in_both_flavours() {
     // A body that does not match its layout.
     let mut b = bin.clone();
     let body = 32 + 20;
-    b.splice(body..body + 2, [1, 2, 3]);
-    b[32 + 16] = 3;
+    b.splice(body..body + 2, [1]);
+    b[32 + 16] = 1;
     let codes_b = codes(&b);
     let t = String::from_utf8(text).unwrap().replace("Units 2", "Units two");
     let codes_t = codes(t.as_bytes());

@@ -480,7 +480,7 @@ fn body(o: &mut Out, body: &Body) -> Result<(), String> {
 /// mesh's lists are not printed for the check; only its name and axes can fail.
 pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
     if let Some(original) = chunk.original.as_ref().filter(|o| o.raw.flavour != Flavour::Ascii) {
-        return Err(format!("it was {}, not its bytes", original.normalised.join("; ")));
+        return Err(format!("it was {}: an ASCII copy holds the fields read, not its bytes", original.normalised.join("; ")));
     }
     let mut o = Out::default();
     match &chunk.body {

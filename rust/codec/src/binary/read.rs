@@ -87,7 +87,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             Some(end as usize)
         };
         let moved = end.map(|e| (e, resync(bytes, body_start, e, (head.kind, head.id), size, &mut warnings))).filter(|(a, b)| a != b).map(|(_, b)| b);
-        let (body, body_end) = match moved {
+        let (body, body_end, original) = match moved {
             // A body cut or lengthened by the damage: kept as it is, and written back with the
             // size it had (see `write`), so that nothing of the file is lost or changed.
             Some(end) => {
@@ -96,9 +96,18 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                     place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
                     message: format!("{} V{}.{:02}: its body is not as long as its size says, so it is kept as it is, not read", head.kind, head.major, head.minor),
                 });
-                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end)
+                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
             }
-            None => decode(bytes, &head, body_start, end, &mut warnings)?,
+            None => match decode(bytes, &head, body_start, end, &mut warnings) {
+                Ok(read) => read,
+                // Size -1, and the layout does not find the end: nothing says where to go on.
+                Err(e) if end.is_none() && e.kind() != ErrorKind::CountTooLarge => {
+                    let code = if e.kind() == ErrorKind::Truncated { WarningCode::Truncated } else { WarningCode::DamagedHeader };
+                    stop_early(e, code, &chunks, bytes.len() - pos, &mut warnings)?;
+                    break;
+                }
+                Err(e) => return Err(e),
+            },
         };
         chunks.push(Chunk {
             header: head,
@@ -109,7 +118,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 len: (body_end - pos) as u64,
             },
             body,
-            original: None,
+            original,
         });
         pos = body_end;
         ticker.at(pos);
@@ -174,7 +183,7 @@ fn past_damage(bytes: &[u8], pos: usize, head: ChunkHeader, size: u32, next: usi
     let start = pos + CHUNK_HEADER_LEN;
     let span = Span { offset: pos as u64, line: 0, declared_size: i64::from(size), len: (next - pos) as u64 };
     let mut scratch = Vec::new();
-    let typed = valid_type(&head.kind.0).then(|| decode(bytes, &head, start, Some(next), &mut scratch).ok()).flatten().filter(|(b, _)| !matches!(b, Body::Raw(_)));
+    let typed = valid_type(&head.kind.0).then(|| decode(bytes, &head, start, Some(next), &mut scratch).ok()).flatten().filter(|(b, _, _)| !matches!(b, Body::Raw(_)));
     let how = if typed.is_some() { "read to there" } else { "kept as they are" };
     warnings.push(Warning {
         code: WarningCode::DamagedHeader,
@@ -186,7 +195,7 @@ fn past_damage(bytes: &[u8], pos: usize, head: ChunkHeader, size: u32, next: usi
         ),
     });
     match typed {
-        Some((body, _)) => {
+        Some((body, _, _)) => {
             let note = format!("read to the next chunk header, at byte {next}, its size field being damaged");
             let original = Original { raw: Raw { flavour: Flavour::Binary, data: bytes[pos..next].to_vec() }, normalised: vec![note] };
             Chunk { header: head, span, body, original: Some(Box::new(original)) }
@@ -311,7 +320,7 @@ fn decode(
     start: usize,
     end: Option<usize>,
     warnings: &mut Vec<Warning>,
-) -> Result<(Body, usize), Error> {
+) -> Result<(Body, usize, Option<Box<Original>>), Error> {
     let place = |offset: usize| Place { chunk: Some((head.kind, head.id)), offset: offset as u64, ..Place::default() };
     let version = format!("V{}.{:02}", head.major, head.minor);
     if !known_version(head.kind, head.major, head.minor) {
@@ -328,22 +337,26 @@ fn decode(
             (WarningCode::UnknownChunk, format!("chunk type {:?} is not one we know; it is kept as it is", head.kind.display()))
         };
         warnings.push(Warning { code, place: place(start - CHUNK_HEADER_LEN), message });
-        return Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end));
+        return Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None));
     }
     let sized = end.is_some();
     let mut cur = Cursor::new(file, start, end.unwrap_or(file.len()), (head.kind, head.id));
     let result = typed(&mut cur, head, sized);
     match (result, end) {
-        (Ok(body), Some(end)) if cur.at_end() => Ok((body, end)),
-        (Ok(body), None) => Ok((body, cur.pos())),
-        (Ok(_), Some(end)) => {
+        (Ok(body), Some(end)) if cur.at_end() => Ok((body, end, None)),
+        (Ok(body), None) => Ok((body, cur.pos(), None)),
+        // Bytes after every field its version has: a later version's fields, or a writer's
+        // padding. The fields read are used; the chunk's bytes go back as they came.
+        (Ok(body), Some(end)) => {
             let left = end - cur.pos();
             warnings.push(Warning {
-                code: WarningCode::UndecodedChunk,
+                code: WarningCode::ExtraBytes,
                 place: place(cur.pos()),
-                message: format!("{} {version}: {left} bytes are left after its layout; the chunk is kept as it is", head.kind),
+                message: format!("{} {version}: {left} byte{} follow its layout; its fields are read, and the bytes kept and written back", head.kind, plural(left)),
             });
-            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end))
+            let note = format!("read without the {left} byte{} that follow its layout", plural(left));
+            let original = Original { raw: Raw { flavour: Flavour::Binary, data: file[start - CHUNK_HEADER_LEN..end].to_vec() }, normalised: vec![note] };
+            Ok((body, end, Some(Box::new(original))))
         }
         (Err(e), Some(end)) if e.kind() != ErrorKind::CountTooLarge => {
             warnings.push(Warning {
@@ -351,7 +364,7 @@ fn decode(
                 place: e.place,
                 message: format!("{} {version} does not match its layout ({}); the chunk is kept as it is", head.kind, e.message),
             });
-            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end))
+            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None))
         }
         (Err(mut e), None) => {
             e.message = format!("{} (its size is -1, so its end must come from its layout)", e.message);

@@ -29,7 +29,8 @@ pub fn write(file: &File) -> Result<Written, Error> {
             continue;
         }
         if let Some(original) = chunk.original.as_ref().filter(|o| o.raw.flavour == Flavour::Binary) {
-            // A chunk the file's end cut into: its bytes, header and all, go back as they came.
+            // Typed from bytes its layout does not account for (cut by the file's end, read past
+            // a damaged size, bytes after its fields): they go back, header and all, as they came.
             buf.extend_from_slice(&original.raw.data);
             continue;
         }

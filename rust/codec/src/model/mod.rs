@@ -168,7 +168,8 @@ pub struct Chunk {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Original {
     /// The body text from the header line's newline up to the next chunk header; or, for a
-    /// binary chunk the file's end cuts into, its bytes from its header to the file's end.
+    /// binary chunk typed from bytes its layout does not account for (cut by the file's end,
+    /// read past a damaged size, bytes after its fields), all its bytes, header included.
     pub raw: Raw,
     /// What the typed body holds differently from the text (one phrase each, with its line), for
     /// the warning a conversion to the other flavour gives.

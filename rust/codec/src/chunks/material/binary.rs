@@ -53,8 +53,21 @@ fn is_tag(cur: &Cursor) -> bool {
 }
 
 /// `sized`: the cursor ends at the body's end. Otherwise (size -1) the body ends where the
-/// sections stop and a chunk header begins.
+/// sections stop and a chunk header begins. A sized body that does not read whole (a section
+/// tag we do not know, a later version's fields, a writer's padding) is read again forgivingly:
+/// the record and the sections before the first that does not read; the caller keeps the rest.
 pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -> Result<Material, Error> {
+    let start = cur.pos();
+    match read_as(cur, procedural_chunk, minor, sized, false) {
+        Err(_) if sized => {
+            cur.set_pos(start);
+            read_as(cur, procedural_chunk, minor, sized, true)
+        }
+        read => read,
+    }
+}
+
+fn read_as(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool, forgiving: bool) -> Result<Material, Error> {
     let number = cur.u16("material number")?;
     let shader = shader(cur.u8("shader type")?);
     let facet = facet(cur.u8("facet type")?);
@@ -79,14 +92,25 @@ pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -
         procedural: None,
         bump: None,
     };
-    if !crate::registry::fields::material_may_have_kd(minor) {
-        read_sections(cur, &mut m, sized)?;
+    let may_have_kd = crate::registry::fields::material_may_have_kd(minor);
+    if forgiving {
+        // kd when the 4 bytes after the record are no section's tag and read as a factor.
+        let kd = cur.peek(4).filter(|_| may_have_kd && !is_tag(cur)).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+        if let Some(kd) = kd.filter(|k| (0.0..=1.0).contains(k)) {
+            m.kd = Some(kd);
+            cur.set_pos(cur.pos() + 4);
+        }
+        read_sections(cur, &mut m, sized, true)?;
+        return Ok(m);
+    }
+    if !may_have_kd {
+        read_sections(cur, &mut m, sized, false)?;
         return Ok(m);
     }
     let after_base = cur.pos();
     if sized {
         // Without kd first: its bytes would have to form a whole section to be mistaken for one.
-        if read_sections(cur, &mut m, true).is_ok() {
+        if read_sections(cur, &mut m, true, false).is_ok() {
             return Ok(m);
         }
         cur.set_pos(after_base);
@@ -95,20 +119,38 @@ pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -
         m.procedural = None;
         m.bump = None;
     } else if is_tag(cur) || crate::binary::plausible_header(cur.file(), cur.pos()) {
-        read_sections(cur, &mut m, false)?;
+        read_sections(cur, &mut m, false, false)?;
         return Ok(m);
     }
     m.kd = Some(cur.f32("kd")?);
-    read_sections(cur, &mut m, sized)?;
+    read_sections(cur, &mut m, sized, false)?;
     Ok(m)
 }
 
-fn read_sections(cur: &mut Cursor, m: &mut Material, sized: bool) -> Result<(), Error> {
+/// The sections; `forgiving`, up to the first that does not read (the cursor left before it).
+fn read_sections(cur: &mut Cursor, m: &mut Material, sized: bool, forgiving: bool) -> Result<(), Error> {
     // Sections come in this order, each at most once: e, then t/g/m/w, then b.
     let mut stage = 0;
     loop {
+        let before = cur.pos();
+        match next_section(cur, m, sized, &mut stage) {
+            Ok(true) => {}
+            Ok(false) => return Ok(()),
+            Err(_) if forgiving => {
+                cur.set_pos(before);
+                return Ok(());
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// Reads one section into `m`, which changes only when the whole section reads; false when
+/// there is none left.
+fn next_section(cur: &mut Cursor, m: &mut Material, sized: bool, stage: &mut u8) -> Result<bool, Error> {
+    {
         if cur.at_end() || (!sized && !is_tag(cur)) {
-            return Ok(());
+            return Ok(false);
         }
         let tag = cur.array::<2>("section tag")?;
         let this_stage = match &tag {
@@ -117,10 +159,10 @@ fn read_sections(cur: &mut Cursor, m: &mut Material, sized: bool) -> Result<(), 
             b"b:" => 3,
             _ => return Err(cur.bad(format!("unknown material section tag {:?}", String::from_utf8_lossy(&tag)))),
         };
-        if this_stage <= stage {
+        if this_stage <= *stage {
             return Err(cur.bad(format!("material section {:?} out of order", String::from_utf8_lossy(&tag))));
         }
-        stage = this_stage;
+        *stage = this_stage;
         match &tag {
             b"e:" => {
                 let flags = cur.u8("environment flags")?;
@@ -179,6 +221,7 @@ fn read_sections(cur: &mut Cursor, m: &mut Material, sized: bool) -> Result<(), 
             }
         }
     }
+    Ok(true)
 }
 
 fn read_map(cur: &mut Cursor, what: &str) -> Result<TextureMap, Error> {

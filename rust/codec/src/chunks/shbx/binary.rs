@@ -13,15 +13,41 @@ fn has_flags(minor: u16) -> bool {
     crate::registry::fields::shader_box_flags(minor)
 }
 
+/// A sized box that does not read whole (a parameter type we do not know, a later version's
+/// fields) keeps the records before the place and the parameters of its record read so far: a
+/// texture map's file name is not lost to what follows it. The caller keeps the rest.
 pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<ShaderBox, Error> {
     let mut records = Vec::new();
     while if sized { !cur.at_end() } else { records.len() < RECORDS } {
-        let class = cur.u8("shader class")?;
-        let name = cur.str("shader name")?.to_vec();
+        let mut read_so_far = None;
+        match read_record(cur, minor, &mut read_so_far) {
+            Ok(r) => records.push(r),
+            Err(e) => {
+                let Some((r, at)) = read_so_far.filter(|_| sized) else { return Err(e) };
+                records.extend((!r.params.is_empty()).then_some(r));
+                if records.is_empty() {
+                    return Err(e);
+                }
+                cur.set_pos(at);
+                break;
+            }
+        }
+    }
+    Ok(ShaderBox { records })
+}
+
+/// One record; on an error, `read_so_far` holds the record up to its last whole parameter and
+/// where that parameter ends (when its class and name were read).
+fn read_record(cur: &mut Cursor, minor: u16, read_so_far: &mut Option<(ShaderRecord, usize)>) -> Result<ShaderRecord, Error> {
+    let class = cur.u8("shader class")?;
+    let name = cur.str("shader name")?.to_vec();
+    let mut r = ShaderRecord { class, name, long_name: None, params: Vec::new(), flags: None };
+    let mut done = cur.pos();
+    let read = (|| {
         let count = cur.u32("parameter count")?;
         // A parameter is at least a name length, a type code and a 2-byte value.
         let count = cur.check_count(count.into(), 8, "shader parameter")?;
-        let mut params = Vec::with_capacity(count);
+        r.params.reserve(count);
         for _ in 0..count {
             let name = cur.str("parameter name")?.to_vec();
             let type_code = cur.u32("parameter type")?;
@@ -32,12 +58,19 @@ pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<ShaderBox, Erro
                 10 => ShaderValue::String(cur.str("string parameter")?.to_vec()),
                 other => return Err(cur.bad(format!("shader parameter type {other} has no known layout"))),
             };
-            params.push(ShaderParam { name, value });
+            r.params.push(ShaderParam { name, value });
+            done = cur.pos();
         }
-        let flags = if has_flags(minor) { Some(cur.u16("shader flags")?) } else { None };
-        records.push(ShaderRecord { class, name, long_name: None, params, flags });
+        r.flags = if has_flags(minor) { Some(cur.u16("shader flags")?) } else { None };
+        Ok(())
+    })();
+    match read {
+        Ok(()) => Ok(r),
+        Err(e) => {
+            *read_so_far = Some((r, done));
+            Err(e)
+        }
     }
-    Ok(ShaderBox { records })
 }
 
 pub fn write(out: &mut Out, shbx: &ShaderBox, minor: u16) -> Result<(), Error> {
