@@ -111,11 +111,15 @@ fn used_materials(mesh: &PolyMesh) -> BTreeMap<u16, (usize, usize)> {
 pub fn check(file: &File) -> Vec<Problem> {
     let mut problems = Vec::new();
     let (parents, _) = tree::parents(file);
-    let orphans = file.chunks.iter().zip(&parents).enumerate().filter(|(_, (c, p))| c.header.parent != 0 && p.is_none());
-    for (index, (chunk, _)) in orphans {
+    // A parent the viewer assumed (a material taken as the mesh's before it) is still a problem.
+    for (index, (chunk, p)) in file.chunks.iter().zip(&parents).enumerate() {
         let parent = chunk.header.parent;
-        ChunkProblems::new(file, index, &mut problems)
-            .push(format!("its parent id {parent} names no earlier chunk that can own it"));
+        let declared = p.is_some_and(|p| file.chunks[p].header.id == parent);
+        if parent != 0 && !declared {
+            ChunkProblems::new(file, index, &mut problems).push(format!("its parent id {parent} names no earlier chunk that can own it"));
+        } else if parent == 0 && p.is_some() {
+            ChunkProblems::new(file, index, &mut problems).push("it is at the top level, but it belongs to a mesh or a material".into());
+        }
     }
 
     // Materials each mesh owns, by number.

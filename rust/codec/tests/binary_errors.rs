@@ -306,6 +306,25 @@ fn a_shader_box_parameter_of_an_unknown_type_keeps_what_comes_before_it() {
     assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
 }
 
+/// Found by fuzzing: a box whose last record ends before its flags uses every byte, yet the
+/// record read in part writes back shorter; the bytes are kept all the same.
+#[test]
+fn a_shader_box_cut_before_its_last_flags_goes_back_as_it_came() {
+    let param = ShaderParam { name: b"file name".to_vec(), value: ShaderValue::String(b"wood.bmp".to_vec()) };
+    let record = ShaderRecord { class: 0, name: b"caligari texture".to_vec(), long_name: None, params: vec![param.clone()], flags: Some(3) };
+    let f = file(vec![chunk(b"ShBx", 0, 4, 9, 0, Body::ShaderBox(ShaderBox { records: vec![record] })), end()]);
+    let mut bytes = binary::write(&f).unwrap().bytes;
+    let flags_at = bytes.len() - END.len() - 2;
+    bytes.drain(flags_at..flags_at + 2);
+    let size = u32::from_le_bytes(bytes[48..52].try_into().unwrap()) - 2;
+    bytes[48..52].copy_from_slice(&size.to_le_bytes());
+    let d = read(&bytes).unwrap();
+    let Body::ShaderBox(b) = &d.file.chunks[0].body else { panic!("{:?}", d.file.chunks[0].body) };
+    assert_eq!((b.records[0].params.clone(), b.records[0].flags), (vec![param], None));
+    assert!(d.warnings.iter().any(|w| w.code == "extra-bytes" && w.message.contains("does not read whole")), "{:?}", d.warnings);
+    assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
+}
+
 #[test]
 fn an_unknown_chunk_with_size_minus_one_cannot_be_skipped_and_is_an_error() {
     let mut f = header(b'B', b"LH");

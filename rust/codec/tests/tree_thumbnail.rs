@@ -27,6 +27,28 @@ fn a_parent_id_names_the_nearest_earlier_chunk_that_can_own_children() {
     assert_eq!(warnings[0].place.chunk, Some((ChunkType::UNIT, 13)));
 }
 
+/// What a writer that gives every chunk id 0, or a hand edit that changed an object's id, leaves:
+/// materials and shader boxes that belong to nothing. They are taken as the last mesh's (the box
+/// as the last material's) before them, as trueSpace orders them, and `validate` still says so.
+#[test]
+fn a_material_at_the_top_level_or_with_a_lost_parent_is_taken_as_the_mesh_before_its() {
+    let mesh = |id| chunk(b"PolH", 0, 8, id, 0, Body::PolH(cobweb_testkit::mesh_of(8, node("M", 0), vec![[0.0; 3]; 3], vec![], vec![(0, 0, vec![(0, 0), (1, 0), (2, 0)])], 0, 0)));
+    let mat = |id, parent| chunk(b"Mat1", 0, 6, id, parent, Body::Material(Material::plain(0, Shader::Phong, Facet::Auto, [0.2, 0.4, 0.6])));
+    let shbx = |id, parent| chunk(b"ShBx", 0, 4, id, parent, Body::ShaderBox(ShaderBox { records: vec![] }));
+    let f = file(vec![mesh(0), mat(0, 0), shbx(0, 0), mesh(7), mat(8, 99), mat(9, 7), end()]);
+    let (parents, warnings) = tree::parents(&f);
+    assert_eq!(parents, [None, Some(0), Some(1), None, Some(3), Some(3), None]);
+    let said: Vec<_> = warnings.iter().map(|w| (w.code.as_str(), w.place.chunk.unwrap().1, w.message.as_str())).collect();
+    assert_eq!(said.len(), 3, "{said:?}");
+    assert!(said[0].2.contains("a material at the top level belongs to nothing; it is taken as the mesh's before it, PolH id 0"), "{said:?}");
+    assert!(said[1].2.contains("a shader box at the top level"), "{said:?}");
+    assert!(said[2].2.contains("its parent id 99 matches no earlier chunk") && said[2].2.contains("PolH id 7"), "{said:?}");
+    let problems: Vec<String> = validate::check(&f).iter().map(|p| p.to_string()).collect();
+    assert!(problems.iter().any(|p| p.contains("chunk Mat1 id 0") && p.contains("top level")), "{problems:?}");
+    assert!(problems.iter().any(|p| p.contains("chunk Mat1 id 8") && p.contains("parent id 99")), "{problems:?}");
+    assert!(!problems.iter().any(|p| p.contains("chunk Mat1 id 9")), "{problems:?}");
+}
+
 #[test]
 fn every_parent_in_the_binary_corpus_resolves_to_an_earlier_owner() {
     for name in BINARY_FILES {

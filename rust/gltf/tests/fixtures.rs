@@ -470,3 +470,25 @@ fn objects_nested_deeper_than_64_levels_hang_at_level_64_where_they_were_in_the_
         assert!((at[0] - i).abs() < 1e-3 && at[1].abs() < 1e-3 && (at[2] + 2.0 * i).abs() < 1e-3, "{} is at {at:?}", p.name);
     }
 }
+
+/// A writer that gives every chunk id 0: the cube's materials sit at the top level, after it.
+/// They colour it, as trueSpace's order says they are its, with a warning.
+#[test]
+fn materials_at_the_top_level_colour_the_mesh_before_them() {
+    let red = Material::plain(0, Shader::Phong, Facet::Faceted, [1.0, 0.0, 0.0]);
+    let blue = Material::plain(1, Shader::Phong, Facet::Faceted, [0.0, 0.0, 1.0]);
+    let f = cobweb_testkit::file(vec![
+        chunk(ChunkType::POLH, 0, 0, Body::PolH(cube("Zero", IDENTITY, [0, 0, 0, 1, 1, 1]))),
+        chunk(ChunkType(*b"Mat1"), 0, 0, Body::Material(red)),
+        chunk(ChunkType(*b"Mat1"), 0, 0, Body::Material(blue)),
+        cobweb_testkit::end(),
+    ]);
+    let out = to_glb(&f, &NoTextures).expect("converts");
+    save("top-level-materials.glb", &out.bytes);
+    let doc = json_of(&out.bytes);
+    let colours: Vec<Vec<f64>> = doc["materials"].as_array().unwrap().iter().map(|m| serde_json::from_value(m["pbrMetallicRoughness"]["baseColorFactor"].clone()).unwrap()).collect();
+    assert_eq!(colours.len(), 2, "{doc}");
+    assert!(colours.iter().any(|c| c[0] > 0.9 && c[2] < 0.1) && colours.iter().any(|c| c[2] > 0.9 && c[0] < 0.1), "{colours:?}");
+    assert!(!out.warnings.iter().any(|w| w.message.contains("shown grey")), "{:?}", out.warnings);
+    assert!(out.warnings.iter().any(|w| w.message.contains("at the top level belongs to nothing")), "{:?}", out.warnings);
+}

@@ -343,18 +343,23 @@ fn decode(
     let mut cur = Cursor::new(file, start, end.unwrap_or(file.len()), (head.kind, head.id));
     let result = typed(&mut cur, head, sized);
     match (result, end) {
-        (Ok(body), Some(end)) if cur.at_end() => Ok((body, end, None)),
+        (Ok(body), Some(end)) if cur.at_end() && !cur.forgiven => Ok((body, end, None)),
         (Ok(body), None) => Ok((body, cur.pos(), None)),
         // Bytes after every field its version has: a later version's fields, or a writer's
         // padding. The fields read are used; the chunk's bytes go back as they came.
         (Ok(body), Some(end)) => {
             let left = end - cur.pos();
-            warnings.push(Warning {
-                code: WarningCode::ExtraBytes,
-                place: place(cur.pos()),
-                message: format!("{} {version}: {left} byte{} follow its layout; its fields are read, and the bytes kept and written back", head.kind, plural(left)),
-            });
-            let note = format!("read without the {left} byte{} that follow its layout", plural(left));
+            let (message, note) = if left == 0 {
+                // A forgiving read that used every byte but not every field (a record cut
+                // before its flags, say).
+                (format!("{} {version} does not read whole; the fields read are used, and its bytes kept and written back", head.kind), "read in part".to_string())
+            } else {
+                (
+                    format!("{} {version}: {left} byte{} follow its layout; its fields are read, and the bytes kept and written back", head.kind, plural(left)),
+                    format!("read without the {left} byte{} that follow its layout", plural(left)),
+                )
+            };
+            warnings.push(Warning { code: WarningCode::ExtraBytes, place: place(cur.pos()), message });
             let original = Original { raw: Raw { flavour: Flavour::Binary, data: file[start - CHUNK_HEADER_LEN..end].to_vec() }, normalised: vec![note] };
             Ok((body, end, Some(Box::new(original))))
         }

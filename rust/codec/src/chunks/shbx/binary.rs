@@ -29,6 +29,7 @@ pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<ShaderBox, Erro
                     return Err(e);
                 }
                 cur.set_pos(at);
+                cur.forgiven = true;
                 break;
             }
         }
