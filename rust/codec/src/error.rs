@@ -368,7 +368,9 @@ warning_codes! {
         MissingEnd = "missing-end",
         /// Bytes after the `END ` chunk (kept and written back).
         TrailingData = "trailing-data",
-        /// A binary chunk with bytes after its version's layout: its fields read, its bytes kept.
+        /// A binary chunk that reads only in part as its version's layout (bytes after it, a tail
+        /// field missing, a section or parameter type we do not know): the fields read are used,
+        /// its bytes kept.
         ExtraBytes = "extra-bytes",
         /// A binary file that ends inside a chunk: what comes before is read, the rest kept.
         Truncated = "truncated",

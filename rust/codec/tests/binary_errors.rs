@@ -321,7 +321,24 @@ fn a_shader_box_cut_before_its_last_flags_goes_back_as_it_came() {
     let d = read(&bytes).unwrap();
     let Body::ShaderBox(b) = &d.file.chunks[0].body else { panic!("{:?}", d.file.chunks[0].body) };
     assert_eq!((b.records[0].params.clone(), b.records[0].flags), (vec![param], None));
-    assert!(d.warnings.iter().any(|w| w.code == "extra-bytes" && w.message.contains("does not read whole")), "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.code == "extra-bytes" && w.message.contains("a record that does not read is kept as far as it reads")), "{:?}", d.warnings);
+    assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
+}
+
+/// A writer that put V0.08 in the header and wrote V0.04's layout (no draw flags): the mesh
+/// is read, its draw flags taken as 0, and its bytes kept.
+#[test]
+fn a_mesh_without_its_versions_draw_flags_is_read_with_them_as_0() {
+    let (whole, mesh_at) = unit_and_mesh();
+    let mut bytes = whole.clone();
+    let flags_at = bytes.len() - END.len() - 4;
+    bytes.drain(flags_at..flags_at + 4);
+    let size = u32::from_le_bytes(bytes[mesh_at + 16..mesh_at + 20].try_into().unwrap()) - 4;
+    bytes[mesh_at + 16..mesh_at + 20].copy_from_slice(&size.to_le_bytes());
+    let d = read(&bytes).unwrap();
+    assert_eq!(d.file.chunks[1].body, read(&whole).unwrap().file.chunks[1].body);
+    let w = d.warnings.iter().find(|w| w.code == "extra-bytes").expect("said");
+    assert!(w.message.contains("without the draw flags"), "{w}");
     assert_eq!(binary::write(&d.file).unwrap().bytes, bytes);
 }
 

@@ -11,14 +11,14 @@ pub struct Cursor<'a> {
     /// One past the last byte this cursor may read (the body end, or the file end for size -1).
     end: usize,
     chunk: (ChunkType, u32),
-    /// Set by a reader that gave up on part of the body and kept what came before (a forgiving
-    /// read): the typed body may not write back as the bytes were, so they are kept.
-    pub forgiven: bool,
+    /// Set by a reader that gave up on part of the body or assumed a field (a forgiving read),
+    /// saying what: the typed body may not write back as the bytes were, so they are kept.
+    pub forgiven: Option<&'static str>,
 }
 
 impl<'a> Cursor<'a> {
     pub fn new(data: &'a [u8], start: usize, end: usize, chunk: (ChunkType, u32)) -> Cursor<'a> {
-        Cursor { data, pos: start, end: end.min(data.len()), chunk, forgiven: false }
+        Cursor { data, pos: start, end: end.min(data.len()), chunk, forgiven: None }
     }
 
     pub fn pos(&self) -> usize {

@@ -343,7 +343,7 @@ fn decode(
     let mut cur = Cursor::new(file, start, end.unwrap_or(file.len()), (head.kind, head.id));
     let result = typed(&mut cur, head, sized);
     match (result, end) {
-        (Ok(body), Some(end)) if cur.at_end() && !cur.forgiven => Ok((body, end, None)),
+        (Ok(body), Some(end)) if cur.at_end() && cur.forgiven.is_none() => Ok((body, end, None)),
         (Ok(body), None) => Ok((body, cur.pos(), None)),
         // Bytes after every field its version has: a later version's fields, or a writer's
         // padding. The fields read are used; the chunk's bytes go back as they came.
@@ -351,8 +351,9 @@ fn decode(
             let left = end - cur.pos();
             let (message, note) = if left == 0 {
                 // A forgiving read that used every byte but not every field (a record cut
-                // before its flags, say).
-                (format!("{} {version} does not read whole; the fields read are used, and its bytes kept and written back", head.kind), "read in part".to_string())
+                // before its flags, a mesh without its version's tail).
+                let what = cur.forgiven.unwrap_or("it does not read whole");
+                (format!("{} {version}: {what}; the fields read are used, and its bytes kept and written back", head.kind), format!("read forgivingly ({what})"))
             } else {
                 (
                     format!("{} {version}: {left} byte{} follow its layout; its fields are read, and the bytes kept and written back", head.kind, plural(left)),
@@ -384,7 +385,7 @@ fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Erro
     Ok(match &head.kind.0 {
         b"END " => Body::End,
         b"Grou" => Body::Group(grou::binary::read(cur)?),
-        b"PolH" => Body::PolH(polh::binary::read(cur, minor)?),
+        b"PolH" => Body::PolH(polh::binary::read(cur, minor, sized)?),
         b"Mat1" => Body::Material(material::binary::read(cur, false, minor, sized)?),
         b"PrTx" => Body::Material(material::binary::read(cur, true, minor, sized)?),
         b"Unit" => Body::Unit(unit::binary::read(cur)?),

@@ -61,7 +61,7 @@ pub fn read(cur: &mut Cursor, procedural_chunk: bool, minor: u16, sized: bool) -
     match read_as(cur, procedural_chunk, minor, sized, false) {
         Err(_) if sized => {
             cur.set_pos(start);
-            cur.forgiven = true;
+            cur.forgiven = Some("its sections are kept as far as they read");
             read_as(cur, procedural_chunk, minor, sized, true)
         }
         read => read,

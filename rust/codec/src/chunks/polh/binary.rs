@@ -13,7 +13,9 @@ pub fn tail(minor: u16) -> (bool, bool) {
     (fields::polh_draw_flags(minor), fields::polh_radiosity(minor))
 }
 
-pub fn read(cur: &mut Cursor, minor: u16) -> Result<PolyMesh, Error> {
+/// `sized`: a body that ends right after its faces (a writer that wrote this version's number
+/// and an older version's layout) is read with the fields it lacks as 0, and its bytes kept.
+pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<PolyMesh, Error> {
     let node = read_prefix(cur)?;
     let nv = cur.u32("vertex count")?;
     let nv = cur.check_count(nv.into(), 12, "vertex")?;
@@ -26,8 +28,12 @@ pub fn read(cur: &mut Cursor, minor: u16) -> Result<PolyMesh, Error> {
     let nf = cur.check_count(nf.into(), 3, "face")?;
     let (faces, corners) = read_faces(cur, nf)?;
     let (has_flags, has_radiosity) = tail(minor);
-    let draw_flags = if has_flags { Some(cur.u32("draw flags")?) } else { None };
-    let radiosity_quality = if has_radiosity { Some(cur.i16("radiosity quality")?) } else { None };
+    let lacking = sized && cur.at_end() && (has_flags || has_radiosity);
+    if lacking {
+        cur.forgiven = Some("it ends after its faces, without the draw flags or radiosity quality its version has: taken as 0");
+    }
+    let draw_flags = if has_flags { Some(if lacking { 0 } else { cur.u32("draw flags")? }) } else { None };
+    let radiosity_quality = if has_radiosity { Some(if lacking { 0 } else { cur.i16("radiosity quality")? }) } else { None };
     Ok(PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality })
 }
 

@@ -29,7 +29,7 @@ pub fn read(cur: &mut Cursor, minor: u16, sized: bool) -> Result<ShaderBox, Erro
                     return Err(e);
                 }
                 cur.set_pos(at);
-                cur.forgiven = true;
+                cur.forgiven = Some("a record that does not read is kept as far as it reads");
                 break;
             }
         }
