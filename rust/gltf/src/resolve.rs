@@ -10,9 +10,17 @@ use crate::{Image, TextureResolver};
 /// name's UTF-8 alike. Bytes that are not UTF-8 are taken as Latin-1 (trueSpace wrote paths in
 /// the Windows code page), so a stored `\xC9corce.bmp` meets the file `Écorce.bmp` on disk.
 pub fn base_name(path: &[u8]) -> String {
+    let path = stored_name(path);
     let start = path.iter().rposition(|&b| b == b'\\' || b == b'/' || b == b':').map_or(0, |i| i + 1);
     // Quotes a hand edit left around a name are no part of it.
     cobweb_codec::serde_text::to_text(&path[start..]).to_lowercase().trim().trim_matches(['"', '\'']).trim().to_string()
+}
+
+/// A stored name up to its first NUL: a C program that wrote its whole fixed buffer (`wood.bmp`,
+/// a NUL, then whatever the buffer held) or counted the terminator in the length. The bytes
+/// after it are kept in the model; they are no part of the file's name.
+pub fn stored_name(path: &[u8]) -> &[u8] {
+    path.iter().position(|&b| b == 0).map_or(path, |i| &path[..i])
 }
 
 /// The folder part of a name such as `models/textures/Tech01.BMP` (`/` or `\\`), lower-cased.
@@ -38,7 +46,7 @@ fn ranked<T>(mut items: Vec<(String, u8, T)>) -> HashMap<String, Vec<T>> {
 
 fn choice_note(path: &[u8], names: &[String], how: Option<&str>) -> Option<String> {
     let (used, others) = names.split_first()?;
-    let shown = String::from_utf8_lossy(path);
+    let shown = String::from_utf8_lossy(stored_name(path));
     match how {
         Some(how) => Some(format!("texture \"{shown}\": no file of that name; used {used} ({how})")),
         None => (!others.is_empty()).then(|| format!("texture \"{shown}\": {} files match; used {used} (also found: {})", names.len(), others.join(", "))),
@@ -188,7 +196,7 @@ impl DirectoryResolver {
     /// from the input's folder or its parent, each name matched in any case: for textures in
     /// folders deeper than the ones searched by name.
     fn along_path(&self, path: &[u8]) -> Option<PathBuf> {
-        let text = cobweb_codec::serde_text::to_text(path);
+        let text = cobweb_codec::serde_text::to_text(stored_name(path));
         let text = text.trim().trim_matches(['"', '\'']);
         let text = text.rsplit_once(':').map_or(text, |(_, rest)| rest);
         let parts: Vec<&str> = text.split(['\\', '/']).filter(|p| !p.is_empty() && *p != ".").collect();
@@ -244,6 +252,15 @@ impl TextureResolver for DirectoryResolver {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_stored_name_ends_at_its_first_nul() {
+        let set = TextureSet::new(vec![Image { name: "Wood.BMP".into(), bytes: vec![1] }]);
+        // A fixed buffer written whole (MSVC's debug fill after the NUL), and a counted terminator.
+        assert!(set.find(b"C:\\tS\\wood.bmp\0\xcd\xcd\xcd").is_some());
+        assert!(set.find(b"wood.bmp\0").is_some());
+        assert_eq!(base_name(b"maps\\wood.bmp\0maps\\old.bmp"), "wood.bmp");
+    }
 
     #[test]
     fn windows_paths_match_by_base_name_ignoring_case() {

@@ -62,7 +62,9 @@ fn node_of(body: &Body) -> Option<(NodeKind, &cobweb_codec::NodePrefix)> {
 }
 
 fn readable_name(name: &cobweb_codec::Name, kind: NodeKind) -> String {
-    let base = match name.text.trim() {
+    // A C writer's whole fixed buffer: the name ends at its NUL (the model keeps the rest).
+    let text = name.text.split('\0').next().unwrap_or_default();
+    let base = match text.trim() {
         "" => match kind {
             NodeKind::Group => "Group",
             NodeKind::Mesh => "Mesh",

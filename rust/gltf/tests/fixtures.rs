@@ -492,3 +492,15 @@ fn materials_at_the_top_level_colour_the_mesh_before_them() {
     assert!(!out.warnings.iter().any(|w| w.message.contains("shown grey")), "{:?}", out.warnings);
     assert!(out.warnings.iter().any(|w| w.message.contains("at the top level belongs to nothing")), "{:?}", out.warnings);
 }
+
+/// A C writer's whole fixed buffer as the name (`Box`, a NUL, MSVC's debug fill): the node is
+/// called `Box`.
+#[test]
+fn a_name_ends_at_its_nul_in_the_glb() {
+    let mut mesh = cube("Box\u{0}\u{cd}\u{cd}\u{cd}", IDENTITY, [0; 6]);
+    mesh.node.name.dupecount = 0;
+    let f = cobweb_testkit::file(vec![chunk(ChunkType::POLH, 5, 0, Body::PolH(mesh)), cobweb_testkit::end()]);
+    let doc = json_of(&to_glb(&f, &NoTextures).expect("converts").bytes);
+    let names: Vec<&str> = doc["nodes"].as_array().unwrap().iter().filter_map(|n| n["name"].as_str()).collect();
+    assert!(names.contains(&"Box"), "{names:?}");
+}

@@ -157,6 +157,7 @@ fn placement(t: &cobweb_gltf::material::TextureRef) -> String {
 /// The last component of a stored path, its case kept (a reader on a case-sensitive system
 /// needs the name as the file was called).
 fn stored_base_name(path: &[u8]) -> String {
+    let path = cobweb_gltf::resolve::stored_name(path);
     let start = path.iter().rposition(|&b| b == b'\\' || b == b'/' || b == b':').map_or(0, |i| i + 1);
     cobweb_codec::serde_text::to_text(&path[start..]).trim().to_string()
 }
