@@ -356,6 +356,8 @@ warning_codes! {
         BadThumbnail = "bad-thumbnail",
         /// An ASCII file whose lines end in `\r` alone (classic Mac OS): read as `\n`.
         CrLineBreaks = "cr-line-breaks",
+        /// An ASCII file an editor saved as UTF-8 with a byte order mark, or as UTF-16: read as text.
+        TextEncoding = "text-encoding",
         /// An ASCII Size field does not point at the next chunk header (hand-edited file).
         StaleSize = "stale-size",
         /// A chunk type we do not know; kept verbatim.

@@ -62,7 +62,11 @@ pub const HEADER_LEN: usize = binary::header::LEN;
 /// The flavour a file's header announces, or why it is not a file we can read (not Caligari,
 /// truncated header, big-endian, unknown flavour letter).
 pub fn flavour_of(bytes: &[u8]) -> Result<Flavour, Error> {
-    binary::header::check(bytes).map(|(flavour, _)| flavour)
+    // The header is all that is needed: the text of its first 64 characters.
+    match ascii::encoding::undo(&bytes[..bytes.len().min(2 + 2 * 64)]) {
+        Some(text) => text.and_then(|(plain, _)| binary::header::check(&plain)).map(|(flavour, _)| flavour),
+        None => binary::header::check(bytes).map(|(flavour, _)| flavour),
+    }
 }
 
 /// Reads a file of either flavour, told apart by its header.
@@ -95,6 +99,16 @@ pub fn check_layout(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>
 }
 
 fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout) -> Result<Decoded, Error> {
+    // Saved by an editor as UTF-8 with a mark, or as UTF-16: the text is read as any other (its
+    // plain form has no mark, so this happens once), and the spans point into that text.
+    if let Some(text) = ascii::encoding::undo(bytes) {
+        let (plain, encoding) = text?;
+        let mut decoded = read_as(&plain, progress, layout)?;
+        decoded.file.extras.encoding = encoding;
+        decoded.warnings.insert(0, ascii::encoding::warning(encoding));
+        decoded.repaired = Some(decoded.repaired.take().unwrap_or(plain));
+        return Ok(decoded);
+    }
     let mut ticker = progress::Ticker::new(progress, bytes.len());
     let mut decoded = match flavour_of(bytes)? {
         Flavour::Ascii => match ascii::cr_only(bytes) {

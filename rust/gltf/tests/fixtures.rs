@@ -504,3 +504,18 @@ fn a_name_ends_at_its_nul_in_the_glb() {
     let names: Vec<&str> = doc["nodes"].as_array().unwrap().iter().filter_map(|n| n["name"].as_str()).collect();
     assert!(names.contains(&"Box"), "{names:?}");
 }
+
+/// A name whose bytes are UTF-8 (an editor's UTF-8 save, or UTF-16 text past Latin-1) is named
+/// in the GLB as its characters, not one per byte.
+#[test]
+fn a_name_stored_as_utf_8_is_named_by_its_characters() {
+    let stored: String = "Азот".bytes().map(char::from).collect();
+    let f = cobweb_testkit::file(vec![chunk(ChunkType::POLH, 5, 0, Body::PolH(cube(&stored, IDENTITY, [0; 6]))), cobweb_testkit::end()]);
+    let doc = json_of(&to_glb(&f, &NoTextures).expect("converts").bytes);
+    let names: Vec<&str> = doc["nodes"].as_array().unwrap().iter().filter_map(|n| n["name"].as_str()).collect();
+    assert!(names.contains(&"Азот"), "{names:?}");
+    // Latin-1 stays Latin-1.
+    let f = cobweb_testkit::file(vec![chunk(ChunkType::POLH, 5, 0, Body::PolH(cube("Würfel", IDENTITY, [0; 6]))), cobweb_testkit::end()]);
+    let doc = json_of(&to_glb(&f, &NoTextures).expect("converts").bytes);
+    assert!(doc["nodes"].as_array().unwrap().iter().any(|n| n["name"] == "Würfel"), "{doc}");
+}

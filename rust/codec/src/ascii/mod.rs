@@ -28,6 +28,7 @@
 //! `dropped-chunk` warning.
 
 pub(crate) mod decimal;
+pub mod encoding;
 pub(crate) mod cursor;
 pub(crate) mod fields;
 pub(crate) mod node;
@@ -150,7 +151,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
         ticker.at(pos);
     }
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
-    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks } };
+    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks, encoding: TextEncoding::Bytes } };
     // Chunks read exactly against the writer's layout: the same check `check_layout` makes later
     // for a file read with it deferred, so that both give one result.
     if layout == Layout::Check {
@@ -352,6 +353,9 @@ pub fn write(file: &File) -> Result<Written, Error> {
                 *b = b'\r';
             }
         }
+    }
+    if file.extras.encoding != TextEncoding::Bytes {
+        written.bytes = encoding::redo(std::mem::take(&mut written.bytes), file.extras.encoding);
     }
     Ok(written)
 }

@@ -137,6 +137,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         header_padding: (bytes[18..header::LEN] != header::bytes(Flavour::Binary)[18..]).then(|| bytes[18..header::LEN].to_vec()),
         after_end: bytes.get(pos..).unwrap_or(&[]).to_vec(),
         line_breaks: LineBreaks::Lf,
+        encoding: TextEncoding::Bytes,
     };
     Ok(Decoded { file: File { flavour: Flavour::Binary, chunks, extras }, warnings, repaired: None })
 }

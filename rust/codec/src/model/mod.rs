@@ -54,6 +54,23 @@ pub struct FileExtras {
     pub after_end: Vec<u8>,
     /// How an ASCII file ends its lines, so that the ASCII writer ends them the same way.
     pub line_breaks: LineBreaks,
+    /// The text encoding an editor saved an ASCII file in, so that the ASCII writer uses it too.
+    pub encoding: TextEncoding,
+}
+
+/// An ASCII file's encoding: trueSpace writes one byte per character; an editor may have saved
+/// it as UTF-8 with a byte order mark, or as UTF-16.
+#[derive(serde::Serialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum TextEncoding {
+    #[default]
+    Bytes,
+    Utf8Bom,
+    Utf16 {
+        big_endian: bool,
+        /// The text held characters past U+00FF, so the model holds it as UTF-8.
+        utf8: bool,
+    },
 }
 
 /// An ASCII file's line endings: trueSpace writes `\n`; a text conversion makes them `\r\n`,
