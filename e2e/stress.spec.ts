@@ -25,14 +25,15 @@ function stateOf(name: string, bytes: Uint8Array): CardState {
 
 test('500 files dropped at once: every card says its outcome and no task blocks the page', async ({ page }, info) => {
   test.setTimeout(120_000);
-  // Four spheres of both flavours and a binary one cut in half (an error naming the file).
+  // Four spheres of both flavours, a binary one cut in half (it opens what comes before the cut,
+  // with a warning) and one cut inside its first chunk (an error naming the file).
   const variants = [
     synthSphere(info.outputPath('a.cob'), 6, 4, 'ascii'),
     synthSphere(info.outputPath('b.cob'), 8, 6, 'binary'),
     synthSphere(info.outputPath('c.cob'), 12, 8, 'ascii'),
     synthSphere(info.outputPath('d.cob'), 16, 12, 'binary'),
   ].map((path) => new Uint8Array(readFileSync(path)));
-  variants.push(variants[3]!.slice(0, variants[3]!.length >> 1));
+  variants.push(variants[3]!.slice(0, variants[3]!.length >> 1), variants[3]!.slice(0, 40));
   const files = Array.from({ length: 500 }, (_, i) => ({ name: `sphere-${String(i).padStart(3, '0')}.cob`, variant: i % variants.length }));
 
   await openViewer(page);
@@ -53,6 +54,7 @@ test('500 files dropped at once: every card says its outcome and no task blocks 
 
   const expected = variants.map((bytes, i) => stateOf(`v${i}.cob`, bytes));
   expect(expected, 'the drop holds both good files and broken ones').toContain('error');
+  expect(expected[4], 'the sphere cut in half opens with a warning').toBe('warning');
   const shown = await cards.evaluateAll((all) => all.map((c) => ({
     name: (c as HTMLElement).dataset.name ?? '',
     state: (c as HTMLElement).dataset.state ?? '',
