@@ -19,6 +19,20 @@ test('the molecule exported as binary is its own bytes', () => {
   assert.ok(Buffer.from(Document.open('molecule.cob', molecule).export('binary')).equals(molecule));
 });
 
+test('the hand-edited molecule saved by an editor as UTF-16 opens, its export goes back as it came, its binary is trueSpace\'s', () => {
+  // Notepad's "Unicode": a byte order mark, then two bytes a character.
+  const text = readFileSync(join(corpus, 'assimp', 'molecule_ascii.cob'));
+  const utf16 = Buffer.concat([Buffer.from([0xff, 0xfe]), Buffer.from(text.toString('latin1'), 'utf16le')]);
+  const doc = Document.open('molecule_utf16.cob', utf16);
+  const info = JSON.parse(doc.info_json());
+  assert.equal(info.warnings[0].code, 'text-encoding');
+  assert.equal(info.chunks.filter((c) => c.type === 'PolH').length, 4);
+  assert.ok(Buffer.from(doc.export('ascii')).equals(utf16));
+  const plain = Document.open('molecule_ascii.cob', text);
+  assert.ok(Buffer.from(doc.export('binary')).equals(Buffer.from(plain.export('binary'))));
+  assert.ok(doc.glb().length > 1000);
+});
+
 test('the sample converts to a GLB with triangles', () => {
   const doc = Document.sample();
   const glb = doc.glb();
