@@ -198,8 +198,7 @@ fn past_damage(bytes: &[u8], pos: usize, head: ChunkHeader, size: u32, next: usi
     match typed {
         Some((body, _, _)) => {
             let note = format!("read to the next chunk header, at byte {next}, its size field being damaged");
-            let original = Original { raw: Raw { flavour: Flavour::Binary, data: bytes[pos..next].to_vec() }, normalised: vec![note] };
-            Chunk { header: head, span, body, original: Some(Box::new(original)) }
+            Chunk { header: head, span, body, original: kept_bytes(&bytes[pos..next], note) }
         }
         None => Chunk { header: head, span, body: Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[start..next].to_vec() }), original: None },
     }
@@ -219,8 +218,14 @@ fn cut_mesh(bytes: &[u8], pos: usize, head: &ChunkHeader, size: u32, said: &str,
         message: format!("{said}: the file is truncated; read: {read}; the chunk's bytes are kept as they are and written back"),
     });
     let span = Span { offset: pos as u64, line: 0, declared_size: i64::from(size), len: (bytes.len() - pos) as u64 };
-    let original = Original { raw: Raw { flavour: Flavour::Binary, data: bytes[pos..].to_vec() }, normalised: vec![format!("cut short by the file's end; written with what was read ({read})")] };
-    Some(Chunk { header: *head, span, body: Body::PolH(mesh), original: Some(Box::new(original)) })
+    let note = format!("cut short by the file's end; written with what was read ({read})");
+    Some(Chunk { header: *head, span, body: Body::PolH(mesh), original: kept_bytes(&bytes[pos..], note) })
+}
+
+/// A typed chunk's bytes, header included, as its original: the binary writer writes them back
+/// as they came; `note` says what an ASCII copy, written from the fields, leaves out.
+fn kept_bytes(chunk: &[u8], note: String) -> Option<Box<Original>> {
+    Some(Box::new(Original { raw: Raw { flavour: Flavour::Binary, data: chunk.to_vec() }, normalised: vec![note] }))
 }
 
 /// Where the body of a chunk whose size says it ends at `end` really ends. A body a few bytes
@@ -362,8 +367,7 @@ fn decode(
                 )
             };
             warnings.push(Warning { code: WarningCode::ExtraBytes, place: place(cur.pos()), message });
-            let original = Original { raw: Raw { flavour: Flavour::Binary, data: file[start - CHUNK_HEADER_LEN..end].to_vec() }, normalised: vec![note] };
-            Ok((body, end, Some(Box::new(original))))
+            Ok((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
         }
         (Err(e), Some(end)) if e.kind() != ErrorKind::CountTooLarge => {
             warnings.push(Warning {
