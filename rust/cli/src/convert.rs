@@ -92,7 +92,10 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem
     // Only a trueSpace output needs the layout check (how each chunk is written back).
     let decoded = match format {
         Format::Caligari(_) => cobweb_codec::read(&bytes[..]),
-        _ => cobweb_codec::read_for_conversion(&bytes[..], &mut |_, _| {}),
+        // A GLB has UVs only where there is a texture, an STL none: the rest need not be read.
+        Format::Glb | Format::Gltf => cobweb_codec::read_for_conversion_skipping_uvs(&bytes[..], &mut |_, _| {}, &cobweb_gltf::uses_uvs),
+        Format::Stl => cobweb_codec::read_for_conversion_skipping_uvs(&bytes[..], &mut |_, _| {}, &|_, _| false),
+        Format::Obj => cobweb_codec::read_for_conversion(&bytes[..], &mut |_, _| {}),
     }
     .map_err(Failure::Read)?;
     drop(bytes);

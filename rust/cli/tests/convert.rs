@@ -185,3 +185,50 @@ fn an_output_that_is_a_device_is_written_without_cutting_it() {
     let run = cobweb(&["convert", &corpus_file("molecule.cob"), "/dev/null", "--to", "glb"]);
     assert_eq!(run.code, 0, "{}", run.stderr);
 }
+
+/// The benchmark's UV sphere at 160×160 (2.4 MB of ASCII: big enough for the reader to pass
+/// over its UV list when they are not wanted), as it is and given the dwarf's first material
+/// (with its shader boxes, which name dwarf.jpg) as its own.
+fn spheres() -> Vec<(&'static str, cobweb_codec::File)> {
+    use cobweb_codec::{Body, ChunkType};
+    let plain = cobweb_scenes::synth::uv_sphere(160, 160);
+    let sphere_id = plain.chunks.iter().find(|c| c.header.kind == ChunkType::POLH).expect("a mesh").header.id;
+    let dwarf = cobweb_testkit::corpus::read_assimp("dwarf_ascii.cob");
+    let mat = dwarf.chunks.iter().find(|c| matches!(c.body, Body::Material(_))).expect("a material").clone();
+    let boxes = dwarf.chunks.iter().filter(|c| c.header.parent == mat.header.id && matches!(c.body, Body::ShaderBox(_))).cloned();
+    let mut textured = plain.clone();
+    let mut mat = mat.clone();
+    assert_ne!(mat.header.id, sphere_id);
+    mat.header.parent = sphere_id;
+    let end = textured.chunks.len() - 1;
+    textured.chunks.splice(end..end, std::iter::once(mat).chain(boxes));
+    vec![("untextured", plain), ("textured", textured)]
+}
+
+#[test]
+fn a_big_ascii_mesh_converts_to_the_glb_and_stl_of_the_full_read_textured_or_not() {
+    // The CLI leaves unread the UVs its output does not use; what it writes must be what the
+    // library makes from the file read whole.
+    let dir = tempfile::tempdir().unwrap();
+    for (name, file) in spheres() {
+        let bytes = cobweb_codec::write(&file, cobweb_codec::Flavour::Ascii).expect("write").bytes;
+        let input = out(&dir, "sphere.cob");
+        std::fs::write(&input, &bytes).unwrap();
+        let whole = cobweb_codec::read(&bytes).expect("read").file;
+
+        let glb = out(&dir, "sphere.glb");
+        let run = cobweb(&["convert", &input, &glb]);
+        assert_eq!(run.code, 0, "{name}: {}", run.stderr);
+        let written = std::fs::read(&glb).unwrap();
+        let resolver = cobweb_gltf::DirectoryResolver::new(dir.path());
+        assert!(written == cobweb_gltf::to_glb(&whole, &resolver).expect("to_glb").bytes, "{name}: the GLB differs from the full read's");
+        let has_uvs = glb_json(&written)["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"].is_number();
+        assert_eq!(has_uvs, name == "textured", "{name}");
+
+        let stl = out(&dir, "sphere.stl");
+        let run = cobweb(&["convert", &input, &stl]);
+        assert_eq!(run.code, 0, "{name}: {}", run.stderr);
+        let expected = cobweb_interop::stl_out::to_stl(&whole, "sphere").expect("to_stl").files.remove(0).bytes;
+        assert!(std::fs::read(&stl).unwrap() == expected, "{name}: the STL differs from the full read's");
+    }
+}

@@ -77,7 +77,7 @@ pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
 /// [`read`], calling `progress(bytes done, bytes total)` now and then: after each chunk and, inside
 /// a big mesh, every few thousand faces. The last call has `done == total`.
 pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
-    read_as(bytes, progress, ascii::Layout::Check)
+    read_as(bytes, progress, ascii::Layout::Check, None)
 }
 
 /// [`read_with_progress`] for a file that is read to be converted to another format (glTF, OBJ,
@@ -87,7 +87,22 @@ pub fn read_with_progress(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> R
 /// The model, the warnings and every field are those of [`read`]; should the file be written
 /// back after all, [`check_layout`] first.
 pub fn read_for_conversion(bytes: &[u8], progress: &mut dyn FnMut(u64, u64)) -> Result<Decoded, Error> {
-    read_as(bytes, progress, ascii::Layout::Defer)
+    read_as(bytes, progress, ascii::Layout::Defer, None)
+}
+
+/// Which meshes (chunk indices of a file read) a conversion uses the UVs of.
+pub type UvsWanted<'w> = &'w dyn Fn(&File, usize) -> bool;
+
+/// [`read_for_conversion`] for a conversion that uses a mesh's UVs only where `wanted(file,
+/// chunk)` says so, asked once the whole file is read (a GLB gives UVs only to objects with a
+/// texture; trueSpace writes them for every object, and in an ASCII mesh they are a third of
+/// the numbers). A big ASCII mesh's UV list is passed over as it is read and read afterwards
+/// if it is wanted; a mesh whose UVs are not wanted has its `uvs` empty, so such a file must
+/// not be written back. Everything else, the warnings included, is what [`read_for_conversion`]
+/// gives; only damage inside a list nobody reads goes unsaid. Should a wanted list not read
+/// cleanly, the file is read again in full, so that its damage is handled and said as ever.
+pub fn read_for_conversion_skipping_uvs(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), wanted: UvsWanted) -> Result<Decoded, Error> {
+    read_as(bytes, progress, ascii::Layout::Defer, Some(wanted))
 }
 
 /// The layout check [`read`] makes, for the chunks `which` (indices into `file.chunks`) of a
@@ -98,12 +113,32 @@ pub fn check_layout(file: &mut File, bytes: &[u8], which: std::ops::Range<usize>
     ascii::layout::check(file, bytes, which);
 }
 
-fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout) -> Result<Decoded, Error> {
+/// An ASCII text read, its UV lists left unread where `uvs` allows and read afterwards where
+/// wanted (see [`read_for_conversion_skipping_uvs`]).
+fn read_ascii(text: &[u8], ticker: &mut progress::Ticker, layout: ascii::Layout, uvs: Option<UvsWanted>) -> Result<Decoded, Error> {
+    let (mut decoded, unread) = ascii::read_ticked(text, ticker, layout, uvs.is_some())?;
+    let Some(wanted) = uvs else { return Ok(decoded) };
+    let wanted: Vec<_> = unread.into_iter().filter(|&(k, _)| wanted(&decoded.file, k)).collect();
+    for (k, u) in wanted {
+        let chunk = &decoded.file.chunks[k];
+        match chunks::polh::ascii::read_unread_uvs(text, chunk, u) {
+            Some(list) => {
+                if let Body::PolH(m) = &mut decoded.file.chunks[k].body {
+                    m.uvs = list;
+                }
+            }
+            None => return ascii::read_ticked(text, ticker, layout, false).map(|(d, _)| d),
+        }
+    }
+    Ok(decoded)
+}
+
+fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layout, uvs: Option<UvsWanted>) -> Result<Decoded, Error> {
     // Saved by an editor as UTF-8 with a mark, or as UTF-16: the text is read as any other (its
     // plain form has no mark, so this happens once), and the spans point into that text.
     if let Some(text) = ascii::encoding::undo(bytes) {
         let (plain, encoding) = text?;
-        let mut decoded = read_as(&plain, progress, layout)?;
+        let mut decoded = read_as(&plain, progress, layout, uvs)?;
         decoded.file.extras.encoding = encoding;
         decoded.warnings.insert(0, ascii::encoding::warning(encoding));
         decoded.repaired = Some(decoded.repaired.take().unwrap_or(plain));
@@ -113,13 +148,13 @@ fn read_as(bytes: &[u8], progress: &mut dyn FnMut(u64, u64), layout: ascii::Layo
     let mut decoded = match flavour_of(bytes)? {
         Flavour::Ascii => match ascii::cr_only(bytes) {
             Some(fixed) => {
-                let mut decoded = ascii::read_ticked(&fixed, &mut ticker, layout)?;
+                let mut decoded = read_ascii(&fixed, &mut ticker, layout, uvs)?;
                 decoded.file.extras.line_breaks = LineBreaks::Cr;
                 decoded.warnings.insert(0, ascii::cr_only_warning());
                 decoded.repaired = Some(fixed);
                 decoded
             }
-            None => ascii::read_ticked(bytes, &mut ticker, layout)?,
+            None => read_ascii(bytes, &mut ticker, layout, uvs)?,
         },
         Flavour::Binary => match binary::transfer::undo(bytes) {
             Some((fixed, crs)) => {

@@ -24,5 +24,6 @@ mod roundtrip_corpus;
 mod roundtrip_props;
 mod salvage_every_type;
 mod salvage_mesh_and_scene;
+mod skipped_uvs;
 mod tree_thumbnail;
 mod warnings_folded;

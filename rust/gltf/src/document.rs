@@ -258,12 +258,11 @@ impl<'a> Builder<'a> {
             Some((_, s)) => FaceShading { mode: s.normals, class: if s.procedural.is_some() { n as u32 + 1 } else { 0 } },
             None => FaceShading { mode: fallback.normals, class: 0 },
         };
-        // UVs when a material of this object names a texture, found or not: archives often
-        // lost the image, and a user who finds it again needs the mapping. An object with no
-        // texture at all goes without (trueSpace keeps UVs on every object; unused, they would
-        // only split vertices).
+        // UVs when a material of this object names a texture. An object with no texture at all
+        // goes without (trueSpace keeps UVs on every object; unused, they would only split
+        // vertices); `uses_uvs` answers the same before the conversion.
         // The textures themselves are found when the materials the faces use are made.
-        let with_uvs = mats.values().any(|(_, s)| s.texture.is_some() || s.bump.is_some());
+        let with_uvs = mats.values().any(|(_, s)| s.wants_uvs());
         let vertex_channels: Vec<&cobweb_codec::Channel> = self
             .scene
             .children_of(self.file, chunk, |b| match b {

@@ -34,6 +34,27 @@ pub use mesh::work_in_halves_from;
 pub use resolve::{DirectoryResolver, TextureSet};
 pub use warning::{Warning, WarningCode};
 
+/// Whether the glTF of the mesh in chunk `chunk` carries its UVs: when a material it owns names
+/// a texture or bump map. For [`cobweb_codec::read_for_conversion_skipping_uvs`], which asks it
+/// of each big ASCII mesh once the file is read; it takes in every material the mesh owns (the
+/// conversion ignores a second one with the same number), so it never says no where the
+/// conversion would use them. Walks the file's chunks once per call.
+pub fn uses_uvs(file: &File, chunk: usize) -> bool {
+    use cobweb_codec::Body;
+    let (parents, _) = cobweb_codec::tree::parents(file);
+    let owned_by = |p: usize| parents.iter().enumerate().filter(move |(_, q)| **q == Some(p)).map(|(k, _)| k);
+    owned_by(chunk).any(|k| match &file.chunks[k].body {
+        Body::Material(m) => {
+            let shader_box = owned_by(k).find_map(|j| match &file.chunks[j].body {
+                Body::ShaderBox(s) => Some(s),
+                _ => None,
+            });
+            material::spec(m, shader_box).wants_uvs()
+        }
+        _ => false,
+    })
+}
+
 /// An image file the caller found for a texture path named in the model.
 #[derive(Clone, Debug)]
 pub struct Image {

@@ -40,6 +40,14 @@ pub struct Spec {
     pub normals: NormalMode,
 }
 
+impl Spec {
+    /// Whether a mesh using this material needs its UVs: it names a texture or bump map, found
+    /// or not (archives often lost the image, and a user who finds it again needs the mapping).
+    pub fn wants_uvs(&self) -> bool {
+        self.texture.is_some() || self.bump.is_some()
+    }
+}
+
 fn clamp01(x: f32) -> f32 {
     if x.is_finite() {
         x.clamp(0.0, 1.0)

@@ -140,3 +140,29 @@ fn every_material_naming_a_present_texture_comes_out_textured() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `uses_uvs`, which the CLI asks before it reads a big mesh's UVs, says what the conversion
+/// does: a mesh's glTF has TEXCOORD_0 exactly when it says yes, over the corpus and fixtures.
+#[test]
+fn uses_uvs_says_whether_the_glb_gives_a_mesh_its_uvs() {
+    let mut seen = [0usize; 2];
+    let files = corpus_files().map(|n| (n.to_string(), read(n))).chain(fixtures().into_iter().map(|(n, b)| {
+        let d = cobweb_codec::read(&b).unwrap_or_else(|e| panic!("{n}: {e}"));
+        (n, d.file)
+    }));
+    for (name, file) in files {
+        let json = glb_json(&to_glb(&file, &cobweb_gltf::NoTextures).unwrap_or_else(|e| panic!("{name}: {e}")).bytes);
+        let mut warnings = Vec::new();
+        let sc = scene::build(&file, &mut warnings);
+        for node in sc.nodes.iter().filter(|n| file.chunks[n.chunk].header.kind == ChunkType::POLH) {
+            // The mesh hangs on the object's node, or on a child of it named for it.
+            let names = [node.name.clone(), format!("{} mesh", node.name)];
+            let nodes = json["nodes"].as_array().expect("nodes");
+            let Some(mesh) = nodes.iter().filter(|n| names.iter().any(|w| n["name"] == w.as_str())).find_map(|n| n["mesh"].as_u64()) else { continue };
+            let has_uvs = json["meshes"][mesh as usize]["primitives"].as_array().expect("primitives").iter().any(|p| !p["attributes"]["TEXCOORD_0"].is_null());
+            assert_eq!(cobweb_gltf::uses_uvs(&file, node.chunk), has_uvs, "{name}: {}", node.name);
+            seen[usize::from(has_uvs)] += 1;
+        }
+    }
+    assert!(seen[0] > 0 && seen[1] > 0, "meshes without and with UVs: {seen:?}");
+}

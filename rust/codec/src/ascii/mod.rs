@@ -51,7 +51,7 @@ pub use crate::chunks::shbx::ascii::default_long_name;
 const FILE_HEADER: &[u8; 32] = b"Caligari V00.01ALH             \n";
 
 pub fn read(bytes: &[u8]) -> Result<Decoded, Error> {
-    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()), Layout::Check)
+    read_ticked(bytes, &mut Ticker::new(&mut |_, _| {}, bytes.len()), Layout::Check, false).map(|(d, _)| d)
 }
 
 /// Whether [`read_ticked`] checks the layout of the chunks it reads exactly (see
@@ -62,7 +62,12 @@ pub(crate) enum Layout {
     Defer,
 }
 
-pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> Result<Decoded, Error> {
+/// Reads an ASCII file. With `leave_uvs` (and the layout check deferred, which would compare a
+/// mesh without its UVs with its text), big UV lists are left unread: the chunks they are in
+/// and where they are come back beside the file.
+pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, leave_uvs: bool) -> Result<(Decoded, Vec<(usize, polh::ascii::UnreadUvs)>), Error> {
+    let leave_uvs = leave_uvs && layout == Layout::Defer;
+    let mut unread_uvs = Vec::new();
     let mut pos = scan::file_header(bytes)?;
     // A text conversion turns every `\n` into `\r\n`, the header's first: typed chunks are then
     // compared with (and written in) that form.
@@ -120,7 +125,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
 
         let (mut end, mut trusted) = scan::body_end(bytes, &h);
         let body_line = line + 1;
-        let mut read = read_body(bytes, &h, end, body_line, ticker, crlf);
+        let mut read = read_body(bytes, &h, end, body_line, ticker, crlf, leave_uvs);
         // A size that lands on a later header may have jumped over one: text kept verbatim must
         // not hold a header line (it would read back as a chunk of its own), so such a body ends
         // at the first header inside it. A typed body could not have read past one.
@@ -128,7 +133,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
             if let Some(inner) = scan::header_inside(bytes, h.body_start, end) {
                 end = inner;
                 trusted = false;
-                read = read_body(bytes, &h, end, body_line, ticker, crlf);
+                read = read_body(bytes, &h, end, body_line, ticker, crlf, leave_uvs);
             }
         }
         if crlf && sizes_count_cr.is_none() && h.declared_size > 0 {
@@ -143,6 +148,9 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
             ));
         }
         warnings.extend(read.warnings);
+        if let Some(u) = read.unread_uvs {
+            unread_uvs.push((chunks.len(), u));
+        }
         let (body, original) = (read.body, read.original);
         let span = Span { offset: h.start as u64, line, declared_size: h.declared_size, len: (end - h.start) as u64 };
         chunks.push(Chunk { header: h.header, span, body, original });
@@ -158,7 +166,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout) -> 
         let n = file.chunks.len();
         layout::check(&mut file, bytes, 0..n);
     }
-    Ok(Decoded { file, warnings, repaired: None })
+    Ok((Decoded { file, warnings, repaired: None }, unread_uvs))
 }
 
 /// Whether this chunk's size counts the `\r`s of its body; `None` when it cannot tell (no `\r`,
@@ -180,6 +188,8 @@ struct BodyRead {
     body: Body,
     original: Option<Box<Original>>,
     warnings: Vec<Warning>,
+    /// A typed mesh's UV list left unread.
+    unread_uvs: Option<polh::ascii::UnreadUvs>,
 }
 
 impl BodyRead {
@@ -191,13 +201,14 @@ impl BodyRead {
     }
 }
 
-fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, ticker: &mut Ticker, crlf: bool) -> BodyRead {
+fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, ticker: &mut Ticker, crlf: bool, leave_uvs: bool) -> BodyRead {
     let who = Some((h.header.kind, h.header.id));
     let header_place = Place { chunk: who, offset: h.start as u64, line: body_line - 1, column: 1 };
     let mut warnings = Vec::new();
     let mut original = None;
     let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
-    let body = match decode(&h.header, &mut c, ticker) {
+    let mut unread = None;
+    let body = match decode(&h.header, &mut c, ticker, leave_uvs.then_some(&mut unread)) {
         Decoded1::Body(mut b) => {
             if crlf {
                 lf_rest(&mut b);
@@ -205,10 +216,13 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
             b
         }
         Decoded1::Unknown(code, why) => {
+            unread = None;
             warnings.push(warn(code, header_place, why));
             raw(bytes, h.body_start, end)
         }
         Decoded1::Failed(e) => {
+            // The salvage reads the whole mesh again, its UVs included.
+            unread = None;
             let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
             match salvage::read(&h.header, &mut c) {
                 Some(mut s) => {
@@ -226,7 +240,7 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
             }
         }
     };
-    BodyRead { body, original, warnings }
+    BodyRead { body, original, warnings, unread_uvs: unread }
 }
 
 /// In a CRLF file, the text a camera or bone keeps past its prefix is held with `\n` line
@@ -287,7 +301,7 @@ enum Decoded1 {
     Failed(Error),
 }
 
-fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
+fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker, unread_uvs: Option<&mut Option<polh::ascii::UnreadUvs>>) -> Decoded1 {
     let Some(kind) = crate::registry::lookup(h.kind) else {
         return Decoded1::Unknown(WarningCode::UnknownChunk, format!("chunk type `{}` is not known; the chunk is kept as text", h.kind.display()));
     };
@@ -299,7 +313,7 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker) -> Decoded1 {
     }
     let result: Result<Body, Error> = match &h.kind.0 {
         b"Grou" => grou::ascii::read(c).map(Body::Group),
-        b"PolH" => polh::ascii::read(c, ticker).map(Body::PolH),
+        b"PolH" => polh::ascii::read(c, ticker, unread_uvs).map(Body::PolH),
         b"Mat1" => material::ascii::read(c, false).map(Body::Material),
         b"PrTx" => material::ascii::read(c, true).map(Body::Material),
         b"Unit" => unit::ascii::read(c).map(Body::Unit),

@@ -4,14 +4,24 @@
 
 use crate::ascii::cursor::Cursor;
 use crate::batches::try_in_batches;
-use super::ascii_par::{par_faces, par_floats};
+use super::ascii_par::{par_faces, par_floats, skip_big_list};
 use crate::ascii::node::{read_node, write_node};
 use crate::ascii::out::{push_f32_f, push_int, Out};
 use crate::error::{Error, ErrorKind};
 use crate::progress::Ticker;
-use crate::model::{Corner, FaceEntry, PolyMesh};
+use crate::model::{Chunk, Corner, FaceEntry, PolyMesh, Vec2};
 
-pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
+/// A mesh's UV list that a conversion which may not use it left unread (see
+/// `crate::read_for_conversion_skipping_uvs`): where its first item starts and how many there are.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct UnreadUvs {
+    pub start: usize,
+    pub count: usize,
+}
+
+/// Given `unread`, a big UV list is passed over, the mesh's `uvs` left empty and the list's
+/// place put in `unread`, for [`read_unread_uvs`] should the list be wanted after all.
+pub(crate) fn read(c: &mut Cursor, ticker: &mut Ticker, unread: Option<&mut Option<UnreadUvs>>) -> Result<PolyMesh, Error> {
     let node = read_node(c)?;
 
     c.expect(b"World Vertices")?;
@@ -25,9 +35,13 @@ pub fn read(c: &mut Cursor, ticker: &mut Ticker) -> Result<PolyMesh, Error> {
     ticker.at(c.pos);
     c.expect(b"Texture Vertices")?;
     let n = c.count("texture vertex", 4)?;
-    let uvs = match par_floats::<2>(c, n, b"Faces") {
-        Some(v) => v,
-        None => floats::<2>(c, n)?,
+    let skipped = unread.and_then(|slot| skip_big_list(c, n, b"Faces").map(|start| *slot = Some(UnreadUvs { start, count: n })));
+    let uvs = match skipped {
+        Some(()) => Vec::new(),
+        None => match par_floats::<2>(c, n, b"Faces") {
+            Some(v) => v,
+            None => floats::<2>(c, n)?,
+        },
     };
 
     ticker.at(c.pos);
@@ -70,6 +84,24 @@ pub(super) fn floats<const K: usize>(c: &mut Cursor, n: usize) -> Result<Vec<[f3
         Ok(())
     })?;
     Ok(out)
+}
+
+/// The UV list [`read`] passed over in `chunk`, read from the same `text` as
+/// [`read`] reads it; `None` where that read would not have read it cleanly (a damaged line),
+/// for the caller then to read the file again in full, which says what the damage is.
+pub(crate) fn read_unread_uvs(text: &[u8], chunk: &Chunk, u: UnreadUvs) -> Option<Vec<Vec2>> {
+    let end = usize::try_from(chunk.span.offset.checked_add(chunk.span.len)?).ok()?.min(text.len());
+    if u.start > end {
+        return None;
+    }
+    // Places only matter for errors, and an error here sends the caller to the full read.
+    let mut c = Cursor::new(text, u.start, end, chunk.span.line, Some((chunk.header.kind, chunk.header.id)));
+    let uvs = match par_floats::<2>(&mut c, u.count, b"Faces") {
+        Some(v) => v,
+        None => floats::<2>(&mut c, u.count).ok()?,
+    };
+    c.expect(b"Faces").ok()?;
+    Some(uvs)
 }
 
 /// Where face entries and corners go: growing lists (the serial reader), or a piece's own

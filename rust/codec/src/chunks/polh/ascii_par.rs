@@ -102,6 +102,21 @@ mod imp {
         Some(out)
     }
 
+    /// Where `n` one-per-line items ending at the label `next` start, the cursor moved to
+    /// `next` without reading them; `None` (cursor unmoved) when the lines do not number `n`.
+    pub fn skip_lines(c: &mut Cursor, n: usize, next: &[u8]) -> Option<usize> {
+        let file = c.file();
+        let mut w = c.at(c.pos);
+        w.skip_ws();
+        let start = w.pos;
+        let stop = start + memchr::memmem::find(&file[start..c.end], next)?;
+        if crate::batches::count_byte(&file[start..stop], b'\n') != n {
+            return None;
+        }
+        c.pos = stop;
+        Some(start)
+    }
+
     /// A piece's own part of the face and corner lists; `base` is the index of its first
     /// corner in the whole list.
     struct Place<'s> {
@@ -224,6 +239,26 @@ pub fn par_floats<const K: usize>(c: &mut Cursor, n: usize, next: &[u8]) -> Opti
     #[cfg(feature = "parallel")]
     {
         imp::floats::<K>(c, n, next)
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        let _ = (c, n, next);
+        None
+    }
+}
+
+/// For a conversion that may not use them: a big list of `n` items, one per line, ending where
+/// the label `next` begins, passed over unread. Where its first item starts, the cursor then at
+/// `next`; `None` (cursor unmoved) for a small list or one whose lines do not number `n` (read
+/// it then). Without the `parallel` feature (no memchr) nothing is passed over.
+#[inline]
+pub fn skip_big_list(c: &mut Cursor, n: usize, next: &[u8]) -> Option<usize> {
+    if c.end.saturating_sub(c.pos) < MIN_PARALLEL_BYTES.get() {
+        return None;
+    }
+    #[cfg(feature = "parallel")]
+    {
+        imp::skip_lines(c, n, next)
     }
     #[cfg(not(feature = "parallel"))]
     {
