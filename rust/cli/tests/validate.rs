@@ -33,6 +33,10 @@ fn the_damaged_file_is_invalid() {
     let first_error = run.stderr.lines().find(|l| l.starts_with("error: ")).unwrap_or_default();
     assert!(first_error.starts_with(&format!("error: {cut}: chunk Chan id 246229832 at byte 499643: ")) && first_error.contains("truncated"), "{}", run.stderr);
     assert!(!run.stderr.lines().any(|l| l.starts_with("warning:") && l.contains("truncated")), "said once, as an error: {}", run.stderr);
+    std::fs::write(&cut, cobweb_testkit::dwarf_with_impossible_count().0).unwrap();
+    let run = cobweb(&["validate", &cut]);
+    assert_eq!(run.code, 1);
+    assert!(run.stderr.lines().any(|l| l.starts_with(&format!("error: {cut}: chunk PolH")) && l.contains("vertex count 2147485133")), "{}", run.stderr);
     std::fs::write(&cut, cobweb_testkit::unreadable_dwarf()).unwrap();
     let run = cobweb(&["validate", &cut]);
     assert_eq!(run.code, 1);

@@ -378,6 +378,9 @@ warning_codes! {
         Truncated = "truncated",
         /// A binary chunk header too damaged to read on from: what comes before is read, the rest kept.
         DamagedHeader = "damaged-header",
+        /// A binary chunk whose count of items cannot fit in it (a damaged count, or a hostile
+        /// file): kept verbatim, and the rest of the file read.
+        ImpossibleCount = "impossible-count",
         /// A parent id that names no earlier chunk that can own children.
         OrphanParent = "orphan-parent",
         /// A chunk the other flavour cannot hold: writing that flavour drops it or fails.

@@ -113,6 +113,39 @@ fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
 }
 
 #[test]
+fn a_count_that_cannot_be_right_keeps_its_chunk_and_the_rest_of_the_file_opens() {
+    // The dwarf with its mesh's vertex count hit by one flipped bit: 2^31 + 1,485 vertices.
+    let whole = read(&corpus_file("assimp/dwarf.cob")).unwrap();
+    let (bytes, count_at) = cobweb_testkit::dwarf_with_impossible_count();
+    let d = read(&bytes).unwrap();
+    assert_eq!(d.file.chunks.len(), whole.file.chunks.len());
+    for (a, b) in d.file.chunks.iter().zip(&whole.file.chunks) {
+        match a.header.kind {
+            ChunkType::POLH => assert!(matches!(&a.body, Body::Raw(r) if r.data.len() as u64 == b.span.len - 20), "{:?}", a.header),
+            _ => assert_eq!(a.body, b.body, "{:?}", a.header),
+        }
+    }
+    let w = d.warnings.iter().find(|w| w.code == "impossible-count").expect("said");
+    assert_eq!((w.place.chunk.map(|c| c.0), w.place.offset), (Some(ChunkType::POLH), count_at as u64 + 4), "{w}");
+    assert!(w.message.contains("vertex count 2147485133") && w.message.contains("read on"), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, bytes, "the file goes back as it came");
+}
+
+#[test]
+fn a_count_that_cannot_be_right_in_a_chunk_of_unknown_size_keeps_the_chunks_before_it() {
+    let mut f = header(b'B', b"LH");
+    f.extend(raw_chunk(b"Unit", 1, 3, 2, &[2, 0]));
+    f.extend(raw_chunk(b"PolH", 8, 7, u32::MAX, &huge_polh_body()));
+    f.extend_from_slice(END);
+    let d = read(&f).unwrap();
+    assert_eq!(d.file.chunks[0].body, Body::Unit(Unit { units: 2 }));
+    assert_eq!(d.file.chunks.len(), 1);
+    let w = d.warnings.iter().find(|w| w.code == "impossible-count").expect("said");
+    assert_eq!((w.place.chunk, w.place.offset), (Some((ChunkType::POLH, 7)), 32 + 22 + 20 + 108), "{w}");
+    assert_eq!(binary::write(&d.file).unwrap().bytes, f, "the rest is kept as bytes");
+}
+
+#[test]
 fn a_first_chunk_whose_size_runs_past_the_end_is_an_error_as_nothing_can_be_shown() {
     let mut f = header(b'B', b"LH");
     f.extend(raw_chunk(b"Unit", 1, 3, 5000, &[2, 0]));

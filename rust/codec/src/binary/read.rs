@@ -23,6 +23,9 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
     }
     let mut chunks: Vec<Chunk> = Vec::new();
     let mut pos = header::LEN;
+    // The first count that cannot be right: its chunk is kept and the file read on, unless
+    // nothing else in the file can be shown.
+    let mut impossible: Option<Error> = None;
     loop {
         if pos == bytes.len() {
             warnings.push(Warning {
@@ -98,11 +101,15 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 });
                 (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
             }
-            None => match decode(bytes, &head, body_start, end, &mut warnings) {
+            None => match decode(bytes, &head, body_start, end, &mut warnings, &mut impossible) {
                 Ok(read) => read,
                 // Size -1, and the layout does not find the end: nothing says where to go on.
-                Err(e) if end.is_none() && e.kind() != ErrorKind::CountTooLarge => {
-                    let code = if e.kind() == ErrorKind::Truncated { WarningCode::Truncated } else { WarningCode::DamagedHeader };
+                Err(e) if end.is_none() => {
+                    let code = match e.kind() {
+                        ErrorKind::Truncated => WarningCode::Truncated,
+                        ErrorKind::CountTooLarge => WarningCode::ImpossibleCount,
+                        _ => WarningCode::DamagedHeader,
+                    };
                     stop_early(e, code, &chunks, bytes.len() - pos, &mut warnings)?;
                     break;
                 }
@@ -131,6 +138,11 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 });
             }
             break;
+        }
+    }
+    if let Some(e) = impossible {
+        if chunks.iter().all(|c| matches!(c.body, Body::End | Body::Raw(_))) {
+            return Err(e);
         }
     }
     let extras = FileExtras {
@@ -183,8 +195,8 @@ fn next_chunk(bytes: &[u8], from: usize) -> Option<usize> {
 fn past_damage(bytes: &[u8], pos: usize, head: ChunkHeader, size: u32, next: usize, e: Error, warnings: &mut Vec<Warning>) -> Chunk {
     let start = pos + CHUNK_HEADER_LEN;
     let span = Span { offset: pos as u64, line: 0, declared_size: i64::from(size), len: (next - pos) as u64 };
-    let mut scratch = Vec::new();
-    let typed = valid_type(&head.kind.0).then(|| decode(bytes, &head, start, Some(next), &mut scratch).ok()).flatten().filter(|(b, _, _)| !matches!(b, Body::Raw(_)));
+    let (mut scratch, mut impossible) = (Vec::new(), None);
+    let typed = valid_type(&head.kind.0).then(|| decode(bytes, &head, start, Some(next), &mut scratch, &mut impossible).ok()).flatten().filter(|(b, _, _)| !matches!(b, Body::Raw(_)));
     let how = if typed.is_some() { "read to there" } else { "kept as they are" };
     warnings.push(Warning {
         code: WarningCode::DamagedHeader,
@@ -326,6 +338,7 @@ fn decode(
     start: usize,
     end: Option<usize>,
     warnings: &mut Vec<Warning>,
+    impossible: &mut Option<Error>,
 ) -> Result<(Body, usize, Option<Box<Original>>), Error> {
     let place = |offset: usize| Place { chunk: Some((head.kind, head.id)), offset: offset as u64, ..Place::default() };
     let version = format!("V{}.{:02}", head.major, head.minor);
@@ -369,7 +382,18 @@ fn decode(
             warnings.push(Warning { code: WarningCode::ExtraBytes, place: place(cur.pos()), message });
             Ok((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
         }
-        (Err(e), Some(end)) if e.kind() != ErrorKind::CountTooLarge => {
+        // A count that cannot be right (a damaged byte, or a hostile file): nothing was
+        // allocated for it, and the chunk's size still says where the next one starts.
+        (Err(e), Some(end)) if e.kind() == ErrorKind::CountTooLarge => {
+            warnings.push(Warning {
+                code: WarningCode::ImpossibleCount,
+                place: e.place,
+                message: format!("{} {version}: {}; the chunk is kept as it is, and the file read on", head.kind, e.message),
+            });
+            impossible.get_or_insert(e);
+            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None))
+        }
+        (Err(e), Some(end)) => {
             warnings.push(Warning {
                 code: WarningCode::UndecodedChunk,
                 place: e.place,
@@ -381,7 +405,6 @@ fn decode(
             e.message = format!("{} (its size is -1, so its end must come from its layout)", e.message);
             Err(e)
         }
-        (Err(e), _) => Err(e),
     }
 }
 
