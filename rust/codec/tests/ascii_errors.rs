@@ -83,3 +83,34 @@ fn every_truncation_of_a_real_ascii_file_is_handled_without_panic() {
     assert!(accepted > 300);
 }
 
+
+#[test]
+fn a_size_field_a_damaged_byte_made_no_number_still_heads_its_chunk() {
+    // The spider as trueSpace wrote it, a byte of its first chunk's Size hit (`M0…`, as a
+    // flipped bit leaves it) and one of the next chunk's Size made `x`: each line still heads its chunk
+    // (the body is found by content), the file reads as it did, and it goes back with the
+    // sizes it should have had, which is the file as trueSpace wrote it.
+    let name = "assimp/spider_4_3_ascii.cob";
+    let good = cobweb_testkit::corpus_file(name);
+    let text = String::from_utf8(good.clone()).expect("ascii");
+    let first = text.find(" Size ").expect("a header") + 6;
+    let second = first + text[first..].find(" Size ").expect("a second header") + 6;
+    let mut bad = good.clone();
+    bad[first] = b'M';
+    bad[second + 4] = b'x';
+    let (a, b) = (read(&good).expect("the spider"), read(&bad).expect("the damaged spider"));
+    let bodies = |d: &Decoded| d.file.chunks.iter().map(|c| (c.header, c.body.clone())).collect::<Vec<_>>();
+    assert!(bodies(&a) == bodies(&b), "the same chunks");
+    let said: Vec<_> = b.warnings.iter().filter(|w| w.code == "stale-size" && w.message.contains("which is no number")).collect();
+    assert_eq!(said.len(), 2, "{:?}", b.warnings);
+    assert!(said[0].message.contains("`M0") && said[0].place.line == 2, "{}", said[0]);
+    assert!(said[1].message.contains("x") && said[1].place.line > 2, "{}", said[1]);
+    assert!(ascii::write(&a.file).unwrap().bytes == good, "the spider writes back as it came");
+    assert!(ascii::write(&b.file).unwrap().bytes == good, "the damaged one goes back repaired");
+    // A header line is still only one: two words after `Size`, or a longer one, make it text.
+    let unit = |size: &str| read(format!("Caligari V00.01ALH             \nUnit V0.01 Id 1 Parent 0 Size {size}\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0").as_bytes());
+    assert!(unit("00000009").is_ok() && unit("0000O009").is_ok());
+    for size in ["00000009 4", "0000000000000009"] {
+        assert!(unit(size).is_err(), "{size}");
+    }
+}

@@ -107,6 +107,10 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
         };
         let who = Some((h.header.kind, h.header.id));
         let header_place = Place { chunk: who, offset: h.start as u64, line, column: 1 };
+        if let Some(field) = h.damaged_size {
+            let shown = cursor::show(field.trim_ascii_end());
+            warnings.push(warn(WarningCode::StaleSize, header_place, format!("its Size field reads `{shown}`, which is no number (a damaged byte); the chunk runs to the next chunk header, and is written back with the size it has")));
+        }
 
         if h.header.kind == ChunkType::END {
             // From the last digit of `Size        0`: END has no newline of its own, and a `\r`

@@ -10,6 +10,9 @@ use crate::model::{ChunkHeader, ChunkType};
 pub struct HeaderLine {
     pub header: ChunkHeader,
     pub declared_size: i64,
+    /// The Size field as written when it is not a number (a damaged byte: `Size M0015541`):
+    /// the size is then unknown (-1), and the body runs to the next header as ever.
+    pub damaged_size: Option<[u8; 12]>,
     /// Offset of the first byte of the line.
     pub start: usize,
     /// Offset just past the line's `\n` (or the end of the file).
@@ -65,19 +68,33 @@ pub fn header_line(bytes: &[u8], start: usize) -> Option<HeaderLine> {
     let parent = p.num()?;
     p.lit(b" Size ")?;
     p.blanks();
+    let field = p.s;
     let neg = p.s.first() == Some(&b'-');
     if neg {
         p.s = &p.s[1..];
     }
-    let size = p.num()?;
+    let size = p.num();
     p.blanks();
-    if !p.s.is_empty() {
-        return None;
-    }
+    let (declared_size, damaged_size) = match size {
+        Some(size) if p.s.is_empty() => (if neg { -(size as i64) } else { size as i64 }, None),
+        // The size is only a hint (the body is found by content), so a Size field a damaged
+        // byte or two made no number does not stop the line from being the header it is: one
+        // word of at most 12 bytes, the rest of the line blank.
+        _ => {
+            let word = field.iter().take_while(|c| !matches!(c, b' ' | b'\t')).count();
+            if word == 0 || word > 12 || !field[word..].iter().all(|c| matches!(c, b' ' | b'\t')) {
+                return None;
+            }
+            let mut kept = [b' '; 12];
+            kept[..word].copy_from_slice(&field[..word]);
+            (-1, Some(kept))
+        }
+    };
     let kind = ChunkType([rest[0], rest[1], rest[2], rest[3]]);
     Some(HeaderLine {
         header: ChunkHeader { kind, major: u16::try_from(major).ok()?, minor: u16::try_from(minor).ok()?, id: u32::try_from(id).ok()?, parent: u32::try_from(parent).ok()? },
-        declared_size: if neg { -(size as i64) } else { size as i64 },
+        declared_size,
+        damaged_size,
         start,
         body_start: (newline + 1).min(bytes.len()),
         newline,
