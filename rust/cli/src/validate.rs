@@ -8,7 +8,7 @@ use cobweb_codec::WarningCode;
 
 /// Warnings that make a file invalid: what it holds was not all there to read. (A missing END
 /// is one of the structure checks.)
-const DAMAGE: [WarningCode; 3] = [WarningCode::Truncated, WarningCode::DamagedHeader, WarningCode::ImpossibleCount];
+const DAMAGE: [WarningCode; 4] = [WarningCode::Truncated, WarningCode::DamagedHeader, WarningCode::ImpossibleCount, WarningCode::DamagedFaces];
 
 /// Runs `validate` over every file; true when all are valid.
 pub fn run(files: &[String], reporter: Reporter) -> bool {

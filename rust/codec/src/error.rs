@@ -381,6 +381,9 @@ warning_codes! {
         /// A binary chunk whose count of items cannot fit in it (a damaged count, or a hostile
         /// file): kept verbatim, and the rest of the file read.
         ImpossibleCount = "impossible-count",
+        /// A binary mesh whose face list damaged bytes broke: the faces that read are used, the
+        /// damaged stretch passed over, the chunk's bytes kept.
+        DamagedFaces = "damaged-faces",
         /// A parent id that names no earlier chunk that can own children.
         OrphanParent = "orphan-parent",
         /// A chunk the other flavour cannot hold: writing that flavour drops it or fails.

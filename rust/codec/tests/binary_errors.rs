@@ -436,3 +436,77 @@ fn the_top_level_read_refuses_what_the_header_does_not_announce() {
     let e = binary::read(&header(b'A', b"LH")).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::Unsupported);
 }
+
+/// The spider's bytes, and where its mesh's face `k` starts (the flags byte).
+fn spider_face_at(k: usize) -> (Vec<u8>, PolyMesh, usize) {
+    let bytes = corpus_file("assimp/spider_6_6.cob");
+    let d = read(&bytes).unwrap();
+    let c = d.file.chunks.iter().find(|c| c.header.kind == ChunkType::POLH).expect("the mesh");
+    let Body::PolH(m) = &c.body else { panic!("typed") };
+    let body = c.span.offset as usize + 20;
+    let name = u16::from_le_bytes([bytes[body + 2], bytes[body + 3]]) as usize;
+    let mut at = body + 4 + name + 96 + 4 + 12 * m.vertices.len() + 4 + 8 * m.uvs.len() + 4;
+    for f in &m.faces[..k] {
+        at += if f.is_hole() { 3 } else { 5 } + 8 * f.corner_count as usize;
+    }
+    (bytes, m.clone(), at)
+}
+
+fn mesh_of(d: &Decoded) -> &PolyMesh {
+    d.file.chunks.iter().find_map(|c| if let Body::PolH(m) = &c.body { Some(m) } else { None }).unwrap_or_else(|| panic!("no typed mesh: {:?}", d.warnings))
+}
+
+#[test]
+fn a_face_list_a_damaged_byte_broke_keeps_every_face_that_reads() {
+    // Face 500 of the spider's 1,368 with its corner count's high byte hit (4 corners read as
+    // 260), and with 20 of its bytes zeroed: the faces before it and after the damage are read,
+    // the damaged stretch passed over, and the file goes back byte for byte.
+    for (what, damage) in [("a corner count", 0usize), ("20 zeroed bytes", 1)] {
+        let (mut bytes, whole, at) = spider_face_at(500);
+        match damage {
+            0 => bytes[at + 2] = 1,
+            _ => bytes[at..at + 20].fill(0),
+        }
+        let d = read(&bytes).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let m = mesh_of(&d);
+        assert_eq!(m.vertices, whole.vertices, "{what}");
+        assert!(m.faces.len() >= whole.faces.len() - 2 && m.faces.len() < whole.faces.len(), "{what}: {} faces", m.faces.len());
+        assert_eq!(&m.faces[..500], &whole.faces[..500], "{what}: the faces before the damage");
+        let corners = |m: &PolyMesh, f: &[FaceEntry]| f.iter().map(|f| m.corners_of(f).to_vec()).collect::<Vec<_>>();
+        let tail = |m: &PolyMesh| corners(m, &m.faces[m.faces.len() - 800..]);
+        assert_eq!(tail(m), tail(&whole), "{what}: the faces after it");
+        assert_eq!((m.draw_flags, m.radiosity_quality), (whole.draw_flags, whole.radiosity_quality), "{what}");
+        let w = d.warnings.iter().find(|w| w.code == "damaged-faces").unwrap_or_else(|| panic!("{what}: {:?}", d.warnings));
+        assert!(w.message.contains("passed over") && w.message.contains(&format!("at byte {at}")), "{what}: {w}");
+        assert!(binary::write(&d.file).unwrap().bytes == bytes, "{what}: the file goes back as it came");
+    }
+}
+
+#[test]
+fn a_face_list_that_lost_bytes_keeps_the_faces_on_both_sides() {
+    // 33 bytes gone from inside face 500: everything after moves up, so the mesh's size runs
+    // into the chunk after it. The faces before and after the loss still read.
+    let (whole_bytes, whole, at) = spider_face_at(500);
+    let mut bytes = whole_bytes[..at + 7].to_vec();
+    bytes.extend_from_slice(&whole_bytes[at + 40..]);
+    let d = read(&bytes).unwrap();
+    let m = mesh_of(&d);
+    assert_eq!(m.vertices, whole.vertices);
+    assert!(m.faces.len() >= whole.faces.len() - 3, "{} faces", m.faces.len());
+    assert!(d.warnings.iter().any(|w| w.code == "damaged-faces" || w.code == "damaged-header"), "{:?}", d.warnings);
+    assert!(binary::write(&d.file).unwrap().bytes == bytes, "the file goes back as it came");
+}
+
+#[test]
+fn a_mesh_whose_face_list_reads_nowhere_past_the_damage_keeps_the_faces_before_it() {
+    // Every byte from face 500 on made 0xff: no face reads there; the 500 before it are kept.
+    let (mut bytes, whole, at) = spider_face_at(500);
+    let mesh_end = read(&bytes).unwrap().file.chunks.iter().find(|c| c.header.kind == ChunkType::POLH).map(|c| (c.span.offset + c.span.len) as usize).unwrap();
+    bytes[at..mesh_end - 4].fill(0xff);
+    let d = read(&bytes).unwrap();
+    let m = mesh_of(&d);
+    assert_eq!(&m.faces[..], &whole.faces[..500]);
+    let w = d.warnings.iter().find(|w| w.code == "damaged-faces").expect("said");
+    assert!(w.message.contains("500 of 1368 faces") && w.message.contains("nothing reads"), "{w}");
+    assert!(binary::write(&d.file).unwrap().bytes == bytes);
+}

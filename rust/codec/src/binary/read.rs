@@ -94,12 +94,25 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             // A body cut or lengthened by the damage: kept as it is, and written back with the
             // size it had (see `write`), so that nothing of the file is lost or changed.
             Some(end) => {
-                warnings.push(Warning {
-                    code: WarningCode::UndecodedChunk,
-                    place: Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() },
-                    message: format!("{} V{}.{:02}: its body is not as long as its size says, so it is kept as it is, not read", head.kind, head.major, head.minor),
-                });
-                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
+                let place = Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() };
+                let version = format!("V{}.{:02}", head.major, head.minor);
+                // A mesh is read as far as it reads: its face list is where the bytes went.
+                let mesh = (head.kind == ChunkType::POLH && known_version(head.kind, head.major, head.minor))
+                    .then(|| polh::binary::read_damaged(&mut Cursor::new(bytes, body_start, end, (head.kind, head.id)), head.minor))
+                    .flatten();
+                match mesh {
+                    Some((mesh, read)) => {
+                        let message = format!("{} {version}: its body is not as long as its size says; read: {read}; the chunk's bytes are kept and written back", head.kind);
+                        warnings.push(Warning { code: WarningCode::DamagedFaces, place, message });
+                        let note = format!("its body damaged; written with what was read ({read})");
+                        (Body::PolH(mesh), end, kept_bytes(&bytes[pos..end], note))
+                    }
+                    None => {
+                        let message = format!("{} {version}: its body is not as long as its size says, so it is kept as it is, not read", head.kind);
+                        warnings.push(Warning { code: WarningCode::UndecodedChunk, place, message });
+                        (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
+                    }
+                }
             }
             None => match decode(bytes, &head, body_start, end, &mut warnings, &mut impossible) {
                 Ok(read) => read,
@@ -384,28 +397,49 @@ fn decode(
         }
         // A count that cannot be right (a damaged byte, or a hostile file): nothing was
         // allocated for it, and the chunk's size still says where the next one starts.
-        (Err(e), Some(end)) if e.kind() == ErrorKind::CountTooLarge => {
-            warnings.push(Warning {
-                code: WarningCode::ImpossibleCount,
-                place: e.place,
-                message: format!("{} {version}: {}; the chunk is kept as it is, and the file read on", head.kind, e.message),
-            });
-            impossible.get_or_insert(e);
-            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None))
+        // A mesh whose faces damage broke: what reads, read (a face count the chunk cannot
+        // hold, or a face that runs past the chunk, are its usual marks).
+        (Err(e), Some(end)) if head.kind == ChunkType::POLH => {
+            match polh::binary::read_damaged(&mut Cursor::new(file, start, end, (head.kind, head.id)), head.minor) {
+                Some((mesh, read)) => {
+                    warnings.push(Warning {
+                        code: WarningCode::DamagedFaces,
+                        place: e.place,
+                        message: format!("{} {version}: {}; read: {read}; the chunk's bytes are kept and written back", head.kind, e.message),
+                    });
+                    let note = format!("its face list damaged; written with what was read ({read})");
+                    Ok((Body::PolH(mesh), end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
+                }
+                None => Ok(undecoded(file, head, start, end, e, warnings, impossible)),
+            }
         }
-        (Err(e), Some(end)) => {
-            warnings.push(Warning {
-                code: WarningCode::UndecodedChunk,
-                place: e.place,
-                message: format!("{} {version} does not match its layout ({}); the chunk is kept as it is", head.kind, e.message),
-            });
-            Ok((Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None))
-        }
+        (Err(e), Some(end)) => Ok(undecoded(file, head, start, end, e, warnings, impossible)),
         (Err(mut e), None) => {
             e.message = format!("{} (its size is -1, so its end must come from its layout)", e.message);
             Err(e)
         }
     }
+}
+
+/// A chunk that does not read as its layout, kept as it is: a count it cannot hold (a damaged
+/// byte, or a hostile file, for which nothing was allocated) or any other mismatch.
+fn undecoded(file: &[u8], head: &ChunkHeader, start: usize, end: usize, e: Error, warnings: &mut Vec<Warning>, impossible: &mut Option<Error>) -> (Body, usize, Option<Box<Original>>) {
+    let version = format!("V{}.{:02}", head.major, head.minor);
+    if e.kind() == ErrorKind::CountTooLarge {
+        warnings.push(Warning {
+            code: WarningCode::ImpossibleCount,
+            place: e.place.clone(),
+            message: format!("{} {version}: {}; the chunk is kept as it is, and the file read on", head.kind, e.message),
+        });
+        impossible.get_or_insert(e);
+    } else {
+        warnings.push(Warning {
+            code: WarningCode::UndecodedChunk,
+            place: e.place,
+            message: format!("{} {version} does not match its layout ({}); the chunk is kept as it is", head.kind, e.message),
+        });
+    }
+    (Body::Raw(Raw { flavour: Flavour::Binary, data: file[start..end].to_vec() }), end, None)
 }
 
 fn typed(cur: &mut Cursor, head: &ChunkHeader, sized: bool) -> Result<Body, Error> {

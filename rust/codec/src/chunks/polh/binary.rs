@@ -121,6 +121,148 @@ pub fn read_cut(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> {
     Some((mesh, read))
 }
 
+/// A mesh whose face list damaged bytes broke (a flipped or zeroed byte in a corner count, say,
+/// so that the list no longer ends where the chunk's tail begins), read the way a careful
+/// person would: the node, vertices and UVs as ever; the faces one by one while each is
+/// plausible (flags seen before or known, a material number below 1024, at least one corner,
+/// every vertex and UV index in its list); at the first that is not, the next place from which
+/// the faces read plausibly all the way to where the tail must begin, or for 16 faces on end
+/// (bytes lost or added shift the tail), is taken, and the bytes between are passed over
+/// (within 4 KiB of the damage); the tail fields last, from where the chunk puts them. `None`
+/// when the vertices or UVs themselves do not read. The string says what was read.
+pub fn read_damaged(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> {
+    let node = read_prefix(cur).ok()?;
+    let nv = cur.u32("vertex count").ok()?;
+    let nv = cur.check_count(nv.into(), 12, "vertex").ok()?;
+    let vertices = cur.vec3_array(nv, "vertices").ok()?;
+    let nuv = cur.u32("UV count").ok()?;
+    let nuv = cur.check_count(nuv.into(), 8, "UV").ok()?;
+    let uvs = cur.vec2_array(nuv, "UVs").ok()?;
+    let declared = cur.u32("face count").ok()? as usize;
+    let (has_flags, has_radiosity) = tail(minor);
+    let start = cur.pos();
+    let data = &cur.file()[start..start + cur.remaining()];
+    let faces_end = data.len().checked_sub(4 * usize::from(has_flags) + 2 * usize::from(has_radiosity))?;
+    // A face count the chunk cannot hold was damaged too: the list then ends where the tail begins.
+    let nf = if declared.saturating_mul(3) <= faces_end { declared } else { usize::MAX };
+    let limits = Plausible { nv, nuv: nuv.max(1), seen: [false; 256] };
+    let mut list = FaceList { faces: Vec::new(), corners: Vec::new(), limits };
+    let mut p = 0usize;
+    let mut skipped = Vec::new();
+    // A bound on the faces tried from places that turn out wrong, so that no input can make
+    // the search slow: each wrong place usually fails within a face or two, and none is tried
+    // for more than 16.
+    let mut budget = 4 * faces_end + (1 << 20);
+    while p < faces_end && list.faces.len() < nf {
+        if let Some(len) = list.push(&data[..faces_end], p) {
+            p += len;
+            continue;
+        }
+        let window = (p + 1)..faces_end.min(p + 4096);
+        let found = window.into_iter().find(|&q| list.reads_on(&data[..faces_end], q, nf, &mut budget));
+        match found {
+            Some(q) => {
+                skipped.push((start + p, q - p));
+                p = q;
+            }
+            None => break,
+        }
+    }
+    let whole = p == faces_end;
+    let t = &data[faces_end..];
+    let draw_flags = has_flags.then(|| u32::from_le_bytes([t[0], t[1], t[2], t[3]]));
+    let radiosity_quality = has_radiosity.then(|| {
+        let at = 4 * usize::from(has_flags);
+        i16::from_le_bytes([t[at], t[at + 1]])
+    });
+    let FaceList { faces, corners, .. } = list;
+    let of = match nf {
+        usize::MAX => format!("{} faces (its face count, {declared}, cannot be right)", faces.len()),
+        nf => format!("{} of {nf} faces", faces.len()),
+    };
+    let passed: Vec<String> = skipped.iter().map(|(at, n)| format!("{n} byte{} at byte {at}", if *n == 1 { "" } else { "s" })).collect();
+    let read = match (whole, passed.is_empty()) {
+        (true, false) => format!("all {nv} vertices and {nuv} UVs, {of}, the damaged {} passed over", passed.join(", ")),
+        (false, false) => format!("all {nv} vertices and {nuv} UVs, {of}, the damaged {} passed over, and from byte {} on nothing reads", passed.join(", "), start + p),
+        _ => format!("all {nv} vertices and {nuv} UVs, {of}; from byte {} on nothing reads", start + p),
+    };
+    Some((PolyMesh { node, vertices, uvs, faces, corners, draw_flags, radiosity_quality }, read))
+}
+
+/// What a face must be to be taken for one in a damaged list.
+struct Plausible {
+    nv: usize,
+    nuv: usize,
+    /// Flags bytes of the faces read so far.
+    seen: [bool; 256],
+}
+
+struct FaceList {
+    faces: Vec<FaceEntry>,
+    corners: Vec<Corner>,
+    limits: Plausible,
+}
+
+impl FaceList {
+    /// The length of the plausible face at `p`, or `None`.
+    fn face_len(&self, data: &[u8], p: usize) -> Option<usize> {
+        let l = &self.limits;
+        let &flags = data.get(p)?;
+        if !(l.seen[usize::from(flags)] || flags & !(FaceEntry::HOLE | FaceEntry::BACKCULL) == 0) {
+            return None;
+        }
+        let hole = flags & FaceEntry::HOLE != 0;
+        let head = if hole { 3 } else { 5 };
+        let h = data.get(p..p + head)?;
+        let count = usize::from(u16::from_le_bytes([h[1], h[2]]));
+        if (count == 0 && !hole) || (!hole && u16::from_le_bytes([h[3], h[4]]) >= 1024) {
+            return None;
+        }
+        let c = data.get(p + head..p + head + 8 * count)?;
+        let fits = c.chunks_exact(8).all(|c| {
+            let (v, uv) = (i32_at(c, 0), i32_at(c, 4));
+            usize::try_from(v).is_ok_and(|v| v < l.nv) && (-1..l.nuv as i64).contains(&i64::from(uv))
+        });
+        fits.then_some(head + 8 * count)
+    }
+
+    /// Reads the plausible face at `p` into the lists; its length.
+    fn push(&mut self, data: &[u8], p: usize) -> Option<usize> {
+        let len = self.face_len(data, p)?;
+        let flags = data[p];
+        let hole = flags & FaceEntry::HOLE != 0;
+        let head = if hole { 3 } else { 5 };
+        let count = u16::from_le_bytes([data[p + 1], data[p + 2]]);
+        let material = if hole { 0 } else { u16::from_le_bytes([data[p + 3], data[p + 4]]) };
+        let first_corner = u32::try_from(self.corners.len()).ok()?;
+        let c = &data[p + head..p + len];
+        self.corners.extend(c.chunks_exact(8).map(|c| Corner { vertex: i32_at(c, 0), uv: i32_at(c, 4) }));
+        self.faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
+        self.limits.seen[usize::from(flags)] = true;
+        Some(len)
+    }
+
+    /// Whether faces read plausibly from `q` exactly to the end of `data`, or for 16 faces, or
+    /// up to the `nf`-th face in all; each face tried costs one of `budget`.
+    fn reads_on(&self, data: &[u8], mut q: usize, nf: usize, budget: &mut usize) -> bool {
+        let mut n = self.faces.len();
+        for _ in 0..16 {
+            if q == data.len() || n == nf {
+                return true;
+            }
+            if *budget == 0 {
+                return false;
+            }
+            *budget -= 1;
+            match self.face_len(data, q) {
+                Some(len) => (q, n) = (q + len, n + 1),
+                None => return false,
+            }
+        }
+        true
+    }
+}
+
 /// Whether the mesh's optional tail fields are the ones its version stores.
 pub fn check_tail(mesh: &PolyMesh, minor: u16) -> Result<(), String> {
     let (has_flags, has_radiosity) = tail(minor);
