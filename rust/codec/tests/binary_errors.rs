@@ -510,3 +510,30 @@ fn a_mesh_whose_face_list_reads_nowhere_past_the_damage_keeps_the_faces_before_i
     assert!(w.message.contains("500 of 1368 faces") && w.message.contains("nothing reads"), "{w}");
     assert!(binary::write(&d.file).unwrap().bytes == bytes);
 }
+
+#[test]
+fn bytes_lost_or_added_inside_a_chunk_leave_the_chunks_after_it_readable() {
+    // 40 bytes added to, or taken from, the middle of the spider's trueSpace 7 stream (RSOb,
+    // 125 KB before its mesh). Lost: the stream's size runs 40 bytes into the mesh, whose header
+    // is found 40 bytes earlier; the stream is kept as it is. Added: the stream still reads to
+    // its size, so the 40 bytes after it are taken for a damaged chunk, kept as they are, and
+    // reading goes on at the mesh. Every other chunk reads as ever, and the file goes back as
+    // it came.
+    let good = corpus_file("assimp/spider_4_3.cob");
+    let whole = read(&good).unwrap();
+    let rsob = whole.file.chunks.iter().find(|c| c.header.kind == ChunkType(*b"RSOb")).expect("a stream");
+    let mid = (rsob.span.offset + rsob.span.len / 2) as usize;
+    let mut added = good[..mid].to_vec();
+    added.extend_from_slice(&[0x5a; 40]);
+    added.extend_from_slice(&good[mid..]);
+    let mut lost = good[..mid].to_vec();
+    lost.extend_from_slice(&good[mid + 40..]);
+    let others = |d: &Decoded| d.file.chunks.iter().filter(|c| c.header.kind != ChunkType(*b"RSOb") && registry::lookup(c.header.kind).is_some()).map(|c| c.body.clone()).collect::<Vec<_>>();
+    for (what, bytes, code, said) in [("added", added, "damaged-header", "reading goes on from there"), ("lost", lost, "stale-size", "40 bytes earlier")] {
+        let d = read(&bytes).unwrap();
+        assert!(others(&d) == others(&whole), "{what}: {:?}", d.warnings);
+        let w = d.warnings.iter().find(|w| w.code == code).unwrap_or_else(|| panic!("{what}: {:?}", d.warnings));
+        assert!(w.message.contains(said), "{what}: {w}");
+        assert!(binary::write(&d.file).unwrap().bytes == bytes, "{what}: the file goes back as it came");
+    }
+}

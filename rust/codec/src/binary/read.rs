@@ -89,7 +89,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
             }
             Some(end as usize)
         };
-        let moved = end.map(|e| (e, resync(bytes, body_start, e, (head.kind, head.id), size, &mut warnings))).filter(|(a, b)| a != b).map(|(_, b)| b);
+        let moved = end.map(|e| (e, resync(bytes, body_start, e, &head, size, &mut warnings))).filter(|(a, b)| a != b).map(|(_, b)| b);
         let (body, body_end, original) = match moved {
             // A body cut or lengthened by the damage: kept as it is, and written back with the
             // size it had (see `write`), so that nothing of the file is lost or changed.
@@ -260,13 +260,25 @@ fn kept_bytes(chunk: &[u8], note: String) -> Option<Box<Original>> {
 /// `stale-size` warning, and the walk goes on. Such a body rarely matches its layout any more
 /// and is then kept as it is (`undecoded-chunk`), the rest of the file read: the damaged dwarf
 /// of the corpus opens with 4 of its 1,481 channels kept undecoded instead of not at all.
-fn resync(bytes: &[u8], body_start: usize, end: usize, chunk: (ChunkType, u32), size: u32, warnings: &mut Vec<Warning>) -> usize {
+fn resync(bytes: &[u8], body_start: usize, end: usize, head: &ChunkHeader, size: u32, warnings: &mut Vec<Warning>) -> usize {
+    let chunk = (head.kind, head.id);
     // A known header where the size says, or the file's end: nothing to look for. (A type we do
     // not know there is looked past too, but kept when no known header is near.)
     if end == bytes.len() || bytes.len() < end + 4 || known_header_at(bytes, end) {
         return end;
     }
     let Some((p, shift)) = shifted_header(bytes, end, Some(body_start)) else { return end };
+    // A header further on than a text-mode transfer shifts one is as well the next chunk's,
+    // damaged, with a real one after it (kept as damage, in `past_damage`): this body is taken
+    // to be longer than its size says only when it does not read exactly to its size.
+    if shift > 8 {
+        let (mut scratch, mut impossible) = (Vec::new(), None);
+        let exact = known_version(head.kind, head.major, head.minor)
+            && matches!(decode(bytes, head, body_start, Some(end), &mut scratch, &mut impossible), Ok((body, _, None)) if !matches!(body, Body::Raw(_)));
+        if exact || !known_type(head.kind) {
+            return end;
+        }
+    }
     let k = shift.unsigned_abs();
     let how = if shift < 0 { "earlier" } else { "later" };
     warnings.push(Warning {
@@ -286,21 +298,31 @@ fn known_header_at(bytes: &[u8], p: usize) -> bool {
     plausible_header(bytes, p) && p + CHUNK_HEADER_LEN <= bytes.len() && known_type(ChunkType([bytes[p], bytes[p + 1], bytes[p + 2], bytes[p + 3]]))
 }
 
-/// The nearest known chunk header up to 8 bytes before or after `at` (before only from
-/// `lowest` on, and not at all without it), earlier first at each distance: where it starts,
-/// and how far off (negative when earlier).
+/// How far off its size a body's end is looked for: a disk sector, the most a bad copy loses or
+/// adds in one place that a reader can hope to step over, when what lies at `at` is no chunk
+/// header at all; 8 bytes (a text-mode transfer shifts a small chunk by a byte or a few) when
+/// it is one, of a type we do not know, which may well be the next chunk.
+const SHIFT_WINDOW: usize = 512;
+
+/// The nearest known chunk header up to [`SHIFT_WINDOW`] (or 8) bytes before or after `at`
+/// (before only from `lowest` on, and not at all without it), earlier first at each distance:
+/// where it starts, and how far off (negative when earlier).
 fn shifted_header(bytes: &[u8], at: usize, lowest: Option<usize>) -> Option<(usize, isize)> {
-    (1..=8usize).find_map(|k| {
+    let window = if crate::binary::plausible_header(bytes, at) { 8 } else { SHIFT_WINDOW };
+    (1..=window).find_map(|k| {
         let earlier = at.checked_sub(k).filter(|&p| lowest.is_some_and(|low| p >= low) && known_header_at(bytes, p));
         earlier.map(|p| (p, -(k as isize))).or_else(|| known_header_at(bytes, at + k).then_some((at + k, k as isize)))
     })
 }
 
-/// What a body `shift` bytes off its size says happened to the file.
+/// What a body `shift` bytes off its size says happened to the file: a few bytes, a text-mode
+/// transfer (one per line break it met); more, bytes lost or added by a bad copy.
 fn damage(shift: isize) -> &'static str {
-    match shift < 0 {
-        true => "the file looks damaged by a text-mode transfer that turned CR LF into LF",
-        false => "the file looks damaged by a text-mode transfer that turned LF into CR LF",
+    match (shift < 0, shift.unsigned_abs() <= 8) {
+        (true, true) => "the file looks damaged by a text-mode transfer that turned CR LF into LF",
+        (false, true) => "the file looks damaged by a text-mode transfer that turned LF into CR LF",
+        (true, false) => "bytes look lost from it (a bad copy)",
+        (false, false) => "bytes look added to it (a bad copy)",
     }
 }
 
