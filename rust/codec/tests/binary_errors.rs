@@ -537,3 +537,23 @@ fn bytes_lost_or_added_inside_a_chunk_leave_the_chunks_after_it_readable() {
         assert!(binary::write(&d.file).unwrap().bytes == bytes, "{what}: the file goes back as it came");
     }
 }
+
+#[test]
+fn a_few_bytes_added_after_a_chunk_stay_with_it_and_the_next_chunk_reads() {
+    // 9 to 19 bytes after a Unit's body (fewer than a header's 20, so no chunk can be made of
+    // them; more than the few a text-mode transfer shifts a chunk by, which keep it as it is):
+    // the Unit keeps them, the mesh after them reads, and the file goes back as it came.
+    let (whole, mesh_at) = unit_and_mesh();
+    for junk in [&[0xee_u8; 9][..], &[0u8; 19][..], &[0x80, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11][..]] {
+        let mut f = whole[..mesh_at].to_vec();
+        f.extend_from_slice(junk);
+        f.extend_from_slice(&whole[mesh_at..]);
+        let d = read(&f).unwrap();
+        let clean = read(&whole).unwrap();
+        let bodies = |d: &Decoded| d.file.chunks.iter().map(|c| c.body.clone()).collect::<Vec<_>>();
+        assert_eq!(bodies(&d), bodies(&clean), "{junk:?}");
+        let w = d.warnings.iter().find(|w| w.code == "stale-size").unwrap_or_else(|| panic!("{:?}", d.warnings));
+        assert!(w.message.contains(&format!("{} byte", junk.len())) && w.message.contains("kept with it"), "{w}");
+        assert!(binary::write(&d.file).unwrap().bytes == f, "{junk:?}: back as it came");
+    }
+}

@@ -54,6 +54,15 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         let size = u32_at(16);
         let body_start = pos + CHUNK_HEADER_LEN;
         if !valid_type(&h[..4]) {
+            // A known header less than a header's length on: the chunk before was that much
+            // longer than its size says (bytes added to it), and the next is that one.
+            if let Some(next) = (pos + 1..body_start).find(|&p| known_header_at(bytes, p)) {
+                if let Some(last) = chunks.last_mut() {
+                    lengthen(last, bytes, next, &mut warnings);
+                    pos = next;
+                    continue;
+                }
+            }
             let e = garbage_header(bytes, pos, prev);
             match next_chunk(bytes, body_start).filter(|_| size != UNKNOWN_SIZE) {
                 Some(next) => chunks.push(past_damage(bytes, pos, head, size, next, e, &mut warnings)),
@@ -200,6 +209,28 @@ fn next_chunk(bytes: &[u8], from: usize) -> Option<usize> {
             && known_version(kind, u16::from_le_bytes([h[4], h[5]]), u16::from_le_bytes([h[6], h[7]]))
             && (end == bytes.len() as u64 || (end < bytes.len() as u64 && known_header_at(bytes, end as usize)))
     })
+}
+
+/// `chunk`, read to its size, made to run to `next` (a few bytes further, where the next header
+/// is): the bytes between are kept with it and written back, and the warning says so.
+fn lengthen(chunk: &mut Chunk, bytes: &[u8], next: usize, warnings: &mut Vec<Warning>) {
+    let start = chunk.span.offset as usize;
+    let added = next - (start + chunk.span.len as usize);
+    chunk.span.len = (next - start) as u64;
+    match (&mut chunk.body, &mut chunk.original) {
+        (_, Some(original)) if original.raw.flavour == Flavour::Binary => original.raw.data = bytes[start..next].to_vec(),
+        (Body::Raw(raw), None) => raw.data = bytes[start + CHUNK_HEADER_LEN..next].to_vec(),
+        (_, original) => *original = kept_bytes(&bytes[start..next], format!("{added} bytes after its fields, where its size ends, left out")),
+    }
+    let (h, declared) = (chunk.header, chunk.span.declared_size);
+    warnings.push(Warning {
+        code: WarningCode::StaleSize,
+        place: Place { chunk: Some((h.kind, h.id)), offset: start as u64, ..Place::default() },
+        message: format!(
+            "its size says {declared} bytes, but the next chunk header starts {added} byte{} later, at byte {next}: bytes look added to it (a bad copy); they are kept with it and written back",
+            plural(added)
+        ),
+    });
 }
 
 /// A damaged chunk, from its header at `pos` to the next chunk at `next`: typed when its body
