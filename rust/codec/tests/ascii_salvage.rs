@@ -358,3 +358,36 @@ fn a_group_with_a_note_inside_keeps_its_name_axes_and_transform() {
     assert!(w.message.contains("row 3 column 4"), "{w}");
     assert!(ascii::write(&d.file).unwrap().bytes == bytes);
 }
+
+#[test]
+fn labels_a_zeroed_run_wiped_out_leave_each_list_where_it_is() {
+    // The spider as trueSpace wrote it, with NULs (a sector read as zeros) from the middle of
+    // its UV list to past its `Faces` line and first face; and with only its `Texture Vertices`
+    // line wiped. The vertices are all read, the UVs before the damage are UVs, not vertices,
+    // and the faces after it are faces.
+    let good = cobweb_testkit::corpus_file("assimp/spider_4_3_ascii.cob");
+    let clean = read(&good).unwrap();
+    let mesh = |d: &Decoded| match &of(d, ChunkType::POLH).body {
+        Body::PolH(m) => m.clone(),
+        other => panic!("not a mesh: {other:?}"),
+    };
+    let whole = mesh(&clean);
+    let text = String::from_utf8(good.clone()).unwrap();
+    let t = text.find("Texture Vertices").unwrap();
+    let f = text.find("\nFaces ").unwrap() + 1;
+    let mid = t + text[t + (f - t) / 2..].find('\n').unwrap() + (f - t) / 2 + 1;
+    let past = f + text[f..].match_indices('\n').nth(2).unwrap().0;
+    let mut wiped = good.clone();
+    wiped[mid..past].fill(0);
+    let mut no_label = good.clone();
+    let label_end = t + text[t..].find('\n').unwrap();
+    no_label[t..label_end].fill(0);
+    for (what, bytes, faces_lost) in [("a zeroed run", wiped, 1), ("the UV label wiped", no_label, 0)] {
+        let d = read(&bytes).unwrap();
+        let m = mesh(&d);
+        assert_eq!(m.vertices, whole.vertices, "{what}");
+        assert!(m.uvs.len() <= whole.uvs.len() && whole.uvs.starts_with(&m.uvs), "{what}: {} UVs", m.uvs.len());
+        assert_eq!(m.faces.len(), whole.faces.len() - faces_lost, "{what}: {:?}", d.warnings);
+        assert!(ascii::write(&d.file).unwrap().bytes == bytes, "{what}: back as it came");
+    }
+}

@@ -557,3 +557,22 @@ fn a_few_bytes_added_after_a_chunk_stay_with_it_and_the_next_chunk_reads() {
         assert!(binary::write(&d.file).unwrap().bytes == f, "{junk:?}: back as it came");
     }
 }
+
+#[test]
+fn a_face_count_damage_made_smaller_keeps_every_face_that_follows() {
+    // The spider's face count zeroed (a sector read as zeros would), or made 5: the faces after
+    // it read plausibly to the tail, so they are all taken.
+    for count in [0u32, 5] {
+        let (mut bytes, whole, at) = spider_face_at(0);
+        bytes[at - 4..at].copy_from_slice(&count.to_le_bytes());
+        let d = read(&bytes).unwrap();
+        let m = mesh_of(&d);
+        assert_eq!((&m.faces, &m.corners), (&whole.faces, &whole.corners), "count {count}");
+        let w = d.warnings.iter().find(|w| w.code == "damaged-faces").unwrap_or_else(|| panic!("{:?}", d.warnings));
+        assert!(w.message.contains(&format!("its face count says {count}, but more faces follow")), "{w}");
+        assert!(binary::write(&d.file).unwrap().bytes == bytes, "back as it came");
+    }
+    // A mesh whose faces all read to its tail is left as it is: nothing said.
+    let (bytes, _, _) = spider_face_at(0);
+    assert!(!read(&bytes).unwrap().warnings.iter().any(|w| w.code == "damaged-faces"));
+}

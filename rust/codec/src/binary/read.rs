@@ -432,6 +432,18 @@ fn decode(
         (Ok(body), None) => Ok((body, cur.pos(), None)),
         // Bytes after every field its version has: a later version's fields, or a writer's
         // padding. The fields read are used; the chunk's bytes go back as they came.
+        // A mesh with bytes after its faces may have lost faces to a damaged count: the read
+        // that looks past damage is taken when it finds more.
+        (Ok(Body::PolH(m)), Some(end)) if end > cur.pos() && damaged_mesh(file, head, start, end).is_some_and(|(d, _)| d.faces.len() > m.faces.len()) => {
+            let (mesh, read) = damaged_mesh(file, head, start, end).expect("read just now");
+            warnings.push(Warning {
+                code: WarningCode::DamagedFaces,
+                place: place(start - CHUNK_HEADER_LEN),
+                message: format!("{} {version}: its face count says {}, but more faces follow; read: {read}; the chunk's bytes are kept and written back", head.kind, m.faces.len()),
+            });
+            let note = format!("its face list damaged; written with what was read ({read})");
+            Ok((Body::PolH(mesh), end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
+        }
         (Ok(body), Some(end)) => {
             let left = end - cur.pos();
             let (message, note) = if left == 0 {
@@ -448,12 +460,10 @@ fn decode(
             warnings.push(Warning { code: WarningCode::ExtraBytes, place: place(cur.pos()), message });
             Ok((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
         }
-        // A count that cannot be right (a damaged byte, or a hostile file): nothing was
-        // allocated for it, and the chunk's size still says where the next one starts.
         // A mesh whose faces damage broke: what reads, read (a face count the chunk cannot
         // hold, or a face that runs past the chunk, are its usual marks).
         (Err(e), Some(end)) if head.kind == ChunkType::POLH => {
-            match polh::binary::read_damaged(&mut Cursor::new(file, start, end, (head.kind, head.id)), head.minor) {
+            match damaged_mesh(file, head, start, end) {
                 Some((mesh, read)) => {
                     warnings.push(Warning {
                         code: WarningCode::DamagedFaces,
@@ -472,6 +482,11 @@ fn decode(
             Err(e)
         }
     }
+}
+
+/// The mesh in `start..end` read past damage ([`polh::binary::read_damaged`]).
+fn damaged_mesh(file: &[u8], head: &ChunkHeader, start: usize, end: usize) -> Option<(PolyMesh, String)> {
+    polh::binary::read_damaged(&mut Cursor::new(file, start, end, (head.kind, head.id)), head.minor)
 }
 
 /// A chunk that does not read as its layout, kept as it is: a count it cannot hold (a damaged

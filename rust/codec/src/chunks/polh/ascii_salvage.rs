@@ -114,6 +114,12 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
     let mut pending_at = f.c.pos;
     while !f.c.at_end() && !at_section(f) {
         let line_at = f.c.pos;
+        // A face entry where numbers should be: the labels between were lost (a run of bytes
+        // a damaged copy zeroed), and the faces begin here.
+        if entry_word(f.c).is_some() {
+            f.c.pos = line_at;
+            break;
+        }
         let mut line = Vec::new();
         while let Some(v) = number(f.c) {
             line.push(v);
@@ -121,6 +127,14 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
         f.c.skip_blanks();
         let word_at = f.c.pos;
         let rest = f.c.rest_of_line();
+        // Past its count, a line that is not one whole item is no longer this list's: the next
+        // list, whose label was lost (UV pairs after the vertices). Lines of whole items past a
+        // count are a count gone stale, and kept.
+        let blank = line.is_empty() && rest.is_empty();
+        if declared.0.is_some_and(|n| items.len() >= n) && pending.is_empty() && !blank && (line.len() != K || !rest.is_empty()) {
+            f.c.pos = line_at;
+            break;
+        }
         if !rest.is_empty() {
             if !line.is_empty() && (pending.len() + line.len()).is_multiple_of(K) {
                 let shown = show(&rest[..rest.len().min(60)]);

@@ -144,8 +144,9 @@ pub fn read_damaged(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> 
     let data = &cur.file()[start..start + cur.remaining()];
     let faces_end = data.len().checked_sub(4 * usize::from(has_flags) + 2 * usize::from(has_radiosity))?;
     // A face count the chunk cannot hold was damaged too: the list then ends where the tail begins.
-    let nf = if declared.saturating_mul(3) <= faces_end { declared } else { usize::MAX };
-    let limits = Plausible { nv, nuv: nuv.max(1), seen: [false; 256] };
+    let mut nf = if declared.saturating_mul(3) <= faces_end { declared } else { usize::MAX };
+    // No UVs may be a UV count damage made 0: UV indices are then not held to it.
+    let limits = Plausible { nv, nuv: if nuv == 0 { 1 << 16 } else { nuv }, seen: [false; 256] };
     let mut list = FaceList { faces: Vec::new(), corners: Vec::new(), limits };
     let mut p = 0usize;
     let mut skipped = Vec::new();
@@ -153,7 +154,23 @@ pub fn read_damaged(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> 
     // the search slow: each wrong place usually fails within a face or two, and none is tried
     // for more than 16.
     let mut budget = 4 * faces_end + (1 << 20);
-    while p < faces_end && list.faces.len() < nf {
+    while p < faces_end {
+        if list.faces.len() >= nf {
+            // The count reached with bytes left before the tail (a count that damage made
+            // smaller, zero even): it is taken for damaged when from here, or from just past
+            // damage here, faces read plausibly all the way to the tail.
+            let window = p..faces_end.min(p + 4096);
+            match window.into_iter().find(|&q| list.reads_to_end(&data[..faces_end], q, &mut budget)) {
+                Some(q) => {
+                    if q > p {
+                        skipped.push((start + p, q - p));
+                    }
+                    (p, nf) = (q, usize::MAX);
+                    continue;
+                }
+                None => break,
+            }
+        }
         if let Some(len) = list.push(&data[..faces_end], p) {
             p += len;
             continue;
@@ -240,6 +257,22 @@ impl FaceList {
         self.faces.push(FaceEntry { flags, material, first_corner, corner_count: count });
         self.limits.seen[usize::from(flags)] = true;
         Some(len)
+    }
+
+    /// Whether faces read plausibly from `q` exactly to the end of `data`; each face tried costs
+    /// one of `budget`.
+    fn reads_to_end(&self, data: &[u8], mut q: usize, budget: &mut usize) -> bool {
+        while q < data.len() {
+            if *budget == 0 {
+                return false;
+            }
+            *budget -= 1;
+            match self.face_len(data, q) {
+                Some(len) => q += len,
+                None => return false,
+            }
+        }
+        true
     }
 
     /// Whether faces read plausibly from `q` exactly to the end of `data`, or for 16 faces, or
