@@ -107,7 +107,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                 let version = format!("V{}.{:02}", head.major, head.minor);
                 // A mesh is read as far as it reads: its face list is where the bytes went.
                 let mesh = (head.kind == ChunkType::POLH && known_version(head.kind, head.major, head.minor))
-                    .then(|| polh::binary::read_damaged(&mut Cursor::new(bytes, body_start, end, (head.kind, head.id)), head.minor))
+                    .then(|| damaged_mesh(bytes, &head, body_start, end))
                     .flatten();
                 match mesh {
                     Some((mesh, read)) => {
@@ -432,20 +432,21 @@ fn decode(
         (Ok(body), None) => Ok((body, cur.pos(), None)),
         // Bytes after every field its version has: a later version's fields, or a writer's
         // padding. The fields read are used; the chunk's bytes go back as they came.
-        // A mesh with bytes after its faces may have lost faces to a damaged count: the read
-        // that looks past damage is taken when it finds more.
-        (Ok(Body::PolH(m)), Some(end)) if end > cur.pos() && damaged_mesh(file, head, start, end).is_some_and(|(d, _)| d.faces.len() > m.faces.len()) => {
-            let (mesh, read) = damaged_mesh(file, head, start, end).expect("read just now");
-            warnings.push(Warning {
-                code: WarningCode::DamagedFaces,
-                place: place(start - CHUNK_HEADER_LEN),
-                message: format!("{} {version}: its face count says {}, but more faces follow; read: {read}; the chunk's bytes are kept and written back", head.kind, m.faces.len()),
-            });
-            let note = format!("its face list damaged; written with what was read ({read})");
-            Ok((Body::PolH(mesh), end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
-        }
         (Ok(body), Some(end)) => {
             let left = end - cur.pos();
+            // A mesh with bytes after its faces may have lost faces to a damaged count: the read
+            // that looks past damage is taken when it finds more.
+            if let Body::PolH(m) = &body {
+                if let Some((mesh, read)) = (left > 0).then(|| damaged_mesh(file, head, start, end)).flatten().filter(|(d, _)| d.faces.len() > m.faces.len()) {
+                    warnings.push(Warning {
+                        code: WarningCode::DamagedFaces,
+                        place: place(start - CHUNK_HEADER_LEN),
+                        message: format!("{} {version}: its face count says {}, but more faces follow; read: {read}; the chunk's bytes are kept and written back", head.kind, m.faces.len()),
+                    });
+                    let note = format!("its face list damaged; written with what was read ({read})");
+                    return Ok((Body::PolH(mesh), end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)));
+                }
+            }
             let (message, note) = if left == 0 {
                 // A forgiving read that used every byte but not every field (a record cut
                 // before its flags, a mesh without its version's tail).

@@ -27,10 +27,7 @@ pub(crate) fn read(c: &mut Cursor, ticker: &mut Ticker, unread: Option<&mut Opti
     c.expect(b"World Vertices")?;
     // Shortest vertex line: `0 0 0\n`.
     let n = c.count("vertex", 6)?;
-    let vertices = match par_floats::<3>(c, n, b"Texture Vertices") {
-        Some(v) => v,
-        None => floats::<3>(c, n)?,
-    };
+    let vertices = list::<3>(c, n, b"Texture Vertices")?;
 
     ticker.at(c.pos);
     c.expect(b"Texture Vertices")?;
@@ -38,10 +35,7 @@ pub(crate) fn read(c: &mut Cursor, ticker: &mut Ticker, unread: Option<&mut Opti
     let skipped = unread.and_then(|slot| skip_big_list(c, n, b"Faces").map(|start| *slot = Some(UnreadUvs { start, count: n })));
     let uvs = match skipped {
         Some(()) => Vec::new(),
-        None => match par_floats::<2>(c, n, b"Faces") {
-            Some(v) => v,
-            None => floats::<2>(c, n)?,
-        },
+        None => list::<2>(c, n, b"Faces")?,
     };
 
     ticker.at(c.pos);
@@ -71,6 +65,15 @@ pub(crate) fn read(c: &mut Cursor, ticker: &mut Ticker, unread: Option<&mut Opti
 }
 
 /// `n` items of `K` numbers each, token by token (the reference reading of these lists).
+/// `n` items of `K` numbers ending at the label `next`: in pieces on several threads when
+/// they can be, else serially (which reports the first error exactly).
+fn list<const K: usize>(c: &mut Cursor, n: usize, next: &[u8]) -> Result<Vec<[f32; K]>, Error> {
+    match par_floats::<K>(c, n, next) {
+        Some(v) => Ok(v),
+        None => floats::<K>(c, n),
+    }
+}
+
 pub(super) fn floats<const K: usize>(c: &mut Cursor, n: usize) -> Result<Vec<[f32; K]>, Error> {
     let mut out = Vec::with_capacity(n);
     try_in_batches(0..n, |batch| {
@@ -96,10 +99,7 @@ pub(crate) fn read_unread_uvs(text: &[u8], chunk: &Chunk, u: UnreadUvs) -> Optio
     }
     // Places only matter for errors, and an error here sends the caller to the full read.
     let mut c = Cursor::new(text, u.start, end, chunk.span.line, Some((chunk.header.kind, chunk.header.id)));
-    let uvs = match par_floats::<2>(&mut c, u.count, b"Faces") {
-        Some(v) => v,
-        None => floats::<2>(&mut c, u.count).ok()?,
-    };
+    let uvs = list::<2>(&mut c, u.count, b"Faces").ok()?;
     c.expect(b"Faces").ok()?;
     Some(uvs)
 }

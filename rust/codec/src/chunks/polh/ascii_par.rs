@@ -49,6 +49,15 @@ mod imp {
         memchr::memchr(b'\n', &file[from..end]).map(|i| from + i + 1)
     }
 
+    /// Where a one-per-line list at the cursor starts (its first item) and stops (where the
+    /// label `next` begins: no number contains it).
+    fn list_span(c: &Cursor, next: &[u8]) -> Option<(usize, usize)> {
+        let mut w = c.at(c.pos);
+        w.skip_ws();
+        let start = w.pos;
+        Some((start, start + memchr::memmem::find(&c.file()[start..c.end], next)?))
+    }
+
     /// Pieces are read straight into their place in one list: a piece's first item is known
     /// from the line breaks before it (one item per line, as written), and each piece must then
     /// hold exactly as many items as lines, or the list is read serially.
@@ -58,11 +67,7 @@ mod imp {
             return None;
         }
         // From the first item, so that each piece's line breaks are its items' ends.
-        let mut w = c.at(c.pos);
-        w.skip_ws();
-        let start = w.pos;
-        // The list ends where the next label starts: no number contains it.
-        let stop = start + memchr::memmem::find(&file[start..c.end], next)?;
+        let (start, stop) = list_span(c, next)?;
         let ranges = cuts(start, stop, |t| next_line(file, t, stop));
         let counts: Vec<usize> = ranges.par_iter().map(|&(a, b)| bytecount::count(&file[a..b], b'\n')).collect();
         if counts.iter().sum::<usize>() != n {
@@ -106,10 +111,7 @@ mod imp {
     /// `next` without reading them; `None` (cursor unmoved) when the lines do not number `n`.
     pub fn skip_lines(c: &mut Cursor, n: usize, next: &[u8]) -> Option<usize> {
         let file = c.file();
-        let mut w = c.at(c.pos);
-        w.skip_ws();
-        let start = w.pos;
-        let stop = start + memchr::memmem::find(&file[start..c.end], next)?;
+        let (start, stop) = list_span(c, next)?;
         if crate::batches::count_byte(&file[start..stop], b'\n') != n {
             return None;
         }
