@@ -63,6 +63,26 @@ pub fn knows(code: ChunkType, major: u16, minor: u16) -> bool {
     lookup(code).is_some_and(|k| k.knows_version(major, minor))
 }
 
+/// For a version we have no layout for, of a type and major version we know: the known minor
+/// whose layout is tried, the nearest one. A later trueSpace is likelier to have added a field
+/// than to have moved one, so a chunk of a later version is read as the last version we know,
+/// the bytes after its fields kept; one of an earlier version must read exactly. `None` for a
+/// known version, and for a type or major version we do not know.
+pub fn assumed_minor(code: ChunkType, major: u16, minor: u16) -> Option<u16> {
+    let k = lookup(code)?;
+    (k.code != ChunkType::END && k.major == major && !k.knows_version(major, minor)).then(|| minor.clamp(k.minors.0, k.minors.1))
+}
+
+/// The version a chunk is written under when its fields are written (not its bytes): its own,
+/// or for a version read with an assumed layout, that layout's, so that a reader that knows the
+/// real version does not take our fields for its own.
+pub fn written_version(h: &crate::model::ChunkHeader) -> crate::model::ChunkHeader {
+    match assumed_minor(h.kind, h.major, h.minor) {
+        Some(minor) => crate::model::ChunkHeader { minor, ..*h },
+        None => *h,
+    }
+}
+
 /// Whether chunks may name this one as their parent. Types we do not know may (`.scn` files
 /// have scene chunks we do not interpret that own objects).
 pub fn can_own_children(code: ChunkType) -> bool {
@@ -104,6 +124,33 @@ pub mod fields {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_unknown_minor_version_is_read_as_the_nearest_known_one() {
+        assert_eq!(assumed_minor(ChunkType::POLH, 0, 9), Some(8));
+        assert_eq!(assumed_minor(ChunkType::POLH, 0, 1), Some(2));
+        assert_eq!(assumed_minor(ChunkType::POLH, 0, 8), None, "a known version needs no assumption");
+        assert_eq!(assumed_minor(ChunkType::POLH, 1, 8), None, "another major version is another layout");
+        assert_eq!(assumed_minor(ChunkType::END, 1, 1), None);
+        assert_eq!(assumed_minor(ChunkType(*b"Scen"), 0, 1), None);
+    }
+
+    #[test]
+    fn every_version_dependent_field_is_decided_alike_for_a_version_and_its_assumed_layout() {
+        // The readers and writers decide fields from the header's minor; for an assumed layout
+        // that must be the layout's own decision, or what is read would not be what is written.
+        use fields::*;
+        for minor in 0..40u16 {
+            let a = |code| assumed_minor(code, 0, minor).unwrap_or(minor);
+            assert_eq!(polh_draw_flags(minor), polh_draw_flags(a(ChunkType::POLH)), "PolH V0.{minor:02}");
+            assert_eq!(polh_radiosity(minor), polh_radiosity(a(ChunkType::POLH)), "PolH V0.{minor:02}");
+            assert_eq!(material_may_have_kd(minor), material_may_have_kd(a(ChunkType(*b"Mat1"))), "Mat1 V0.{minor:02}");
+            assert_eq!(shader_box_flags(minor), shader_box_flags(a(ChunkType::SHBX)), "ShBx V0.{minor:02}");
+            for (shadows, t) in [(1, 2), (1, 4), (1, 1), (0, 2)] {
+                assert_eq!(light_shadow_fields(minor, shadows, t), light_shadow_fields(a(ChunkType(*b"Lght")), shadows, t), "Lght V0.{minor:02}");
+            }
+        }
+    }
 
     #[test]
     fn no_type_is_listed_twice() {

@@ -4,7 +4,7 @@
 use crate::common;
 
 use cobweb_codec::*;
-use common::{chunk, end, file, material, node, square_with_hole};
+use common::{chunk, corpus_file, end, file, material, node, square_with_hole};
 
 /// Model → ASCII → model must give the same chunks, and writing again the same bytes.
 fn ascii_round_trip(f: &File) -> (Vec<u8>, Decoded) {
@@ -253,10 +253,20 @@ fn raw_binary_chunks_are_dropped_from_ascii_output_with_a_warning_naming_them() 
 }
 
 #[test]
-fn a_known_type_with_an_unknown_version_is_kept_as_text_with_a_warning() {
+fn a_known_type_with_an_unknown_version_is_read_as_the_nearest_known_one_with_a_warning() {
     let src = "Caligari V00.01ALH             \nUnit V0.02 Id 1 Parent 0 Size 00000009\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0";
     let d = ascii::read(src.as_bytes()).unwrap();
-    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Ascii, data: b"Units 2\n".to_vec() }));
+    assert_eq!(d.file.chunks[0].body, Body::Unit(Unit { units: 2 }));
+    assert_eq!(d.warnings[0].code, "unknown-version");
+    assert!(d.warnings[0].message.contains("read as V0.01"), "{}", d.warnings[0].message);
+    assert_eq!(ascii::write(&d.file).unwrap().bytes, src.as_bytes());
+}
+
+#[test]
+fn a_known_type_with_an_unknown_version_that_does_not_read_as_the_nearest_is_kept_as_text() {
+    let src = "Caligari V00.01ALH             \nUnit V0.02 Id 1 Parent 0 Size 00000019\nMetres per unit 2\nEND  V1.00 Id 0 Parent 0 Size        0";
+    let d = ascii::read(src.as_bytes()).unwrap();
+    assert_eq!(d.file.chunks[0].body, Body::Raw(Raw { flavour: Flavour::Ascii, data: b"Metres per unit 2\n".to_vec() }));
     assert_eq!(d.warnings[0].code, "unknown-version");
     assert_eq!(ascii::write(&d.file).unwrap().bytes, src.as_bytes());
 }
@@ -349,4 +359,22 @@ fn msvc_forms_of_nan_and_infinity_read_as_those_values_and_go_back_as_written() 
     let through = binary::read(&binary::write(&read.file).unwrap().bytes).unwrap().file;
     let Body::PolH(b) = &through.chunks[0].body else { panic!() };
     assert_eq!(b.vertices[0].map(f32::to_bits), m.vertices[0].map(f32::to_bits));
+}
+
+#[test]
+fn a_real_mesh_of_a_later_version_with_a_line_we_do_not_know_keeps_its_geometry_and_its_text() {
+    // The spider's PolH V0.06 made V0.09, with a line after its radiosity quality that no
+    // version we know has (what a later trueSpace might add): read field by field as V0.08,
+    // warned, the line kept. Every vertex and face comes through; the text goes back as it was.
+    let clean = ascii::read(&corpus_file("assimp/spider_4_3_ascii.cob")).unwrap();
+    let text = String::from_utf8(corpus_file("assimp/spider_4_3_ascii.cob")).unwrap();
+    let text = text.replacen("PolH V0.06 Id 211536116", "PolH V0.09 Id 211536116", 1).replacen("Radiosity Quality: 0\n", "Radiosity Quality: 0\nSmoothing groups 0\n", 1);
+    let d = ascii::read(text.as_bytes()).unwrap();
+    let (Body::PolH(got), Body::PolH(want)) = (&d.file.chunks[0].body, &clean.file.chunks[0].body) else { panic!("{:?}", d.warnings) };
+    assert_eq!((&got.vertices, &got.uvs, &got.faces, &got.corners), (&want.vertices, &want.uvs, &want.faces, &want.corners));
+    assert_eq!(d.warnings.iter().filter(|w| w.code == WarningCode::UnknownVersion).count(), 1, "{:?}", d.warnings);
+    assert!(d.warnings.iter().any(|w| w.message.contains("Smoothing groups")), "the line is named: {:?}", d.warnings);
+    assert_eq!(ascii::write(&d.file).unwrap().bytes, text.as_bytes());
+    let bin = binary::read(&binary::write(&d.file).unwrap().bytes).unwrap();
+    assert_eq!(bin.file.chunks[0].header.minor, 8, "binary names the layout it holds");
 }

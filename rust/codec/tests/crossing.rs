@@ -16,15 +16,28 @@ fn light_file(version: &str, shadows: &str) -> String {
 }
 
 #[test]
-fn an_ascii_light_of_a_version_binary_does_not_know_is_kept_as_text_and_marked() {
+fn an_ascii_light_of_a_version_binary_does_not_know_goes_to_binary_as_the_version_it_was_read_as() {
     // The ASCII reader used to accept any Lght V0.x as a typed light, which the binary writer
-    // then refused: the toggle failed on a file that opened fine.
+    // then refused: the toggle failed on a file that opened fine. A version past the known ones
+    // is now read as the last known (V0.08), and binary holds it as that.
     let src = light_file("V0.09", "Shadows 0");
     let d = read(src.as_bytes()).unwrap();
-    assert!(matches!(d.file.chunks[0].body, Body::Raw(_)), "{:?}", d.file.chunks[0].body);
+    assert!(matches!(d.file.chunks[0].body, Body::Light(_)), "{:?}", d.file.chunks[0].body);
     assert!(d.warnings.iter().any(|w| w.code == WarningCode::UnknownVersion));
+    assert!(d.warnings.iter().all(|w| w.code != WarningCode::FlavourBound), "{:?}", d.warnings);
+    assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes(), "its own flavour is unchanged");
+    let bin = write(&d.file, Flavour::Binary).unwrap();
+    let back = read(&bin.bytes).unwrap();
+    assert_eq!((back.file.chunks[0].header.minor, &back.file.chunks[0].body), (8, &d.file.chunks[0].body));
+}
+
+#[test]
+fn an_ascii_light_of_an_unknown_version_that_does_not_read_is_kept_as_text_and_marked() {
+    let src = format!("{HEAD}Lght V0.09 Id 5 Parent 0 Size 00000016\nsomething else\nEND  V1.00 Id 0 Parent 0 Size        0");
+    let d = read(src.as_bytes()).unwrap();
+    assert!(matches!(d.file.chunks[0].body, Body::Raw(_)), "{:?}", d.file.chunks[0].body);
     let bound: Vec<_> = d.warnings.iter().filter(|w| w.code == WarningCode::FlavourBound).collect();
-    assert_eq!(bound.len(), 1);
+    assert_eq!(bound.len(), 1, "{:?}", d.warnings);
     assert_eq!(bound[0].place.chunk, Some((ChunkType::LGHT, 5)));
     assert_eq!(bound[0].place.line, 2);
     assert_eq!(write(&d.file, Flavour::Ascii).unwrap().bytes, src.as_bytes(), "its own flavour is unchanged");

@@ -166,3 +166,37 @@ fn uses_uvs_says_whether_the_glb_gives_a_mesh_its_uvs() {
     }
     assert!(seen[0] > 0 && seen[1] > 0, "meshes without and with UVs: {seen:?}");
 }
+
+/// The binary dwarf with every mesh and material made a version we do not know (PolH and Mat1
+/// V0.09), each with bytes after its fields, as a later trueSpace might write: read as V0.08,
+/// and converted to the same GLB as the file trueSpace wrote.
+#[test]
+fn meshes_and_materials_of_a_later_version_convert_as_the_version_before_it() {
+    let clean = cobweb_testkit::corpus_file("assimp/dwarf.cob");
+    let mut later = clean[..32].to_vec();
+    let mut at = 32;
+    let mut changed = 0;
+    while at + 20 <= clean.len() {
+        let size = u32::from_le_bytes(clean[at + 16..at + 20].try_into().unwrap()) as usize;
+        let mut chunk = clean[at..at + 20 + size].to_vec();
+        if matches!(&chunk[..4], b"PolH" | b"Mat1") {
+            chunk[6..8].copy_from_slice(&9u16.to_le_bytes());
+            chunk.extend_from_slice(&[0x5a; 12]);
+            chunk[16..20].copy_from_slice(&((size + 12) as u32).to_le_bytes());
+            changed += 1;
+        }
+        later.extend_from_slice(&chunk);
+        at += 20 + size;
+    }
+    assert_eq!(at, clean.len(), "the walk reached the end");
+    assert!(changed >= 3, "{changed} chunks changed");
+    let d = cobweb_codec::read(&later).unwrap();
+    assert_eq!(d.warnings.iter().filter(|w| w.code == cobweb_codec::WarningCode::UnknownVersion).count(), changed, "{:?}", d.warnings);
+    assert_eq!(cobweb_codec::binary::write(&d.file).unwrap().bytes, later, "written back as it came");
+    let textures = DirectoryResolver::new(corpus().join("assimp").join("textures"));
+    let want = to_glb(&cobweb_codec::read(&clean).unwrap().file, &textures).unwrap();
+    let got = to_glb(&d.file, &textures).unwrap();
+    assert_eq!(glb_json(&got.bytes)["meshes"], glb_json(&want.bytes)["meshes"]);
+    assert_eq!(glb_json(&got.bytes)["materials"], glb_json(&want.bytes)["materials"]);
+    assert!(got.bytes == want.bytes, "the same GLB");
+}

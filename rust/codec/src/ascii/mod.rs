@@ -212,10 +212,24 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
     let mut original = None;
     let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
     let mut unread = None;
+    let assumed = crate::registry::assumed_minor(h.header.kind, h.header.major, h.header.minor);
+    // A mesh of an assumed layout keeps its text, and is read whole.
+    let leave_uvs = leave_uvs && assumed.is_none();
     let body = match decode(&h.header, &mut c, ticker, leave_uvs.then_some(&mut unread)) {
         Decoded1::Body(mut b) => {
             if crlf {
                 lf_rest(&mut b);
+            }
+            if let Some(minor) = assumed {
+                // Read as a version we know: its text goes back as it was, under its own version.
+                let hd = &h.header;
+                warnings.push(warn(
+                    WarningCode::UnknownVersion,
+                    header_place,
+                    format!("{} V{}.{:02} is a version this reader does not know; read as V{}.{minor:02}, the nearest it knows, and the text kept", hd.kind.display().trim_end(), hd.major, hd.minor, hd.major),
+                ));
+                let note = format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02}", hd.major, hd.major);
+                original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: vec![note] }));
             }
             b
         }
@@ -228,16 +242,38 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
             // The salvage reads the whole mesh again, its UVs included.
             unread = None;
             let mut c = Cursor::new(bytes, h.body_start, end, body_line, who);
-            match salvage::read(&h.header, &mut c) {
-                Some(mut s) => {
+            match (salvage::read(&h.header, &mut c), assumed) {
+                (Some(mut s), _) => {
                     if crlf {
                         lf_rest(&mut s.body);
+                    }
+                    if let Some(minor) = assumed {
+                        let hd = &h.header;
+                        warnings.push(warn(
+                            WarningCode::UnknownVersion,
+                            header_place,
+                            format!("{} V{}.{:02} is a version this reader does not know; read field by field as V{}.{minor:02}, the nearest it knows, and the text kept", hd.kind.display().trim_end(), hd.major, hd.minor, hd.major),
+                        ));
+                        s.normalised.insert(0, format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02}", hd.major, hd.major));
                     }
                     warnings.extend(s.warnings);
                     original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
                     s.body
                 }
-                None => {
+                (None, Some(minor)) => {
+                    let hd = &h.header;
+                    let message = format!(
+                        "{} V{}.{:02} is a version this reader does not know, and it does not read as V{}.{minor:02}, the nearest it knows ({}); the chunk is kept as text",
+                        hd.kind.display().trim_end(),
+                        hd.major,
+                        hd.minor,
+                        hd.major,
+                        e.message
+                    );
+                    warnings.push(Warning { code: WarningCode::UnknownVersion, place: header_place, message });
+                    raw(bytes, h.body_start, end)
+                }
+                (None, None) => {
                     warnings.push(Warning { code: WarningCode::UndecodedChunk, place: e.place, message: format!("{}; the chunk is kept as text", e.message) });
                     raw(bytes, h.body_start, end)
                 }
@@ -309,7 +345,7 @@ fn decode(h: &ChunkHeader, c: &mut Cursor, ticker: &mut Ticker, unread_uvs: Opti
     let Some(kind) = crate::registry::lookup(h.kind) else {
         return Decoded1::Unknown(WarningCode::UnknownChunk, format!("chunk type `{}` is not known; the chunk is kept as text", h.kind.display()));
     };
-    if !kind.knows_version(h.major, h.minor) {
+    if !kind.knows_version(h.major, h.minor) && crate::registry::assumed_minor(h.kind, h.major, h.minor).is_none() {
         return Decoded1::Unknown(
             WarningCode::UnknownVersion,
             format!("{} V{}.{:02} is a version this reader does not know; the chunk is kept as text", h.kind.display().trim_end(), h.major, h.minor),
@@ -440,7 +476,10 @@ fn write_lines(file: &File) -> Result<Written, Error> {
         if chunk.original.as_ref().is_some_and(|o| o.raw.flavour == Flavour::Ascii) && (0..100_000_000).contains(&chunk.span.declared_size) && i + 1 < n {
             size = chunk.span.declared_size;
         }
-        push_header(&mut bytes, h);
+        // Fields written (not text kept) of a version read with an assumed layout go under that
+        // layout's version.
+        let verbatim_text = chunk.original.as_ref().is_some_and(|o| o.raw.flavour == Flavour::Ascii) || matches!(chunk.body, Body::Raw(_));
+        push_header(&mut bytes, &if verbatim_text { *h } else { crate::registry::written_version(h) });
         bytes.extend_from_slice(format!("{size:08}").as_bytes());
         bytes.extend_from_slice(nl);
         bytes.extend_from_slice(&o.buf);
@@ -550,8 +589,14 @@ pub fn fields_fuzz(data: &[u8]) {
                 3 => c.count("fuzz", 1).map(drop),
                 4 => c.hex_line().map(drop),
                 5 => material::ascii::path_fuzz(&mut c).map(drop),
-                6 => Ok(c.corner().map_or((), |_| ())),
-                7 => Ok(c.face_line().map_or((), |_| ())),
+                6 => {
+                    c.corner();
+                    Ok(())
+                }
+                7 => {
+                    c.face_line();
+                    Ok(())
+                }
                 _ => {
                     let line = c.rest_of_line();
                     let _ = node::parse_name(line);

@@ -20,14 +20,12 @@ pub struct Salvaged {
 /// `None` for a type without a tolerant reader, or when not one field could be read (then the
 /// chunk is kept as text only, with the strict read's error).
 pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
-    let v = (h.major, h.minor);
-    // Only versions whose layout we have: the others never reach the strict reader.
-    if !registry::knows(h.kind, h.major, h.minor) {
-        return None;
-    }
+    // Only versions whose layout we have or assume: the others never reach the strict reader.
+    let minor = if registry::knows(h.kind, h.major, h.minor) { h.minor } else { registry::assumed_minor(h.kind, h.major, h.minor)? };
+    let v = (h.major, minor);
     match &h.kind.0 {
         b"PolH" => {
-            let (m, f) = polh::ascii_salvage::read_tolerant(c, h.minor);
+            let (m, f) = polh::ascii_salvage::read_tolerant(c, minor);
             finish(Body::PolH(m), f)
         }
         b"Chan" => {
@@ -43,7 +41,7 @@ pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
             finish(Body::Stream(s), f)
         }
         b"Lght" => {
-            let (l, f) = lght::ascii::read_tolerant(c, h.minor);
+            let (l, f) = lght::ascii::read_tolerant(c, minor);
             finish(Body::Light(l), f)
         }
         b"Came" => {
@@ -58,15 +56,15 @@ pub fn read(h: &ChunkHeader, c: &mut Cursor) -> Option<Salvaged> {
             let (g, f) = grou::ascii::read_tolerant(c);
             finish(Body::Group(g), f)
         }
-        b"Mat1" if h.major == 0 && (5..=8).contains(&h.minor) => {
+        b"Mat1" if h.major == 0 && (5..=8).contains(&minor) => {
             let (m, f) = material::ascii::read_tolerant(c, false);
             finish(Body::Material(m), f)
         }
-        b"PrTx" if h.major == 0 && (1..=8).contains(&h.minor) => {
+        b"PrTx" if h.major == 0 && (1..=8).contains(&minor) => {
             let (m, f) = material::ascii::read_tolerant(c, true);
             finish(Body::Material(m), f)
         }
-        b"ShBx" if h.major == 0 && (2..=4).contains(&h.minor) => {
+        b"ShBx" if h.major == 0 && (2..=4).contains(&minor) => {
             let (b, f) = shbx::ascii::read_tolerant(c);
             finish(Body::ShaderBox(b), f)
         }

@@ -416,7 +416,13 @@ fn decode(
                 format!("its size is -1 (unknown) and {} {version} has no layout we know, so its end cannot be found", head.kind),
             ));
         };
-        let (code, message) = if known_type(head.kind) {
+        let assumed = crate::registry::assumed_minor(head.kind, head.major, head.minor);
+        if let Some(read) = assumed.and_then(|minor| decode_assumed(file, head, start, end, minor, warnings)) {
+            return Ok(read);
+        }
+        let (code, message) = if let Some(minor) = assumed {
+            (WarningCode::UnknownVersion, format!("{} {version} is a version we do not know, and it does not read as V{}.{minor:02}, the nearest we know; it is kept as it is", head.kind, head.major))
+        } else if known_type(head.kind) {
             (WarningCode::UnknownVersion, format!("{} {version} is a version we do not know; it is kept as it is", head.kind))
         } else {
             (WarningCode::UnknownChunk, format!("chunk type {:?} is not one we know; it is kept as it is", head.kind.display()))
@@ -485,6 +491,36 @@ fn decode(
     }
 }
 
+/// A chunk of a version we do not know, read with the layout of `minor`, the nearest we know
+/// ([`crate::registry::assumed_minor`]). A later version is taken as that layout plus what it
+/// added: the fields read, forgivingly if need be (a material's sections up to the added bytes),
+/// and the bytes after them. An earlier version has fewer fields, not more: taken only when it
+/// reads cleanly and uses every byte. Its bytes are kept, so the file is written back as it came.
+fn decode_assumed(file: &[u8], head: &ChunkHeader, start: usize, end: usize, minor: u16, warnings: &mut Vec<Warning>) -> Option<(Body, usize, Option<Box<Original>>)> {
+    let mut cur = Cursor::new(file, start, end, (head.kind, head.id));
+    let body = typed(&mut cur, &ChunkHeader { minor, ..*head }, true).ok()?;
+    let left = end - cur.pos();
+    if head.minor < minor && (cur.forgiven.is_some() || left > 0) {
+        return None;
+    }
+    let after = match (left, cur.forgiven) {
+        (0, None) => String::new(),
+        (0, Some(what)) => format!(" ({what})"),
+        (_, None) => format!(", which leaves {left} byte{} after its fields", plural(left)),
+        (_, Some(what)) => format!(" ({what}), which leaves {left} byte{} after its fields", plural(left)),
+    };
+    warnings.push(Warning {
+        code: WarningCode::UnknownVersion,
+        place: Place { chunk: Some((head.kind, head.id)), offset: (start - CHUNK_HEADER_LEN) as u64, ..Place::default() },
+        message: format!(
+            "{} V{}.{:02} is a version we do not know; read as V{}.{minor:02}, the nearest we know{after}; its bytes are kept and written back",
+            head.kind, head.major, head.minor, head.major
+        ),
+    });
+    let note = format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02} from the fields read", head.major, head.major);
+    Some((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
+}
+
 /// The mesh in `start..end` read past damage ([`polh::binary::read_damaged`]).
 fn damaged_mesh(file: &[u8], head: &ChunkHeader, start: usize, end: usize) -> Option<(PolyMesh, String)> {
     polh::binary::read_damaged(&mut Cursor::new(file, start, end, (head.kind, head.id)), head.minor)
@@ -497,7 +533,7 @@ fn undecoded(file: &[u8], head: &ChunkHeader, start: usize, end: usize, e: Error
     if e.kind() == ErrorKind::CountTooLarge {
         warnings.push(Warning {
             code: WarningCode::ImpossibleCount,
-            place: e.place.clone(),
+            place: e.place,
             message: format!("{} {version}: {}; the chunk is kept as it is, and the file read on", head.kind, e.message),
         });
         impossible.get_or_insert(e);

@@ -34,13 +34,14 @@ pub fn write(file: &File) -> Result<Written, Error> {
             buf.extend_from_slice(&original.raw.data);
             continue;
         }
+        let h = &fields_header(chunk);
         check_body_matches(h, &chunk.body).map_err(|m| Error::cannot_write(place(buf.len()), m))?;
         if let Some(original) = &chunk.original {
             let what = if original.normalised.is_empty() { "its text was irregular".to_string() } else { original.normalised.join("; ") };
             warnings.push(Warning {
                 code: WarningCode::NormalisedChunk,
                 place: place(buf.len()),
-                message: format!("{} id {} was salvaged from irregular ASCII text; written from the fields read, normalised: {what}", h.kind.display().trim_end(), h.id),
+                message: format!("{} id {} was read from ASCII text that binary cannot hold as it is; written from the fields read, normalised: {what}", h.kind.display().trim_end(), h.id),
             });
         }
         if let Some(row) = node_of(&chunk.body).map(|n| n.transform[3]).filter(|r| *r != [0.0, 0.0, 0.0, 1.0]) {
@@ -92,7 +93,7 @@ fn ascii_only(body: &Body) -> bool {
 /// Whether [`write`] writes this chunk as it is: `Err` says what it would drop or refuse. A
 /// mesh's lists are not written for the check (they always fit); its version's tail is checked.
 pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
-    let h = &chunk.header;
+    let h = &fields_header(chunk);
     if ascii_only(&chunk.body) {
         return Err("it holds ASCII text we do not interpret, which binary cannot hold".into());
     }
@@ -107,6 +108,15 @@ pub(crate) fn check_chunk(chunk: &Chunk) -> Result<(), String> {
         b => body(&mut out, h, b),
     };
     done.map_err(|e| e.message)
+}
+
+/// The header a chunk written from its fields goes under: a version read with an assumed
+/// layout is written as that layout's version. Bytes kept as they came keep their own.
+fn fields_header(chunk: &Chunk) -> ChunkHeader {
+    match chunk.body {
+        Body::Raw(_) => chunk.header,
+        _ => crate::registry::written_version(&chunk.header),
+    }
 }
 
 fn node_of(body: &Body) -> Option<&NodePrefix> {

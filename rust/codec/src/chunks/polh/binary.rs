@@ -232,7 +232,7 @@ impl FaceList {
         let head = if hole { 3 } else { 5 };
         let h = data.get(p..p + head)?;
         let count = usize::from(u16::from_le_bytes([h[1], h[2]]));
-        if (count == 0 && !hole) || (!hole && u16::from_le_bytes([h[3], h[4]]) >= 1024) {
+        if !hole && (count == 0 || u16::from_le_bytes([h[3], h[4]]) >= 1024) {
             return None;
         }
         let c = data.get(p + head..p + head + 8 * count)?;
