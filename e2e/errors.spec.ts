@@ -58,6 +58,29 @@ test('a dwarf whose download stopped shows what came before the cut and says whe
   await expect(said).toContainText('708 chunks before it are read');
 });
 
+test('a dwarf with a zeroed run in its face list is on screen, and the damage is listed', async ({ page }) => {
+  // 20 bytes zeroed a thousand bytes into the mesh's faces (a bad sector, a bad copy): the
+  // faces on both sides of the run are read, and the warning names the mesh.
+  await openViewer(page);
+  await hideGrid(page);
+  const dwarf = fromCorpus('dwarf.cob')[0]!;
+  const bytes = dwarf.bytes.slice();
+  const mesh = infoOf('dwarf.cob', dwarf.bytes).chunks.find((c) => c.type === 'PolH')!.offset;
+  const v = new DataView(bytes.buffer, bytes.byteOffset);
+  const vertexCount = mesh + 20 + 4 + v.getUint16(mesh + 22, true) + 96;
+  const uvCount = vertexCount + 4 + v.getUint32(vertexCount, true) * 12;
+  const firstFace = uvCount + 4 + v.getUint32(uvCount, true) * 8 + 4;
+  bytes.fill(0, firstFace + 1000, firstFace + 1020);
+  const zeroed = { name: 'dwarf.zeroed.cob', bytes };
+  await dropFiles(page, [zeroed]);
+  await settled(page);
+  await expect(page.locator('[data-testid=error]')).toBeHidden();
+  expect((await viewPixels(page)).covered, 'the dwarf is on screen').toBeGreaterThan(0.005);
+  const said = page.locator('#warnings li[data-code=damaged-faces]');
+  await expect(said).toHaveCount(1);
+  await expect(said).toContainText('PolH');
+});
+
 test('an object named with HTML shows the name as text', async ({ page }) => {
   const evil = '<img src=x onerror=alert(1)>';
   // The molecule's group renamed by hand in the ASCII file, then written as binary by the codec.

@@ -33,7 +33,7 @@ export function withDocument<T>(name: string, bytes: Uint8Array, use: (doc: Docu
 
 export interface Info {
   flavour: 'ascii' | 'binary';
-  chunks: { type: string; id: number; name?: string }[];
+  chunks: { type: string; id: number; offset: number; name?: string }[];
 }
 
 export function infoOf(name: string, bytes: Uint8Array): Info {
