@@ -97,15 +97,65 @@ fn a_list_label_left_half_edited_still_starts_its_list() {
 }
 
 #[test]
-fn a_vertex_that_does_not_read_is_left_out_and_said_so_and_the_rest_is_kept() {
+fn a_vertex_line_that_does_not_read_keeps_its_place_so_that_every_face_keeps_its_vertices() {
+    // `one` for a number (a hand edit, a damaged byte): the count says the line is a vertex, so
+    // it stays vertex 5, its y taken from vertex 4; leaving it out would move vertices 6 and 7
+    // into the places of 5 and 6, and every face naming them would be another face.
     let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen("-1.000000 1.000000 1.000000", "-1.000000 one 1.000000", 1));
     let d = ascii::read(&bytes).unwrap();
-    let m = mesh(&d);
-    assert_eq!(m.vertices.len(), 7);
-    assert_eq!((m.uvs.len(), m.faces.len(), materials(m)), (4, 6, vec![0, 0, 1, 1, 1, 0]));
-    let w = warning(&d, "skipped-text", "is not a vertex; skipped");
-    assert!(w.message.contains("one"), "{w}");
+    let (m, want) = (mesh(&d), mesh(&clean()).clone());
+    let at = want.vertices.iter().position(|v| *v == [-1.0, 1.0, 1.0]).expect("the vertex edited");
+    assert!(at > 0, "not the first vertex");
+    assert_eq!(m.vertices.len(), want.vertices.len());
+    assert_eq!(m.vertices[at], [-1.0, want.vertices[at - 1][1], 1.0], "the numbers that read where they stand, y from the vertex before");
+    for (i, (got, was)) in m.vertices.iter().zip(&want.vertices).enumerate().filter(|(i, _)| *i != at) {
+        assert_eq!(got, was, "vertex {i}");
+    }
+    assert_eq!((&m.uvs, &m.faces, &m.corners), (&want.uvs, &want.faces, &want.corners), "every face names what it named");
+    let w = warning(&d, "salvaged-field", "kept in its place");
+    assert!(w.message.contains("one") && w.message.contains(&format!("vertex {at}")), "{w}");
+    assert_eq!(w.place.line, line_of(&bytes, "-1.000000 one"));
     assert_kept(&d, &bytes, 2001);
+}
+
+#[test]
+fn a_vertex_line_a_damaged_copy_left_short_keeps_its_place_and_the_lines_after_it_read_as_they_are() {
+    // One number lost from a line: it used to take the first number of the next line, and each
+    // vertex after it the next one's, to the end of the list.
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen("-1.000000 1.000000 1.000000\n", "-1.000000 1.000000\n", 1));
+    let d = ascii::read(&bytes).unwrap();
+    let (m, want) = (mesh(&d), mesh(&clean()).clone());
+    let at = want.vertices.iter().position(|v| *v == [-1.0, 1.0, 1.0]).unwrap();
+    assert_eq!(m.vertices.len(), want.vertices.len());
+    assert_eq!(m.vertices[at], want.vertices[at - 1], "its numbers cannot be placed: the vertex before it");
+    assert_eq!(m.vertices[at + 1..], want.vertices[at + 1..], "the vertices after it read as they are");
+    assert_eq!((&m.faces, &m.corners), (&want.faces, &want.corners));
+    warning(&d, "salvaged-field", "cannot be placed");
+    assert_kept(&d, &bytes, 2001);
+}
+
+#[test]
+fn a_texture_vertex_line_that_does_not_read_keeps_its_place_too() {
+    let clean = clean();
+    let want = mesh(&clean);
+    let second = format!("{} {}", want.uvs[1][0], want.uvs[1][1]);
+    let text = String::from_utf8(assemble(&scene_chunks())).unwrap();
+    let line = text.lines().skip_while(|l| !l.starts_with("Texture Vertices")).nth(2).unwrap().to_string();
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen(&format!("{line}\n"), "0.5 ?\n", 1));
+    let d = ascii::read(&bytes).unwrap();
+    let m = mesh(&d);
+    assert_eq!(m.uvs.len(), want.uvs.len(), "{second} {line}: {:?}", d.warnings);
+    assert_eq!(m.uvs[1], [0.5, want.uvs[0][1]]);
+    assert_eq!((&m.uvs[2..], &m.corners), (&want.uvs[2..], &want.corners));
+}
+
+#[test]
+fn a_note_in_the_vertex_list_beside_a_stale_count_is_still_skipped() {
+    // A note where the count leaves no place for it is no vertex, whatever it holds.
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replace("1.000000 1.000000 -1.000000\n", "1.000000 1.000000 -1.000000\n0 0 moved\n").replace("World Vertices 8", "World Vertices 7"));
+    let d = ascii::read(&bytes).unwrap();
+    assert_eq!(mesh(&d).vertices, mesh(&clean()).vertices);
+    warning(&d, "skipped-text", "0 0 moved");
 }
 
 #[test]

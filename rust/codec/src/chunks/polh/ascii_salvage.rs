@@ -107,9 +107,13 @@ fn number(c: &mut Cursor) -> Option<f32> {
 
 /// Items of `K` numbers up to the next section. Numbers run on over line breaks (a vertex
 /// wrapped by an editor is one vertex); a line that holds a word is skipped, unless the numbers
-/// before the word complete an item (then only the word and what follows it are).
+/// before the word complete an item (then only the word and what follows it are). A line that
+/// does not read as an item, where the count says one more is, keeps its place in the list
+/// ([`keep_places`]): faces name vertices and UVs by index, and leaving it out would move every
+/// one after it.
 fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str), declared: Declared) -> Vec<[f32; K]> {
     let mut items = Vec::new();
+    let mut unread: Vec<Unread> = Vec::new();
     let mut pending: Vec<f32> = Vec::with_capacity(K);
     let mut pending_at = f.c.pos;
     while !f.c.at_end() && !at_section(f) {
@@ -131,7 +135,7 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
         // list, whose label was lost (UV pairs after the vertices). Lines of whole items past a
         // count are a count gone stale, and kept.
         let blank = line.is_empty() && rest.is_empty();
-        if declared.0.is_some_and(|n| items.len() >= n) && pending.is_empty() && !blank && (line.len() != K || !rest.is_empty()) {
+        if declared.0.is_some_and(|n| items.len() + unread.len() >= n) && pending.is_empty() && !blank && (line.len() != K || !rest.is_empty()) {
             f.c.pos = line_at;
             break;
         }
@@ -141,10 +145,22 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
                 f.warn(WarningCode::SkippedText, word_at, format!("`{shown}` after a {what} is not part of it; skipped"));
             } else {
                 let whole = &f.c.file()[line_at..word_at + rest.len()];
-                let shown = show(&whole[..whole.len().min(60)]);
-                f.warn(WarningCode::SkippedText, line_at, format!("`{shown}` is not a {what}; skipped"));
+                let shown = show(&whole[..whole.len().min(60)]).to_string();
+                if pending.is_empty() {
+                    unread.push(Unread { index: items.len(), at: line_at, shown, tokens: tokens(whole) });
+                } else {
+                    f.warn(WarningCode::SkippedText, line_at, format!("`{shown}` is not a {what}; skipped"));
+                }
                 continue;
             }
+        }
+        // A whole item on its own line after numbers that made none: those were an item a
+        // damaged line left short, not one an editor wrapped.
+        if !pending.is_empty() && line.len() == K && rest.is_empty() {
+            let short = &f.c.file()[pending_at..line_at];
+            let shown = show(short.trim_ascii_end()).to_string();
+            unread.push(Unread { index: items.len(), at: pending_at, shown, tokens: Vec::new() });
+            pending.clear();
         }
         if pending.is_empty() {
             pending_at = line_at;
@@ -159,13 +175,75 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
         f.read += 1;
     }
     if !pending.is_empty() {
-        let message = format!("{} number(s) at the end of the {what} list make no whole {what}; left out", pending.len());
-        f.warn(WarningCode::SalvagedField, pending_at, message);
+        let short = &f.c.file()[pending_at..f.c.pos];
+        unread.push(Unread { index: items.len(), at: pending_at, shown: show(short.trim_ascii_end()).to_string(), tokens: Vec::new() });
     }
+    let items = keep_places(f, what, declared, items, unread);
     counted(f, label, what, declared, items.len());
     items
 }
 
+/// A line of a list that did not read as an item: where, as shown in a warning, and its
+/// whitespace-separated words, each a number or not (empty when their places are unknown).
+struct Unread {
+    index: usize,
+    at: usize,
+    shown: String,
+    tokens: Vec<Option<f32>>,
+}
+
+fn tokens(line: &[u8]) -> Vec<Option<f32>> {
+    line.split(u8::is_ascii_whitespace).filter(|t| !t.is_empty()).map(|t| std::str::from_utf8(t).ok().and_then(|t| t.parse().ok())).collect()
+}
+
+/// When the items read and the lines that did not read make exactly the list's count, each such
+/// line is an item damaged or mistyped in place: it keeps its index, with the numbers that read
+/// where its words stand and the item before's for the rest. Otherwise they were lines that are
+/// no items (notes, strays), and are skipped.
+fn keep_places<const K: usize>(f: &mut Fields, what: &str, (declared, _): Declared, items: Vec<[f32; K]>, unread: Vec<Unread>) -> Vec<[f32; K]> {
+    if unread.is_empty() {
+        return items;
+    }
+    if declared != Some(items.len() + unread.len()) {
+        for u in unread {
+            if u.tokens.is_empty() {
+                f.warn(WarningCode::SalvagedField, u.at, format!("`{}` makes no whole {what}; left out", u.shown));
+            } else {
+                f.warn(WarningCode::SkippedText, u.at, format!("`{}` is not a {what}; skipped", u.shown));
+            }
+        }
+        return items;
+    }
+    let mut out = Vec::with_capacity(items.len() + unread.len());
+    let mut read = items.into_iter();
+    let mut taken = 0;
+    for u in unread {
+        out.extend(read.by_ref().take(u.index - taken));
+        taken = u.index;
+        // The neighbour an unreadable number is taken from: the item before, or for the first
+        // the item after, so that the face keeps to the surface around it.
+        let (neighbour, side) = match out.last() {
+            Some(p) => (*p, "before"),
+            None => (read.as_slice().first().copied().unwrap_or([0.0; K]), "after"),
+        };
+        let placed = u.tokens.len() == K;
+        let value: [f32; K] = std::array::from_fn(|k| if placed { u.tokens[k].unwrap_or(neighbour[k]) } else { neighbour[k] });
+        let fill = if !placed {
+            format!("its numbers cannot be placed, so it is the {what} {side} it")
+        } else {
+            format!("what does not read taken from the {what} {side} it")
+        };
+        let shown_value = value.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ");
+        f.warn(
+            WarningCode::SalvagedField,
+            u.at,
+            format!("`{}` is no whole {what}, but the list's count says it is one: kept in its place as {what} {} ({shown_value}; {fill}), so that the faces keep theirs", u.shown, out.len()),
+        );
+        out.push(value);
+    }
+    out.extend(read);
+    out
+}
 /// A list whose count (stale after a hand edit) disagrees with what was read keeps what was read.
 fn counted(f: &mut Fields, label: &[u8], what: &str, (declared, at): Declared, read: usize) {
     if let Some(n) = declared.filter(|&n| n != read) {
