@@ -31,18 +31,38 @@ async function opensAndConverts(name, bytes) {
   return { info, triangles: JSON.parse(doc.stats_json()).triangles };
 }
 
-test('a vertex count a flipped bit made impossible keeps the mesh as it is, and the rest opens', async () => {
-  // The count's top bit, as bit rot leaves it: 1,485 vertices read as 2,147,485,133.
+test('a vertex count a flipped bit made impossible: the lists are found by their content', async () => {
+  // The count's top bit, as bit rot leaves it: 1,485 vertices read as 2,147,485,133. The face
+  // list is found where its count of faces reads to the tail, and the vertices fill the rest.
   const bytes = dwarf();
   const { vertexCount } = meshLayout(bytes);
   bytes[vertexCount + 3] ^= 0x80;
-  const { info } = await opensAndConverts('dwarf.bitrot.cob', bytes);
-  const said = info.warnings.find((w) => w.code === 'impossible-count');
+  const { info, triangles } = await opensAndConverts('dwarf.bitrot.cob', bytes);
+  const said = info.warnings.find((w) => w.code === 'damaged-faces');
   assert.ok(said, JSON.stringify(info.warnings.slice(0, 3)));
   assert.equal(said.type, 'PolH');
-  assert.equal(said.offset, vertexCount + 4, 'the place of the list the count cannot be');
   assert.match(said.message, /2147485133/);
+  assert.match(said.message, /found by their content/);
+  assert.equal(triangles, cleanTriangles, 'every face');
+});
+
+test('a key count a flipped bit made impossible keeps that channel as it is, and the rest opens', async () => {
+  // The first channel's key count with its top bit set: 32,791 keys in a chunk of 23.
+  const bytes = dwarf();
+  const chan = JSON.parse(clean.info_json()).chunks.find((c) => c.type === 'Chan').offset;
+  const v = new DataView(bytes.buffer, bytes.byteOffset);
+  const typeAt = chan + 22 + v.getUint16(chan + 20, true);
+  const typeLen = v.getUint16(typeAt, true);
+  const vertex = new TextDecoder().decode(bytes.subarray(typeAt + 2, typeAt + 2 + typeLen)) === 'Vertex' ? 4 : 0;
+  const countAt = typeAt + 2 + typeLen + vertex + 2;
+  bytes[countAt + 1] ^= 0x80;
+  const { info, triangles } = await opensAndConverts('dwarf.bitrot.cob', bytes);
+  const said = info.warnings.find((w) => w.code === 'impossible-count');
+  assert.ok(said, JSON.stringify(info.warnings.slice(0, 3)));
+  assert.equal(said.type, 'Chan');
+  assert.equal(said.offset, countAt + 2, 'the place of the list the count cannot be');
   assert.equal(info.chunks.length, JSON.parse(clean.info_json()).chunks.length, 'every chunk is listed');
+  assert.equal(triangles, cleanTriangles);
 });
 
 test('a zeroed run inside the face list keeps the faces on both sides of it', async () => {

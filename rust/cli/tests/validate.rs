@@ -36,7 +36,7 @@ fn the_damaged_file_is_invalid() {
     std::fs::write(&cut, cobweb_testkit::dwarf_with_impossible_count().0).unwrap();
     let run = cobweb(&["validate", &cut]);
     assert_eq!(run.code, 1);
-    assert!(run.stderr.lines().any(|l| l.starts_with(&format!("error: {cut}: chunk PolH")) && l.contains("vertex count 2147485133")), "{}", run.stderr);
+    assert!(run.stderr.lines().any(|l| l.starts_with(&format!("error: {cut}: chunk Chan")) && l.contains("key count 32791")), "{}", run.stderr);
     std::fs::write(&cut, cobweb_testkit::unreadable_dwarf()).unwrap();
     let run = cobweb(&["validate", &cut]);
     assert_eq!(run.code, 1);

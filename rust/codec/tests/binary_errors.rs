@@ -114,20 +114,22 @@ fn a_kilobyte_file_claiming_two_billion_vertices_fails_at_once() {
 
 #[test]
 fn a_count_that_cannot_be_right_keeps_its_chunk_and_the_rest_of_the_file_opens() {
-    // The dwarf with its mesh's vertex count hit by one flipped bit: 2^31 + 1,485 vertices.
+    // The dwarf with its first channel's key count hit by one flipped bit: 32,768 + 23 keys.
     let whole = read(&corpus_file("assimp/dwarf.cob")).unwrap();
     let (bytes, count_at) = cobweb_testkit::dwarf_with_impossible_count();
     let d = read(&bytes).unwrap();
     assert_eq!(d.file.chunks.len(), whole.file.chunks.len());
-    for (a, b) in d.file.chunks.iter().zip(&whole.file.chunks) {
-        match a.header.kind {
-            ChunkType::POLH => assert!(matches!(&a.body, Body::Raw(r) if r.data.len() as u64 == b.span.len - 20), "{:?}", a.header),
-            _ => assert_eq!(a.body, b.body, "{:?}", a.header),
+    let hit = whole.file.chunks.iter().position(|c| c.header.kind == ChunkType::CHAN).unwrap();
+    for (i, (a, b)) in d.file.chunks.iter().zip(&whole.file.chunks).enumerate() {
+        if i == hit {
+            assert!(matches!(&a.body, Body::Raw(r) if r.data.len() as u64 == b.span.len - 20), "{:?}", a.header);
+        } else {
+            assert!(a.body == b.body, "{:?}", a.header);
         }
     }
     let w = d.warnings.iter().find(|w| w.code == "impossible-count").expect("said");
-    assert_eq!((w.place.chunk.map(|c| c.0), w.place.offset), (Some(ChunkType::POLH), count_at as u64 + 4), "{w}");
-    assert!(w.message.contains("vertex count 2147485133") && w.message.contains("read on"), "{w}");
+    assert_eq!((w.place.chunk.map(|c| c.0), w.place.offset), (Some(ChunkType::CHAN), count_at as u64 + 2), "{w}");
+    assert!(w.message.contains("key count 32791") && w.message.contains("read on"), "{w}");
     assert_eq!(binary::write(&d.file).unwrap().bytes, bytes, "the file goes back as it came");
 }
 
@@ -575,4 +577,85 @@ fn a_face_count_damage_made_smaller_keeps_every_face_that_follows() {
     // A mesh whose faces all read to its tail is left as it is: nothing said.
     let (bytes, _, _) = spider_face_at(0);
     assert!(!read(&bytes).unwrap().warnings.iter().any(|w| w.code == "damaged-faces"));
+}
+
+/// The spider's mesh with its counts' places: the vertex count, the UV count, the face count.
+fn spider_counts() -> (Vec<u8>, PolyMesh, [usize; 3], usize) {
+    let (bytes, whole, first_face) = spider_face_at(0);
+    let face_count = first_face - 4;
+    let uv_count = face_count - 4 - 8 * whole.uvs.len();
+    let vertex_count = uv_count - 4 - 12 * whole.vertices.len();
+    let mesh = read(&bytes).unwrap().file.chunks.iter().find(|c| c.header.kind == ChunkType::POLH).unwrap().span.offset as usize;
+    (bytes, whole, [vertex_count, uv_count, face_count], mesh)
+}
+
+#[test]
+fn counts_damage_zeroed_before_the_faces_leave_the_lists_found_by_their_content() {
+    // A vertex count or a UV count zeroed (a sector read as zeros, here only the count), or a
+    // sector zeroed across the vertex count and the first vertices: the face list is found
+    // where exactly its count of faces reads to the tail, the UVs where their count leads to it,
+    // and the vertices fill the rest, so every face keeps what it names.
+    let (clean, whole, [vc, uc, _], _) = spider_counts();
+    for (what, zero) in [("the vertex count", vc..vc + 4), ("the UV count", uc..uc + 4), ("a run across the vertex count", vc - 40..vc + 400)] {
+        let mut bytes = clean.clone();
+        bytes[zero.clone()].fill(0);
+        let d = read(&bytes).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let m = mesh_of(&d);
+        assert_eq!((&m.faces, &m.corners), (&whole.faces, &whole.corners), "{what}: every face");
+        assert_eq!(m.uvs, whole.uvs, "{what}: every UV");
+        assert_eq!(m.vertices.len(), whole.vertices.len(), "{what}");
+        for (i, (got, was)) in m.vertices.iter().zip(&whole.vertices).enumerate() {
+            let (from, to) = (vc + 4 + 12 * i, vc + 16 + 12 * i);
+            if zero.end <= from || zero.start >= to {
+                assert_eq!(got, was, "{what}: vertex {i}, outside the zeroed run");
+            }
+        }
+        let w = d.warnings.iter().find(|w| w.code == "damaged-faces").unwrap_or_else(|| panic!("{what}: {:?}", d.warnings));
+        assert!(w.message.contains("found by their content") && w.message.contains("cannot be right"), "{what}: {w}");
+        assert!(binary::write(&d.file).unwrap().bytes == bytes, "{what}: back as it came");
+    }
+}
+
+#[test]
+fn bytes_lost_or_added_among_the_vertices_are_stepped_over_where_the_edges_say() {
+    // 4 or 16 bytes lost, or 8 added, 1,000 bytes into the vertex list (a bad copy): the
+    // vertices before the damage read in step from the front, those after it from the back,
+    // the split put where the mesh's edges are shortest. At most the vertices the damage
+    // touched differ; every face and UV is kept.
+    let (clean, whole, [vc, _, _], mesh) = spider_counts();
+    let at = vc + 4 + 1000;
+    for (what, lost, added) in [("4 bytes lost", 4usize, 0usize), ("16 bytes lost", 16, 0), ("8 bytes added", 0, 8), ("20 bytes added", 0, 20)] {
+        let mut bytes = clean.clone();
+        bytes.splice(at..at + lost, std::iter::repeat_n(0x41, added));
+        // The chunk's size is the copy's, as a tool that rewrote the chunk would leave it.
+        let size = u32::from_le_bytes(bytes[mesh + 16..mesh + 20].try_into().unwrap()) as usize + added - lost;
+        bytes[mesh + 16..mesh + 20].copy_from_slice(&(size as u32).to_le_bytes());
+        let d = read(&bytes).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let m = mesh_of(&d);
+        assert!(m.faces == whole.faces, "{what}: {} faces of {}", m.faces.len(), whole.faces.len());
+        let differ = m.corners.iter().zip(&whole.corners).position(|(a, b)| a != b);
+        assert!(m.corners.len() == whole.corners.len() && differ.is_none(), "{what}: corner {differ:?} differs");
+        assert!(m.uvs == whole.uvs, "{what}: UVs");
+        assert_eq!(m.vertices.len(), whole.vertices.len(), "{what}");
+        let damaged = 1000 / 12;
+        let touched = (lost + added).div_ceil(12) + 1;
+        assert_eq!(m.vertices[..damaged], whole.vertices[..damaged], "{what}: before the damage");
+        assert_eq!(m.vertices[damaged + touched..], whole.vertices[damaged + touched..], "{what}: after it");
+        let w = d.warnings.iter().find(|w| w.code == "damaged-faces").unwrap_or_else(|| panic!("{what}: {:?}", d.warnings));
+        assert!(w.message.contains(if lost > 0 { "lost among them" } else { "added among them" }), "{what}: {w}");
+        assert!(binary::write(&d.file).unwrap().bytes == bytes, "{what}: back as it came");
+    }
+}
+
+#[test]
+fn a_mesh_whose_lists_cannot_be_found_again_is_kept_as_it_is() {
+    // The vertex count zeroed and the face count too: no face list reads to the tail with its
+    // count, so there is nothing to lay the lists out by.
+    let (clean, _, [vc, _, fc], _) = spider_counts();
+    let mut bytes = clean.clone();
+    bytes[vc..vc + 4].fill(0);
+    bytes[fc..fc + 4].fill(0xff);
+    let d = read(&bytes).unwrap();
+    assert!(d.file.chunks.iter().any(|c| c.header.kind == ChunkType::POLH && matches!(c.body, Body::Raw(_))), "{:?}", d.warnings);
+    assert!(binary::write(&d.file).unwrap().bytes == bytes);
 }

@@ -72,16 +72,21 @@ pub fn unreadable_dwarf() -> Vec<u8> {
     bytes
 }
 
-/// The dwarf with one bit of its mesh's vertex count flipped (the count's top bit, as a bad
-/// sector or a bit rot leaves it): the count cannot fit in the chunk, the mesh is kept as it
-/// is with an `impossible-count` warning, and everything else opens. The place of the count.
+/// The dwarf with one bit of its first animation channel's key count flipped (the count's top
+/// bit, as a bad sector or a bit rot leaves it): the count cannot fit in the chunk, the channel
+/// is kept as it is with an `impossible-count` warning, and everything else opens. The place of
+/// the count.
 pub fn dwarf_with_impossible_count() -> (Vec<u8>, usize) {
     let mut bytes = std::fs::read(assimp().join("dwarf.cob")).expect("the dwarf");
-    let mesh = cobweb_codec::read(&bytes).expect("the dwarf reads").file.chunks.iter().find(|c| c.header.kind == cobweb_codec::ChunkType::POLH).expect("a mesh").span.offset as usize;
-    // After the 20-byte chunk header: the name (i16 dupecount, u16 length, the bytes), then the
-    // local axes and the transform (24 f32s), then the vertex count.
-    let name_len = u16::from_le_bytes([bytes[mesh + 22], bytes[mesh + 23]]) as usize;
-    let count_at = mesh + 20 + 4 + name_len + 96;
-    bytes[count_at + 3] ^= 0x80;
+    let chan = cobweb_codec::read(&bytes).expect("the dwarf reads").file.chunks.iter().find(|c| c.header.kind == cobweb_codec::ChunkType(*b"Chan")).expect("a channel").span.offset as usize;
+    // After the 20-byte chunk header: the name and the type (each u16 length + bytes), a
+    // vertex index for a vertex channel, the u16 flags, then the u16 key count.
+    let u16_at = |b: &[u8], at: usize| u16::from_le_bytes([b[at], b[at + 1]]) as usize;
+    let name_len = u16_at(&bytes, chan + 20);
+    let type_at = chan + 22 + name_len;
+    let type_len = u16_at(&bytes, type_at);
+    let vertex = if &bytes[type_at + 2..type_at + 2 + type_len] == b"Vertex" { 4 } else { 0 };
+    let count_at = type_at + 2 + type_len + vertex + 2;
+    bytes[count_at + 1] ^= 0x80;
     (bytes, count_at)
 }

@@ -521,9 +521,20 @@ fn decode_assumed(file: &[u8], head: &ChunkHeader, start: usize, end: usize, min
     Some((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
 }
 
-/// The mesh in `start..end` read past damage ([`polh::binary::read_damaged`]).
+/// The mesh in `start..end` read past damage: in its face list ([`polh::binary::read_damaged`])
+/// or before it, its lists found by content ([`polh::relaid::read_relaid`]), whichever keeps
+/// more faces.
 fn damaged_mesh(file: &[u8], head: &ChunkHeader, start: usize, end: usize) -> Option<(PolyMesh, String)> {
-    polh::binary::read_damaged(&mut Cursor::new(file, start, end, (head.kind, head.id)), head.minor)
+    let cursor = || Cursor::new(file, start, end, (head.kind, head.id));
+    let in_faces = polh::binary::read_damaged(&mut cursor(), head.minor);
+    let relaid = polh::relaid::read_relaid(&mut cursor(), head.minor);
+    // More faces, then every UV a face names present (a UV count damage made 0 reads the faces
+    // without their UVs).
+    let score = |m: &PolyMesh| (m.faces.len(), m.corners.iter().all(|c| c.uv < 0 || (c.uv as usize) < m.uvs.len()));
+    match (in_faces, relaid) {
+        (Some(a), Some(b)) => Some(if score(&b.0) > score(&a.0) { b } else { a }),
+        (a, b) => a.or(b),
+    }
 }
 
 /// A chunk that does not read as its layout, kept as it is: a count it cannot hold (a damaged

@@ -146,8 +146,8 @@ pub fn read_damaged(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> 
     // A face count the chunk cannot hold was damaged too: the list then ends where the tail begins.
     let mut nf = if declared.saturating_mul(3) <= faces_end { declared } else { usize::MAX };
     // No UVs may be a UV count damage made 0: UV indices are then not held to it.
-    let limits = Plausible { nv, nuv: if nuv == 0 { 1 << 16 } else { nuv }, seen: [false; 256] };
-    let mut list = FaceList { faces: Vec::new(), corners: Vec::new(), limits };
+    let limits = Plausible::new(nv, if nuv == 0 { 1 << 16 } else { nuv });
+    let mut list = FaceList::new(limits);
     let mut p = 0usize;
     let mut skipped = Vec::new();
     // A bound on the faces tried from places that turn out wrong, so that no input can make
@@ -207,20 +207,47 @@ pub fn read_damaged(cur: &mut Cursor, minor: u16) -> Option<(PolyMesh, String)> 
 }
 
 /// What a face must be to be taken for one in a damaged list.
-struct Plausible {
+pub(super) struct Plausible {
     nv: usize,
     nuv: usize,
     /// Flags bytes of the faces read so far.
     seen: [bool; 256],
 }
 
-struct FaceList {
-    faces: Vec<FaceEntry>,
-    corners: Vec<Corner>,
+impl Plausible {
+    /// Indices below `nv` and `nuv`, and only the flags we know.
+    pub(super) fn new(nv: usize, nuv: usize) -> Plausible {
+        Plausible { nv, nuv, seen: [false; 256] }
+    }
+}
+
+pub(super) struct FaceList {
+    pub(super) faces: Vec<FaceEntry>,
+    pub(super) corners: Vec<Corner>,
     limits: Plausible,
 }
 
 impl FaceList {
+    pub(super) fn new(limits: Plausible) -> FaceList {
+        FaceList { faces: Vec::new(), corners: Vec::new(), limits }
+    }
+
+    /// Whether exactly `nf` plausible faces read from `q` to the end of `data`; each face tried
+    /// costs one of `budget`.
+    pub(super) fn reads_exactly(&self, data: &[u8], mut q: usize, nf: usize, budget: &mut usize) -> bool {
+        for _ in 0..nf {
+            if *budget == 0 {
+                return false;
+            }
+            *budget -= 1;
+            match self.face_len(data, q) {
+                Some(len) => q += len,
+                None => return false,
+            }
+        }
+        q == data.len()
+    }
+
     /// The length of the plausible face at `p`, or `None`.
     fn face_len(&self, data: &[u8], p: usize) -> Option<usize> {
         let l = &self.limits;
@@ -244,7 +271,7 @@ impl FaceList {
     }
 
     /// Reads the plausible face at `p` into the lists; its length.
-    fn push(&mut self, data: &[u8], p: usize) -> Option<usize> {
+    pub(super) fn push(&mut self, data: &[u8], p: usize) -> Option<usize> {
         let len = self.face_len(data, p)?;
         let flags = data[p];
         let hole = flags & FaceEntry::HOLE != 0;

@@ -9,6 +9,7 @@ mod ascii_par;
 pub use ascii_par::read_lists_in_pieces_from;
 pub(crate) mod ascii_salvage;
 pub(crate) mod binary;
+pub(crate) mod relaid;
 
 use crate::model::{NodePrefix, Vec2, Vec3};
 
