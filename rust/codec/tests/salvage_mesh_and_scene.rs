@@ -150,6 +150,26 @@ fn a_texture_vertex_line_that_does_not_read_keeps_its_place_too() {
 }
 
 #[test]
+fn a_corner_whose_uv_index_does_not_read_keeps_its_vertex_so_the_face_keeps_its_shape() {
+    // `<1,1>` made `<1,?>`: the face keeps all its corners, that one with the UV of the corner
+    // before it; dropping the corner would make a quad a triangle.
+    let clean = clean();
+    let want = mesh(&clean);
+    let k = want.corners.iter().position(|c| *c == Corner { vertex: 1, uv: 1 }).expect("a corner <1,1>");
+    let face = want.faces.iter().find(|f| (f.first_corner as usize..f.first_corner as usize + f.corner_count as usize).contains(&k)).unwrap();
+    assert!(k > face.first_corner as usize, "not a face's first corner");
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen("<1,1>", "<1,?>", 1));
+    let d = ascii::read(&bytes).unwrap();
+    let m = mesh(&d);
+    assert_eq!(m.faces, want.faces);
+    assert_eq!(m.corners.len(), want.corners.len());
+    assert_eq!(m.corners[k], Corner { vertex: 1, uv: want.corners[k - 1].uv });
+    assert_eq!((&m.corners[..k], &m.corners[k + 1..]), (&want.corners[..k], &want.corners[k + 1..]));
+    warning(&d, "salvaged-field", "vertex 1 read, its UV index not");
+    assert_kept(&d, &bytes, 2001);
+}
+
+#[test]
 fn a_note_in_the_vertex_list_beside_a_stale_count_is_still_skipped() {
     // A note where the count leaves no place for it is no vertex, whatever it holds.
     let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replace("1.000000 1.000000 -1.000000\n", "1.000000 1.000000 -1.000000\n0 0 moved\n").replace("World Vertices 8", "World Vertices 7"));

@@ -367,8 +367,19 @@ fn corner_run(f: &mut Fields, corners: &mut Vec<Corner>) -> usize {
                 let rest = f.c.bytes();
                 let line_len = rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len()).max(1);
                 let skip = rest[1..line_len].iter().position(|&b| b == b'<').map_or(line_len, |i| i + 1);
-                let shown = show(rest[..skip].trim_ascii_end());
+                let text = rest[..skip].trim_ascii_end();
+                let shown = show(text);
                 f.c.pos += skip;
+                // Its vertex read, its UV index not (`<12,1x>`): the face keeps its shape, with
+                // the UV of the corner before it in the face (none for a first corner).
+                if let Some(vertex) = vertex_of(text) {
+                    let uv = if read > 0 { corners.last().map_or(-1, |c| c.uv) } else { -1 };
+                    corners.push(Corner { vertex, uv });
+                    read += 1;
+                    let whose = if uv >= 0 { "the UV of the corner before it" } else { "no UV" };
+                    f.warn(WarningCode::SalvagedField, at, format!("`{shown}`: vertex {vertex} read, its UV index not; the corner is kept with {whose}"));
+                    continue;
+                }
                 f.warn(WarningCode::SkippedText, at, format!("`{shown}` is not a face corner; skipped"));
             }
         }
@@ -376,6 +387,17 @@ fn corner_run(f: &mut Fields, corners: &mut Vec<Corner>) -> usize {
 }
 
 /// `<12,34>`, `< 12 , 34 >`.
+/// The vertex index of a corner whose UV index does not read: `<`, the index, then `,`, `>`
+/// or a blank.
+fn vertex_of(text: &[u8]) -> Option<i32> {
+    let rest = text.strip_prefix(b"<")?.trim_ascii_start();
+    let digits = rest.iter().take_while(|b| b.is_ascii_digit()).count();
+    if digits == 0 || digits > 9 || !rest.get(digits).is_some_and(|&b| b == b',' || b == b'>' || b.is_ascii_whitespace()) {
+        return None;
+    }
+    std::str::from_utf8(&rest[..digits]).ok()?.parse().ok()
+}
+
 fn corner(c: &mut Cursor) -> Option<Corner> {
     if let Some((vertex, uv)) = c.corner() {
         return Some(Corner { vertex, uv });
