@@ -222,13 +222,8 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
             }
             if let Some(minor) = assumed {
                 // Read as a version we know: its text goes back as it was, under its own version.
-                let hd = &h.header;
-                warnings.push(warn(
-                    WarningCode::UnknownVersion,
-                    header_place,
-                    format!("{} V{}.{:02} is a version this reader does not know; read as V{}.{minor:02}, the nearest it knows, and the text kept", hd.kind.display().trim_end(), hd.major, hd.minor, hd.major),
-                ));
-                let note = format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02}", hd.major, hd.major);
+                let (warning, note) = assumed_layout(&h.header, header_place, minor, "read");
+                warnings.push(warning);
                 original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: vec![note] }));
             }
             b
@@ -248,13 +243,9 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
                         lf_rest(&mut s.body);
                     }
                     if let Some(minor) = assumed {
-                        let hd = &h.header;
-                        warnings.push(warn(
-                            WarningCode::UnknownVersion,
-                            header_place,
-                            format!("{} V{}.{:02} is a version this reader does not know; read field by field as V{}.{minor:02}, the nearest it knows, and the text kept", hd.kind.display().trim_end(), hd.major, hd.minor, hd.major),
-                        ));
-                        s.normalised.insert(0, format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02}", hd.major, hd.major));
+                        let (warning, note) = assumed_layout(&h.header, header_place, minor, "read field by field");
+                        warnings.push(warning);
+                        s.normalised.insert(0, note);
                     }
                     warnings.extend(s.warnings);
                     original = Some(Box::new(Original { raw: Raw { flavour: Flavour::Ascii, data: bytes[h.body_start.min(end)..end].to_vec() }, normalised: s.normalised }));
@@ -281,6 +272,19 @@ fn read_body(bytes: &[u8], h: &scan::HeaderLine, end: usize, body_line: u32, tic
         }
     };
     BodyRead { body, original, warnings, unread_uvs: unread }
+}
+
+/// What is said of a chunk of a version we have no layout for, read (`how`) with the layout of
+/// `minor`: its warning, and the note a copy in the other flavour gives.
+fn assumed_layout(h: &ChunkHeader, place: Place, minor: u16, how: &str) -> (Warning, String) {
+    let message = format!(
+        "{} V{}.{:02} is a version this reader does not know; {how} as V{}.{minor:02}, the nearest it knows, and the text kept",
+        h.kind.display().trim_end(),
+        h.major,
+        h.minor,
+        h.major
+    );
+    (warn(WarningCode::UnknownVersion, place, message), format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02}", h.major, h.major))
 }
 
 /// In a CRLF file, the text a camera or bone keeps past its prefix is held with `\n` line
