@@ -170,6 +170,17 @@ fn a_corner_whose_uv_index_does_not_read_keeps_its_vertex_so_the_face_keeps_its_
 }
 
 #[test]
+fn vertex_lines_with_commas_between_their_numbers_read_as_vertices() {
+    // `1.000000,1.000000,-1.000000`, as another writer or a hand edit leaves a line: the same
+    // vertex, said; the other lines as they are.
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen("1.000000 1.000000 -1.000000\n", "1.000000,1.000000,-1.000000\n", 1).replacen("-1.000000 1.000000 1.000000\n", "-1.000000; 1.000000; 1.000000\n", 1));
+    let d = ascii::read(&bytes).unwrap();
+    assert_eq!(mesh(&d), mesh(&clean()));
+    assert_eq!(d.warnings.iter().filter(|w| w.message.contains("separated by `,` or `;`")).count(), 2, "{:?}", d.warnings);
+    assert_kept(&d, &bytes, 2001);
+}
+
+#[test]
 fn a_note_in_the_vertex_list_beside_a_stale_count_is_still_skipped() {
     // A note where the count leaves no place for it is no vertex, whatever it holds.
     let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replace("1.000000 1.000000 -1.000000\n", "1.000000 1.000000 -1.000000\n0 0 moved\n").replace("World Vertices 8", "World Vertices 7"));

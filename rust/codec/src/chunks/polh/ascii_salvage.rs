@@ -146,6 +146,16 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
             } else {
                 let whole = &f.c.file()[line_at..word_at + rest.len()];
                 let shown = show(&whole[..whole.len().min(60)]).to_string();
+                // Numbers separated by commas or semicolons (another writer's, a hand edit's):
+                // whole items, read as such.
+                let separated = tokens(whole);
+                if pending.is_empty() && !separated.is_empty() && separated.len().is_multiple_of(K) && separated.iter().all(Option::is_some) && whole.iter().any(|b| matches!(b, b',' | b';')) {
+                    let values: Vec<f32> = separated.into_iter().flatten().collect();
+                    items.extend(values.chunks_exact(K).map(|c| std::array::from_fn(|k| c[k])));
+                    f.warn(WarningCode::SalvagedField, line_at, format!("`{shown}`: its numbers are separated by `,` or `;`, read as {} {what}(s)", values.len() / K));
+                    f.read += 1;
+                    continue;
+                }
                 if pending.is_empty() {
                     unread.push(Unread { index: items.len(), at: line_at, shown, tokens: tokens(whole) });
                 } else {
@@ -183,8 +193,9 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
     items
 }
 
-/// A line of a list that did not read as an item: where, as shown in a warning, and its
-/// whitespace-separated words, each a number or not (empty when their places are unknown).
+/// A line of a list that did not read as an item: where, as shown in a warning, and its words
+/// (between blanks, commas and semicolons), each a number or not (empty when their places are
+/// unknown).
 struct Unread {
     index: usize,
     at: usize,
@@ -193,7 +204,7 @@ struct Unread {
 }
 
 fn tokens(line: &[u8]) -> Vec<Option<f32>> {
-    line.split(u8::is_ascii_whitespace).filter(|t| !t.is_empty()).map(|t| std::str::from_utf8(t).ok().and_then(|t| t.parse().ok())).collect()
+    line.split(|b| b.is_ascii_whitespace() || matches!(b, b',' | b';')).filter(|t| !t.is_empty()).map(|t| std::str::from_utf8(t).ok().and_then(|t| t.parse().ok())).collect()
 }
 
 /// When the items read and the lines that did not read make exactly the list's count, each such
