@@ -62,11 +62,7 @@ fn node_of(body: &Body) -> Option<(NodeKind, &cobweb_codec::NodePrefix)> {
 }
 
 fn readable_name(name: &cobweb_codec::Name, kind: NodeKind) -> String {
-    // A C writer's whole fixed buffer: the name ends at its NUL (the model keeps the rest).
-    let stored = name.text.split('\0').next().unwrap_or_default();
-    // One char per stored byte; bytes that form UTF-8 (an editor's UTF-8 save) are read as such.
-    let bytes: Vec<u8> = stored.chars().map(|c| u8::try_from(c).unwrap_or(b'?')).collect();
-    let text = cobweb_codec::serde_text::to_text(&bytes);
+    let text = name.readable();
     let base = match text.trim() {
         "" => match kind {
             NodeKind::Group => "Group",

@@ -75,12 +75,13 @@ impl<C: Code> From<&Warning<C>> for WarningInfo {
     }
 }
 
-/// `Sphere,1` for dupecount 1, `Sphere` for 0.
+/// `Sphere,1` for dupecount 1, `Sphere` for 0; the name as it reads ([`Name::readable`]: up to
+/// a NUL, UTF-8 where its bytes are), as the GLB names it.
 pub fn node_name(name: &Name) -> String {
     if name.dupecount == 0 {
-        name.text.clone()
+        name.readable()
     } else {
-        format!("{},{}", name.text, name.dupecount)
+        format!("{},{}", name.readable(), name.dupecount)
     }
 }
 

@@ -37,6 +37,24 @@ fn info_names_channels_and_reports_orphans_as_warnings() {
 }
 
 #[test]
+fn the_chunk_tree_names_objects_as_they_read_as_the_glb_does() {
+    // A group named as a C writer leaves a fixed buffer (`Body`, a NUL, leftovers) and one an
+    // editor saved as UTF-8 (`Café`'s é as two bytes): the tree shows `Body` and `Café`, as
+    // the GLB's nodes are named; the model keeps every byte.
+    let group = |text: &str, dupecount: i16| {
+        let mut node = cobweb_testkit::node("x", 0);
+        node.name = Name { text: text.to_string(), dupecount };
+        Body::Group(Group { node })
+    };
+    let f = file(vec![chunk(b"Grou", 0, 1, 1, 0, group("Body\0\u{e0}\u{1}junk", 0)), chunk(b"Grou", 0, 1, 2, 0, group("Caf\u{c3}\u{a9}", 2)), end()]);
+    let d = Decoded { file: f, warnings: vec![], repaired: None };
+    let names: Vec<Option<String>> = info::info("x.cob", &d).chunks.iter().map(|c| c.name.clone()).collect();
+    assert_eq!(names, [Some("Body".to_string()), Some("Café,2".to_string()), None]);
+    let Body::Group(g) = &d.file.chunks[0].body else { unreachable!() };
+    assert_eq!(g.node.name.text.len(), "Body\0\u{e0}\u{1}junk".len(), "the model keeps the leftovers");
+}
+
+#[test]
 fn chunk_details_show_decoded_fields_and_say_when_a_body_is_raw() {
     let d = read(&corpus_file("assimp/dwarf.cob")).unwrap();
     let mat = d.file.chunks.iter().find(|c| c.header.kind == ChunkType::MAT1).unwrap();

@@ -244,6 +244,17 @@ pub struct Name {
     pub dupecount: i16,
 }
 
+impl Name {
+    /// The name as a person reads it: up to its first NUL (a C writer that saved its whole
+    /// fixed buffer leaves leftovers after it, which `text` keeps), its bytes read as UTF-8 when
+    /// they form it (an editor's UTF-8 save) and one char per byte otherwise.
+    pub fn readable(&self) -> String {
+        let stored = self.text.split('\0').next().unwrap_or_default();
+        let bytes: Vec<u8> = stored.chars().map(|c| u8::try_from(c).unwrap_or(b'?')).collect();
+        serde_text::to_text(&bytes)
+    }
+}
+
 pub type Vec2 = [f32; 2];
 pub type Vec3 = [f32; 3];
 
