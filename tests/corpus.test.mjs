@@ -37,12 +37,16 @@ test('the dwarf has its 1481 animation channels', () => {
   assert.equal(types(dwarf).filter((t) => t === 'Chan').length, 1481);
 });
 
-test('the CRLF-damaged dwarf opens, its four shortened channels kept as they are, and converts', () => {
+test('the CRLF-damaged dwarf opens, its four shortened channels read as before the transfer, and converts', () => {
   const doc = Document.open('dwarf.broken.cob', readFileSync(damaged));
   const info = JSON.parse(doc.info_json());
   const stale = info.warnings.filter((w) => w.code === 'stale-size');
   assert.equal(stale.length, 4, JSON.stringify(info.warnings.slice(0, 4)));
   assert.match(stale[0].message, /CR LF into LF/);
+  const restored = info.warnings.filter((w) => w.code === 'crlf');
+  assert.equal(restored.length, 4, JSON.stringify(info.warnings.slice(0, 8)));
+  assert.match(restored[0].message, /read as it was before \(a CR put back before the line feed at byte 332363\)/);
+  assert.deepEqual(Buffer.from(doc.export('binary')), readFileSync(damaged), 'its bytes go back as they came');
   assert.equal(info.chunks.filter((c) => c.type === 'Chan').length, 1481);
   assert.ok(doc.glb().length > 100_000);
 });

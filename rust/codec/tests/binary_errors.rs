@@ -71,9 +71,12 @@ fn a_chunk_a_byte_longer_than_its_size_is_read_to_the_next_real_header() {
 }
 
 #[test]
-fn the_crlf_damaged_dwarf_opens_with_its_four_shortened_channels_kept_as_they_are() {
+fn the_crlf_damaged_dwarf_opens_with_its_four_shortened_channels_read_as_they_were() {
     // A real file from the wild: a text-mode transfer turned CR LF into LF in four channels,
-    // each body now a byte shorter than its size. Before, the read stopped at the first.
+    // each body now a byte shorter than its size. Before, the read stopped at the first; then
+    // the four were kept as they are. Now each reads as it was before the transfer: of its two
+    // line feeds, only one with a CR put back before it gives plausible keys, and those are the
+    // undamaged dwarf's.
     let bytes = corpus_file("assimp/history/dwarf.broken-pre-a50b94d.cob");
     let d = read(&bytes).expect("opens");
     let clean = read(&corpus_file("assimp/dwarf.cob")).expect("the dwarf");
@@ -82,19 +85,14 @@ fn the_crlf_damaged_dwarf_opens_with_its_four_shortened_channels_kept_as_they_ar
     assert_eq!(stale.len(), 4, "{:?}", d.warnings);
     assert_eq!(stale[0].place.chunk, Some((ChunkType::CHAN, 245783648)));
     assert!(stale[0].message.contains("1 byte earlier, at byte 332389") && stale[0].message.contains("CR LF into LF"), "{}", stale[0].message);
-    // Those four are kept as they are; every other chunk reads as the undamaged dwarf's.
-    let mut raw = 0;
+    let restored: Vec<_> = d.warnings.iter().filter(|w| w.code == WarningCode::Crlf).collect();
+    assert_eq!(restored.len(), 4, "{:?}", d.warnings);
+    assert!(restored[0].message.contains("a CR put back before the line feed at byte 332363"), "{}", restored[0].message);
+    // Every chunk, those four included, reads as the undamaged dwarf's.
     for (a, b) in d.file.chunks.iter().zip(&clean.file.chunks) {
         assert_eq!(a.header, b.header);
-        match &a.body {
-            Body::Raw(r) => {
-                raw += 1;
-                assert_eq!(r.data.len() as i64, a.span.declared_size - 1);
-            }
-            body => assert_eq!(body, &b.body),
-        }
+        assert!(a.body == b.body, "{:?}", a.header);
     }
-    assert_eq!(raw, 4);
     // Nothing of the file is lost: it writes back byte for byte, stale sizes and all.
     assert!(binary::write(&d.file).expect("writes").bytes == bytes);
 }

@@ -7,6 +7,7 @@ pub mod header;
 pub(crate) mod node;
 pub(crate) mod out;
 mod read;
+mod untransfer;
 pub(crate) mod transfer;
 mod write;
 

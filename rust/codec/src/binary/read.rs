@@ -117,9 +117,23 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                         (Body::PolH(mesh), end, kept_bytes(&bytes[pos..end], note))
                     }
                     None => {
-                        let message = format!("{} {version}: its body is not as long as its size says, so it is kept as it is, not read", head.kind);
-                        warnings.push(Warning { code: WarningCode::UndecodedChunk, place, message });
-                        (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
+                        // A small chunk: as it was before the transfer, when only one way reads.
+                        let restored = (head.kind != ChunkType::POLH && known_version(head.kind, head.major, head.minor))
+                            .then(|| super::untransfer::before_transfer(bytes, &head, body_start, end, size as usize, &|cur, h| typed(cur, h, true).ok()))
+                            .flatten();
+                        match restored {
+                            Some((body, how)) => {
+                                let message = format!("{} {version}: a text-mode transfer changed its line feeds; read as it was before ({how}); the chunk's bytes are kept and written back", head.kind);
+                                warnings.push(Warning { code: WarningCode::Crlf, place, message });
+                                let note = format!("read as it was before a text-mode transfer ({how})");
+                                (body, end, kept_bytes(&bytes[pos..end], note))
+                            }
+                            None => {
+                                let message = format!("{} {version}: its body is not as long as its size says, so it is kept as it is, not read", head.kind);
+                                warnings.push(Warning { code: WarningCode::UndecodedChunk, place, message });
+                                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
+                            }
+                        }
                     }
                 }
             }
@@ -288,9 +302,10 @@ fn kept_bytes(chunk: &[u8], note: String) -> Option<Box<Original>> {
 /// shorter or longer than its size, with a real chunk header right there instead of at `end`,
 /// is the mark of a text-mode transfer inside the file (CR LF made LF or the reverse; a whole
 /// file made CR LF is undone before, in transfer.rs): the body is taken to that header, with a
-/// `stale-size` warning, and the walk goes on. Such a body rarely matches its layout any more
-/// and is then kept as it is (`undecoded-chunk`), the rest of the file read: the damaged dwarf
-/// of the corpus opens with 4 of its 1,481 channels kept undecoded instead of not at all.
+/// `stale-size` warning, and the walk goes on. Such a body rarely matches its layout any more:
+/// a mesh is read past the damage, a small chunk as it was before the transfer when only one
+/// way reads (`untransfer`), and any other kept as it is (`undecoded-chunk`), the rest of the
+/// file read. The damaged dwarf of the corpus opens whole, where it was refused.
 fn resync(bytes: &[u8], body_start: usize, end: usize, head: &ChunkHeader, size: u32, warnings: &mut Vec<Warning>) -> usize {
     let chunk = (head.kind, head.id);
     // A known header where the size says, or the file's end: nothing to look for. (A type we do
