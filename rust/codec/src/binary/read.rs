@@ -26,6 +26,9 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
     // The first count that cannot be right: its chunk is kept and the file read on, unless
     // nothing else in the file can be shown.
     let mut impossible: Option<Error> = None;
+    // What reading shifted small chunks as before a transfer may cost in all: each way tried
+    // reads the chunk again, and a hostile file could hold many such chunks.
+    let mut untransfer_budget = (1usize << 24) + 4 * bytes.len();
     loop {
         if pos == bytes.len() {
             warnings.push(Warning {
@@ -119,7 +122,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
                     None => {
                         // A small chunk: as it was before the transfer, when only one way reads.
                         let restored = (head.kind != ChunkType::POLH && known_version(head.kind, head.major, head.minor))
-                            .then(|| super::untransfer::before_transfer(bytes, &head, body_start, end, size as usize, &|cur, h| typed(cur, h, true).ok()))
+                            .then(|| super::untransfer::before_transfer(bytes, &head, body_start, end, size as usize, &mut untransfer_budget, &|cur, h| typed(cur, h, true).ok()))
                             .flatten();
                         match restored {
                             Some((body, how)) => {

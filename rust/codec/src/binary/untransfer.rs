@@ -18,8 +18,9 @@ const MOST_PLACES: usize = 16;
 const MOST_BODY: usize = 1 << 16;
 
 /// The body as it was before the transfer, and where CRs were put back or taken out; `None`
-/// unless exactly one way reads.
-pub fn before_transfer(file: &[u8], head: &ChunkHeader, body_start: usize, end: usize, size: usize, typed: &dyn Fn(&mut Cursor, &ChunkHeader) -> Option<Body>) -> Option<(Body, String)> {
+/// unless exactly one way reads. Each way tried costs its length of `budget` (shared by a
+/// file's chunks, so that no file can make this slow); `None` too when it runs out.
+pub fn before_transfer(file: &[u8], head: &ChunkHeader, body_start: usize, end: usize, size: usize, budget: &mut usize, typed: &dyn Fn(&mut Cursor, &ChunkHeader) -> Option<Body>) -> Option<(Body, String)> {
     let body = &file[body_start..end];
     if body.len() > MOST_BODY || body.len().abs_diff(size) > MOST_SHIFT || body.len() == size {
         return None;
@@ -34,7 +35,13 @@ pub fn before_transfer(file: &[u8], head: &ChunkHeader, body_start: usize, end: 
     let mut found: Option<(Body, Vec<usize>)> = None;
     let mut chosen = Vec::with_capacity(k);
     let mut ambiguous = false;
+    let mut spent = false;
     combinations(places.len(), k, &mut chosen, &mut |picks| {
+        if *budget < size {
+            spent = true;
+            return false;
+        }
+        *budget -= size;
         let at: Vec<usize> = picks.iter().map(|&p| places[p]).collect();
         let mut candidate = file[body_start - CHUNK_HEADER_LEN..body_start].to_vec();
         let mut from = 0;
@@ -58,7 +65,7 @@ pub fn before_transfer(file: &[u8], head: &ChunkHeader, body_start: usize, end: 
         }
         !ambiguous
     });
-    let (b, at) = found.filter(|_| !ambiguous)?;
+    let (b, at) = found.filter(|_| !ambiguous && !spent)?;
     let places: Vec<String> = at.iter().map(|&i| format!("byte {}", body_start + i)).collect();
     let how = if shorter { "a CR put back before the line feed at" } else { "the CR taken out before the line feed at" };
     Some((b, format!("{how} {}", places.join(", "))))
@@ -101,7 +108,25 @@ fn plausible(body: &Body) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::combinations;
+    use super::{before_transfer, combinations};
+    use crate::model::*;
+
+    #[test]
+    fn a_shortened_chunk_reads_as_before_until_the_files_budget_is_spent() {
+        // A Unit whose i16 was 0D 0A, made 0A by the transfer: the one way back reads. With no
+        // budget left (a file that already spent it on other chunks), it is not tried.
+        let mut file = b"Unit\0\0\x01\0\x07\0\0\0\0\0\0\0\x02\0\0\0".to_vec();
+        file.push(b'\n');
+        let head = ChunkHeader { kind: ChunkType(*b"Unit"), major: 0, minor: 1, id: 7, parent: 0 };
+        let units = |cur: &mut super::Cursor, _: &ChunkHeader| cur.i16("units").ok().map(|units| Body::Unit(Unit { units }));
+        let mut budget = 100;
+        let (body, how) = before_transfer(&file, &head, 20, 21, 2, &mut budget, &units).expect("reads");
+        assert_eq!(body, Body::Unit(Unit { units: 0x0a0d }));
+        assert!(how.contains("byte 20"), "{how}");
+        assert_eq!(budget, 98, "one way tried, its length spent");
+        let mut spent = 1;
+        assert!(before_transfer(&file, &head, 20, 21, 2, &mut spent, &units).is_none());
+    }
 
     #[test]
     fn combinations_are_every_subset_once_in_order() {
