@@ -103,43 +103,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         };
         let moved = end.map(|e| (e, resync(bytes, body_start, e, &head, size, &mut warnings))).filter(|(a, b)| a != b).map(|(_, b)| b);
         let (body, body_end, original) = match moved {
-            // A body cut or lengthened by the damage: kept as it is, and written back with the
-            // size it had (see `write`), so that nothing of the file is lost or changed.
-            Some(end) => {
-                let place = Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() };
-                let version = format!("V{}.{:02}", head.major, head.minor);
-                // A mesh is read as far as it reads: its face list is where the bytes went.
-                let mesh = (head.kind == ChunkType::POLH && known_version(head.kind, head.major, head.minor))
-                    .then(|| damaged_mesh(bytes, &head, body_start, end))
-                    .flatten();
-                match mesh {
-                    Some((mesh, read)) => {
-                        let message = format!("{} {version}: its body is not as long as its size says; read: {read}; the chunk's bytes are kept and written back", head.kind);
-                        warnings.push(Warning { code: WarningCode::DamagedFaces, place, message });
-                        let note = format!("its body damaged; written with what was read ({read})");
-                        (Body::PolH(mesh), end, kept_bytes(&bytes[pos..end], note))
-                    }
-                    None => {
-                        // A small chunk: as it was before the transfer, when only one way reads.
-                        let restored = (head.kind != ChunkType::POLH && known_version(head.kind, head.major, head.minor))
-                            .then(|| super::untransfer::before_transfer(bytes, &head, body_start, end, size as usize, &mut untransfer_budget, &|cur, h| typed(cur, h, true).ok()))
-                            .flatten();
-                        match restored {
-                            Some((body, how)) => {
-                                let message = format!("{} {version}: a text-mode transfer changed its line feeds; read as it was before ({how}); the chunk's bytes are kept and written back", head.kind);
-                                warnings.push(Warning { code: WarningCode::Crlf, place, message });
-                                let note = format!("read as it was before a text-mode transfer ({how})");
-                                (body, end, kept_bytes(&bytes[pos..end], note))
-                            }
-                            None => {
-                                let message = format!("{} {version}: its body is not as long as its size says, so it is kept as it is, not read", head.kind);
-                                warnings.push(Warning { code: WarningCode::UndecodedChunk, place, message });
-                                (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
-                            }
-                        }
-                    }
-                }
-            }
+            Some(end) => read_moved(bytes, &head, pos, body_start, end, size as usize, &mut untransfer_budget, &mut warnings),
             None => match decode(bytes, &head, body_start, end, &mut warnings, &mut impossible) {
                 Ok(read) => read,
                 // Size -1, and the layout does not find the end: nothing says where to go on.
@@ -537,6 +501,40 @@ fn decode_assumed(file: &[u8], head: &ChunkHeader, start: usize, end: usize, min
     });
     let note = format!("read as V{}.{minor:02}, the nearest version we know, and written as V{}.{minor:02} from the fields read", head.major, head.major);
     Some((body, end, kept_bytes(&file[start - CHUNK_HEADER_LEN..end], note)))
+}
+
+/// A body cut or lengthened by the damage (see `resync`): a mesh read past the damage, a small
+/// chunk as it was before a text-mode transfer when only one way reads, anything else kept as it
+/// is. Its bytes go back with the size it had (see `write`), so that nothing of the file is
+/// lost or changed.
+#[allow(clippy::too_many_arguments)]
+fn read_moved(bytes: &[u8], head: &ChunkHeader, pos: usize, body_start: usize, end: usize, size: usize, budget: &mut usize, warnings: &mut Vec<Warning>) -> (Body, usize, Option<Box<Original>>) {
+    let place = Place { chunk: Some((head.kind, head.id)), offset: pos as u64, ..Place::default() };
+    let version = format!("V{}.{:02}", head.major, head.minor);
+    let known = known_version(head.kind, head.major, head.minor);
+    let read = if head.kind == ChunkType::POLH {
+        // A mesh is read as far as it reads: its face list is where the bytes went.
+        known.then(|| damaged_mesh(bytes, head, body_start, end)).flatten().map(|(mesh, read)| {
+            let what = format!("its body is not as long as its size says; read: {read}");
+            (Body::PolH(mesh), WarningCode::DamagedFaces, what, format!("its body damaged; written with what was read ({read})"))
+        })
+    } else {
+        known.then(|| super::untransfer::before_transfer(bytes, head, body_start, end, size, budget, &|cur, h| typed(cur, h, true).ok())).flatten().map(|(body, how)| {
+            let what = format!("a text-mode transfer changed its line feeds; read as it was before ({how})");
+            (body, WarningCode::Crlf, what, format!("read as it was before a text-mode transfer ({how})"))
+        })
+    };
+    match read {
+        Some((body, code, what, note)) => {
+            warnings.push(Warning { code, place, message: format!("{} {version}: {what}; the chunk's bytes are kept and written back", head.kind) });
+            (body, end, kept_bytes(&bytes[pos..end], note))
+        }
+        None => {
+            let message = format!("{} {version}: its body is not as long as its size says, so it is kept as it is, not read", head.kind);
+            warnings.push(Warning { code: WarningCode::UndecodedChunk, place, message });
+            (Body::Raw(Raw { flavour: Flavour::Binary, data: bytes[body_start..end].to_vec() }), end, None)
+        }
+    }
 }
 
 /// The mesh in `start..end` read past damage: in its face list ([`polh::binary::read_damaged`])
