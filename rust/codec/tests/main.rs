@@ -9,6 +9,7 @@ mod ascii_salvage;
 mod ascii_threaded;
 mod batched_lists;
 mod binary_corpus;
+mod binary_damaged_meshes;
 mod binary_errors;
 mod binary_fixtures;
 mod binary_mutation;

@@ -2,6 +2,7 @@
 //! id, parent, size) and a body. [`read`] walks the chunks and decodes every body it knows;
 //! [`write`] mirrors it, so that a file read and written back is byte-identical.
 
+mod bounds;
 pub(crate) mod cursor;
 pub mod header;
 pub(crate) mod node;
