@@ -119,6 +119,20 @@ fn a_vertex_line_that_does_not_read_keeps_its_place_so_that_every_face_keeps_its
 }
 
 #[test]
+fn a_damaged_vertex_line_reads_its_numbers_as_a_whole_line_would_msvc_forms_included() {
+    // MSVC's printf wrote an infinite coordinate as `1.#INF00`; a whole line with it reads (see
+    // ascii_fixtures). On a line that does not read (`one`), that number must still be its own
+    // value, not the neighbour's that a word which is no number gets.
+    let bytes = scene_with("PolH V0.06 Id 2001", |b| b.replacen("-1.000000 1.000000 1.000000", "-1.000000 one 1.#INF00", 1));
+    let d = ascii::read(&bytes).unwrap();
+    let (m, want) = (mesh(&d), mesh(&clean()).clone());
+    let at = want.vertices.iter().position(|v| *v == [-1.0, 1.0, 1.0]).unwrap();
+    assert_eq!(m.vertices[at], [-1.0, want.vertices[at - 1][1], f32::INFINITY]);
+    assert_eq!((&m.faces, &m.corners), (&want.faces, &want.corners));
+    assert_kept(&d, &bytes, 2001);
+}
+
+#[test]
 fn a_vertex_line_a_damaged_copy_left_short_keeps_its_place_and_the_lines_after_it_read_as_they_are() {
     // One number lost from a line: it used to take the first number of the next line, and each
     // vertex after it the next one's, to the end of the list.

@@ -88,23 +88,6 @@ fn at_section(f: &mut Fields) -> bool {
     [VERTICES.1, UVS.1].iter().any(|w| rest.get(..w.len()).is_some_and(|h| h.eq_ignore_ascii_case(w)) && rest.get(w.len()).is_none_or(u8::is_ascii_whitespace))
 }
 
-/// A number token on this line, or `None` (cursor unmoved) at the line's end or before a word
-/// that is not a number.
-fn number(c: &mut Cursor) -> Option<f32> {
-    c.skip_blanks();
-    let at = c.pos;
-    if c.bytes().first().is_none_or(u8::is_ascii_whitespace) {
-        return None;
-    }
-    match c.f32() {
-        Ok(v) if c.bytes().first().is_none_or(u8::is_ascii_whitespace) => Some(v),
-        _ => {
-            c.pos = at;
-            None
-        }
-    }
-}
-
 /// Items of `K` numbers up to the next section. Numbers run on over line breaks (a vertex
 /// wrapped by an editor is one vertex); a line that holds a word is skipped, unless the numbers
 /// before the word complete an item (then only the word and what follows it are). A line that
@@ -125,7 +108,7 @@ fn numbers<const K: usize>(f: &mut Fields, (label, _, what): (&[u8], &[u8], &str
             break;
         }
         let mut line = Vec::new();
-        while let Some(v) = number(f.c) {
+        while let Some(v) = f.c.number_token() {
             line.push(v);
         }
         f.c.skip_blanks();
@@ -204,7 +187,15 @@ struct Unread {
 }
 
 fn tokens(line: &[u8]) -> Vec<Option<f32>> {
-    line.split(|b| b.is_ascii_whitespace() || matches!(b, b',' | b';')).filter(|t| !t.is_empty()).map(|t| std::str::from_utf8(t).ok().and_then(|t| t.parse().ok())).collect()
+    line.split(|b| b.is_ascii_whitespace() || matches!(b, b',' | b';')).filter(|t| !t.is_empty()).map(number_word).collect()
+}
+
+/// A word that is a number as the list readers read one, MSVC's `-1.#IND00` and our
+/// `nan:7fc00001` forms included, so that a damaged line's numbers keep what a whole line's
+/// would.
+fn number_word(word: &[u8]) -> Option<f32> {
+    let mut c = Cursor::new(word, 0, word.len(), 1, None);
+    c.f32().ok().filter(|_| c.pos == word.len())
 }
 
 /// When the items read and the lines that did not read make exactly the list's count, each such
@@ -402,11 +393,13 @@ fn corner_run(f: &mut Fields, corners: &mut Vec<Corner>) -> usize {
 /// or a blank.
 fn vertex_of(text: &[u8]) -> Option<i32> {
     let rest = text.strip_prefix(b"<")?.trim_ascii_start();
-    let digits = rest.iter().take_while(|b| b.is_ascii_digit()).count();
-    if digits == 0 || digits > 9 || !rest.get(digits).is_some_and(|&b| b == b',' || b == b'>' || b.is_ascii_whitespace()) {
+    // The same integer reader as a whole corner's (`12.0` is 12).
+    let mut c = Cursor::new(rest, 0, rest.len(), 1, None);
+    let vertex = c.int().ok()?;
+    if !rest.get(c.pos).is_some_and(|&b| b == b',' || b == b'>' || b.is_ascii_whitespace()) {
         return None;
     }
-    std::str::from_utf8(&rest[..digits]).ok()?.parse().ok()
+    i32::try_from(vertex).ok().filter(|v| *v >= 0)
 }
 
 fn corner(c: &mut Cursor) -> Option<Corner> {
