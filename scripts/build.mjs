@@ -12,14 +12,17 @@ const target = join(root, 'rust', 'target');
 /**
  * The WASM codec in web/src/wasm/pkg. The glue writer compiles beside it: it builds in
  * target/debug and the WASM in target/wasm*, whose locks are apart, so the two cargo runs do not
- * wait on each other (and the glue writer shares the tests' compiled dependencies). `deps` is the
- * npm install that brings wasm-opt, awaited only when wasm-opt is due. With `log`, every step's
- * output goes there and the build runs wholly in the background of the caller's steps.
+ * wait on each other. `glueBuilt`, when given, is a cargo run already building the glue writer
+ * in target/debug (`npm test`'s `cargo test --no-run`, for the writer's own test): a second cargo
+ * run there would wait for that one's lock and only then compile the writer's crates, after the
+ * WASM was done (50 s of a cold `npm test`). `deps` is the npm install that brings wasm-opt,
+ * awaited only when wasm-opt is due. With `log`, every step's output goes there and the build runs
+ * wholly in the background of the caller's steps.
  */
-export async function buildWasm({ deps = Promise.resolve(), log } = {}) {
+export async function buildWasm({ deps = Promise.resolve(), log, glueBuilt } = {}) {
   const exec = log ? (what, cmd, args) => background(what, cmd, args, log) : (_what, cmd, args) => runAsync(cmd, args);
   const say = log ? () => undefined : step;
-  const glueTool = background('building the glue writer (cobweb-bindgen)', 'cargo',
+  const glueTool = glueBuilt ?? background('building the glue writer (cobweb-bindgen)', 'cargo',
     ['build', '-p', 'cobweb-bindgen', ...manifest], freshLog(join(target, 'bindgen-build.log')));
   say('Building the WASM codec (cargo build --profile wasm)');
   await exec('the WASM build', 'cargo', ['build', '--profile', 'wasm', '--target', 'wasm32-unknown-unknown', '-p', 'cobweb-wasm', ...manifest]);

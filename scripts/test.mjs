@@ -30,12 +30,15 @@ main(async () => {
   // tests run once apt is done.
   const deps = setupNodeInBackground();
   const tools = setupBrowser();
+  step('Compiling the Rust tests and the glue writer (cargo test --no-run, whole workspace)');
+  const testBuild = runAsync('cargo', ['test', '--no-run', ...workspace]);
+  testBuild.catch(() => undefined); // awaited below, as the WASM build is
   const wasmLog = freshLog(join(root, 'rust', 'target', 'wasm-build.log'));
   step(`Building the WASM codec in the background (log: ${wasmLog})`);
-  const wasm = buildWasm({ deps, log: wasmLog });
+  // The glue writer comes from the test build: its integration test makes cargo build it there.
+  const wasm = buildWasm({ deps, log: wasmLog, glueBuilt: testBuild });
   wasm.catch(() => undefined); // awaited below; this only keeps an early failure from counting as unhandled
-  step('Compiling the Rust tests (cargo test --no-run, whole workspace)');
-  await runAsync('cargo', ['test', '--no-run', ...workspace]);
+  await testBuild;
   await finish("Debian's chromium-headless-shell and assimp", tools);
   // The Rust and Node tests run beside the browser tests, their output in logs printed after:
   // the browser suite leaves a fifth of the two cores idle (its pages wait on each other and on
