@@ -107,7 +107,7 @@ for (const { size, schemes } of CASES) {
 
       test('the view covers most of the screen and every control is on screen or one menu tap away, named and working', async ({ page }) => {
         test.slow();
-        await openViewer(page, '?testhooks');
+        await openViewer(page, '?testhooks&autoplay=1');
         expect(await canvasShare(page, size), 'share of the screen the 3D view covers').toBeGreaterThanOrEqual(0.6);
         expect(await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth), 'no sideways overflow').toBeLessThanOrEqual(0);
 

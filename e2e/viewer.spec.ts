@@ -110,7 +110,7 @@ test('the screenshot button downloads a PNG of the view', async ({ page }) => {
 });
 
 test('a model with animations plays them, and the button pauses them', async ({ page }) => {
-  await openViewer(page);
+  await openViewer(page, '?autoplay=1');
   await dropFiles(page, fromCorpus('dwarf.cob'));
   await settled(page);
   const play = page.locator('#btn-play');

@@ -64,9 +64,17 @@ export async function settled(page: Page, state: 'ready' | 'error' = 'ready'): P
   }
 }
 
-/** Opens the viewer and waits for the built-in sample (the first visit shows it). */
+/**
+ * Opens the viewer and waits for the built-in sample (the first visit shows it). Animations do
+ * not start by themselves unless the query says `autoplay=1`: a playing dwarf is drawn at 60
+ * frames a second, and in SwiftShader that took a core and a fifth for as long as a test kept it
+ * open (4.6 CPU-s in a 4 s test), a fifth of the suite's CPU on the two cores the tests share.
+ * The specs of playing (viewer, handheld) ask for it.
+ */
 export async function openViewer(page: Page, query = ''): Promise<void> {
-  await page.goto(`./${query}`);
+  const params = new URLSearchParams(query);
+  if (!params.has('autoplay')) params.set('autoplay', '0');
+  await page.goto(`./?${params}`);
   await settled(page);
 }
 
