@@ -69,6 +69,44 @@ test("a tiled texture's repeat and offset reach three.js through the OBJ and MTL
   doc.free();
 });
 
+/** An 8 × 8 32-bit TGA: a green disc, its outside clear. */
+function leafTga() {
+  const out = new Uint8Array(18 + 8 * 8 * 4);
+  Object.assign(out, { 2: 2, 12: 8, 14: 8, 16: 32, 17: 8 });
+  for (let y = 0; y < 8; y++) {
+    for (let x = 0; x < 8; x++) out.set([40, 170, 30, (x - 3.5) ** 2 + (y - 3.5) ** 2 < 9 ? 255 : 0], 18 + (y * 8 + x) * 4);
+  }
+  return out;
+}
+
+test("a leaf's clear background reaches three.js's MTLLoader as an alpha map: OBJ → .cob → OBJ through the WASM build", () => {
+  // A quad whose TGA is clear outside a disc, as another tool would export it; into a .cob
+  // (the texture's alpha kept as trueSpace's transparency), and out again as an OBJ.
+  const obj = 'mtllib leaf.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3 4/4\n';
+  const mtl = 'newmtl leaf\nKd 1 1 1\nmap_Kd leaf.tga\n';
+  const imported = import_to_cob('leaf.obj', Buffer.from(obj), ['leaf.mtl', 'leaf.tga'], [Buffer.from(mtl), leafTga()], 'binary');
+  const [cob, ...images] = imported.files;
+  const doc = Document.open(cob.name, cob.bytes);
+  for (const image of images) doc.add_texture(image.name, image.bytes);
+  const out = doc.obj('leaf');
+  doc.free();
+  const files = Object.fromEntries(out.map((f) => [f.name, f.bytes]));
+  const creator = new MTLLoader().parse(Buffer.from(files['leaf.mtl']).toString('utf8'), '');
+  const [name] = Object.keys(creator.materialsInfo);
+  const info = creator.materialsInfo[name];
+  assert.ok(files[info.map_kd] && files[info.map_d], `both maps are beside the .obj: ${JSON.stringify(info)}`);
+  // The material three.js makes of it (images handed over by name instead of fetched).
+  const loaded = [];
+  const manager = new THREE.LoadingManager();
+  manager.addHandler(/\.(png|tga)$/, { load: (url) => { loaded.push(url); return new THREE.Texture(); }, setCrossOrigin() {}, setPath() {} });
+  creator.setManager(manager);
+  const material = creator.create(name);
+  assert.ok(material.map && material.alphaMap, 'a colour map and an alpha map');
+  assert.equal(material.transparent, true);
+  assert.deepEqual(loaded.sort(), [info.map_d, info.map_kd].sort());
+  // What the mask holds (grey and alpha both the leaf's alpha) is checked in rust/interop's tests.
+});
+
 /** Two meshes, three materials, a hierarchy with a translation, rotation and scale. */
 function threeScene() {
   const scene = new THREE.Scene();

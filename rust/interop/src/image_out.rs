@@ -1,8 +1,9 @@
 //! Textures as trueSpace can read them: JPEG, BMP and TGA are kept as they are; anything else
 //! (PNG, ...) is decoded and written as a 24-bit BMP under the same stem, or as a 32-bit TGA
-//! when its alpha is to be kept (trueSpace shows a texture's alpha as transparency).
+//! when its alpha is to be kept (trueSpace shows a texture's alpha as transparency). And the
+//! other way, what an OBJ's readers need of a trueSpace texture ([`for_obj`]).
 
-use cobweb_gltf::texture::{load, Coverage};
+use cobweb_gltf::texture::{embed_over, load, Coverage};
 
 use crate::import::ImageIn;
 
@@ -47,4 +48,81 @@ pub fn for_truespace(name: &str, bytes: Vec<u8>, keep_alpha: bool) -> Result<Ima
             Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
         }
     }
+}
+
+/// A trueSpace texture's images for an MTL: `colour` for `map_Kd`, and `mask` for `map_d`.
+pub struct ObjImages {
+    pub colour: (String, Vec<u8>),
+    pub mask: Option<(String, Vec<u8>)>,
+}
+
+/// `name` is the texture's file name as the OBJ names it. An image whose clear parts cut the
+/// surface (Mat1 without TXTR_OVERLAY) keeps its file for `map_Kd` and gets a mask for `map_d`:
+/// grey and alpha both the image's alpha, since three.js's MTLLoader reads an alpha map's
+/// green channel and Blender's importer its alpha. An overlay (`under`: the object's colour,
+/// which shows where the image is clear) is composited over that colour as the glTF export
+/// does: MTL has no such mode, and the image alone would show whatever its clear pixels hold.
+/// An image that does not decode is kept as it is, without a mask.
+pub fn for_obj(name: &str, bytes: Vec<u8>, under: Option<[f32; 3]>) -> ObjImages {
+    let (stem, _) = stem_and_ext(name);
+    if let Some(under) = under {
+        if let Ok(composite) = embed_over(name, &bytes, under) {
+            if composite.alpha == Coverage::Composited {
+                let [r, g, b] = under.map(|c| if c.is_finite() { (c.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 });
+                return ObjImages { colour: (format!("{stem}_over_{r:02x}{g:02x}{b:02x}.png"), composite.bytes), mask: None };
+            }
+        }
+        return ObjImages { colour: (name.to_string(), bytes), mask: None };
+    }
+    let mask = mask_of(name, &bytes).map(|png| (format!("{stem}_alpha.png"), png));
+    ObjImages { colour: (name.to_string(), bytes), mask }
+}
+
+/// The alpha of an image that cuts out or blends, as a grey-and-alpha PNG.
+fn mask_of(name: &str, bytes: &[u8]) -> Option<Vec<u8>> {
+    // TGA has no magic number: its name tells it.
+    let format = image::guess_format(bytes).or_else(|_| image::ImageFormat::from_path(name)).ok()?;
+    let decoded = load(bytes, format).ok()?;
+    if !matches!(Coverage::of(&decoded), Coverage::Cutout | Coverage::Blended) {
+        return None;
+    }
+    let rgba = decoded.to_rgba8();
+    let mask = image::GrayAlphaImage::from_fn(rgba.width(), rgba.height(), |x, y| {
+        let a = rgba.get_pixel(x, y)[3];
+        image::LumaA([a, a])
+    });
+    let mut out = std::io::Cursor::new(Vec::new());
+    mask.write_to(&mut out, image::ImageFormat::Png).ok()?;
+    Some(out.into_inner())
+}
+
+/// An OBJ texture (`name`, `bytes`) whose `map_d` is another image (`mask`): the texture with
+/// the mask's alpha, or its grey when it has no alpha, as trueSpace's transparency. A mask that
+/// does not decode or is another size leaves the texture's own alpha, and says so.
+pub fn with_mask(name: &str, bytes: Vec<u8>, mask_name: &str, mask: &[u8]) -> (Result<ImageIn, String>, Option<String>) {
+    let decode = |name: &str, bytes: &[u8]| {
+        let format = image::guess_format(bytes).or_else(|_| image::ImageFormat::from_path(name)).map_err(|e| e.to_string())?;
+        load(bytes, format).map_err(|e| e.to_string())
+    };
+    let (colour, alpha) = match (decode(name, &bytes), decode(mask_name, mask)) {
+        (Ok(c), Ok(a)) if c.width() == a.width() && c.height() == a.height() => (c, a),
+        (Ok(c), Ok(a)) => {
+            let note = format!("the alpha map {mask_name} is {}×{}, the texture {name} {}×{}; the texture's own alpha is used", a.width(), a.height(), c.width(), c.height());
+            return (for_truespace(name, bytes, true), Some(note));
+        }
+        (_, Err(e)) => return (for_truespace(name, bytes, true), Some(format!("the alpha map {mask_name} cannot be decoded ({e}); the texture's own alpha is used"))),
+        (Err(e), _) => return (Err(format!("{name} cannot be decoded ({e})")), None),
+    };
+    let by_alpha = alpha.color().has_alpha() && alpha.to_rgba8().pixels().any(|p| p[3] != 255);
+    let alpha = if by_alpha { alpha.to_rgba8().pixels().map(|p| p[3]).collect::<Vec<u8>>() } else { alpha.to_luma8().into_raw() };
+    let mut rgba = colour.to_rgba8();
+    for (p, a) in rgba.pixels_mut().zip(alpha) {
+        p[3] = a;
+    }
+    let mut png = std::io::Cursor::new(Vec::new());
+    if let Err(e) = image::DynamicImage::ImageRgba8(rgba).write_to(&mut png, image::ImageFormat::Png) {
+        return (Err(format!("{name} with its alpha map cannot be encoded ({e})")), None);
+    }
+    let (stem, _) = stem_and_ext(name.rsplit(['/', '\\']).next().unwrap_or(name).trim());
+    (for_truespace(&format!("{stem}.png"), png.into_inner(), true), None)
 }

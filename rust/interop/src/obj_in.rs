@@ -66,8 +66,24 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                     warnings.push(format!("material {}: texture {t} was not found", m.name));
                     return None;
                 };
-                // MTL has no alpha mode (only `d` and `map_d`): a PNG's alpha is not taken as meant.
-                match image_out::for_truespace(t, bytes, false) {
+                // MTL has no alpha mode: a texture's alpha is meant only where `map_d` says so,
+                // naming the texture itself or a mask whose alpha (or grey) the texture takes.
+                let converted = match m.dissolve_texture.as_deref() {
+                    None => image_out::for_truespace(t, bytes, false),
+                    Some(d) if same_file(d, t) => image_out::for_truespace(t, bytes, true),
+                    Some(d) => match files.find(d) {
+                        Some(mask) => {
+                            let (image, note) = image_out::with_mask(t, bytes, d, &mask);
+                            warnings.extend(note.map(|n| format!("material {}: {n}", m.name)));
+                            image
+                        }
+                        None => {
+                            warnings.push(format!("material {}: the alpha map {d} was not found; the texture's own alpha is used", m.name));
+                            image_out::for_truespace(t, bytes, true)
+                        }
+                    },
+                };
+                match converted {
                     Ok(image) => Some(match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
                         Some(i) => i,
                         None => {
@@ -128,4 +144,10 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
         }
     }
     Ok(Read { scene: SceneIn { roots, materials: materials_in, images }, warnings })
+}
+
+/// Two names from an MTL for one file: the same base name, in any case.
+fn same_file(a: &str, b: &str) -> bool {
+    let base = |s: &str| s.rsplit(['/', '\\']).next().unwrap_or(s).trim().to_ascii_lowercase();
+    base(a) == base(b)
 }

@@ -5,7 +5,8 @@
 //! them. Materials: Kd the colour, Ka = ka × colour, Ks = ks × white (× colour for metal, 0 for
 //! flat), Ns from the highlight size through the same roughness the glTF export uses, d the
 //! opacity, map_Kd the texture file (copied beside the .obj when it is found) with its offset
-//! and repeat as `-o` and `-s`.
+//! and repeat as `-o` and `-s`, and map_d a mask of its alpha where that cuts the surface
+//! ([`image_out::for_obj`]).
 
 use std::fmt::Write as _;
 
@@ -13,6 +14,7 @@ use cobweb_codec::{Error, File, Place, Shader};
 use cobweb_gltf::{Warning, WarningCode};
 use cobweb_gltf::TextureResolver;
 
+use crate::image_out;
 use crate::triangles::{self, Look, ObjectMesh, Space};
 use crate::{Counts, Exported, OutFile};
 
@@ -117,13 +119,12 @@ fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &
     let _ = writeln!(mtl, "d {}", spec.alpha);
     let _ = writeln!(mtl, "illum {}", if shader == Shader::Flat { 1 } else { 2 });
     let Some(texture) = &spec.texture else { return };
+    let mut mask = None;
     let map = match textures.find(&texture.path) {
         Some(image) => {
-            let file_name = token(&image.name);
-            if !images.iter().any(|f| f.name == file_name) {
-                images.push(OutFile { name: file_name.clone(), bytes: image.bytes });
-            }
-            file_name
+            let out = image_out::for_obj(&token(&image.name), image.bytes, texture.overlay.then_some(c));
+            mask = out.mask.map(|(name, bytes)| add_image(images, name, bytes));
+            add_image(images, out.colour.0, out.colour.1)
         }
         None => {
             let wanted = token(&stored_base_name(&texture.path));
@@ -136,6 +137,27 @@ fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &
         }
     };
     let _ = writeln!(mtl, "map_Kd {}{map}", placement(texture));
+    if let Some(mask) = mask {
+        let _ = writeln!(mtl, "map_d {}{mask}", placement(texture));
+    }
+}
+
+/// Adds an image beside the .obj under `name` (once: materials share textures) and gives the
+/// name; a different image already under that name gets a numbered one instead.
+fn add_image(images: &mut Vec<OutFile>, name: String, bytes: Vec<u8>) -> String {
+    let (stem, ext) = name.rsplit_once('.').map_or((name.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
+    let mut n = 1;
+    loop {
+        let candidate = if n == 1 { name.clone() } else { format!("{stem}~{n}{ext}") };
+        match images.iter().find(|f| f.name == candidate) {
+            None => {
+                images.push(OutFile { name: candidate.clone(), bytes });
+                return candidate;
+            }
+            Some(f) if f.bytes == bytes => return candidate,
+            Some(_) => n += 1,
+        }
+    }
 }
 
 /// trueSpace's texture offset and repeat as MTL's `-o` and `-s` options (with a blank after),

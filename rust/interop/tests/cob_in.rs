@@ -220,3 +220,50 @@ fn smooth_normals_give_an_autofacet_angle() {
     assert_eq!(m.facet, cobweb_codec::Facet::Auto);
     assert_eq!(m.auto_angle, 90, "twice the 45° between a smoothed normal and its face");
 }
+
+#[test]
+fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_mask() {
+    // Hand-made MTLs, one material each: a PNG with a clear outside that names itself as map_d
+    // (as Blender writes it), a JPEG with a grey mask, the same PNG without map_d (its alpha
+    // not meant, as before), and a mask of another size (said; the texture's own alpha kept).
+    let encode = |img: image::DynamicImage, format: image::ImageFormat| {
+        let mut out = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut out, format).expect("encode");
+        out.into_inner()
+    };
+    let inside = |x: u32, y: u32| (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
+    let leaf = encode(image::DynamicImage::ImageRgba8(image::RgbaImage::from_fn(8, 8, |x, y| image::Rgba([40, 170, 30, if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
+    let photo = encode(image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(8, 8, image::Rgb([200, 120, 40]))), image::ImageFormat::Jpeg);
+    let mask = encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_fn(8, 8, |x, y| image::Luma([if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
+    let small = encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_pixel(4, 4, image::Luma([0]))), image::ImageFormat::Png);
+    let cases = [
+        ("newmtl leaf\nmap_Kd leaf.png\nmap_d leaf.png\n", "leaf.tga", Some([0, 255])),
+        ("newmtl photo\nmap_Kd photo.jpg\nmap_d photo_alpha.png\n", "photo.tga", Some([0, 255])),
+        ("newmtl plain\nmap_Kd leaf.png\n", "leaf.bmp", None),
+        ("newmtl odd\nmap_Kd leaf.png\nmap_d small.png\n", "leaf.tga", Some([0, 255])),
+    ];
+    let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
+    for (mtl, want, alpha) in cases {
+        let material = mtl.lines().next().and_then(|l| l.strip_prefix("newmtl ")).expect("a name");
+        let files = cobweb_interop::FileSet(vec![
+            ("a.mtl".into(), mtl.as_bytes().to_vec()),
+            ("leaf.png".into(), leaf.clone()),
+            ("photo.jpg".into(), photo.clone()),
+            ("photo_alpha.png".into(), mask.clone()),
+            ("small.png".into(), small.clone()),
+        ]);
+        let imported = to_cob(obj.replace("usemtl m", &format!("usemtl {material}")).as_bytes(), Source::Obj, "a", &files, Flavour::Binary).expect("COB");
+        let names: Vec<&str> = imported.files.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, ["a.cob", want], "{material}");
+        let image = image::load_from_memory_with_format(&imported.files[1].bytes, if want.ends_with(".tga") { image::ImageFormat::Tga } else { image::ImageFormat::Bmp }).expect("decodes");
+        match alpha {
+            Some([corner, centre]) => {
+                let rgba = image.to_rgba8();
+                assert_eq!([rgba.get_pixel(0, 0)[3], rgba.get_pixel(4, 4)[3]], [corner, centre], "{material}: the alpha trueSpace shows");
+            }
+            None => assert!(!image.color().has_alpha(), "{material}: no map_d, no alpha"),
+        }
+        let said = imported.warnings.iter().any(|w| w.contains("small.png is 4×4"));
+        assert_eq!(said, material == "odd", "{material}: {:?}", imported.warnings);
+    }
+}

@@ -159,3 +159,99 @@ fn stl_keeps_truespace_world_coordinates_as_stored() {
     let p = yup[0].positions[yup[0].parts[0].indices[0] as usize];
     assert!((p[1] - first[2]).abs() < 1e-5 && (p[2] + first[1]).abs() < 1e-5, "Z up {first:?} vs Y up {p:?} (spider units are metres)");
 }
+
+/// An 8 × 8 image: a red disc, its outside clear (alpha 0) when `clear_outside`.
+fn disc(format: image::ImageFormat, clear_outside: bool) -> Vec<u8> {
+    let img = image::RgbaImage::from_fn(8, 8, |x, y| {
+        let inside = (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
+        image::Rgba([220, 20, 20, if inside || !clear_outside { 255 } else { 0 }])
+    });
+    let mut out = std::io::Cursor::new(Vec::new());
+    let img = if format == image::ImageFormat::Bmp { image::DynamicImage::ImageRgb8(image::DynamicImage::ImageRgba8(img).to_rgb8()) } else { image::DynamicImage::ImageRgba8(img) };
+    img.write_to(&mut out, format).expect("encode");
+    out.into_inner()
+}
+
+#[test]
+fn a_cut_out_texture_gets_a_map_d_mask_and_an_overlay_its_composite_which_assimp_carries_through() {
+    // Hand-made: three quads, each with a Mat1 `t:` texture (flags 2 = TXTR_USE, 3 adds
+    // OVERLAY), colour (0.6, 0.4, 0.2). A leaf whose clear outside cuts the surface, a label
+    // laid over the colour (the colour shows where it is clear), an opaque BMP.
+    use cobweb_codec::{Body, ChunkType, Facet, Material, Shader, TextureMap};
+    use cobweb_testkit::{chunk, end, file, mesh_of, node};
+    let quad = |name: &str| mesh_of(8, node(name, 0), vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]], vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], vec![(0, 0, vec![(0, 0), (1, 1), (2, 2), (3, 3)])], 0, 0);
+    let mut chunks = Vec::new();
+    for (k, (object, image, flags)) in [("Leaf", "leaf.tga", 2u8), ("Label", "label.tga", 3), ("Wall", "wall.bmp", 2)].into_iter().enumerate() {
+        let id = 10 * (k as u32 + 1);
+        chunks.push(chunk(&ChunkType::POLH.0, 0, 8, id, 0, Body::PolH(quad(object))));
+        let mut m = Material::plain(0, Shader::Phong, Facet::Faceted, [0.6, 0.4, 0.2]);
+        m.texture = Some(TextureMap { flags, path: format!("C:\\maps\\{image}").into_bytes(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
+        chunks.push(chunk(&ChunkType::MAT1.0, 0, 8, id + 1, id, Body::Material(m)));
+    }
+    chunks.push(end());
+    use image::ImageFormat::{Bmp, Tga};
+    let images = cobweb_gltf::TextureSet::new(vec![
+        cobweb_gltf::Image { name: "leaf.tga".into(), bytes: disc(Tga, true) },
+        cobweb_gltf::Image { name: "label.tga".into(), bytes: disc(Tga, true) },
+        cobweb_gltf::Image { name: "wall.bmp".into(), bytes: disc(Bmp, false) },
+    ]);
+    let exported = cobweb_interop::obj_out::to_obj(&file(chunks), "maps", &images).expect("OBJ");
+    let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
+    let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_")).collect();
+    assert_eq!(maps, ["map_Kd leaf.tga", "map_d leaf_alpha.png", "map_Kd label_over_996633.png", "map_Kd wall.bmp"], "{mtl}");
+    let image = |name: &str| {
+        let f = exported.files.iter().find(|f| f.name == name).unwrap_or_else(|| panic!("{name} is beside the .obj"));
+        image::load_from_memory(&f.bytes).expect("decodes")
+    };
+    // The mask: grey and alpha both the leaf's alpha (three.js reads the green, Blender the alpha).
+    let mask = image("leaf_alpha.png").to_rgba8();
+    assert_eq!(mask.get_pixel(0, 0).0, [0, 0, 0, 0], "clear corner");
+    assert_eq!(mask.get_pixel(4, 4).0, [255, 255, 255, 255], "opaque disc");
+    // The overlay: opaque, the colour where the label is clear, the disc where it is not.
+    let over = image("label_over_996633.png");
+    assert!(!over.color().has_alpha());
+    assert_eq!(over.to_rgb8().get_pixel(0, 0).0, [153, 102, 51]);
+    assert_eq!(over.to_rgb8().get_pixel(4, 4).0, [220, 20, 20]);
+    assert!(exported.files.iter().any(|f| f.name == "leaf.tga") && exported.files.iter().any(|f| f.name == "wall.bmp"));
+    // assimp takes map_d as the leaf's opacity texture: its own OBJ export writes it back.
+    let dir = temp_dir();
+    write_all(dir.path(), &exported.files);
+    assimp_export(&dir.path().join("maps.obj"), &dir.path().join("back.obj"));
+    let back = std::fs::read_to_string(dir.path().join("back.mtl")).expect("assimp's .mtl");
+    let mut back_maps: Vec<&str> = back.lines().map(str::trim).filter(|l| l.starts_with("map_")).collect();
+    back_maps.sort();
+    assert_eq!(back_maps, ["map_Kd label_over_996633.png", "map_Kd leaf.tga", "map_Kd wall.bmp", "map_d leaf_alpha.png"], "{back}");
+}
+
+#[test]
+fn two_different_images_of_one_name_are_both_kept_beside_the_obj() {
+    // Two textures in different folders, both "skin.bmp": the second gets a numbered name.
+    struct ByFolder;
+    impl cobweb_gltf::TextureResolver for ByFolder {
+        fn find(&self, path: &[u8]) -> Option<cobweb_gltf::Image> {
+            let red = if path.starts_with(b"C:\\a\\") { 200 } else { 90 };
+            let mut out = std::io::Cursor::new(Vec::new());
+            image::RgbImage::from_pixel(4, 4, image::Rgb([red, 60, 60])).write_to(&mut out, image::ImageFormat::Bmp).expect("BMP");
+            Some(cobweb_gltf::Image { name: "skin.bmp".into(), bytes: out.into_inner() })
+        }
+    }
+    use cobweb_codec::{Body, ChunkType, Facet, Material, Shader, TextureMap};
+    use cobweb_testkit::{chunk, end, file, mesh_of, node};
+    let quad = |name: &str| mesh_of(8, node(name, 0), vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]], vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], vec![(0, 0, vec![(0, 0), (1, 1), (2, 2)])], 0, 0);
+    let mut chunks = Vec::new();
+    for (k, folder) in ["a", "b"].into_iter().enumerate() {
+        let id = 10 * (k as u32 + 1);
+        chunks.push(chunk(&ChunkType::POLH.0, 0, 8, id, 0, Body::PolH(quad(folder))));
+        let mut m = Material::plain(0, Shader::Phong, Facet::Faceted, [1.0, 1.0, 1.0]);
+        m.texture = Some(TextureMap { flags: 2, path: format!("C:\\{folder}\\skin.bmp").into_bytes(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
+        chunks.push(chunk(&ChunkType::MAT1.0, 0, 8, id + 1, id, Body::Material(m)));
+    }
+    chunks.push(end());
+    let exported = cobweb_interop::obj_out::to_obj(&file(chunks), "skins", &ByFolder).expect("OBJ");
+    let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
+    let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_")).collect();
+    assert_eq!(maps, ["map_Kd skin.bmp", "map_Kd skin~2.bmp"], "{mtl}");
+    let names: Vec<&str> = exported.files[2..].iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(names, ["skin.bmp", "skin~2.bmp"]);
+    assert_ne!(exported.files[2].bytes, exported.files[3].bytes);
+}
