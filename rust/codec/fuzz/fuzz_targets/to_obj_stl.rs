@@ -1,15 +1,23 @@
 //! The other formats out, as the CLI's `convert x.cob x.obj` / `x.stl` and the viewer's
-//! downloads make them: bytes → read (as a conversion reads) → OBJ + MTL and STL. Nothing
-//! panics; an OBJ with triangles reads back with the project's own OBJ importer (or holds
-//! only triangles that welding makes degenerate).
+//! downloads make them: bytes → read (as a conversion reads) → OBJ + MTL (without textures,
+//! and with every texture found) and STL. Nothing panics; an OBJ with triangles reads back
+//! with the project's own OBJ importer (or holds only triangles that welding makes degenerate).
 #![no_main]
 
 use cobweb_interop::{to_cob, FileSet, Source};
 use libfuzzer_sys::fuzz_target;
 
+#[path = "shared/found.rs"]
+mod found;
+use found::Found;
+
 fuzz_target!(|data: &[u8]| {
     let Ok(decoded) = cobweb_codec::read_for_conversion(data, &mut |_, _| {}) else { return };
-    if let Ok(obj) = cobweb_interop::obj_out::to_obj(&decoded.file, "fuzz", &cobweb_gltf::NoTextures) {
+    // Without textures, and with every texture found a cut-out (the map_d mask, an overlay's
+    // composite, and on the way back the texture given its mask's alpha).
+    let resolvers: [&dyn cobweb_gltf::TextureResolver; 2] = [&cobweb_gltf::NoTextures, &Found];
+    for textures in resolvers {
+        let Ok(obj) = cobweb_interop::obj_out::to_obj(&decoded.file, "fuzz", textures) else { continue };
         if obj.counts.triangles > 0 {
             // The .mtl (and any texture) beside it, as a user would keep them.
             let beside = FileSet(obj.files[1..].iter().map(|f| (f.name.clone(), f.bytes.clone())).collect());
