@@ -12,14 +12,6 @@ export function setupRust() {
   }
   // No wasm-bindgen CLI to install: the glue is written by rust/bindgen, wasm-bindgen's own
   // library built in the workspace at the pinned version.
-
-  // The first build in a fresh target directory writes no incremental cache: the cache pays only
-  // on a later build after an edit, and writing it cost the workspace's own crates 82-87 CPU-s
-  // against 65-71 without (a cold test build, three runs). Builds after it are incremental as
-  // cargo's default has it, and the switch rebuilds nothing.
-  if (process.env.CARGO_INCREMENTAL === undefined && !existsSync(join(root, 'rust', 'target', 'debug'))) {
-    process.env.CARGO_INCREMENTAL = '0';
-  }
 }
 
 function nodeModulesStale() {
