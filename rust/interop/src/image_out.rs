@@ -113,8 +113,9 @@ pub fn with_mask(name: &str, bytes: Vec<u8>, mask_name: &str, mask: &[u8]) -> (R
         (_, Err(e)) => return (for_truespace(name, bytes, true), Some(format!("the alpha map {mask_name} cannot be decoded ({e}); the texture's own alpha is used"))),
         (Err(e), _) => return (Err(format!("{name} cannot be decoded ({e})")), None),
     };
-    let by_alpha = alpha.color().has_alpha() && alpha.to_rgba8().pixels().any(|p| p[3] != 255);
-    let alpha = if by_alpha { alpha.to_rgba8().pixels().map(|p| p[3]).collect::<Vec<u8>>() } else { alpha.to_luma8().into_raw() };
+    // Its alpha when that holds anything, else its grey (a mask without alpha, or opaque alpha).
+    let own = alpha.color().has_alpha().then(|| alpha.to_rgba8().pixels().map(|p| p[3]).collect::<Vec<u8>>());
+    let alpha = own.filter(|a| a.iter().any(|&v| v != 255)).unwrap_or_else(|| alpha.to_luma8().into_raw());
     let mut rgba = colour.to_rgba8();
     for (p, a) in rgba.pixels_mut().zip(alpha) {
         p[3] = a;

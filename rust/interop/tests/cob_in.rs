@@ -225,7 +225,8 @@ fn smooth_normals_give_an_autofacet_angle() {
 fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_mask() {
     // Hand-made MTLs, one material each: a PNG with a clear outside that names itself as map_d
     // (as Blender writes it), a JPEG with a grey mask, the same PNG without map_d (its alpha
-    // not meant, as before), and a mask of another size (said; the texture's own alpha kept).
+    // not meant, as before), a mask of another size (said; the texture's own alpha kept), and
+    // a JPEG with a mask that has alpha (taken over its grey).
     let encode = |img: image::DynamicImage, format: image::ImageFormat| {
         let mut out = std::io::Cursor::new(Vec::new());
         img.write_to(&mut out, format).expect("encode");
@@ -235,12 +236,15 @@ fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_m
     let leaf = encode(image::DynamicImage::ImageRgba8(image::RgbaImage::from_fn(8, 8, |x, y| image::Rgba([40, 170, 30, if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
     let photo = encode(image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(8, 8, image::Rgb([200, 120, 40]))), image::ImageFormat::Jpeg);
     let mask = encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_fn(8, 8, |x, y| image::Luma([if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
+    // A mask with alpha whose grey is the opposite: its alpha counts, as in our own masks.
+    let keyed = encode(image::DynamicImage::ImageLumaA8(image::GrayAlphaImage::from_fn(8, 8, |x, y| if inside(x, y) { image::LumaA([0, 255]) } else { image::LumaA([255, 0]) })), image::ImageFormat::Png);
     let small = encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_pixel(4, 4, image::Luma([0]))), image::ImageFormat::Png);
     let cases = [
         ("newmtl leaf\nmap_Kd leaf.png\nmap_d leaf.png\n", "leaf.tga", Some([0, 255])),
         ("newmtl photo\nmap_Kd photo.jpg\nmap_d photo_alpha.png\n", "photo.tga", Some([0, 255])),
         ("newmtl plain\nmap_Kd leaf.png\n", "leaf.bmp", None),
         ("newmtl odd\nmap_Kd leaf.png\nmap_d small.png\n", "leaf.tga", Some([0, 255])),
+        ("newmtl keyed\nmap_Kd photo.jpg\nmap_d keyed.png\n", "photo.tga", Some([0, 255])),
     ];
     let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
     for (mtl, want, alpha) in cases {
@@ -251,6 +255,7 @@ fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_m
             ("photo.jpg".into(), photo.clone()),
             ("photo_alpha.png".into(), mask.clone()),
             ("small.png".into(), small.clone()),
+            ("keyed.png".into(), keyed.clone()),
         ]);
         let imported = to_cob(obj.replace("usemtl m", &format!("usemtl {material}")).as_bytes(), Source::Obj, "a", &files, Flavour::Binary).expect("COB");
         let names: Vec<&str> = imported.files.iter().map(|f| f.name.as_str()).collect();
