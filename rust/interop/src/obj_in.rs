@@ -84,13 +84,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
                     },
                 };
                 match converted {
-                    Ok(image) => Some(match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
-                        Some(i) => i,
-                        None => {
-                            images.push(image);
-                            images.len() - 1
-                        }
-                    }),
+                    Ok(image) => Some(add_image(&mut images, image)),
                     Err(e) => {
                         warnings.push(format!("material {}: {e}", m.name));
                         None
@@ -150,4 +144,19 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
 fn same_file(a: &str, b: &str) -> bool {
     let base = |s: &str| s.rsplit(['/', '\\']).next().unwrap_or(s).trim().to_ascii_lowercase();
     base(a) == base(b)
+}
+
+/// The index of `image` among the files written beside the .cob: materials share a texture, but
+/// one texture given different masks by two materials is two images, the second numbered.
+fn add_image(images: &mut Vec<ImageIn>, mut image: ImageIn) -> usize {
+    let (stem, ext) = image.name.rsplit_once('.').map_or((image.name.clone(), String::new()), |(s, e)| (s.to_string(), format!(".{e}")));
+    for n in 2.. {
+        match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
+            None => break,
+            Some(i) if images[i].bytes == image.bytes => return i,
+            Some(_) => image.name = format!("{stem}~{n}{ext}"),
+        }
+    }
+    images.push(image);
+    images.len() - 1
 }

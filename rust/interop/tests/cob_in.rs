@@ -272,3 +272,32 @@ fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_m
         assert_eq!(said, material == "odd", "{material}: {:?}", imported.warnings);
     }
 }
+
+#[test]
+fn one_obj_texture_given_two_masks_by_two_materials_is_two_images_in_the_cob() {
+    // Hand-made: one JPEG, two materials, each with its own grey mask (the disc and its
+    // opposite): two TGAs beside the .cob, the second numbered, each with its own alpha.
+    let encode = |img: image::DynamicImage, format: image::ImageFormat| {
+        let mut out = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut out, format).expect("encode");
+        out.into_inner()
+    };
+    let inside = |x: u32, y: u32| (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
+    let photo = encode(image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(8, 8, image::Rgb([200, 120, 40]))), image::ImageFormat::Jpeg);
+    let mask = |disc: u8| encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_fn(8, 8, |x, y| image::Luma([if inside(x, y) { disc } else { 255 - disc }]))), image::ImageFormat::Png);
+    let mtl = "newmtl a\nmap_Kd photo.jpg\nmap_d disc.png\nnewmtl b\nmap_Kd photo.jpg\nmap_d ring.png\nnewmtl c\nmap_Kd photo.jpg\nmap_d disc.png\n";
+    let obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 2/2 4/4 3/3\nusemtl c\nf 1/1 4/4 3/3\n";
+    let files = cobweb_interop::FileSet(vec![("a.mtl".into(), mtl.into()), ("photo.jpg".into(), photo), ("disc.png".into(), mask(255)), ("ring.png".into(), mask(0))]);
+    let imported = to_cob(obj.as_bytes(), Source::Obj, "a", &files, Flavour::Binary).expect("COB");
+    let names: Vec<&str> = imported.files.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(names, ["a.cob", "photo.tga", "photo~2.tga"], "the third material shares the first's image");
+    let centre = |k: usize| image::load_from_memory_with_format(&imported.files[k].bytes, image::ImageFormat::Tga).expect("TGA").to_rgba8().get_pixel(4, 4)[3];
+    assert_eq!([centre(1), centre(2)], [255, 0]);
+    // Each material names its own.
+    let file = cobweb_codec::read(&imported.files[0].bytes).expect("reads").file;
+    let paths: Vec<String> = file.chunks.iter().filter_map(|c| match &c.body {
+        cobweb_codec::Body::Material(m) => m.texture.as_ref().map(|t| String::from_utf8_lossy(&t.path).into_owned()),
+        _ => None,
+    }).collect();
+    assert_eq!(paths, ["photo.tga", "photo~2.tga", "photo.tga"]);
+}
