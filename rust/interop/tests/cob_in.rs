@@ -221,18 +221,23 @@ fn smooth_normals_give_an_autofacet_angle() {
     assert_eq!(m.auto_angle, 90, "twice the 45° between a smoothed normal and its face");
 }
 
+fn encode(img: image::DynamicImage, format: image::ImageFormat) -> Vec<u8> {
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, format).expect("encode");
+    out.into_inner()
+}
+
+/// Inside the disc of the 8 × 8 test images.
+fn inside(x: u32, y: u32) -> bool {
+    (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0
+}
+
 #[test]
 fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_mask() {
     // Hand-made MTLs, one material each: a PNG with a clear outside that names itself as map_d
     // (as Blender writes it), a JPEG with a grey mask, the same PNG without map_d (its alpha
     // not meant, as before), a mask of another size (said; the texture's own alpha kept), and
     // a JPEG with a mask that has alpha (taken over its grey).
-    let encode = |img: image::DynamicImage, format: image::ImageFormat| {
-        let mut out = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut out, format).expect("encode");
-        out.into_inner()
-    };
-    let inside = |x: u32, y: u32| (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
     let leaf = encode(image::DynamicImage::ImageRgba8(image::RgbaImage::from_fn(8, 8, |x, y| image::Rgba([40, 170, 30, if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
     let photo = encode(image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(8, 8, image::Rgb([200, 120, 40]))), image::ImageFormat::Jpeg);
     let mask = encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_fn(8, 8, |x, y| image::Luma([if inside(x, y) { 255 } else { 0 }]))), image::ImageFormat::Png);
@@ -277,12 +282,6 @@ fn an_obj_map_d_makes_its_texture_see_through_in_the_cob_by_its_own_alpha_or_a_m
 fn one_obj_texture_given_two_masks_by_two_materials_is_two_images_in_the_cob() {
     // Hand-made: one JPEG, two materials, each with its own grey mask (the disc and its
     // opposite): two TGAs beside the .cob, the second numbered, each with its own alpha.
-    let encode = |img: image::DynamicImage, format: image::ImageFormat| {
-        let mut out = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut out, format).expect("encode");
-        out.into_inner()
-    };
-    let inside = |x: u32, y: u32| (x as f32 - 3.5).powi(2) + (y as f32 - 3.5).powi(2) < 9.0;
     let photo = encode(image::DynamicImage::ImageRgb8(image::RgbImage::from_pixel(8, 8, image::Rgb([200, 120, 40]))), image::ImageFormat::Jpeg);
     let mask = |disc: u8| encode(image::DynamicImage::ImageLuma8(image::GrayImage::from_fn(8, 8, |x, y| image::Luma([if inside(x, y) { disc } else { 255 - disc }]))), image::ImageFormat::Png);
     let mtl = "newmtl a\nmap_Kd photo.jpg\nmap_d disc.png\nnewmtl b\nmap_Kd photo.jpg\nmap_d ring.png\nnewmtl c\nmap_Kd photo.jpg\nmap_d disc.png\n";
