@@ -78,7 +78,9 @@ pub fn load(bytes: &[u8], format: ImageFormat) -> image::ImageResult<DynamicImag
     reader.decode()
 }
 
-fn decode(name: &str, bytes: &[u8]) -> Result<DynamicImage, String> {
+/// `bytes` decoded within [`limits`], as the format its bytes show (or, for TGA, which has no
+/// magic number, its name's); the error names the file.
+pub fn decode(name: &str, bytes: &[u8]) -> Result<DynamicImage, String> {
     let format = format_of(name, bytes).ok_or_else(|| format!("{name}: not an image format we can read"))?;
     load(bytes, format).map_err(|e| format!("{name}: {e}"))
 }

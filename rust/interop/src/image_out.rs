@@ -3,7 +3,8 @@
 //! when its alpha is to be kept (trueSpace shows a texture's alpha as transparency). And the
 //! other way, what an OBJ's readers need of a trueSpace texture ([`for_obj`]).
 
-use cobweb_gltf::texture::{embed_over, load, Coverage};
+use cobweb_gltf::texture::{decode, embed_over, load, Coverage};
+use image::DynamicImage;
 
 use crate::import::ImageIn;
 
@@ -34,20 +35,26 @@ pub fn for_truespace(name: &str, bytes: Vec<u8>, keep_alpha: bool) -> Result<Ima
         _ => {
             let format = image::guess_format(&bytes).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
             let decoded = load(&bytes, format).map_err(|e| format!("{base} cannot be decoded ({e})"))?;
-            let mut out = std::io::Cursor::new(Vec::new());
-            if keep_alpha && matches!(Coverage::of(&decoded), Coverage::Cutout | Coverage::Blended) {
-                // Uncompressed, which every TGA reader of trueSpace's time takes.
-                let rgba = decoded.to_rgba8();
-                image::codecs::tga::TgaEncoder::new(&mut out)
-                    .disable_rle()
-                    .encode(&rgba, rgba.width(), rgba.height(), image::ExtendedColorType::Rgba8)
-                    .map_err(|e| format!("{base} cannot be written as TGA ({e})"))?;
-                return Ok(ImageIn { name: format!("{stem}.tga"), bytes: out.into_inner() });
-            }
-            decoded.to_rgb8().write_to(&mut out, image::ImageFormat::Bmp).map_err(|e| format!("{base} cannot be written as BMP ({e})"))?;
-            Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
+            written(base, stem, &decoded, keep_alpha)
         }
     }
+}
+
+/// A decoded image as trueSpace reads it: a 32-bit TGA when its alpha is kept and cuts out or
+/// blends, else a 24-bit BMP, under `stem`.
+fn written(base: &str, stem: &str, decoded: &DynamicImage, keep_alpha: bool) -> Result<ImageIn, String> {
+    let mut out = std::io::Cursor::new(Vec::new());
+    if keep_alpha && matches!(Coverage::of(decoded), Coverage::Cutout | Coverage::Blended) {
+        // Uncompressed, which every TGA reader of trueSpace's time takes.
+        let rgba = decoded.to_rgba8();
+        image::codecs::tga::TgaEncoder::new(&mut out)
+            .disable_rle()
+            .encode(&rgba, rgba.width(), rgba.height(), image::ExtendedColorType::Rgba8)
+            .map_err(|e| format!("{base} cannot be written as TGA ({e})"))?;
+        return Ok(ImageIn { name: format!("{stem}.tga"), bytes: out.into_inner() });
+    }
+    decoded.to_rgb8().write_to(&mut out, image::ImageFormat::Bmp).map_err(|e| format!("{base} cannot be written as BMP ({e})"))?;
+    Ok(ImageIn { name: format!("{stem}.bmp"), bytes: out.into_inner() })
 }
 
 /// A trueSpace texture's images for an MTL: `colour` for `map_Kd`, and `mask` for `map_d`.
@@ -80,9 +87,7 @@ pub fn for_obj(name: &str, bytes: Vec<u8>, under: Option<[f32; 3]>) -> ObjImages
 
 /// The alpha of an image that cuts out or blends, as a grey-and-alpha PNG.
 fn mask_of(name: &str, bytes: &[u8]) -> Option<Vec<u8>> {
-    // TGA has no magic number: its name tells it.
-    let format = image::guess_format(bytes).or_else(|_| image::ImageFormat::from_path(name)).ok()?;
-    let decoded = load(bytes, format).ok()?;
+    let decoded = decode(name, bytes).ok()?;
     if !matches!(Coverage::of(&decoded), Coverage::Cutout | Coverage::Blended) {
         return None;
     }
@@ -100,18 +105,14 @@ fn mask_of(name: &str, bytes: &[u8]) -> Option<Vec<u8>> {
 /// the mask's alpha, or its grey when it has no alpha, as trueSpace's transparency. A mask that
 /// does not decode or is another size leaves the texture's own alpha, and says so.
 pub fn with_mask(name: &str, bytes: Vec<u8>, mask_name: &str, mask: &[u8]) -> (Result<ImageIn, String>, Option<String>) {
-    let decode = |name: &str, bytes: &[u8]| {
-        let format = image::guess_format(bytes).or_else(|_| image::ImageFormat::from_path(name)).map_err(|e| e.to_string())?;
-        load(bytes, format).map_err(|e| e.to_string())
-    };
     let (colour, alpha) = match (decode(name, &bytes), decode(mask_name, mask)) {
         (Ok(c), Ok(a)) if c.width() == a.width() && c.height() == a.height() => (c, a),
         (Ok(c), Ok(a)) => {
             let note = format!("the alpha map {mask_name} is {}×{}, the texture {name} {}×{}; the texture's own alpha is used", a.width(), a.height(), c.width(), c.height());
             return (for_truespace(name, bytes, true), Some(note));
         }
-        (_, Err(e)) => return (for_truespace(name, bytes, true), Some(format!("the alpha map {mask_name} cannot be decoded ({e}); the texture's own alpha is used"))),
-        (Err(e), _) => return (Err(format!("{name} cannot be decoded ({e})")), None),
+        (_, Err(e)) => return (for_truespace(name, bytes, true), Some(format!("the alpha map cannot be decoded ({e}); the texture's own alpha is used"))),
+        (Err(e), _) => return (Err(format!("cannot be decoded ({e})")), None),
     };
     // Its alpha when that holds anything, else its grey (a mask without alpha, or opaque alpha).
     let own = alpha.color().has_alpha().then(|| alpha.to_rgba8().pixels().map(|p| p[3]).collect::<Vec<u8>>());
@@ -120,10 +121,8 @@ pub fn with_mask(name: &str, bytes: Vec<u8>, mask_name: &str, mask: &[u8]) -> (R
     for (p, a) in rgba.pixels_mut().zip(alpha) {
         p[3] = a;
     }
-    let mut png = std::io::Cursor::new(Vec::new());
-    if let Err(e) = image::DynamicImage::ImageRgba8(rgba).write_to(&mut png, image::ImageFormat::Png) {
-        return (Err(format!("{name} with its alpha map cannot be encoded ({e})")), None);
-    }
-    let (stem, _) = stem_and_ext(name.rsplit(['/', '\\']).next().unwrap_or(name).trim());
-    (for_truespace(&format!("{stem}.png"), png.into_inner(), true), None)
+    let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
+    let base = if base.is_empty() { "texture" } else { base };
+    let (stem, _) = stem_and_ext(base);
+    (written(base, stem, &DynamicImage::ImageRgba8(rgba), true), None)
 }
