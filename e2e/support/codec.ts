@@ -76,9 +76,11 @@ export function objOf(name: string, bytes: Uint8Array, stem: string, textures: {
   });
 }
 
-/** A glTF/OBJ model converted as the codec does it: the .cob first, then its textures. */
-export function importOf(name: string, bytes: Uint8Array, flavour: 'ascii' | 'binary'): { name: string; bytes: Uint8Array }[] {
-  return (import_to_cob(name, bytes, [], [], flavour) as { files: { name: string; bytes: Uint8Array }[] }).files;
+/** A glTF/OBJ model converted as the codec does it (`beside`: the files next to it, an OBJ's
+ *  .mtl and textures): the .cob first, then its textures. */
+export function importOf(name: string, bytes: Uint8Array, flavour: 'ascii' | 'binary', beside: { name: string; bytes: Uint8Array }[] = []): { name: string; bytes: Uint8Array }[] {
+  const result = import_to_cob(name, bytes, beside.map((f) => f.name), beside.map((f) => f.bytes), flavour);
+  return (result as { files: { name: string; bytes: Uint8Array }[] }).files;
 }
 
 /** The GLB the codec makes of a model with its textures (embedded). */

@@ -85,7 +85,8 @@ pub fn decode(name: &str, bytes: &[u8]) -> Result<DynamicImage, String> {
     load(bytes, format).map_err(|e| format!("{name}: {e}"))
 }
 
-fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
+/// `img` as a PNG.
+pub fn png(img: &DynamicImage) -> Result<Vec<u8>, String> {
     let mut out = std::io::Cursor::new(Vec::new());
     // PNG holds 8-bit RGB(A) everywhere; other layouts (16-bit, luma+alpha) go through RGBA8.
     let img = match img {
@@ -117,8 +118,17 @@ fn embedded(name: &str, bytes: &[u8], img: &DynamicImage) -> Result<Embedded, St
 /// composited over the colour into an opaque one; one without is embedded as it is.
 pub fn embed_over(name: &str, bytes: &[u8], under: [f32; 3]) -> Result<Embedded, String> {
     let img = decode(name, bytes)?;
-    if !matches!(Coverage::of(&img), Coverage::Cutout | Coverage::Blended) {
-        return embedded(name, bytes, &img);
+    match composited(&img, under) {
+        Some(over) => Ok(Embedded { mime: "image/png", bytes: png(&over)?, alpha: Coverage::Composited }),
+        None => embedded(name, bytes, &img),
+    }
+}
+
+/// `img` laid over `under` (sRGB) as an overlay shows it, opaque; `None` when it has no clear
+/// or partly clear parts, and so shows as it is.
+pub fn composited(img: &DynamicImage, under: [f32; 3]) -> Option<DynamicImage> {
+    if !matches!(Coverage::of(img), Coverage::Cutout | Coverage::Blended) {
+        return None;
     }
     let under = under.map(|c| if c.is_finite() { c.clamp(0.0, 1.0) * 255.0 } else { 0.0 });
     let mut out = image::RgbImage::new(img.width(), img.height());
@@ -126,7 +136,7 @@ pub fn embed_over(name: &str, bytes: &[u8], under: [f32; 3]) -> Result<Embedded,
         let a = f32::from(p[3]) / 255.0;
         *o = image::Rgb(std::array::from_fn(|k| (f32::from(p[k]) * a + under[k] * (1.0 - a)).round() as u8));
     }
-    Ok(Embedded { mime: "image/png", bytes: png(&DynamicImage::ImageRgb8(out))?, alpha: Coverage::Composited })
+    Some(DynamicImage::ImageRgb8(out))
 }
 
 /// A bump (height) map → a normal map (OpenGL convention, +Y up the image, as glTF wants).

@@ -3,7 +3,7 @@
 //! when its alpha is to be kept (trueSpace shows a texture's alpha as transparency). And the
 //! other way, what an OBJ's readers need of a trueSpace texture ([`for_obj`]).
 
-use cobweb_gltf::texture::{decode, embed_over, load, Coverage};
+use cobweb_gltf::texture::{composited, decode, load, png, Coverage};
 use image::DynamicImage;
 
 use crate::import::ImageIn;
@@ -69,26 +69,41 @@ pub struct ObjImages {
 /// green channel and Blender's importer its alpha. An overlay (`under`: the object's colour,
 /// which shows where the image is clear) is composited over that colour as the glTF export
 /// does: MTL has no such mode, and the image alone would show whatever its clear pixels hold.
-/// An image that does not decode is kept as it is, without a mask.
+/// A format no browser shows (TGA) becomes a PNG of the same pixels ([`web_readable`]). An
+/// image that does not decode is kept as it is, without a mask.
 pub fn for_obj(name: &str, bytes: Vec<u8>, under: Option<[f32; 3]>) -> ObjImages {
     let (stem, _) = stem_and_ext(name);
-    if let Some(under) = under {
-        if let Ok(composite) = embed_over(name, &bytes, under) {
-            if composite.alpha == Coverage::Composited {
-                let [r, g, b] = under.map(|c| if c.is_finite() { (c.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 });
-                return ObjImages { colour: (format!("{stem}_over_{r:02x}{g:02x}{b:02x}.png"), composite.bytes), mask: None };
-            }
-        }
+    let Ok(decoded) = decode(name, &bytes) else {
         return ObjImages { colour: (name.to_string(), bytes), mask: None };
+    };
+    if let Some(under) = under {
+        if let Some(over) = composited(&decoded, under).and_then(|over| png(&over).ok()) {
+            let [r, g, b] = under.map(|c| if c.is_finite() { (c.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 });
+            return ObjImages { colour: (format!("{stem}_over_{r:02x}{g:02x}{b:02x}.png"), over), mask: None };
+        }
     }
-    let mask = mask_of(name, &bytes).map(|png| (format!("{stem}_alpha.png"), png));
-    ObjImages { colour: (name.to_string(), bytes), mask }
+    let mask = if under.is_none() { mask_of(&decoded).map(|png| (format!("{stem}_alpha.png"), png)) } else { None };
+    ObjImages { colour: web_readable(name, stem, bytes, &decoded), mask }
+}
+
+/// The texture as an OBJ's readers can load it: browsers (and so three.js's loaders, which hand
+/// images to the browser) show PNG, JPEG, BMP, GIF and WebP, kept as they are; anything else
+/// (TGA, which Blender and assimp read but no browser does) goes as a PNG of the same pixels,
+/// alpha included, under the same stem.
+fn web_readable(name: &str, stem: &str, bytes: Vec<u8>, decoded: &DynamicImage) -> (String, Vec<u8>) {
+    use image::ImageFormat::{Bmp, Gif, Jpeg, Png, WebP};
+    if matches!(image::guess_format(&bytes), Ok(Png | Jpeg | Bmp | Gif | WebP)) {
+        return (name.to_string(), bytes);
+    }
+    match png(decoded) {
+        Ok(png) => (format!("{stem}.png"), png),
+        Err(_) => (name.to_string(), bytes),
+    }
 }
 
 /// The alpha of an image that cuts out or blends, as a grey-and-alpha PNG.
-fn mask_of(name: &str, bytes: &[u8]) -> Option<Vec<u8>> {
-    let decoded = decode(name, bytes).ok()?;
-    if !matches!(Coverage::of(&decoded), Coverage::Cutout | Coverage::Blended) {
+fn mask_of(decoded: &DynamicImage) -> Option<Vec<u8>> {
+    if !matches!(Coverage::of(decoded), Coverage::Cutout | Coverage::Blended) {
         return None;
     }
     let rgba = decoded.to_rgba8();

@@ -4,9 +4,9 @@
 //! (what Blender's and three.js's OBJ readers expect); UVs and normals as the glTF export has
 //! them. Materials: Kd the colour, Ka = ka × colour, Ks = ks × white (× colour for metal, 0 for
 //! flat), Ns from the highlight size through the same roughness the glTF export uses, d the
-//! opacity, map_Kd the texture file (copied beside the .obj when it is found) with its offset
-//! and repeat as `-o` and `-s`, and map_d a mask of its alpha where that cuts the surface
-//! ([`image_out::for_obj`]).
+//! opacity, map_Kd the texture file (copied beside the .obj when it is found, as a PNG when no
+//! browser shows its format) with its offset and repeat as `-o` and `-s`, and map_d a mask of
+//! its alpha where that cuts the surface ([`image_out::for_obj`]).
 
 use std::fmt::Write as _;
 

@@ -198,7 +198,8 @@ fn a_cut_out_texture_gets_a_map_d_mask_and_an_overlay_its_composite_which_assimp
     let exported = cobweb_interop::obj_out::to_obj(&file(chunks), "maps", &images).expect("OBJ");
     let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
     let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_")).collect();
-    assert_eq!(maps, ["map_Kd leaf.tga", "map_d leaf_alpha.png", "map_Kd label_over_996633.png", "map_Kd wall.bmp"], "{mtl}");
+    // The leaf's TGA goes as a PNG (no browser shows a TGA), the BMP as it is.
+    assert_eq!(maps, ["map_Kd leaf.png", "map_d leaf_alpha.png", "map_Kd label_over_996633.png", "map_Kd wall.bmp"], "{mtl}");
     let image = |name: &str| {
         let f = exported.files.iter().find(|f| f.name == name).unwrap_or_else(|| panic!("{name} is beside the .obj"));
         image::load_from_memory(&f.bytes).expect("decodes")
@@ -212,7 +213,11 @@ fn a_cut_out_texture_gets_a_map_d_mask_and_an_overlay_its_composite_which_assimp
     assert!(!over.color().has_alpha());
     assert_eq!(over.to_rgb8().get_pixel(0, 0).0, [153, 102, 51]);
     assert_eq!(over.to_rgb8().get_pixel(4, 4).0, [220, 20, 20]);
-    assert!(exported.files.iter().any(|f| f.name == "leaf.tga") && exported.files.iter().any(|f| f.name == "wall.bmp"));
+    // The leaf's PNG: the TGA's pixels, alpha and all.
+    let tga = image::load_from_memory_with_format(&disc(Tga, true), Tga).expect("TGA").to_rgba8();
+    assert_eq!(image("leaf.png").to_rgba8(), tga);
+    let wall = exported.files.iter().find(|f| f.name == "wall.bmp").expect("the BMP is beside the .obj");
+    assert_eq!(wall.bytes, disc(Bmp, false), "kept byte for byte");
     // assimp takes map_d as the leaf's opacity texture: its own OBJ export writes it back.
     let dir = temp_dir();
     write_all(dir.path(), &exported.files);
@@ -220,7 +225,48 @@ fn a_cut_out_texture_gets_a_map_d_mask_and_an_overlay_its_composite_which_assimp
     let back = std::fs::read_to_string(dir.path().join("back.mtl")).expect("assimp's .mtl");
     let mut back_maps: Vec<&str> = back.lines().map(str::trim).filter(|l| l.starts_with("map_")).collect();
     back_maps.sort();
-    assert_eq!(back_maps, ["map_Kd label_over_996633.png", "map_Kd leaf.tga", "map_Kd wall.bmp", "map_d leaf_alpha.png"], "{back}");
+    assert_eq!(back_maps, ["map_Kd label_over_996633.png", "map_Kd leaf.png", "map_Kd wall.bmp", "map_d leaf_alpha.png"], "{back}");
+}
+
+#[test]
+fn a_texture_no_browser_shows_goes_beside_the_obj_as_a_png_and_the_others_byte_for_byte() {
+    // Hand-made: five quads, each with a Mat1 `t:` texture (flags 2 = TXTR_USE) of an opaque
+    // 8 × 8 disc: a TGA (which Blender and assimp read and no browser does, so three.js's
+    // loaders cannot), a TGA named in upper case, and the PNG, JPEG and BMP browsers show.
+    use cobweb_codec::{Body, ChunkType, Facet, Material, Shader, TextureMap};
+    use cobweb_testkit::{chunk, end, file, mesh_of, node};
+    use image::ImageFormat::{Bmp, Jpeg, Png, Tga};
+    let quad = |name: &str| mesh_of(8, node(name, 0), vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]], vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], vec![(0, 0, vec![(0, 0), (1, 1), (2, 2)])], 0, 0);
+    let jpeg = {
+        let mut out = std::io::Cursor::new(Vec::new());
+        image::DynamicImage::ImageRgb8(image::load_from_memory_with_format(&disc(Png, false), Png).expect("PNG").to_rgb8()).write_to(&mut out, Jpeg).expect("JPEG");
+        out.into_inner()
+    };
+    let textures = [("bark.tga", disc(Tga, false)), ("MOSS.TGA", disc(Tga, false)), ("stone.png", disc(Png, false)), ("sky.jpg", jpeg), ("wall.bmp", disc(Bmp, false))];
+    let mut chunks = Vec::new();
+    for (k, (name, _)) in textures.iter().enumerate() {
+        let id = 10 * (k as u32 + 1);
+        chunks.push(chunk(&ChunkType::POLH.0, 0, 8, id, 0, Body::PolH(quad(&format!("q{k}")))));
+        let mut m = Material::plain(0, Shader::Phong, Facet::Faceted, [1.0, 1.0, 1.0]);
+        m.texture = Some(TextureMap { flags: 2, path: format!("C:\\maps\\{name}").into_bytes(), offset: [0.0, 0.0], repeat: [1.0, 1.0] });
+        chunks.push(chunk(&ChunkType::MAT1.0, 0, 8, id + 1, id, Body::Material(m)));
+    }
+    chunks.push(end());
+    let images = cobweb_gltf::TextureSet::new(textures.iter().map(|(name, bytes)| cobweb_gltf::Image { name: name.to_string(), bytes: bytes.clone() }).collect());
+    let exported = cobweb_interop::obj_out::to_obj(&file(chunks), "maps", &images).expect("OBJ");
+    let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
+    let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_")).collect();
+    assert_eq!(maps, ["map_Kd bark.png", "map_Kd MOSS.png", "map_Kd stone.png", "map_Kd sky.jpg", "map_Kd wall.bmp"], "{mtl}");
+    let beside = |name: &str| &exported.files.iter().find(|f| f.name == name).unwrap_or_else(|| panic!("{name} is beside the .obj")).bytes;
+    let tga = image::load_from_memory_with_format(&textures[0].1, Tga).expect("TGA").to_rgba8();
+    for png in ["bark.png", "MOSS.png"] {
+        assert_eq!(image::guess_format(beside(png)).ok(), Some(Png));
+        assert_eq!(image::load_from_memory(beside(png)).expect("decodes").to_rgba8(), tga, "{png}: the TGA's pixels");
+    }
+    for (name, bytes) in &textures[2..] {
+        assert_eq!(beside(name), bytes, "{name} kept byte for byte");
+    }
+    assert_eq!(exported.files.len(), 2 + 5, "no TGA beside the .obj");
 }
 
 #[test]
