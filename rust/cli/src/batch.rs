@@ -128,7 +128,7 @@ fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'
         return Ok(crate::report::import_warnings(warnings));
     }
     let textures = texture_dir(&job.input.to_string_lossy());
-    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output))?;
+    let (out, warnings) = convert_bytes(bytes, format, textures.as_deref(), &stem_of(&job.output), &job.output)?;
     write_file(&job.output, &out.main)?;
     write_beside(&job.output, &out.beside)?;
     Ok(warnings)

@@ -84,10 +84,10 @@ fn resolver(textures: Option<&Path>) -> Box<dyn cobweb_gltf::TextureResolver> {
     }
 }
 
-/// Decodes `bytes` and produces `format`; `stem` names an OBJ's .mtl. The input bytes and the
-/// model are dropped as soon as the next step no longer needs them: on a 67 MB file that is
-/// most of the peak memory.
-pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem: &str) -> Result<(Output, Vec<Warning<&'static str>>), Failure> {
+/// Decodes `bytes` and produces `format`; `stem` names an OBJ's .mtl, and `output` is where it
+/// goes (its textures beside it). The input bytes and the model are dropped as soon as the next
+/// step no longer needs them: on a 67 MB file that is most of the peak memory.
+pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem: &str, output: &Path) -> Result<(Output, Vec<Warning<&'static str>>), Failure> {
     let mut clock = Phases::start();
     // Only a trueSpace output needs the layout check (how each chunk is written back).
     let decoded = match format {
@@ -110,7 +110,7 @@ pub fn convert_bytes(bytes: Input, format: Format, textures: Option<&Path>, stem
         }
         Format::Obj | Format::Stl => {
             let exported = if format == Format::Obj {
-                cobweb_interop::obj_out::to_obj(&file, stem, resolver(textures).as_ref())
+                cobweb_interop::obj_out::to_obj_beside(&file, stem, resolver(textures).as_ref(), &|name, bytes| taken(&folder_of(output).join(name), bytes))
             } else {
                 cobweb_interop::stl_out::to_stl(&file, stem)
             }
@@ -191,7 +191,7 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         let mut clock = Phases::start();
         let bytes = read_input(input)?;
         clock.mark("read");
-        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref(), &stem_of(Path::new(output)))?;
+        let (out, warnings) = convert_bytes(bytes, format, texture_dir(input).as_deref(), &stem_of(Path::new(output)), Path::new(output))?;
         reporter.warnings(&name, &warnings);
         let mut clock = Phases::start();
         write_output(output, &out.main)?;
@@ -214,11 +214,39 @@ pub fn stem_of(output: &Path) -> String {
     output.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "output".into())
 }
 
+/// The folder `output`'s companions go to (the current one for a bare name or standard output).
+fn folder_of(output: &Path) -> &Path {
+    output.parent().unwrap_or(Path::new(""))
+}
+
+/// Companions' paths this run has chosen, with a digest of their bytes: a batch converts side by
+/// side, and one job must not choose a name another has just chosen for other bytes, before
+/// either is written.
+static CLAIMED: std::sync::Mutex<std::collections::BTreeMap<std::path::PathBuf, u64>> = std::sync::Mutex::new(std::collections::BTreeMap::new());
+
+/// Whether writing `bytes` to `path` would replace other bytes: a file there already (one that
+/// cannot be read counts: it is not ours to overwrite), or a companion this run is writing. A
+/// path found free is claimed for `bytes`.
+fn taken(path: &Path, bytes: &[u8]) -> bool {
+    use std::hash::{Hash, Hasher};
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut hasher);
+    let digest = hasher.finish();
+    let mut claimed = CLAIMED.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    if let Some(&other) = claimed.get(path) {
+        return other != digest;
+    }
+    if path.exists() && std::fs::read(path).map_or(true, |there| there != bytes) {
+        return true;
+    }
+    claimed.insert(path.to_path_buf(), digest);
+    false
+}
+
 /// Writes the files that travel with `output` into its folder.
 pub fn write_beside(output: &Path, beside: &[cobweb_interop::OutFile]) -> Result<(), Failure> {
-    let dir = output.parent().unwrap_or(Path::new(""));
     for f in beside {
-        write_file(&dir.join(&f.name), &f.bytes)?;
+        write_file(&folder_of(output).join(&f.name), &f.bytes)?;
     }
     Ok(())
 }

@@ -22,6 +22,60 @@ fn an_obj_output_comes_with_its_mtl_and_the_textures_it_names() {
 }
 
 #[test]
+fn an_obj_export_writes_over_no_other_file_and_gives_each_models_own_texture_its_own_name() {
+    // Two copies of the corpus dwarf in their own folders, each with its own `dwarf.jpg` (a's the
+    // corpus's, b's the corpus's dwarf2.jpg under that name) and the same `axe.jpg`, converted
+    // in one batch into one folder; then the dwarf alone into a folder where a user's own
+    // `dwarf.jpg` is already.
+    let dir = tempfile::tempdir().unwrap();
+    let corpus_bytes = |name: &str| std::fs::read(corpus_file(name)).unwrap();
+    for (folder, model, face) in [("a", "dwarf.cob", "textures/dwarf.jpg"), ("b", "hero.cob", "textures/dwarf2.jpg")] {
+        let d = dir.path().join(folder);
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(d.join(model), corpus_bytes("dwarf.cob")).unwrap();
+        std::fs::write(d.join("dwarf.jpg"), corpus_bytes(face)).unwrap();
+        std::fs::write(d.join("axe.jpg"), corpus_bytes("textures/axe.jpg")).unwrap();
+    }
+    let (a, b) = (dir.path().join("a").join("dwarf.cob"), dir.path().join("b").join("hero.cob"));
+    let out = dir.path().join("out");
+    let run = cobweb(&["convert", "--to", "obj", "--out-dir", out.to_str().unwrap(), a.to_str().unwrap(), b.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let (axe, face_a, face_b) = (corpus_bytes("textures/axe.jpg"), corpus_bytes("textures/dwarf.jpg"), corpus_bytes("textures/dwarf2.jpg"));
+    // Which picture each map a model's .mtl names shows, read from the folder.
+    let shown = |folder: &std::path::Path, stem: &str| -> Vec<&str> {
+        let mtl = std::fs::read_to_string(folder.join(format!("{stem}.mtl"))).unwrap();
+        let mut maps: Vec<&str> = mtl.lines().filter_map(|l| l.strip_prefix("map_Kd ")).collect();
+        maps.sort();
+        maps.dedup();
+        let mut pictures: Vec<&str> = maps
+            .iter()
+            .map(|m| match std::fs::read(folder.join(m)) {
+                Ok(b) if b == axe => "the axe",
+                Ok(b) if b == face_a => "a's face",
+                Ok(b) if b == face_b => "b's face",
+                Ok(_) => "another picture",
+                Err(_) => "nothing",
+            })
+            .collect();
+        pictures.sort();
+        pictures
+    };
+    assert_eq!(shown(&out, "dwarf"), ["a's face", "the axe"], "a's dwarf shows a's textures");
+    assert_eq!(shown(&out, "hero"), ["b's face", "the axe"], "b's hero shows b's own dwarf.jpg, not a's");
+    let mut names: Vec<String> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["axe.jpg", "dwarf.jpg", "dwarf.mtl", "dwarf.obj", "dwarf~2.jpg", "hero.mtl", "hero.obj"], "the shared axe once");
+
+    let mine = dir.path().join("mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::write(mine.join("dwarf.jpg"), b"the user's own picture").unwrap();
+    let run = cobweb(&["convert", a.to_str().unwrap(), mine.join("dwarf.obj").to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(std::fs::read(mine.join("dwarf.jpg")).unwrap(), b"the user's own picture", "not written over");
+    assert_eq!(shown(&mine, "dwarf"), ["a's face", "the axe"], "the dwarf's own face, under another name");
+}
+
+#[test]
 fn to_stl_writes_one_binary_solid() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("spider.bin");

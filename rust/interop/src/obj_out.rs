@@ -20,6 +20,14 @@ use crate::{Counts, Exported, OutFile};
 
 /// `stem` names the .obj and .mtl (`dwarf` → `dwarf.obj`, `dwarf.mtl`).
 pub fn to_obj(file: &File, stem: &str, textures: &dyn TextureResolver) -> Result<Exported, Error> {
+    to_obj_beside(file, stem, textures, &|_, _| false)
+}
+
+/// [`to_obj`] into a folder that may hold files already: `taken(name, bytes)` says a file of that
+/// name is there with other bytes, and an image is then given a numbered name rather than
+/// written over it (models converted into one folder, each with its own `skin.bmp`, or a
+/// user's own `leaf.png` beside the `leaf.tga` that becomes a PNG).
+pub fn to_obj_beside(file: &File, stem: &str, textures: &dyn TextureResolver, taken: &dyn Fn(&str, &[u8]) -> bool) -> Result<Exported, Error> {
     let mut warnings = Vec::new();
     let objects = triangles::objects(file, Space::YUpMetres, true, &mut warnings);
     if objects.is_empty() {
@@ -28,7 +36,7 @@ pub fn to_obj(file: &File, stem: &str, textures: &dyn TextureResolver) -> Result
     let mtl_name = format!("{stem}.mtl");
     let mut obj = String::new();
     let mut mtl = String::new();
-    let mut images: Vec<OutFile> = Vec::new();
+    let mut beside = Beside { images: Vec::new(), taken };
     let mut counts = Counts::default();
     let _ = writeln!(obj, "# written by cobweb from a trueSpace file\nmtllib {}", mtl_name);
     let _ = writeln!(mtl, "# written by cobweb from a trueSpace file");
@@ -50,7 +58,7 @@ pub fn to_obj(file: &File, stem: &str, textures: &dyn TextureResolver) -> Result
         }
         for part in &object.parts {
             let name = format!("{group}_mat{}", part.number);
-            write_material(&mut mtl, &name, part.material.as_ref(), textures, &mut images, object, &mut warnings, file);
+            write_material(&mut mtl, &name, part.material.as_ref(), textures, &mut beside, object, &mut warnings, file);
             let _ = writeln!(obj, "usemtl {name}");
             for tri in part.indices.chunks_exact(3) {
                 obj.push('f');
@@ -77,7 +85,7 @@ pub fn to_obj(file: &File, stem: &str, textures: &dyn TextureResolver) -> Result
         t0 += object.uvs.as_ref().map_or(0, Vec::len);
     }
     let mut files = vec![OutFile { name: format!("{stem}.obj"), bytes: obj.into_bytes() }, OutFile { name: mtl_name, bytes: mtl.into_bytes() }];
-    files.extend(images);
+    files.extend(beside.images);
     Ok(Exported { files, warnings, counts })
 }
 
@@ -99,7 +107,7 @@ fn shininess(roughness: f32) -> f32 {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &dyn TextureResolver, images: &mut Vec<OutFile>, object: &ObjectMesh, warnings: &mut Vec<Warning>, file: &File) {
+fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &dyn TextureResolver, beside: &mut Beside, object: &ObjectMesh, warnings: &mut Vec<Warning>, file: &File) {
     let spec = look.map(|l| l.spec.clone()).unwrap_or_else(cobweb_gltf::material::fallback);
     let c = spec.base_color;
     let (ka, ks, shader) = match look {
@@ -123,8 +131,8 @@ fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &
     let map = match textures.find(&texture.path) {
         Some(image) => {
             let out = image_out::for_obj(&token(&image.name), image.bytes, texture.overlay.then_some(c));
-            mask = out.mask.map(|(name, bytes)| add_image(images, name, bytes));
-            add_image(images, out.colour.0, out.colour.1)
+            mask = out.mask.map(|(name, bytes)| beside.add(name, bytes));
+            beside.add(out.colour.0, out.colour.1)
         }
         None => {
             let wanted = token(&stored_base_name(&texture.path));
@@ -142,20 +150,31 @@ fn write_material(mtl: &mut String, name: &str, look: Option<&Look>, textures: &
     }
 }
 
-/// Adds an image beside the .obj under `name` (once: materials share textures) and gives the
-/// name; a different image already under that name gets a numbered one instead.
-fn add_image(images: &mut Vec<OutFile>, name: String, bytes: Vec<u8>) -> String {
-    let (stem, ext) = name.rsplit_once('.').map_or((name.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
-    let mut n = 1;
-    loop {
-        let candidate = if n == 1 { name.clone() } else { format!("{stem}~{n}{ext}") };
-        match images.iter().find(|f| f.name == candidate) {
-            None => {
-                images.push(OutFile { name: candidate.clone(), bytes });
-                return candidate;
+/// The images going beside the .obj, and what is there already.
+struct Beside<'a> {
+    images: Vec<OutFile>,
+    taken: &'a dyn Fn(&str, &[u8]) -> bool,
+}
+
+impl Beside<'_> {
+    /// Adds an image under `name` (once: materials share textures) and gives the name; a
+    /// different image already under that name, among these or in the folder, gets a numbered
+    /// one instead.
+    fn add(&mut self, name: String, bytes: Vec<u8>) -> String {
+        let (stem, ext) = name.rsplit_once('.').map_or((name.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
+        let mut n = 1;
+        loop {
+            let candidate = if n == 1 { name.clone() } else { format!("{stem}~{n}{ext}") };
+            match self.images.iter().find(|f| f.name == candidate) {
+                // Past this many names the last is used whatever the folder holds: a `taken`
+                // that never says no must not make the export try for ever.
+                None if n > 100_000 || !(self.taken)(&candidate, &bytes) => {
+                    self.images.push(OutFile { name: candidate.clone(), bytes });
+                    return candidate;
+                }
+                Some(f) if f.bytes == bytes => return candidate,
+                _ => n += 1,
             }
-            Some(f) if f.bytes == bytes => return candidate,
-            Some(_) => n += 1,
         }
     }
 }
