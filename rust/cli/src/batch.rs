@@ -122,7 +122,7 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'static str>>, Failure> {
     let bytes = read_file(&job.input)?;
     if let Some(source) = crate::convert::import_source(&job.input.to_string_lossy()) {
-        let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output))?;
+        let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output), &job.output)?;
         write_file(&job.output, &out.main)?;
         write_beside(&job.output, &out.beside)?;
         return Ok(crate::report::import_warnings(warnings));

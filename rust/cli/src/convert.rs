@@ -161,14 +161,15 @@ pub fn import_source(input: &str) -> Option<cobweb_interop::Source> {
 }
 
 /// A glTF or OBJ input → a trueSpace file (binary unless told), its textures written beside
-/// it. The files the model refers to are looked up beside the input.
-pub fn import_bytes(bytes: &[u8], input: &Path, source: cobweb_interop::Source, format: Format, stem: &str) -> Result<(Output, Vec<String>), Failure> {
+/// it (at `output`). The files the model refers to are looked up beside the input.
+pub fn import_bytes(bytes: &[u8], input: &Path, source: cobweb_interop::Source, format: Format, stem: &str, output: &Path) -> Result<(Output, Vec<String>), Failure> {
     let flavour = match format {
         Format::Caligari(f) => f.unwrap_or(Flavour::Binary),
         _ => return Err(Failure::Other("a glTF or OBJ input converts to a trueSpace file (.cob or .scn) only".into())),
     };
     let dir = input.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
-    let imported = cobweb_interop::to_cob(bytes, source, stem, &cobweb_interop::DirectoryFiles(dir), flavour).map_err(|e| Failure::Other(e.to_string()))?;
+    let taken = |name: &str, bytes: &[u8]| taken(&folder_of(output).join(name), bytes);
+    let imported = cobweb_interop::to_cob_beside(bytes, source, stem, &cobweb_interop::DirectoryFiles(dir), flavour, &taken).map_err(|e| Failure::Other(e.to_string()))?;
     let mut files = imported.files.into_iter();
     let main = files.next().map(|f| f.bytes).unwrap_or_default();
     Ok((Output { main: Main::Bytes(main), beside: files.collect() }, imported.warnings))
@@ -183,7 +184,7 @@ pub fn run_single(input: &str, output: &str, format: Format, reporter: Reporter)
         }
         if let Some(source) = import_source(input).filter(|_| input != STDIO) {
             let bytes = read_input(input)?;
-            let (out, warnings) = import_bytes(&bytes, Path::new(input), source, format, &stem_of(Path::new(output)))?;
+            let (out, warnings) = import_bytes(&bytes, Path::new(input), source, format, &stem_of(Path::new(output)), Path::new(output))?;
             reporter.warnings(&name, &crate::report::import_warnings(warnings));
             write_output(output, &out.main)?;
             return write_beside(Path::new(output), &out.beside);

@@ -71,8 +71,33 @@ fn an_obj_export_writes_over_no_other_file_and_gives_each_models_own_texture_its
     std::fs::write(mine.join("dwarf.jpg"), b"the user's own picture").unwrap();
     let run = cobweb(&["convert", a.to_str().unwrap(), mine.join("dwarf.obj").to_str().unwrap()]);
     assert_eq!(run.code, 0, "{}", run.stderr);
-    assert_eq!(std::fs::read(mine.join("dwarf.jpg")).unwrap(), b"the user's own picture", "not written over");
+    assert!(std::fs::read(mine.join("dwarf.jpg")).unwrap() == b"the user's own picture", "the user's dwarf.jpg is not written over");
     assert_eq!(shown(&mine, "dwarf"), ["a's face", "the axe"], "the dwarf's own face, under another name");
+}
+
+#[test]
+fn an_import_writes_over_no_other_file_beside_the_cob_and_names_its_texture_as_written() {
+    // Hand-made: a textured OBJ triangle whose MTL names `skin.jpg` (the corpus's axe.jpg under
+    // that name), converted into a folder where a user's own `skin.jpg` is already.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("t.obj"), "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n").unwrap();
+    std::fs::write(dir.path().join("t.mtl"), "newmtl a\nKd 1 1 1\nmap_Kd skin.jpg\n").unwrap();
+    let skin = std::fs::read(corpus_file("textures/axe.jpg")).unwrap();
+    std::fs::write(dir.path().join("skin.jpg"), &skin).unwrap();
+    let out = dir.path().join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("skin.jpg"), b"the user's own picture").unwrap();
+    let run = cobweb(&["convert", dir.path().join("t.obj").to_str().unwrap(), out.join("t.cob").to_str().unwrap(), "--flavour", "ascii"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(std::fs::read(out.join("skin.jpg")).unwrap() == b"the user's own picture", "the user's skin.jpg is not written over");
+    assert!(std::fs::read(out.join("skin~2.jpg")).is_ok_and(|b| b == skin), "the texture is written under another name");
+    let cob = String::from_utf8_lossy(&std::fs::read(out.join("t.cob")).unwrap()).into_owned();
+    assert!(cob.contains("skin~2.jpg") && !cob.contains("skin.jpg"), "the .cob names the file written");
+    assert!(run.stderr.contains("skin~2.jpg"), "and says so: {}", run.stderr);
+    // Again into the same folder: the same bytes are there now, so the same names.
+    let again = cobweb(&["convert", dir.path().join("t.obj").to_str().unwrap(), out.join("t.cob").to_str().unwrap(), "--flavour", "ascii"]);
+    assert_eq!(again.code, 0, "{}", again.stderr);
+    assert!(!out.join("skin~3.jpg").exists());
 }
 
 #[test]

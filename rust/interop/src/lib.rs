@@ -87,6 +87,13 @@ impl Source {
 /// (`stem.cob`, or `stem.scn` when there are lights), `files` gives what the model refers to.
 /// Nothing is produced unless the whole model converts.
 pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, flavour: cobweb_codec::Flavour) -> Result<Imported, ImportError> {
+    to_cob_beside(bytes, source, stem, files, flavour, &|_, _| false)
+}
+
+/// [`to_cob`] into a folder that may hold files already: `taken(name, bytes)` says a file of that
+/// name is there with other bytes, and a texture is then given a numbered name (which the
+/// trueSpace file names) rather than written over it.
+pub fn to_cob_beside(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, flavour: cobweb_codec::Flavour, taken: &dyn Fn(&str, &[u8]) -> bool) -> Result<Imported, ImportError> {
     let (mut scene, mut warnings) = match source {
         Source::Gltf => {
             let r = gltf_in::read(bytes, files)?;
@@ -98,6 +105,7 @@ pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, 
         }
     };
     warnings.extend(cob_build::storable_image_names(&mut scene.images));
+    warnings.extend(unclaimed_names(&mut scene.images, taken));
     let mut built = cob_build::build(&scene);
     if flavour == cobweb_codec::Flavour::Ascii {
         cob_build::integer_free_colours(&mut built.file);
@@ -112,4 +120,28 @@ pub fn to_cob(bytes: &[u8], source: Source, stem: &str, files: &dyn FileSource, 
     let mut out = vec![OutFile { name: format!("{stem}.{ext}"), bytes: written.bytes }];
     out.extend(scene.images.into_iter().filter(|i| !i.bytes.is_empty()).map(|i| OutFile { name: i.name, bytes: i.bytes }));
     Ok(Imported { files: out, warnings, counts: built.counts })
+}
+
+/// Renames each image to be written whose name `taken` says holds other bytes where it goes:
+/// `name~2.ext`, `name~3.ext`..., unique among the others whatever their case.
+fn unclaimed_names(images: &mut [import::ImageIn], taken: &dyn Fn(&str, &[u8]) -> bool) -> Vec<String> {
+    let mut warnings = Vec::new();
+    for i in 0..images.len() {
+        if images[i].bytes.is_empty() || !taken(&images[i].name, &images[i].bytes) {
+            continue;
+        }
+        let old = images[i].name.clone();
+        let (stem, ext) = old.rsplit_once('.').map_or((old.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
+        // Past this many names the last is used: a `taken` that never says no must not hang.
+        for n in 2..=100_000 {
+            let candidate = format!("{stem}~{n}{ext}");
+            let among = images.iter().any(|o| o.name.eq_ignore_ascii_case(&candidate));
+            if !among && (n == 100_000 || !taken(&candidate, &images[i].bytes)) {
+                warnings.push(format!("the texture {old} is written as {candidate}: where the trueSpace file goes, {old} holds another file"));
+                images[i].name = candidate;
+                break;
+            }
+        }
+    }
+    warnings
 }
