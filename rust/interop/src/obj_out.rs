@@ -168,7 +168,7 @@ impl Beside<'_> {
             match self.images.iter().find(|f| f.name == candidate) {
                 // Past this many names the last is used whatever the folder holds: a `taken`
                 // that never says no must not make the export try for ever.
-                None if n > 100_000 || !(self.taken)(&candidate, &bytes) => {
+                None if n > 10_000 || !(self.taken)(&candidate, &bytes) => {
                     self.images.push(OutFile { name: candidate.clone(), bytes });
                     return candidate;
                 }

@@ -15,9 +15,21 @@ fuzz_target!(|data: &[u8]| {
     let Ok(decoded) = cobweb_codec::read_for_conversion(data, &mut |_, _| {}) else { return };
     // Without textures, and with every texture found a cut-out (the map_d mask, an overlay's
     // composite, and on the way back the texture given its mask's alpha).
-    let resolvers: [&dyn cobweb_gltf::TextureResolver; 2] = [&cobweb_gltf::NoTextures, &Found];
-    for textures in resolvers {
-        let Ok(obj) = cobweb_interop::obj_out::to_obj(&decoded.file, "fuzz", textures) else { continue };
+    // With textures, into a folder where every first name is taken by other bytes: each image
+    // goes under a numbered name, and the .mtl must name those.
+    let never = |_: &str, _: &[u8]| false;
+    let first_names_taken = |name: &str, _: &[u8]| !name.contains('~');
+    let runs: [(&dyn cobweb_gltf::TextureResolver, &dyn Fn(&str, &[u8]) -> bool, bool); 2] = [(&cobweb_gltf::NoTextures, &never, false), (&Found, &first_names_taken, true)];
+    for (textures, taken, found) in runs {
+        let Ok(obj) = cobweb_interop::obj_out::to_obj_beside(&decoded.file, "fuzz", textures, taken) else { continue };
+        if found {
+            let mtl = String::from_utf8_lossy(&obj.files[1].bytes);
+            for map in mtl.lines().filter(|l| l.starts_with("map_")) {
+                let name = map.rsplit(' ').next().unwrap_or_default();
+                assert!(obj.files[2..].iter().any(|f| f.name == name), "{map}: the image is beside the .obj");
+                assert!(name.contains('~'), "{map}: not a taken name");
+            }
+        }
         if obj.counts.triangles > 0 {
             // The .mtl (and any texture) beside it, as a user would keep them.
             let beside = FileSet(obj.files[1..].iter().map(|f| (f.name.clone(), f.bytes.clone())).collect());
