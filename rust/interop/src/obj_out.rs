@@ -158,21 +158,22 @@ struct Beside<'a> {
 
 impl Beside<'_> {
     /// Adds an image under `name` (once: materials share textures) and gives the name; a
-    /// different image already under that name, among these or in the folder, gets a numbered
-    /// one instead.
+    /// different image already under that name, among these (whatever the case: Windows and
+    /// macOS folders take `Skin.bmp` for `skin.bmp`) or in the folder, gets a numbered one
+    /// instead.
     fn add(&mut self, name: String, bytes: Vec<u8>) -> String {
         let (stem, ext) = name.rsplit_once('.').map_or((name.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
         let mut n = 1;
         loop {
             let candidate = if n == 1 { name.clone() } else { format!("{stem}~{n}{ext}") };
-            match self.images.iter().find(|f| f.name == candidate) {
+            match self.images.iter().find(|f| f.name.eq_ignore_ascii_case(&candidate)) {
                 // Past this many names the last is used whatever the folder holds: a `taken`
                 // that never says no must not make the export try for ever.
                 None if n > 10_000 || !(self.taken)(&candidate, &bytes) => {
                     self.images.push(OutFile { name: candidate.clone(), bytes });
                     return candidate;
                 }
-                Some(f) if f.bytes == bytes => return candidate,
+                Some(f) if f.bytes == bytes => return f.name.clone(),
                 _ => n += 1,
             }
         }

@@ -271,21 +271,26 @@ fn a_texture_no_browser_shows_goes_beside_the_obj_as_a_png_and_the_others_byte_f
 
 #[test]
 fn two_different_images_of_one_name_are_both_kept_beside_the_obj() {
-    // Two textures in different folders, both "skin.bmp": the second gets a numbered name.
+    // Three textures in different folders, "skin.bmp" twice and "SKIN.BMP" (one file to a
+    // Windows or macOS folder): each after the first gets a numbered name.
     struct ByFolder;
     impl cobweb_gltf::TextureResolver for ByFolder {
         fn find(&self, path: &[u8]) -> Option<cobweb_gltf::Image> {
-            let red = if path.starts_with(b"C:\\a\\") { 200 } else { 90 };
+            let (red, name) = match path.get(3) {
+                Some(b'a') => (200, "skin.bmp"),
+                Some(b'b') => (90, "skin.bmp"),
+                _ => (30, "SKIN.BMP"),
+            };
             let mut out = std::io::Cursor::new(Vec::new());
             image::RgbImage::from_pixel(4, 4, image::Rgb([red, 60, 60])).write_to(&mut out, image::ImageFormat::Bmp).expect("BMP");
-            Some(cobweb_gltf::Image { name: "skin.bmp".into(), bytes: out.into_inner() })
+            Some(cobweb_gltf::Image { name: name.into(), bytes: out.into_inner() })
         }
     }
     use cobweb_codec::{Body, ChunkType, Facet, Material, Shader, TextureMap};
     use cobweb_testkit::{chunk, end, file, mesh_of, node};
     let quad = |name: &str| mesh_of(8, node(name, 0), vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]], vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], vec![(0, 0, vec![(0, 0), (1, 1), (2, 2)])], 0, 0);
     let mut chunks = Vec::new();
-    for (k, folder) in ["a", "b"].into_iter().enumerate() {
+    for (k, folder) in ["a", "b", "c"].into_iter().enumerate() {
         let id = 10 * (k as u32 + 1);
         chunks.push(chunk(&ChunkType::POLH.0, 0, 8, id, 0, Body::PolH(quad(folder))));
         let mut m = Material::plain(0, Shader::Phong, Facet::Faceted, [1.0, 1.0, 1.0]);
@@ -296,8 +301,8 @@ fn two_different_images_of_one_name_are_both_kept_beside_the_obj() {
     let exported = cobweb_interop::obj_out::to_obj(&file(chunks), "skins", &ByFolder).expect("OBJ");
     let mtl = String::from_utf8(exported.files[1].bytes.clone()).expect("UTF-8");
     let maps: Vec<&str> = mtl.lines().filter(|l| l.starts_with("map_")).collect();
-    assert_eq!(maps, ["map_Kd skin.bmp", "map_Kd skin~2.bmp"], "{mtl}");
+    assert_eq!(maps, ["map_Kd skin.bmp", "map_Kd skin~2.bmp", "map_Kd SKIN~3.BMP"], "{mtl}");
     let names: Vec<&str> = exported.files[2..].iter().map(|f| f.name.as_str()).collect();
-    assert_eq!(names, ["skin.bmp", "skin~2.bmp"]);
+    assert_eq!(names, ["skin.bmp", "skin~2.bmp", "SKIN~3.BMP"]);
     assert_ne!(exported.files[2].bytes, exported.files[3].bytes);
 }
