@@ -7,6 +7,7 @@ import validator from 'gltf-validator';
 import type { Download, Page } from '@playwright/test';
 import { TEXTURES, exportOf, infoOf, objOf, openError, withDocument } from './support/codec';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test, type DropFile } from './support/fixtures';
+import { leafModel } from './support/leaf';
 
 // spider_4_3_ascii.cob has no BitM chunk: its card shows our own render instead.
 const NAMES = ['molecule.cob', 'molecule_ascii.cob', 'spider_4_3_ascii.cob', 'spider_6_6.cob', 'history/molecule_ascii.pre-5819.cob'];
@@ -374,4 +375,32 @@ test('convert all to STL and OBJ: each file as the codec writes it, an OBJ with 
       expect(same(objs[made.name]!, made.bytes), `${made.name} is the codec's bytes`).toBe(true);
     }
   }
+});
+
+test('convert all to OBJ puts each model\'s textures beside its .obj: found in the drop, a TGA as a PNG with its mask', async ({ page }) => {
+  // The dwarf with its JPEGs in cd/textures, and the hand-made leaf (support/leaf.ts) with its
+  // TGA cut-out beside it, in one zip.
+  await openViewer(page);
+  const [dwarf, ...textures] = fromCorpus('dwarf.cob', 'textures/dwarf.jpg', 'textures/axe.jpg');
+  const { cob: leaf, tga } = leafModel();
+  const inZip: Record<string, Uint8Array> = { 'cd/dwarf.cob': dwarf!.bytes, 'cd/leaf.cob': leaf.bytes, 'cd/leaf.tga': tga.bytes };
+  for (const texture of textures) inZip[`cd/textures/${texture.name}`] = texture.bytes;
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zipSync(inZip) }]);
+  await allRead(page, 2);
+  await page.locator('[data-testid=convert-format]').selectOption('obj');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const entries = zipEntries(await download.path());
+  expect(Object.keys(entries).sort()).toEqual(['cd/axe.jpg', 'cd/dwarf.jpg', 'cd/dwarf.mtl', 'cd/dwarf.obj', 'cd/leaf.mtl', 'cd/leaf.obj', 'cd/leaf.png', 'cd/leaf_alpha.png']);
+  // Each model's files are what the codec writes of it with the drop's textures.
+  for (const [file, stem] of [[dwarf!, 'dwarf'], [leaf, 'leaf']] as const) {
+    const made = withDocument(file.name, file.bytes, (doc) => {
+      doc.set_folder('cd');
+      for (const [path, bytes] of Object.entries(inZip)) if (!path.endsWith('.cob')) doc.add_texture(path, bytes);
+      return doc.obj(stem) as { name: string; bytes: Uint8Array }[];
+    });
+    for (const f of made) expect(same(entries[`cd/${f.name}`]!, f.bytes), `${f.name} is the codec's bytes`).toBe(true);
+  }
+  const mtl = new TextDecoder().decode(entries['cd/leaf.mtl']);
+  expect(mtl).toMatch(/^map_Kd leaf\.png$/m);
+  expect(mtl).toMatch(/^map_d leaf_alpha\.png$/m);
 });

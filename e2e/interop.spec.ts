@@ -6,6 +6,7 @@ import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import type { Page } from '@playwright/test';
 import { exportOf, glbWith, importOf, infoOf, objOf } from './support/codec';
+import { leafModel } from './support/leaf';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test } from './support/fixtures';
 
 async function download(page: Page, testid: string): Promise<{ name: string; bytes: Uint8Array }> {
@@ -53,16 +54,6 @@ test('a dropped GLB is converted into a .cob, shown, and offered with its textur
   expect(same(entries['hero.cob']!, expected[0]!.bytes), 'the .cob is the codec\'s bytes').toBe(true);
   expect(Object.keys(entries)).toEqual(expect.arrayContaining(['dwarf.jpg', 'axe.jpg']));
 });
-
-/** An 8 × 8 32-bit TGA: a green disc, its outside clear. */
-function leafTga(): Uint8Array {
-  const out = new Uint8Array(18 + 8 * 8 * 4);
-  Object.assign(out, { 2: 2, 12: 8, 14: 8, 16: 32, 17: 8 });
-  for (let y = 0; y < 8; y++) {
-    for (let x = 0; x < 8; x++) out.set([30, 170, 40, (x - 3.5) ** 2 + (y - 3.5) ** 2 < 9 ? 255 : 0], 18 + (y * 8 + x) * 4);
-  }
-  return out;
-}
 
 /** Renders an OBJ with three.js's own OBJLoader and MTLLoader in a page of its own (`files`
  *  served beside it), head on, the clear colour black; the pixels at the middle and a corner. */
@@ -120,19 +111,15 @@ window.rendered = { middle: at(32, 32), corner: at(2, 2), warnings };
 }
 
 test("a cut-out TGA texture's OBJ zip renders textured in three.js's OBJ and MTL loaders, the cut-out clear", async ({ page }) => {
-  // A quad whose 32-bit TGA is a green disc clear outside, imported from an OBJ into a .cob
-  // (trueSpace keeps the TGA and shows its alpha as transparency), then dropped with its TGA.
-  // Its OBJ zip must load in a browser as it is: no browser decodes a TGA, so a map_Kd naming
-  // one leaves three.js's material untextured.
-  const obj = 'mtllib leaf.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3 4/4\n';
-  const beside = [{ name: 'leaf.mtl', bytes: new TextEncoder().encode('newmtl leaf\nKd 1 1 1\nmap_Kd leaf.tga\n') }, { name: 'leaf.tga', bytes: leafTga() }];
-  const [cob, ...images] = importOf('leaf.obj', new TextEncoder().encode(obj), 'binary', beside);
-  expect(images.map((f) => f.name)).toEqual(['leaf.tga']);
+  // The hand-made leaf (support/leaf.ts), dropped with its TGA. Its OBJ zip must load in a
+  // browser as it is: no browser decodes a TGA, so a map_Kd naming one leaves three.js's
+  // material untextured.
+  const { cob, tga } = leafModel();
   await openViewer(page);
-  await dropFiles(page, [cob!, ...images]);
+  await dropFiles(page, [cob, tga]);
   await settled(page);
   const zip = unzipSync((await download(page, 'download-obj')).bytes);
-  const stem = cob!.name.replace(/\.cob$/, '');
+  const stem = cob.name.replace(/\.cob$/, '');
   const mtl = new TextDecoder().decode(zip[`${stem}.mtl`]);
   expect(mtl).toMatch(/^map_Kd \S+\.png$/m);
   expect(mtl).toMatch(/^map_d \S+\.png$/m);

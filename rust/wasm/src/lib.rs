@@ -270,6 +270,19 @@ impl Document {
         Ok(named_files(exported.files))
     }
 
+    /// [`Document::obj`] for a folder that holds files already: `taken(name, bytes)` is true when
+    /// `name` there holds other bytes, and the image then goes under a numbered name (the
+    /// "convert all" zip, where models of one folder may each bring their own `skin.bmp`).
+    pub fn obj_beside(&mut self, stem: &str, taken: &js_sys::Function) -> Result<js_sys::Array, JsError> {
+        let taken = |name: &str, bytes: &[u8]| {
+            let answer = taken.call2(&JsValue::NULL, &JsValue::from_str(name), &js_sys::Uint8Array::from(bytes));
+            answer.ok().and_then(|v| v.as_bool()).unwrap_or(false)
+        };
+        let exported = cobweb_interop::obj_out::to_obj_beside(&self.decoded.file, stem, &self.textures(), &taken).map_err(|e| error(&self.name, &e))?;
+        self.last_warnings = exported.warnings.into_iter().map(Warning::erased).collect();
+        Ok(named_files(exported.files))
+    }
+
     /// Binary STL of every object, in trueSpace's world space.
     pub fn stl(&mut self) -> Result<Vec<u8>, JsError> {
         let exported = cobweb_interop::stl_out::to_stl(&self.decoded.file, "model").map_err(|e| error(&self.name, &e))?;

@@ -56,6 +56,10 @@ export async function unzip(request: Extract<Request, { kind: 'unzip' }>): Promi
   post({ kind: 'unzipped', job: request.job, files });
 }
 
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  return a.length === b.length && a.every((v, i) => v === b[i]);
+}
+
 async function openDocument(file: FilePayload, textures: FilePayload[]): Promise<Document> {
   const doc = await openBlob(file.name, file.blob);
   try {
@@ -191,9 +195,13 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
   await loadWasm();
   const zip = new ZipBlob();
   const taken = new Set<string>();
+  // What the OBJs' textures put in the zip, by lower-cased path: a model's texture of the same
+  // name and bytes is written once; one of other bytes gets a numbered name, which its .mtl names.
+  const images = new Map<string, Uint8Array>();
   const failures: ConvertFailure[] = [];
-  // GLB and glTF carry their textures inside; the trueSpace files name theirs, which go beside them.
-  const embeds = format === 'glb' || format === 'gltf';
+  // GLB and glTF carry their textures inside, and an OBJ's go beside it (converted where no
+  // browser shows them, with masks); the trueSpace files name theirs, which go beside them.
+  const embeds = format === 'glb' || format === 'gltf' || format === 'obj';
   let converted = 0;
   for (const [done, item] of items.entries()) {
     if (request.testHooks && item.file.name === TEST_CONVERT_HANG_NAME) {
@@ -206,12 +214,24 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
       const doc = await openDocument(item.file, embeds ? request.textures : []);
       try {
         if (format === 'obj') {
-          // The .obj and its .mtl, side by side; the textures go beside them once, below.
+          // The .obj, its .mtl and its textures, side by side.
           const folder = out.slice(0, out.lastIndexOf('/') + 1);
           const stem = out.slice(folder.length).replace(/\.obj$/, '');
-          const [main, ...beside] = doc.obj(stem) as { name: string; bytes: Uint8Array }[];
+          const takenHere = (name: string, bytes: Uint8Array): boolean => {
+            const key = (folder + name).toLowerCase();
+            const there = images.get(key);
+            return there ? !sameBytes(there, bytes) : taken.has(key);
+          };
+          const [main, mtl, ...beside] = doc.obj_beside(stem, takenHere) as { name: string; bytes: Uint8Array }[];
           if (main) zip.add(out, main.bytes, true);
-          for (const f of beside) zip.add(uniquePath(folder + f.name, taken), f.bytes, true);
+          if (mtl) zip.add(uniquePath(folder + mtl.name, taken), mtl.bytes, true);
+          for (const f of beside) {
+            const key = (folder + f.name).toLowerCase();
+            if (images.has(key)) continue;
+            images.set(key, f.bytes);
+            taken.add(key);
+            zip.add(folder + f.name, f.bytes, false);
+          }
         } else {
           zip.add(out, convert(doc, format), format === 'gltf' || format === 'cob-ascii');
         }
