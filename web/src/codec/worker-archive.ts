@@ -201,7 +201,7 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
   const failures: ConvertFailure[] = [];
   // GLB and glTF carry their textures inside, and an OBJ's go beside it (converted where no
   // browser shows them, with masks); the trueSpace files name theirs, which go beside them.
-  const embeds = format === 'glb' || format === 'gltf' || format === 'obj';
+  const carriesTextures = format === 'glb' || format === 'gltf' || format === 'obj';
   let converted = 0;
   for (const [done, item] of items.entries()) {
     if (request.testHooks && item.file.name === TEST_CONVERT_HANG_NAME) {
@@ -211,7 +211,7 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
     }
     const out = uniquePath(convertedPath(item.path, format), taken);
     try {
-      const doc = await openDocument(item.file, embeds ? request.textures : []);
+      const doc = await openDocument(item.file, carriesTextures ? request.textures : []);
       try {
         if (format === 'obj') {
           // The .obj, its .mtl and its textures, side by side.
@@ -244,7 +244,7 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
     }
     post({ kind: 'convert-step', job, done: done + 1, total: items.length, path: item.path });
   }
-  if (!embeds) {
+  if (!carriesTextures) {
     for (const texture of request.textures) zip.add(uniquePath(texture.path ?? texture.name, taken), await bytesOf(texture.blob), false);
   }
   post({ kind: 'converted-all', job, result: { zip: zip.finish(), converted, failures } });
