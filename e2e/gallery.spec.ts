@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { unzipSync, zipSync } from 'fflate';
 import validator from 'gltf-validator';
 import type { Download, Page } from '@playwright/test';
-import { TEXTURES, exportOf, infoOf, objOf, openError, withDocument } from './support/codec';
+import { TEXTURES, exportOf, importOf, infoOf, objOf, openError, withDocument } from './support/codec';
 import { dropFiles, expect, fromCorpus, openViewer, settled, test, type DropFile } from './support/fixtures';
 import { leafModel } from './support/leaf';
 
@@ -403,4 +403,41 @@ test('convert all to OBJ puts each model\'s textures beside its .obj: found in t
   const mtl = new TextDecoder().decode(entries['cd/leaf.mtl']);
   expect(mtl).toMatch(/^map_Kd leaf\.png$/m);
   expect(mtl).toMatch(/^map_d leaf_alpha\.png$/m);
+});
+
+test('convert all to OBJ gives two models of one folder whose textures share a name their own images', async ({ page }) => {
+  // Two hand-made quads in cd/: b is the leaf (support/leaf.ts), naming leaf.tga, which its OBJ
+  // gets as leaf.png; a names leaf.png, a grey PNG (the leaf's own mask, as the codec writes it)
+  // dropped beside it. Both want leaf.png beside their .obj, with other pixels.
+  const { cob: b, tga } = leafModel();
+  const grey = objOf('leaf.cob', b.bytes, 'leaf', [tga]).find((f) => f.name === 'leaf_alpha.png')!.bytes;
+  const quad = 'mtllib q.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl q\nf 1/1 2/2 3/3 4/4\n';
+  const [imported] = importOf('q.obj', new TextEncoder().encode(quad), 'ascii', [{ name: 'q.mtl', bytes: new TextEncoder().encode('newmtl q\nKd 1 1 1\nmap_Kd leaf.png\n') }, { name: 'leaf.png', bytes: grey }]);
+  // The import names a PNG's BMP (leaf.bmp): renamed in place, the same length, so each chunk's
+  // Size holds.
+  const a = imported!.bytes.slice();
+  const bmp = new TextEncoder().encode('leaf.bmp');
+  for (let at = 0; at + bmp.length <= a.length; at++) {
+    if (bmp.every((c, k) => a[at + k] === c)) a.set(new TextEncoder().encode('leaf.png'), at);
+  }
+  const inZip: Record<string, Uint8Array> = { 'cd/a.cob': a, 'cd/b.cob': b.bytes, 'cd/leaf.png': grey, 'cd/leaf.tga': tga.bytes };
+  await openViewer(page);
+  await dropFiles(page, [{ name: 'cd.zip', bytes: zipSync(inZip) }]);
+  await allRead(page, 2);
+  await page.locator('[data-testid=convert-format]').selectOption('obj');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
+  const entries = zipEntries(await download.path());
+  expect(Object.keys(entries).sort()).toEqual(['cd/a.mtl', 'cd/a.obj', 'cd/b.mtl', 'cd/b.obj', 'cd/leaf.png', 'cd/leaf_alpha.png', 'cd/leaf~2.png']);
+  for (const [stem, bytes] of [['a', a], ['b', b.bytes]] as const) {
+    // The image the model's own OBJ download would carry, and the one its .mtl names in the zip.
+    const alone = withDocument(`${stem}.cob`, bytes, (doc) => {
+      doc.set_folder('cd');
+      doc.add_texture('cd/leaf.png', grey);
+      doc.add_texture('cd/leaf.tga', tga.bytes);
+      return doc.obj(stem) as { name: string; bytes: Uint8Array }[];
+    }).find((f) => f.name === 'leaf.png')!;
+    const named = new TextDecoder().decode(entries[`cd/${stem}.mtl`]).match(/^map_Kd (\S+)$/m)?.[1];
+    expect(named, `${stem}.mtl names a colour map`).toBeTruthy();
+    expect(same(entries[`cd/${named}`]!, alone.bytes), `${stem}.mtl's ${named} is its own image`).toBe(true);
+  }
 });
