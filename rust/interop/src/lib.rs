@@ -9,6 +9,7 @@
 //! written by the codec's own writers in either flavour, textures beside it ([`image_out`]).
 
 pub mod cob_build;
+pub mod file_names;
 pub mod gltf_accessor;
 pub mod gltf_in;
 pub mod image_out;
@@ -131,17 +132,9 @@ fn unclaimed_names(images: &mut [import::ImageIn], taken: &dyn Fn(&str, &[u8]) -
             continue;
         }
         let old = images[i].name.clone();
-        let (stem, ext) = old.rsplit_once('.').map_or((old.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
-        // Past this many names the last is used: a `taken` that never says no must not hang.
-        for n in 2..=10_000 {
-            let candidate = format!("{stem}~{n}{ext}");
-            let among = images.iter().any(|o| o.name.eq_ignore_ascii_case(&candidate));
-            if !among && (n == 10_000 || !taken(&candidate, &images[i].bytes)) {
-                warnings.push(format!("the texture {old} is written as {candidate}: where the trueSpace file goes, {old} holds another file"));
-                images[i].name = candidate;
-                break;
-            }
-        }
+        let candidate = file_names::first_free(&old, |c| c != old && !images.iter().any(|o| o.name.eq_ignore_ascii_case(c)) && !taken(c, &images[i].bytes));
+        warnings.push(format!("the texture {old} is written as {candidate}: where the trueSpace file goes, {old} holds another file"));
+        images[i].name = candidate;
     }
     warnings
 }

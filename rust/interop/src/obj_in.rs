@@ -149,13 +149,10 @@ fn same_file(a: &str, b: &str) -> bool {
 /// The index of `image` among the files written beside the .cob: materials share a texture, but
 /// one texture given different masks by two materials is two images, the second numbered.
 fn add_image(images: &mut Vec<ImageIn>, mut image: ImageIn) -> usize {
-    let (stem, ext) = image.name.rsplit_once('.').map_or((image.name.clone(), String::new()), |(s, e)| (s.to_string(), format!(".{e}")));
-    for n in 2.. {
-        match images.iter().position(|i| i.name.eq_ignore_ascii_case(&image.name)) {
-            None => break,
-            Some(i) if images[i].bytes == image.bytes => return i,
-            Some(_) => image.name = format!("{stem}~{n}{ext}"),
-        }
+    let among = |images: &[ImageIn], c: &str| images.iter().position(|i| i.name.eq_ignore_ascii_case(c));
+    image.name = crate::file_names::first_free(&image.name, |c| among(images, c).is_none_or(|i| images[i].bytes == image.bytes));
+    if let Some(i) = among(images, &image.name) {
+        return i;
     }
     images.push(image);
     images.len() - 1

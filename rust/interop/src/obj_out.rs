@@ -162,21 +162,16 @@ impl Beside<'_> {
     /// macOS folders take `Skin.bmp` for `skin.bmp`) or in the folder, gets a numbered one
     /// instead.
     fn add(&mut self, name: String, bytes: Vec<u8>) -> String {
-        let (stem, ext) = name.rsplit_once('.').map_or((name.as_str(), String::new()), |(s, e)| (s, format!(".{e}")));
-        let mut n = 1;
-        loop {
-            let candidate = if n == 1 { name.clone() } else { format!("{stem}~{n}{ext}") };
-            match self.images.iter().find(|f| f.name.eq_ignore_ascii_case(&candidate)) {
-                // Past this many names the last is used whatever the folder holds: a `taken`
-                // that never says no must not make the export try for ever.
-                None if n > 10_000 || !(self.taken)(&candidate, &bytes) => {
-                    self.images.push(OutFile { name: candidate.clone(), bytes });
-                    return candidate;
-                }
-                Some(f) if f.bytes == bytes => return f.name.clone(),
-                _ => n += 1,
-            }
+        let among = |images: &[OutFile], c: &str| images.iter().position(|f| f.name.eq_ignore_ascii_case(c));
+        let chosen = crate::file_names::first_free(&name, |c| match among(&self.images, c) {
+            Some(i) => self.images[i].bytes == bytes,
+            None => !(self.taken)(c, &bytes),
+        });
+        if let Some(i) = among(&self.images, &chosen) {
+            return self.images[i].name.clone();
         }
+        self.images.push(OutFile { name: chosen.clone(), bytes });
+        chosen
     }
 }
 
