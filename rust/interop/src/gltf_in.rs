@@ -169,15 +169,7 @@ pub fn read(bytes: &[u8], files: &dyn FileSource) -> Result<Read, ImportError> {
     for image in images {
         image_index.push(image.map(|i| {
             // Two images of one name would overwrite each other beside the .cob.
-            let mut name = i.name.clone();
-            let mut n = 2;
-            while kept_images.iter().any(|k: &ImageIn| k.name.eq_ignore_ascii_case(&name)) {
-                name = match i.name.rsplit_once('.') {
-                    Some((stem, ext)) => format!("{stem}_{n}.{ext}"),
-                    None => format!("{}_{n}", i.name),
-                };
-                n += 1;
-            }
+            let name = crate::file_names::first_free(&i.name, |c| !kept_images.iter().any(|k: &ImageIn| k.name.eq_ignore_ascii_case(c)));
             kept_images.push(ImageIn { name, bytes: i.bytes });
             kept_images.len() - 1
         }));

@@ -463,3 +463,41 @@ fn a_name_truespace_cannot_store_is_written_with_question_marks_and_said_once() 
     }).collect();
     assert_eq!(names, ["???", "Würfel"]);
 }
+
+#[test]
+fn two_gltf_images_of_one_name_go_beside_the_cob_as_two_files_the_second_numbered() {
+    // Two embedded PNGs (data URIs) both named `skin.png`, one red and one blue, on two
+    // materials: written as one `skin.bmp` they would overwrite each other beside the .cob. The
+    // second is `skin~2.bmp`, numbered as every other file written beside another is.
+    let bin = triangle_bin();
+    let data = |rgb: [u8; 3]| {
+        let mut png = std::io::Cursor::new(Vec::new());
+        image::RgbaImage::from_pixel(2, 2, image::Rgba([rgb[0], rgb[1], rgb[2], 255])).write_to(&mut png, image::ImageFormat::Png).expect("PNG");
+        format!("data:image/png;base64,{}", base64::Engine::encode(&base64::engine::general_purpose::STANDARD, png.into_inner()))
+    };
+    let uri = format!("data:application/octet-stream;base64,{}", base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &bin));
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0,1]}}],"nodes":[{{"mesh":0,"name":"red"}},{{"mesh":1,"name":"blue"}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":2}},"indices":1,"material":0}}]}},{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":2}},"indices":1,"material":1}}]}}],
+"materials":[{{"pbrMetallicRoughness":{{"baseColorTexture":{{"index":0}}}}}},{{"pbrMetallicRoughness":{{"baseColorTexture":{{"index":1}}}}}}],
+"textures":[{{"source":0}},{{"source":1}}],"images":[{{"name":"skin.png","uri":"{}"}},{{"name":"skin.png","uri":"{}"}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},
+{{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}},{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC2"}}],
+"bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":6}}],
+"buffers":[{{"byteLength":44,"uri":"{uri}"}}]}}"#,
+        data([255, 0, 0]),
+        data([0, 0, 255])
+    );
+    let done = to_cob(json.as_bytes(), Source::Gltf, "g", &NoFiles, Flavour::Binary).expect("converts");
+    let names: Vec<&str> = done.files.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(names, ["g.cob", "skin.bmp", "skin~2.bmp"]);
+    let red = |i: usize| image::load_from_memory(&done.files[i].bytes).expect("a BMP").to_rgb8().get_pixel(0, 0).0;
+    assert_eq!([red(1), red(2)], [[255, 0, 0], [0, 0, 255]]);
+    let file = cobweb_codec::read(&done.files[0].bytes).expect("reads back").file;
+    let mut textures: Vec<Vec<u8>> = file.chunks.iter().filter_map(|c| match &c.body {
+        cobweb_codec::Body::Material(m) => m.texture.as_ref().map(|t| t.path.clone()),
+        _ => None,
+    }).collect();
+    textures.sort();
+    assert_eq!(textures, [b"skin.bmp".to_vec(), b"skin~2.bmp".to_vec()]);
+}
