@@ -350,9 +350,14 @@ test('convert all to GLB embeds each model\'s textures from the drop, as the cod
   expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
 });
 
-test('convert all to STL and OBJ: each file as the codec writes it, an OBJ with its .mtl', async ({ page }) => {
+test('convert all to STL and OBJ: each file as the codec writes it, an OBJ with its .mtl, a second of one name numbered', async ({ page }) => {
   await openViewer(page);
-  const files = fromCorpus('molecule.cob', 'spider_6_6.cob');
+  // The spider dropped a second time as `Molecule.scn`: its STL and OBJ would take the name of
+  // molecule.cob's (one name on Windows and macOS, where a zip is often unpacked), so they are
+  // `Molecule~2.*`, numbered as the CLI's batch and every texture beside another are.
+  const [molecule, spider] = fromCorpus('molecule.cob', 'spider_6_6.cob');
+  const files = [molecule!, spider!, { name: 'Molecule.scn', bytes: spider!.bytes }];
+  const out: Record<string, string> = { 'molecule.cob': 'molecule', 'spider_6_6.cob': 'spider_6_6', 'Molecule.scn': 'Molecule~2' };
   await dropFiles(page, files);
   await allRead(page, files.length);
   const format = page.locator('[data-testid=convert-format]');
@@ -360,17 +365,17 @@ test('convert all to STL and OBJ: each file as the codec writes it, an OBJ with 
   await format.selectOption('stl');
   const [stl] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
   const stls = zipEntries(await stl.path());
-  expect(Object.keys(stls).sort()).toEqual(['molecule.stl', 'spider_6_6.stl']);
+  expect(Object.keys(stls).sort()).toEqual(['Molecule~2.stl', 'molecule.stl', 'spider_6_6.stl']);
   for (const file of files) {
-    expect(same(stls[file.name.replace(/\.cob$/, '.stl')]!, exportOf(file.name, file.bytes, 'stl')), `${file.name}: the STL is the codec's bytes`).toBe(true);
+    expect(same(stls[`${out[file.name]}.stl`]!, exportOf(file.name, file.bytes, 'stl')), `${file.name}: the STL is the codec's bytes`).toBe(true);
   }
 
   await format.selectOption('obj');
   const [obj] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
   const objs = zipEntries(await obj.path());
-  expect(Object.keys(objs).sort()).toEqual(['molecule.mtl', 'molecule.obj', 'spider_6_6.mtl', 'spider_6_6.obj']);
+  expect(Object.keys(objs).sort()).toEqual(['Molecule~2.mtl', 'Molecule~2.obj', 'molecule.mtl', 'molecule.obj', 'spider_6_6.mtl', 'spider_6_6.obj']);
   for (const file of files) {
-    const stem = file.name.replace(/\.cob$/, '');
+    const stem = out[file.name]!;
     for (const made of objOf(file.name, file.bytes, stem, [])) {
       expect(same(objs[made.name]!, made.bytes), `${made.name} is the codec's bytes`).toBe(true);
     }

@@ -18,6 +18,8 @@ use crate::report::{error_line, guarded, to_stderr, Failure, Reporter};
 pub struct Job {
     pub input: PathBuf,
     pub output: PathBuf,
+    /// Why `output` is not the name the input would get (another input has that one).
+    pub renamed: Option<String>,
 }
 
 fn is_caligari_name(path: &Path) -> bool {
@@ -85,7 +87,10 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
 pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec<(String, Failure)>) {
     let mut jobs = Vec::new();
     let mut failures = Vec::new();
-    let mut claimed: HashMap<PathBuf, PathBuf> = HashMap::new();
+    // By lower-cased path: `Chair.glb` and `chair.glb` are one file on Windows and macOS, where
+    // the folder may go next.
+    let mut claimed: HashMap<String, PathBuf> = HashMap::new();
+    let key = |p: &Path| p.to_string_lossy().to_lowercase();
     for input in inputs {
         let path = PathBuf::from(input);
         let (root, files) = if path.is_dir() {
@@ -103,16 +108,24 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
             continue;
         };
         for file in files {
-            let output = output_path(out_dir, root.as_deref(), &file, format);
+            let wanted = output_path(out_dir, root.as_deref(), &file, format);
             let name = file.display().to_string();
-            if let Some(other) = claimed.get(&output) {
-                let text = format!("{} would also be written by {}", output.display(), other.display());
-                failures.push((name, Failure::Other(text)));
-            } else if same_file(&file, &output) {
+            // Two inputs of one relative path (two folders' `chair.cob`): the second is numbered,
+            // as a texture beside another is, rather than failed or written over the first.
+            let (output, renamed) = match claimed.get(&key(&wanted)) {
+                None => (wanted, None),
+                Some(other) => {
+                    let leaf = wanted.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                    let chosen = wanted.with_file_name(cobweb_interop::file_names::first_free(&leaf, |c| !claimed.contains_key(&key(&wanted.with_file_name(c)))));
+                    let note = format!("written as {}: {} is {}'s", chosen.display(), wanted.display(), other.display());
+                    (chosen, Some(note))
+                }
+            };
+            if same_file(&file, &output) {
                 failures.push((name, Failure::Other(format!("the output {} is the input itself", output.display()))));
             } else {
-                claimed.insert(output.clone(), file.clone());
-                jobs.push(Job { input: file, output });
+                claimed.insert(key(&output), file.clone());
+                jobs.push(Job { input: file, output, renamed });
             }
         }
     }
@@ -120,6 +133,12 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
 }
 
 fn convert_job(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'static str>>, Failure> {
+    let mut warnings = job.renamed.iter().map(|message| cobweb_codec::Warning { code: crate::report::RENAMED, place: Default::default(), message: message.clone() }).collect::<Vec<_>>();
+    warnings.extend(convert_file(job, format)?);
+    Ok(warnings)
+}
+
+fn convert_file(job: &Job, format: Format) -> Result<Vec<cobweb_codec::Warning<&'static str>>, Failure> {
     let bytes = read_file(&job.input)?;
     if let Some(source) = crate::convert::import_source(&job.input.to_string_lossy()) {
         let (out, warnings) = crate::convert::import_bytes(&bytes, &job.input, source, format, &stem_of(&job.output), &job.output)?;
@@ -174,8 +193,10 @@ pub fn run(inputs: &[String], out_dir: &Path, format: Format, reporter: Reporter
     let mut job_failures = failed.into_inner().unwrap_or_default();
     job_failures.sort_by(|a, b| a.0.cmp(&b.0));
     let converted = jobs.len() - job_failures.len();
+    // Inputs refused before converting (unreadable, the output its own input) count too.
+    let inputs = jobs.len() + failures.len();
     failures.extend(job_failures);
-    let mut summary = format!("converted {converted} of {} files into {}", jobs.len(), out_dir.display());
+    let mut summary = format!("converted {converted} of {inputs} files into {}", out_dir.display());
     if failures.is_empty() {
         reporter.note(&summary);
         return true;

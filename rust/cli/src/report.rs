@@ -125,8 +125,9 @@ pub fn error_line(file: &str, what: &dyn fmt::Display) -> String {
 }
 
 pub fn warning_line<C: Code>(file: &str, w: &Warning<C>) -> String {
-    if w.code.as_str() == IMPORT {
-        // An import's notes name their place in the message (`meshes[2]`, `line 12`).
+    if [IMPORT, RENAMED].contains(&w.code.as_str()) {
+        // An import's notes name their place in the message (`meshes[2]`, `line 12`); a
+        // renamed output has none in the input.
         return format!("warning: {file}: {}", w.message);
     }
     format!("warning: {file}: {w}")
@@ -134,6 +135,9 @@ pub fn warning_line<C: Code>(file: &str, w: &Warning<C>) -> String {
 
 /// The code of an importer's notes (glTF or OBJ into trueSpace), which are plain sentences.
 pub const IMPORT: &str = "import";
+
+/// The code of a batch's note that an output got a numbered name, another input having its own.
+pub const RENAMED: &str = "output-renamed";
 
 /// An importer's notes as warnings, so that they are printed (and counted past ten) as the
 /// others are.

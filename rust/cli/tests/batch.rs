@@ -59,10 +59,14 @@ fn files_and_folders_mix_and_flavours_keep_their_extension() {
 }
 
 #[test]
-fn two_inputs_that_would_write_the_same_output_fail_the_second() {
+fn two_inputs_of_one_output_name_both_convert_the_second_numbered_and_said() {
+    // Two folders' `dwarf.cob` (the corpus dwarf and a molecule under that name) and a third
+    // input `DWARF.cob`, one file with the first on Windows and macOS: written as dwarf.gltf,
+    // dwarf~2.gltf and DWARF~3.gltf, each rename said, nothing failed.
     let work = tempfile::tempdir().unwrap();
     let out_dir = work.path().join("out");
     copy("molecule.cob", &work.path().join("x/dwarf.cob"));
+    copy("molecule.cob", &work.path().join("y/DWARF.cob"));
     let run = cobweb(&[
         "convert",
         "--to",
@@ -71,10 +75,33 @@ fn two_inputs_that_would_write_the_same_output_fail_the_second() {
         out_dir.to_str().unwrap(),
         &corpus_file("dwarf.cob"),
         work.path().join("x/dwarf.cob").to_str().unwrap(),
+        work.path().join("y/DWARF.cob").to_str().unwrap(),
     ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(run.stderr.contains("converted 3 of 3 files"), "{}", run.stderr);
+    let renamed: Vec<&str> = run.stderr.lines().filter(|l| l.contains("written as")).collect();
+    assert_eq!(renamed.len(), 2, "{}", run.stderr);
+    for (output, input) in [("dwarf~2.gltf", "x/dwarf.cob"), ("DWARF~3.gltf", "y/DWARF.cob")] {
+        assert!(renamed.iter().any(|l| l.contains(output) && l.contains(input)), "{output}: {renamed:?}");
+    }
+    let meshes = |name: &str| {
+        let json: serde_json::Value = serde_json::from_slice(&std::fs::read(out_dir.join(name)).unwrap()).unwrap();
+        json["meshes"].as_array().map_or(0, Vec::len)
+    };
+    let dwarf = meshes("dwarf.gltf");
+    assert_eq!(meshes("dwarf~2.gltf"), meshes("DWARF~3.gltf"), "both molecules");
+    assert_ne!(dwarf, meshes("dwarf~2.gltf"), "the first is the dwarf, not written over");
+}
+
+#[test]
+fn an_input_refused_before_converting_counts_in_the_summary() {
+    // A missing input and a readable one: "converted 1 of 2", not "1 of 1; 1 failed".
+    let work = tempfile::tempdir().unwrap();
+    let out_dir = work.path().join("out");
+    let missing = work.path().join("gone.cob");
+    let run = cobweb(&["convert", "--to", "glb", "--out-dir", out_dir.to_str().unwrap(), &corpus_file("molecule.cob"), missing.to_str().unwrap()]);
     assert_eq!(run.code, 1, "{}", run.stderr);
-    assert!(run.stderr.contains("would also be written"), "{}", run.stderr);
-    assert!(out_dir.join("dwarf.gltf").is_file());
+    assert!(run.stderr.contains("converted 1 of 2 files"), "{}", run.stderr);
 }
 
 #[test]

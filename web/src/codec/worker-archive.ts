@@ -179,12 +179,14 @@ class ZipBlob {
   }
 }
 
-/** Two dropped files of the same relative path get `name (2).ext`, so no entry hides another. */
+/** A second entry of one path (`a.cob` and `A.scn` both make `a.glb`, one file once unpacked on
+ *  Windows or macOS) gets `a~2.glb`, as the CLI's batch and a texture beside another do, so no
+ *  entry hides another. */
 function uniquePath(path: string, taken: Set<string>): string {
   let candidate = path;
   for (let n = 2; taken.has(candidate.toLowerCase()); n++) {
     const dot = path.lastIndexOf('.');
-    candidate = dot > path.lastIndexOf('/') ? `${path.slice(0, dot)} (${n})${path.slice(dot)}` : `${path} (${n})`;
+    candidate = dot > path.lastIndexOf('/') ? `${path.slice(0, dot)}~${n}${path.slice(dot)}` : `${path}~${n}`;
   }
   taken.add(candidate.toLowerCase());
   return candidate;
