@@ -413,7 +413,8 @@ test('convert all to OBJ puts each model\'s textures beside its .obj: found in t
 test('convert all to OBJ gives two models of one folder whose textures share a name their own images', async ({ page }) => {
   // Two hand-made quads in cd/: b is the leaf (support/leaf.ts), naming leaf.tga, which its OBJ
   // gets as leaf.png; a names leaf.png, a grey PNG (the leaf's own mask, as the codec writes it)
-  // dropped beside it. Both want leaf.png beside their .obj, with other pixels.
+  // dropped beside it. Both want leaf.png beside their .obj, with other pixels. c is a again:
+  // its leaf.png, the same bytes as a's, is written once and named by both .mtl files.
   const { cob: b, tga } = leafModel();
   const grey = objOf('leaf.cob', b.bytes, 'leaf', [tga]).find((f) => f.name === 'leaf_alpha.png')!.bytes;
   const quad = 'mtllib q.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl q\nf 1/1 2/2 3/3 4/4\n';
@@ -425,15 +426,15 @@ test('convert all to OBJ gives two models of one folder whose textures share a n
   for (let at = 0; at + bmp.length <= a.length; at++) {
     if (bmp.every((c, k) => a[at + k] === c)) a.set(new TextEncoder().encode('leaf.png'), at);
   }
-  const inZip: Record<string, Uint8Array> = { 'cd/a.cob': a, 'cd/b.cob': b.bytes, 'cd/leaf.png': grey, 'cd/leaf.tga': tga.bytes };
+  const inZip: Record<string, Uint8Array> = { 'cd/a.cob': a, 'cd/b.cob': b.bytes, 'cd/c.cob': a, 'cd/leaf.png': grey, 'cd/leaf.tga': tga.bytes };
   await openViewer(page);
   await dropFiles(page, [{ name: 'cd.zip', bytes: zipSync(inZip) }]);
-  await allRead(page, 2);
+  await allRead(page, 3);
   await page.locator('[data-testid=convert-format]').selectOption('obj');
   const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator('[data-testid=convert-all]').click()]);
   const entries = zipEntries(await download.path());
-  expect(Object.keys(entries).sort()).toEqual(['cd/a.mtl', 'cd/a.obj', 'cd/b.mtl', 'cd/b.obj', 'cd/leaf.png', 'cd/leaf_alpha.png', 'cd/leaf~2.png']);
-  for (const [stem, bytes] of [['a', a], ['b', b.bytes]] as const) {
+  expect(Object.keys(entries).sort()).toEqual(['cd/a.mtl', 'cd/a.obj', 'cd/b.mtl', 'cd/b.obj', 'cd/c.mtl', 'cd/c.obj', 'cd/leaf.png', 'cd/leaf_alpha.png', 'cd/leaf~2.png']);
+  for (const [stem, bytes] of [['a', a], ['b', b.bytes], ['c', a]] as const) {
     // The image the model's own OBJ download would carry, and the one its .mtl names in the zip.
     const alone = withDocument(`${stem}.cob`, bytes, (doc) => {
       doc.set_folder('cd');

@@ -56,8 +56,21 @@ export async function unzip(request: Extract<Request, { kind: 'unzip' }>): Promi
   post({ kind: 'unzipped', job: request.job, files });
 }
 
-function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
-  return a.length === b.length && a.every((v, i) => v === b[i]);
+/** A 53-bit digest of `bytes` with their length (cyrb53, public domain: two multiply-xor lanes),
+ *  so that convert-all remembers each texture it wrote without holding its bytes, which the zip's
+ *  Blob already holds (on disk, where it is large). Called from the codec's synchronous callback,
+ *  where SubtleCrypto's promise cannot be awaited. */
+function digest(bytes: Uint8Array): string {
+  let h1 = 0xdeadbeef;
+  let h2 = 0x41c6ce57;
+  for (let i = 0; i < bytes.length; i++) {
+    const b = bytes[i]!;
+    h1 = Math.imul(h1 ^ b, 2654435761);
+    h2 = Math.imul(h2 ^ b, 1597334677);
+  }
+  h1 = Math.imul(h1 ^ (h1 >>> 16), 2246822507) ^ Math.imul(h2 ^ (h2 >>> 13), 3266489909);
+  h2 = Math.imul(h2 ^ (h2 >>> 16), 2246822507) ^ Math.imul(h1 ^ (h1 >>> 13), 3266489909);
+  return `${bytes.length}:${(4294967296 * (2097151 & h2) + (h1 >>> 0)).toString(36)}`;
 }
 
 async function openDocument(file: FilePayload, textures: FilePayload[]): Promise<Document> {
@@ -197,9 +210,10 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
   await loadWasm();
   const zip = new ZipBlob();
   const taken = new Set<string>();
-  // What the OBJs' textures put in the zip, by lower-cased path: a model's texture of the same
-  // name and bytes is written once; one of other bytes gets a numbered name, which its .mtl names.
-  const images = new Map<string, Uint8Array>();
+  // What the OBJs' textures put in the zip, by lower-cased path, as their digests: a model's
+  // texture of the same name and bytes is written once; one of other bytes gets a numbered name,
+  // which its .mtl names.
+  const images = new Map<string, string>();
   const failures: ConvertFailure[] = [];
   // GLB and glTF carry their textures inside, and an OBJ's go beside it (converted where no
   // browser shows them, with masks); the trueSpace files name theirs, which go beside them.
@@ -222,7 +236,7 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
           const takenHere = (name: string, bytes: Uint8Array): boolean => {
             const key = (folder + name).toLowerCase();
             const there = images.get(key);
-            return there ? !sameBytes(there, bytes) : taken.has(key);
+            return there ? there !== digest(bytes) : taken.has(key);
           };
           const [main, mtl, ...beside] = doc.obj_beside(stem, takenHere) as { name: string; bytes: Uint8Array }[];
           if (main) zip.add(out, main.bytes, true);
@@ -230,7 +244,7 @@ export async function convertAll(request: Extract<Request, { kind: 'convert-all'
           for (const f of beside) {
             const key = (folder + f.name).toLowerCase();
             if (images.has(key)) continue;
-            images.set(key, f.bytes);
+            images.set(key, digest(f.bytes));
             taken.add(key);
             zip.add(folder + f.name, f.bytes, false);
           }
