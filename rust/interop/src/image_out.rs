@@ -8,6 +8,17 @@ use image::DynamicImage;
 
 use crate::import::ImageIn;
 
+/// The file name an image is written under: the base name of `name` (a URI path, an image's
+/// name, an MTL's path), or `texture` when that is empty.
+fn file_name(name: &str) -> &str {
+    let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
+    if base.is_empty() {
+        "texture"
+    } else {
+        base
+    }
+}
+
 fn stem_and_ext(name: &str) -> (&str, String) {
     match name.rsplit_once('.') {
         Some((stem, ext)) if !stem.is_empty() && !ext.contains('/') => (stem, ext.to_ascii_lowercase()),
@@ -18,8 +29,7 @@ fn stem_and_ext(name: &str) -> (&str, String) {
 /// The file name is the base name of `name` (a URI path or an image name). `keep_alpha`: the
 /// image's transparent parts are meant to be (a glTF MASK or BLEND material uses it).
 pub fn for_truespace(name: &str, bytes: Vec<u8>, keep_alpha: bool) -> Result<ImageIn, String> {
-    let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
-    let base = if base.is_empty() { "texture" } else { base };
+    let base = file_name(name);
     let (stem, ext) = stem_and_ext(base);
     match image::guess_format(&bytes) {
         Ok(image::ImageFormat::Jpeg) => {
@@ -136,8 +146,7 @@ pub fn with_mask(name: &str, bytes: Vec<u8>, mask_name: &str, mask: &[u8]) -> (R
     for (p, a) in rgba.pixels_mut().zip(alpha) {
         p[3] = a;
     }
-    let base = name.rsplit(['/', '\\']).next().unwrap_or(name).trim();
-    let base = if base.is_empty() { "texture" } else { base };
+    let base = file_name(name);
     let (stem, _) = stem_and_ext(base);
     (written(base, stem, &DynamicImage::ImageRgba8(rgba), true), None)
 }
