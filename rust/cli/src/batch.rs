@@ -114,6 +114,8 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
             // as a texture beside another is, rather than failed or written over the first.
             let (output, renamed) = match claimed.get(&key(&wanted)) {
                 None => (wanted, None),
+                // The same file given twice (itself and its folder, say) is converted once.
+                Some(other) if same_file(other, &file) => continue,
                 Some(other) => {
                     let leaf = wanted.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
                     let chosen = wanted.with_file_name(cobweb_interop::file_names::first_free(&leaf, |c| !claimed.contains_key(&key(&wanted.with_file_name(c)))));

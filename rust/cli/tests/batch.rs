@@ -94,6 +94,21 @@ fn two_inputs_of_one_output_name_both_convert_the_second_numbered_and_said() {
 }
 
 #[test]
+fn a_file_given_twice_is_converted_once() {
+    // The molecule by itself and again inside its folder, which is also given: one output.
+    let work = tempfile::tempdir().unwrap();
+    let out_dir = work.path().join("out");
+    let file = work.path().join("in/molecule.cob");
+    copy("molecule.cob", &file);
+    let dir = work.path().join("in");
+    let run = cobweb(&["convert", "--to", "glb", "--out-dir", out_dir.to_str().unwrap(), file.to_str().unwrap(), dir.to_str().unwrap(), file.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(run.stderr.contains("converted 1 of 1 files"), "{}", run.stderr);
+    let outputs: Vec<_> = std::fs::read_dir(&out_dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(outputs, ["molecule.glb"]);
+}
+
+#[test]
 fn an_input_refused_before_converting_counts_in_the_summary() {
     // A missing input and a readable one: "converted 1 of 2", not "1 of 1; 1 failed".
     let work = tempfile::tempdir().unwrap();
