@@ -1,7 +1,7 @@
 //! `cobweb convert --to T --out-dir DIR INPUT...`: many files, in parallel, one failure never
 //! stopping the others.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -85,51 +85,65 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
 
 /// Turns the command line's inputs into jobs; inputs that cannot be used become failures.
 pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec<(String, Failure)>) {
-    let mut jobs = Vec::new();
     let mut failures = Vec::new();
+    let mut found: Vec<(Option<PathBuf>, PathBuf)> = Vec::new();
+    for input in inputs {
+        let path = PathBuf::from(input);
+        if path.is_dir() {
+            let mut files = Vec::new();
+            walk(&path, &mut files, &mut failures);
+            if files.is_empty() {
+                failures.push((input.clone(), Failure::Other("no .cob or .scn files in this folder".into())));
+            }
+            found.extend(files.into_iter().map(|f| (Some(path.clone()), f)));
+        } else if path.exists() {
+            found.push((None, path));
+        } else {
+            let error = std::io::Error::from(std::io::ErrorKind::NotFound);
+            failures.push((input.clone(), Failure::Io { action: "read", path: input.clone(), error }));
+        }
+    }
+    // Every input by its real path: no output is written over one (a batch into the folder it
+    // reads would otherwise replace one input with another's conversion).
+    let sources: HashSet<PathBuf> = found.iter().filter_map(|(_, f)| std::fs::canonicalize(f).ok()).collect();
+    let is_source = |p: &Path| std::fs::canonicalize(p).is_ok_and(|c| sources.contains(&c));
     // By lower-cased path: `Chair.glb` and `chair.glb` are one file on Windows and macOS, where
     // the folder may go next.
     let mut claimed: HashMap<String, PathBuf> = HashMap::new();
     let key = |p: &Path| p.to_string_lossy().to_lowercase();
-    for input in inputs {
-        let path = PathBuf::from(input);
-        let (root, files) = if path.is_dir() {
-            let mut found = Vec::new();
-            walk(&path, &mut found, &mut failures);
-            if found.is_empty() {
-                failures.push((input.clone(), Failure::Other("no .cob or .scn files in this folder".into())));
-            }
-            (Some(path.clone()), found)
-        } else if path.exists() {
-            (None, vec![path.clone()])
-        } else {
-            let error = std::io::Error::from(std::io::ErrorKind::NotFound);
-            failures.push((input.clone(), Failure::Io { action: "read", path: input.clone(), error }));
+    let mut jobs = Vec::new();
+    for (root, file) in found {
+        let wanted = output_path(out_dir, root.as_deref(), &file, format);
+        if same_file(&file, &wanted) {
+            failures.push((file.display().to_string(), Failure::Other(format!("the output {} is the input itself", wanted.display()))));
             continue;
-        };
-        for file in files {
-            let wanted = output_path(out_dir, root.as_deref(), &file, format);
-            let name = file.display().to_string();
-            // Two inputs of one relative path (two folders' `chair.cob`): the second is numbered,
-            // as a texture beside another is, rather than failed or written over the first.
-            let (output, renamed) = match claimed.get(&key(&wanted)) {
-                None => (wanted, None),
-                // The same file given twice (itself and its folder, say) is converted once.
-                Some(other) if same_file(other, &file) => continue,
-                Some(other) => {
-                    let leaf = wanted.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                    let chosen = wanted.with_file_name(cobweb_interop::file_names::first_free(&leaf, |c| !claimed.contains_key(&key(&wanted.with_file_name(c)))));
-                    let note = format!("written as {}: {} is {}'s", chosen.display(), wanted.display(), other.display());
-                    (chosen, Some(note))
-                }
-            };
-            if same_file(&file, &output) {
-                failures.push((name, Failure::Other(format!("the output {} is the input itself", output.display()))));
-            } else {
-                claimed.insert(key(&output), file.clone());
-                jobs.push(Job { input: file, output, renamed });
-            }
         }
+        let holder = claimed.get(&key(&wanted)).cloned();
+        // The same file given twice (itself and its folder, say) is converted once.
+        if holder.as_ref().is_some_and(|other| same_file(other, &file)) {
+            continue;
+        }
+        // Two inputs of one relative path (two folders' `chair.cob`), or an output that is
+        // another input: numbered, as a texture beside another is, rather than failed or
+        // written over.
+        let (output, renamed) = if holder.is_none() && !is_source(&wanted) {
+            (wanted, None)
+        } else {
+            let leaf = wanted.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let free = |c: &str| {
+                let candidate = wanted.with_file_name(c);
+                !claimed.contains_key(&key(&candidate)) && !is_source(&candidate)
+            };
+            let chosen = wanted.with_file_name(cobweb_interop::file_names::first_free(&leaf, free));
+            let why = match holder {
+                Some(other) => format!("{} is {}'s", wanted.display(), other.display()),
+                None => format!("{} is an input of this batch", wanted.display()),
+            };
+            let note = format!("written as {}: {why}", chosen.display());
+            (chosen, Some(note))
+        };
+        claimed.insert(key(&output), file.clone());
+        jobs.push(Job { input: file, output, renamed });
     }
     (jobs, failures)
 }

@@ -109,6 +109,26 @@ fn a_file_given_twice_is_converted_once() {
 }
 
 #[test]
+fn no_output_is_written_over_another_input_of_the_batch() {
+    // Binary files into the folder of the first input: its own output would be itself (refused,
+    // as before), and the second input's, `dir/x.cob`, is the first input: written as
+    // `dir/x~2.cob` instead, said, and the first input left as it was.
+    let work = tempfile::tempdir().unwrap();
+    let dir = work.path().join("dir");
+    let first = dir.join("x.cob");
+    let second = work.path().join("other/x.cob");
+    copy("molecule.cob", &first);
+    copy("spider_6_6.cob", &second);
+    let before = std::fs::read(&first).unwrap();
+    let run = cobweb(&["convert", "--to", "binary", "--out-dir", dir.to_str().unwrap(), first.to_str().unwrap(), second.to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains("is the input itself"), "{}", run.stderr);
+    assert!(run.stderr.contains("x~2.cob") && run.stderr.contains("is an input of this batch"), "{}", run.stderr);
+    assert_eq!(std::fs::read(&first).unwrap(), before, "the first input is untouched");
+    assert_eq!(std::fs::read(dir.join("x~2.cob")).unwrap(), std::fs::read(&second).unwrap(), "the spider, binary as it was");
+}
+
+#[test]
 fn an_input_refused_before_converting_counts_in_the_summary() {
     // A missing input and a readable one: "converted 1 of 2", not "1 of 1; 1 failed".
     let work = tempfile::tempdir().unwrap();
