@@ -60,7 +60,8 @@ Single file:  cobweb convert INPUT OUTPUT [--flavour ascii|binary]
               --flavour ascii); the files it refers to are looked up beside it, and its
               textures are written beside the output.
 Batch:        cobweb convert --to glb|gltf|ascii|binary|obj|stl --out-dir DIR INPUT...
-              Folders are searched recursively for .cob and .scn files; output files keep
+              Folders are searched recursively for .cob and .scn files (not DIR itself,
+              when it lies inside one); output files keep
               their path relative to the folder given (a second input of one path, or of
               one path but for case, or an output that is another input, gets a numbered
               name, NAME~2.glb, and a warning).

@@ -29,8 +29,13 @@ fn is_caligari_name(path: &Path) -> bool {
         .unwrap_or(false)
 }
 
-/// Every .cob/.scn below `dir` (symlinked folders are not followed, so no loops), sorted.
-fn walk(dir: &Path, found: &mut Vec<PathBuf>, failures: &mut Vec<(String, Failure)>) {
+/// Every .cob/.scn below `dir` (symlinked folders are not followed, so no loops), sorted, but
+/// none in `skip`, the output folder (by its real path): a batch run again into a folder inside
+/// its input would take the last run's outputs for inputs.
+fn walk(dir: &Path, skip: Option<&Path>, found: &mut Vec<PathBuf>, failures: &mut Vec<(String, Failure)>) {
+    if skip.is_some_and(|skip| std::fs::canonicalize(dir).is_ok_and(|d| d == skip)) {
+        return;
+    }
     let entries = match std::fs::read_dir(dir) {
         Ok(entries) => entries,
         Err(error) => {
@@ -46,7 +51,7 @@ fn walk(dir: &Path, found: &mut Vec<PathBuf>, failures: &mut Vec<(String, Failur
     paths.sort();
     for (path, is_dir) in paths {
         if is_dir {
-            walk(&path, found, failures);
+            walk(&path, skip, found, failures);
         } else if is_caligari_name(&path) && path.is_file() {
             found.push(path);
         }
@@ -87,11 +92,12 @@ pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Fo
 pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec<(String, Failure)>) {
     let mut failures = Vec::new();
     let mut found: Vec<(Option<PathBuf>, PathBuf)> = Vec::new();
+    let skip = std::fs::canonicalize(out_dir).ok();
     for input in inputs {
         let path = PathBuf::from(input);
         if path.is_dir() {
             let mut files = Vec::new();
-            walk(&path, &mut files, &mut failures);
+            walk(&path, skip.as_deref(), &mut files, &mut failures);
             if files.is_empty() {
                 failures.push((input.clone(), Failure::Other("no .cob or .scn files in this folder".into())));
             }

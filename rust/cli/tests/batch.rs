@@ -129,6 +129,23 @@ fn no_output_is_written_over_another_input_of_the_batch() {
 }
 
 #[test]
+fn a_batch_run_again_into_a_folder_inside_its_input_does_not_take_its_outputs_for_inputs() {
+    // `--out-dir in/out in/` twice: the second run searches in/ but not in/out/, so it converts
+    // the molecule once more into in/out/molecule.cob, the same bytes, and nothing else.
+    let work = tempfile::tempdir().unwrap();
+    let input = work.path().join("in");
+    let out_dir = input.join("out");
+    copy("molecule.cob", &input.join("molecule.cob"));
+    for _ in 0..2 {
+        let run = cobweb(&["convert", "--to", "binary", "--out-dir", out_dir.to_str().unwrap(), input.to_str().unwrap()]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        assert!(run.stderr.contains("converted 1 of 1 files"), "{}", run.stderr);
+    }
+    let outputs: Vec<_> = std::fs::read_dir(&out_dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(outputs, ["molecule.cob"]);
+}
+
+#[test]
 fn an_input_refused_before_converting_counts_in_the_summary() {
     // A missing input and a readable one: "converted 1 of 2", not "1 of 1; 1 failed".
     let work = tempfile::tempdir().unwrap();
