@@ -41,7 +41,7 @@ pub enum Command {
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
-    /// Files to describe (`-` reads standard input)
+    /// Files to describe, and folders, searched recursively for .cob and .scn files (`-` reads standard input)
     #[arg(required = true, value_name = "FILE")]
     pub files: Vec<String>,
 
@@ -88,7 +88,7 @@ pub struct ConvertArgs {
 
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
-    /// Files to check (`-` reads standard input)
+    /// Files to check, and folders, searched recursively for .cob and .scn files (`-` reads standard input)
     #[arg(required = true, value_name = "FILE")]
     pub files: Vec<String>,
 }

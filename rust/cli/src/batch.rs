@@ -22,42 +22,6 @@ pub struct Job {
     pub renamed: Option<String>,
 }
 
-fn is_caligari_name(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .map(|e| e.eq_ignore_ascii_case("cob") || e.eq_ignore_ascii_case("scn"))
-        .unwrap_or(false)
-}
-
-/// Every .cob/.scn below `dir` (symlinked folders are not followed, so no loops), sorted, but
-/// none in `skip`, the output folder (by its real path): a batch run again into a folder inside
-/// its input would take the last run's outputs for inputs.
-fn walk(dir: &Path, skip: Option<&Path>, found: &mut Vec<PathBuf>, failures: &mut Vec<(String, Failure)>) {
-    if skip.is_some_and(|skip| std::fs::canonicalize(dir).is_ok_and(|d| d == skip)) {
-        return;
-    }
-    let entries = match std::fs::read_dir(dir) {
-        Ok(entries) => entries,
-        Err(error) => {
-            let name = dir.display().to_string();
-            failures.push((name.clone(), Failure::Io { action: "list", path: name, error }));
-            return;
-        }
-    };
-    let mut paths: Vec<(PathBuf, bool)> = entries
-        .filter_map(|e| e.ok())
-        .map(|e| (e.path(), e.file_type().map(|t| t.is_dir()).unwrap_or(false)))
-        .collect();
-    paths.sort();
-    for (path, is_dir) in paths {
-        if is_dir {
-            walk(&path, skip, found, failures);
-        } else if is_caligari_name(&path) && path.is_file() {
-            found.push(path);
-        }
-    }
-}
-
 /// The output name for `input`, found under `root` (a folder given on the command line) or
 /// given directly (`root` None): the relative path is kept, the extension follows the format.
 pub fn output_path(out_dir: &Path, root: Option<&Path>, input: &Path, format: Format) -> PathBuf {
@@ -97,9 +61,9 @@ pub fn plan(inputs: &[String], out_dir: &Path, format: Format) -> (Vec<Job>, Vec
         let path = PathBuf::from(input);
         if path.is_dir() {
             let mut files = Vec::new();
-            walk(&path, skip.as_deref(), &mut files, &mut failures);
+            crate::folders::caligari_files(&path, skip.as_deref(), &mut files, &mut failures);
             if files.is_empty() {
-                failures.push((input.clone(), Failure::Other("no .cob or .scn files in this folder".into())));
+                failures.push((input.clone(), Failure::Other(crate::folders::NONE_FOUND.into())));
             }
             found.extend(files.into_iter().map(|f| (Some(path.clone()), f)));
         } else if path.exists() {

@@ -11,6 +11,7 @@ mod args;
 mod batch;
 mod convert;
 mod files;
+mod folders;
 mod info;
 mod report;
 mod validate;
@@ -81,9 +82,15 @@ fn main() {
     let cli = Cli::parse();
     let reporter = Reporter { quiet: cli.quiet, all_warnings: cli.all_warnings };
     let ok = match &cli.command {
-        Command::Info(args) => info::run(&args.files, args.json, reporter),
+        Command::Info(args) => {
+            let (files, listed) = folders::expand(&args.files, reporter);
+            info::run(&files, args.json, reporter) && listed
+        }
         Command::Convert(args) => run_convert(args, reporter),
-        Command::Validate(args) => validate::run(&args.files, reporter),
+        Command::Validate(args) => {
+            let (files, listed) = folders::expand(&args.files, reporter);
+            validate::run(&files, reporter) && listed
+        }
         Command::SynthSphere(args) => run_synth(args, reporter),
     };
     std::process::exit(if ok { 0 } else { 1 });

@@ -106,6 +106,24 @@ fn one_json_document_per_file_in_order() {
 }
 
 #[test]
+fn a_folder_gives_one_json_document_per_truespace_file_below_it() {
+    // `cobweb info --json cd/`: the dwarf in a subfolder and the ASCII molecule at the top, in
+    // the order a sorted walk finds them; the thumbnail beside them is not a model.
+    let work = tempfile::tempdir().unwrap();
+    let cd = work.path().join("cd");
+    std::fs::create_dir_all(cd.join("dwarves")).unwrap();
+    std::fs::copy(corpus_file("dwarf.cob"), cd.join("dwarves/dwarf.cob")).unwrap();
+    std::fs::copy(corpus_file("molecule_ascii.cob"), cd.join("molecule.cob")).unwrap();
+    std::fs::write(cd.join("molecule.jpg"), [0xff, 0xd8, 0xff]).unwrap();
+    let run = cobweb(&["info", "--json", cd.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let docs: Vec<Value> = run.stdout_text().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let names: Vec<&str> = docs.iter().map(|d| d["file"].as_str().unwrap()).collect();
+    assert_eq!(names, [cd.join("dwarves/dwarf.cob").to_str().unwrap(), cd.join("molecule.cob").to_str().unwrap()]);
+    assert_eq!(count_of(&docs[0], "PolH"), count_of(&info_json(&corpus_file("dwarf.cob")), "PolH"));
+}
+
+#[test]
 fn text_output_lists_the_tree() {
     let run = cobweb(&["info", &corpus_file("molecule.cob")]);
     assert_eq!(run.code, 0, "{}", run.stderr);

@@ -109,3 +109,29 @@ fn each_structural_problem_is_reported_with_its_place() {
         assert!(!run.stderr.contains("face 0 "), "face 0 is fine: {}", run.stderr);
     }
 }
+
+#[test]
+fn a_folder_is_searched_for_truespace_files_and_each_is_checked() {
+    // `cobweb validate archive/`: the molecule at the top, the spider two folders down and a
+    // text file beside them; each model gets its line, the text file none. An empty folder is
+    // an error of its own, and the exit code says so.
+    let work = tempfile::tempdir().unwrap();
+    let archive = work.path().join("archive");
+    std::fs::create_dir_all(archive.join("bugs/legs")).unwrap();
+    std::fs::copy(corpus_file("molecule.cob"), archive.join("molecule.cob")).unwrap();
+    std::fs::copy(corpus_file("spider_6_6.cob"), archive.join("bugs/legs/spider.SCN")).unwrap();
+    std::fs::write(archive.join("readme.txt"), "not a model").unwrap();
+    let run = cobweb(&["validate", archive.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let text = run.stdout_text();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 2, "{lines:?}");
+    assert!(lines[0].contains("bugs/legs/spider.SCN: ok") && lines[1].contains("molecule.cob: ok"), "{lines:?}");
+
+    let empty = work.path().join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let run = cobweb(&["validate", archive.to_str().unwrap(), empty.to_str().unwrap()]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stderr.contains("no .cob or .scn files in this folder"), "{}", run.stderr);
+    assert_eq!(run.stdout_text().lines().count(), 2, "the archive's files are still checked");
+}
