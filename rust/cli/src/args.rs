@@ -53,6 +53,7 @@ pub struct InfoArgs {
 #[derive(Args, Debug)]
 #[command(after_help = "\
 Single file:  cobweb convert INPUT OUTPUT [--flavour ascii|binary]
+              cobweb convert --to FORMAT INPUT   (the output beside INPUT: model.glb)
               The format follows OUTPUT's extension (.glb, .gltf, .cob, .scn, .obj, .stl)
               unless --to is given. `-` is standard input or output; writing to `-` needs --to.
               An .obj comes with its .mtl and the textures it names, written beside it.

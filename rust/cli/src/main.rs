@@ -39,12 +39,20 @@ fn run_convert(args: &ConvertArgs, reporter: Reporter) -> bool {
         }
         return batch::run(&args.paths, out_dir, Format::from_target(target, args.flavour), reporter);
     }
-    let [input, output] = args.paths.as_slice() else {
-        usage_error(format!(
-            "convert takes INPUT OUTPUT (or --out-dir DIR for many inputs); got {} paths",
+    let (input, output) = match (args.paths.as_slice(), args.to) {
+        ([input, output], _) => (input, output.clone()),
+        // `convert --to glb model.cob`: model.glb beside it, named as a batch names its outputs.
+        ([input], Some(target)) if input != STDIO => {
+            let path = std::path::Path::new(input);
+            let folder = path.parent().unwrap_or(std::path::Path::new(""));
+            (input, batch::output_path(folder, None, path, Format::from_target(target, args.flavour)).display().to_string())
+        }
+        _ => usage_error(format!(
+            "convert takes INPUT OUTPUT, INPUT with --to (the output beside it), or --out-dir DIR for many inputs; got {} paths",
             args.paths.len()
-        ));
+        )),
     };
+    let output = &output;
     let format = match args.to {
         Some(target) => Format::from_target(target, args.flavour),
         None if output == STDIO => usage_error("writing to standard output needs --to glb|gltf|ascii|binary|obj|stl".into()),

@@ -232,3 +232,25 @@ fn a_big_ascii_mesh_converts_to_the_glb_and_stl_of_the_full_read_textured_or_not
         assert!(std::fs::read(&stl).unwrap() == expected, "{name}: the STL differs from the full read's");
     }
 }
+
+#[test]
+fn one_input_with_to_is_converted_beside_itself() {
+    // `convert --to glb x.cob` writes x.glb next to it, `--to obj` x.obj with its x.mtl, and
+    // `--to binary` of a binary file would be the file itself: refused, the input untouched.
+    let dir = tempfile::tempdir().unwrap();
+    let input = out(&dir, "x.cob");
+    std::fs::copy(corpus_file("molecule.cob"), &input).unwrap();
+    let before = std::fs::read(&input).unwrap();
+    for (to, made) in [("glb", "x.glb"), ("obj", "x.mtl"), ("ascii", "")] {
+        let run = cobweb(&["convert", "--to", to, &input]);
+        if made.is_empty() {
+            assert_eq!(run.code, 1, "{to}: {}", run.stderr);
+            assert!(run.stderr.contains("is the input itself"), "{}", run.stderr);
+        } else {
+            assert_eq!(run.code, 0, "{to}: {}", run.stderr);
+            assert!(dir.path().join(made).is_file(), "{to}: no {made}");
+        }
+    }
+    assert_eq!(&std::fs::read(dir.path().join("x.glb")).unwrap()[..4], b"glTF");
+    assert_eq!(std::fs::read(&input).unwrap(), before);
+}

@@ -20,6 +20,8 @@ fn usage_errors_exit_2() {
         vec!["convert", "--to", "png", &dwarf, "out.glb"],
         vec!["convert", "--out-dir", "/tmp/cobweb-never", &dwarf],
         vec!["convert", "--to", "glb", "--out-dir", "/tmp/cobweb-never", "-"],
+        // Standard input has no folder to write beside.
+        vec!["convert", "--to", "glb", "-"],
         vec!["convert", "--flavour", "utf8", &dwarf, "out.cob"],
         vec!["info", "--bogus", &dwarf],
     ];
