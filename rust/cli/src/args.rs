@@ -62,12 +62,11 @@ Single file:  cobweb convert INPUT OUTPUT [--flavour ascii|binary]
               textures are written beside the output.
 Batch:        cobweb convert --to glb|gltf|ascii|binary|obj|stl --out-dir DIR INPUT...
               Folders are searched recursively for .cob and .scn files (not DIR itself,
-              when it lies inside one); output files keep
-              their path relative to the folder given (a second input of one path, or of
-              one path but for case, or an output that is another input, gets a numbered
-              name, NAME~2.glb, and a warning).
-              Files are converted in parallel; a failing file does not stop the others,
-              and makes the exit code 1.
+              when it lies inside one); output files keep their path relative to the
+              folder given (a second input of one path, or of one path but for case, or
+              an output that is another input, gets a numbered name, NAME~2.glb, and a
+              warning). Files are converted in parallel; a failing file does not stop
+              the others, and makes the exit code 1.
 Textures are looked up beside each input file.")]
 pub struct ConvertArgs {
     /// INPUT OUTPUT, or with --out-dir any number of INPUT files and folders
