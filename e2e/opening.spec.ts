@@ -16,12 +16,16 @@ test('the first visit shows the built-in sample with one row per chunk', async (
 });
 
 for (const name of MODELS) {
-  test(`dropping ${name} lists its chunks and draws it`, async ({ page }) => {
+  test(`dropping ${name} lists its chunks, counts its objects and draws it`, async ({ page }) => {
     await openViewer(page);
     const [file] = fromCorpus(name);
     await dropFiles(page, [file!]);
-    await expect(page.locator('[data-testid=chunk-tree] [data-testid=chunk]')).toHaveCount(infoOf(file!.name, file!.bytes).chunks.length);
+    const info = infoOf(file!.name, file!.bytes);
+    await expect(page.locator('[data-testid=chunk-tree] [data-testid=chunk]')).toHaveCount(info.chunks.length);
     await settled(page);
+    // Its objects are its polygon objects, as its gallery card counts them: not the glTF's nodes
+    // (the dwarf's one mesh and its group made 3 of them).
+    await expect(page.locator('[data-stat=objects]')).toHaveText(String(info.chunks.filter((c) => c.type === 'PolH').length));
     await hideGrid(page);
     expect((await viewPixels(page)).covered).toBeGreaterThan(0.005);
   });

@@ -53,6 +53,13 @@ export interface FileInfo {
   flavour_bound?: string;
 }
 
+/** trueSpace's polygon objects (PolH chunks): what the gallery's cards and the viewer's stats
+ *  count as a file's objects. Groups hold objects and are not counted; the glTF's node count
+ *  is not used, as a mesh with its own axes becomes two nodes there. */
+export function polygonObjects(info: FileInfo): number {
+  return info.chunks.filter((c) => c.type === 'PolH').length;
+}
+
 export interface ConversionStats {
   nodes: number;
   meshes: number;

@@ -5,7 +5,7 @@
 import { Zip, ZipDeflate, ZipPassThrough, unzipSync } from 'fflate';
 import { Document } from '../wasm/pkg/cobweb_wasm.js';
 import {
-  TEST_CONVERT_HANG_NAME, normalizeWarning, toCodecError,
+  TEST_CONVERT_HANG_NAME, normalizeWarning, polygonObjects, toCodecError,
   type ArchiveFormat, type CodecError, type ConvertFailure, type FileInfo, type FilePayload, type Request, type ScanResult,
 } from './protocol';
 import { bytesOf, folderOf, loadWasm, openBlob, owned, post, thumbnailOf } from './worker-shared';
@@ -107,7 +107,7 @@ export async function scan(request: Extract<Request, { kind: 'scan' }>): Promise
   try {
     const info = JSON.parse(doc.info_json()) as FileInfo;
     result.flavour = info.flavour;
-    result.objects = info.chunks.filter((c) => c.type === 'PolH').length;
+    result.objects = polygonObjects(info);
     result.warnings = info.warnings.map(normalizeWarning);
     result.thumbnail = thumbnailOf(doc);
     try {

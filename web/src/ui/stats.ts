@@ -1,4 +1,5 @@
 // The stats overlay: objects, vertices, triangles, materials, file size, parse time.
+import { polygonObjects } from '../codec/protocol';
 import type { Model } from '../state/store';
 import { formatSize } from '../sidebar/tree';
 
@@ -12,7 +13,7 @@ export function showStats(list: HTMLElement, model: Model | null): void {
   const counts = model.counts;
   const number = (value: number | undefined): string => (value === undefined ? '—' : value.toLocaleString('en'));
   const rows: [string, string][] = [
-    ['objects', number(counts?.objects ?? stats?.nodes)],
+    ['objects', number(polygonObjects(result.info))],
     ['vertices', number(stats?.vertices ?? counts?.vertices)],
     ['triangles', number(stats?.triangles ?? counts?.triangles)],
     ['materials', number(stats?.materials ?? counts?.materials)],

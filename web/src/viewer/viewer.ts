@@ -31,7 +31,6 @@ export interface ViewerOptions {
 }
 
 export interface SceneCounts {
-  objects: number;
   vertices: number;
   triangles: number;
   materials: number;
@@ -470,12 +469,10 @@ export class Viewer {
 }
 
 function countsOf(gltf: GLTF): SceneCounts {
-  let objects = 0;
   let vertices = 0;
   let triangles = 0;
   const materials = new Set<THREE.Material>();
   gltf.scene.traverse((object) => {
-    if (tagOf(object)?.object === object) objects++;
     const mesh = object as THREE.Mesh;
     if (!mesh.isMesh) return;
     const position = mesh.geometry.getAttribute('position');
@@ -484,5 +481,5 @@ function countsOf(gltf: GLTF): SceneCounts {
     const material = mesh.material;
     for (const m of Array.isArray(material) ? material : [material]) materials.add(m);
   });
-  return { objects, vertices, triangles, materials: materials.size, animations: gltf.animations.length };
+  return { vertices, triangles, materials: materials.size, animations: gltf.animations.length };
 }
