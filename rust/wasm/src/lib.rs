@@ -314,6 +314,17 @@ fn named_files(files: Vec<cobweb_interop::OutFile>) -> js_sys::Array {
     out
 }
 
+/// The first of `name`, `name~2.ext`, `name~3.ext`... for which `taken(candidate)` is false: the
+/// one rule the CLI, the importers and the viewer's "convert all" zip number files by.
+#[wasm_bindgen]
+pub fn first_free_name(name: &str, taken: &js_sys::Function) -> String {
+    cobweb_interop::file_names::first_free(name, |candidate| {
+        // A throwing callback takes the name as taken: a numbered name hides nothing.
+        let answer = taken.call1(&JsValue::NULL, &JsValue::from_str(candidate));
+        !answer.ok().and_then(|v| v.as_bool()).unwrap_or(true)
+    })
+}
+
 /// A glTF/GLB or OBJ model (`name` tells which) → a trueSpace file of `flavour` (`"ascii"` or
 /// `"binary"`). `names[i]`/`files[i]` are the other dropped files (a `.bin`, the `.mtl`, images).
 /// Returns `{files: [{name, bytes}], warnings: [text]}`, the `.cob` (or `.scn`) first, then its

@@ -3,7 +3,7 @@
 // so the worker holds one model at a time; the zip grows as a Blob (Chromium keeps big Blobs on
 // disk), in slices, never as one growing buffer.
 import { Zip, ZipDeflate, ZipPassThrough, unzipSync } from 'fflate';
-import { Document } from '../wasm/pkg/cobweb_wasm.js';
+import { Document, first_free_name } from '../wasm/pkg/cobweb_wasm.js';
 import {
   TEST_CONVERT_HANG_NAME, normalizeWarning, polygonObjects, toCodecError,
   type ArchiveFormat, type CodecError, type ConvertFailure, type FileInfo, type FilePayload, type Request, type ScanResult,
@@ -193,16 +193,13 @@ class ZipBlob {
 }
 
 /** A second entry of one path (`a.cob` and `A.scn` both make `a.glb`, one file once unpacked on
- *  Windows or macOS) gets `a~2.glb`, as the CLI's batch and a texture beside another do, so no
- *  entry hides another. */
+ *  Windows or macOS) gets `a~2.glb`, numbered by the codec's rule (the CLI's batch and a texture
+ *  beside another are numbered by it too), so no entry hides another. */
 function uniquePath(path: string, taken: Set<string>): string {
-  let candidate = path;
-  for (let n = 2; taken.has(candidate.toLowerCase()); n++) {
-    const dot = path.lastIndexOf('.');
-    candidate = dot > path.lastIndexOf('/') ? `${path.slice(0, dot)}~${n}${path.slice(dot)}` : `${path}~${n}`;
-  }
-  taken.add(candidate.toLowerCase());
-  return candidate;
+  const folder = path.slice(0, path.lastIndexOf('/') + 1);
+  const chosen = folder + first_free_name(path.slice(folder.length), (name: string) => taken.has((folder + name).toLowerCase()));
+  taken.add(chosen.toLowerCase());
+  return chosen;
 }
 
 export async function convertAll(request: Extract<Request, { kind: 'convert-all' }>): Promise<void> {
