@@ -136,3 +136,36 @@ test('a model without animations has no play button', async ({ page }) => {
   await openViewer(page);
   await expect(page.locator('#btn-play')).toBeHidden();
 });
+
+test('the warnings over the view fold to their count and open again, and stay folded for the next file', async ({ page }) => {
+  await openViewer(page);
+  const box = page.locator('[data-testid=warnings]');
+  const toggle = box.locator('#btn-warnings');
+  const list = box.locator('#warnings');
+  await expect(box).toBeHidden();
+  // molecule_ascii.cob: three materials whose sizes a hand edit left stale.
+  await dropFiles(page, fromCorpus('molecule_ascii.cob'));
+  await settled(page);
+  await expect(box.getByRole('heading')).toHaveText('3 warnings');
+  await expect(list.locator('li')).toHaveCount(3);
+  const open = (await box.boundingBox())!.height;
+
+  await toggle.click();
+  await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+  await expect(toggle).toHaveText('Show');
+  await expect(list).toBeHidden();
+  await expect(box.getByRole('heading')).toBeVisible();
+  expect((await box.boundingBox())!.height, 'folded to its count line').toBeLessThan(Math.min(open, 40));
+
+  // The damaged dwarf has warnings of its own: counted, still folded.
+  await dropFiles(page, fromCorpus('history/dwarf.broken-pre-a50b94d.cob'));
+  await settled(page);
+  await expect(box.getByRole('heading')).not.toHaveText('3 warnings');
+  await expect(box.getByRole('heading')).toHaveText(/^\d+ warnings$/);
+  await expect(list).toBeHidden();
+
+  await toggle.click();
+  await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+  await expect(toggle).toHaveText('Hide');
+  await expect(list.locator('li').first()).toBeVisible();
+});

@@ -4,7 +4,7 @@
 import type { Downloads } from '../export/downloads';
 import { showMissingTextures } from '../sidebar/missing';
 import { showThumbnail } from '../sidebar/thumbnail';
-import { showWarnings } from '../sidebar/warnings';
+import { showWarnings, watchWarningsToggle } from '../sidebar/warnings';
 import type { AppState, Flavour, Model, Store } from '../state/store';
 import { showError } from '../ui/banner';
 import { ModelList } from '../ui/model-list';
@@ -22,6 +22,7 @@ export function renderInto(parts: RenderParts): void {
   const { store, viewer, downloads, element } = parts;
   const progressBar = element<HTMLProgressElement>('#progress');
   const modelList = new ModelList(element<HTMLSelectElement>('#model-list'));
+  watchWarningsToggle(element('#warnings-box'));
 
   function pressed(selector: string, on: boolean): void {
     element(selector).setAttribute('aria-pressed', String(on));
@@ -51,7 +52,7 @@ export function renderInto(parts: RenderParts): void {
     if (!model) {
       // The last model was closed: nothing of it stays beside the empty view.
       void showThumbnail(element('#thumbnail'), null);
-      showWarnings(element('#warnings'), []);
+      showWarnings(element('#warnings-box'), []);
       showMissingTextures(element('#missing-textures'), []);
       element('#hint').hidden = false;
       return;
@@ -59,7 +60,7 @@ export function renderInto(parts: RenderParts): void {
     const result = model.result;
     if (!result) return;
     void showThumbnail(element('#thumbnail'), result.thumbnail);
-    showWarnings(element('#warnings'), [...result.info.warnings, ...result.warnings]);
+    showWarnings(element('#warnings-box'), [...result.info.warnings, ...result.warnings]);
     showMissingTextures(element('#missing-textures'), result.stats?.missingTextures ?? []);
     element('#hint').hidden = true;
   }
