@@ -476,6 +476,35 @@ test.describe('phone banner', () => {
   });
 });
 
+test.describe('phone notes', () => {
+  handheld(PHONE, 'dark');
+
+  test('on a phone the missing textures and the warnings sit at the foot of the view, clear of its buttons, stats and each other', async ({ page }) => {
+    await openViewer(page);
+    // The damaged dwarf: its two textures are not dropped with it, and its repairs are warned of.
+    await page.setInputFiles('#file-input', corpusFile('history/dwarf.broken-pre-a50b94d.cob'));
+    await settled(page);
+    const boxes: Record<string, string> = {
+      'missing textures': '[data-testid=missing-textures]', warnings: '[data-testid=warnings]',
+      'file button': '#btn-sidebar', 'menu button': '#btn-menu', stats: '[data-testid=stats]', thumbnail: '#thumbnail',
+    };
+    const at: Record<string, { x: number; y: number; width: number; height: number }> = {};
+    for (const [name, selector] of Object.entries(boxes)) {
+      await expect(page.locator(selector), name).toBeInViewport({ ratio: 1 });
+      at[name] = (await page.locator(selector).boundingBox())!;
+    }
+    const names = Object.keys(at);
+    for (const [i, a] of names.entries()) {
+      for (const b of names.slice(i + 1)) {
+        const p = at[a]!, q = at[b]!;
+        const apart = p.x + p.width <= q.x || q.x + q.width <= p.x || p.y + p.height <= q.y || q.y + q.height <= p.y;
+        expect(apart, `${a} and ${b} do not overlap`).toBe(true);
+      }
+    }
+    await expect(page.locator('[data-testid=missing-textures] li')).toHaveText(['axe.jpg', 'dwarf.jpg']);
+  });
+});
+
 test.describe('tablet splitter', () => {
   handheld(TABLET, 'light');
 
