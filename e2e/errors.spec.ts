@@ -124,12 +124,20 @@ test('a crashed worker becomes an error message and the next file works', async 
   expect(await chunkRows(page)).toBe(infoOf(spider.name, spider.bytes).chunks.length);
 });
 
-test('a file that is not a trueSpace file names itself in the banner', async ({ page }) => {
+test('a file that is not a trueSpace file names itself in the banner, under which the model before it keeps its notes', async ({ page }) => {
   await openViewer(page);
+  // The dwarf without its textures: a note names them in the view's corner.
+  await dropFiles(page, fromCorpus('dwarf.cob'));
+  await settled(page);
+  const missing = page.locator('[data-testid=missing-textures]');
+  await expect(missing).toBeVisible();
   await dropFiles(page, [{ name: 'notes.cob', bytes: new TextEncoder().encode('just some text, not Caligari at all\n') }]);
   await settled(page, 'error');
-  await expect(page.locator('[data-testid=error]')).toContainText('notes.cob');
+  const banner = page.locator('[data-testid=error]');
+  await expect(banner).toContainText('notes.cob');
   await expect(page.locator('[data-testid=chunk]').first()).toBeVisible();
+  const [top, note] = [(await banner.boundingBox())!, (await missing.boundingBox())!];
+  expect(note.y, 'the note is below the banner').toBeGreaterThanOrEqual(top.y + top.height);
 });
 
 test('a new drop cancels the running job: the new file shows and no error is left', async ({ page }) => {
