@@ -22,12 +22,15 @@ const PHONE_ON_ITS_SIDE: Size = { name: 'phone on its side', width: 844, height:
 const TABLET_ON_ITS_SIDE: Size = { name: 'tablet on its side', width: 1024, height: 768 };
 /** A phone and a tablet upright in both colour schemes; on their side (another layout, the same
  *  colours) in one each: the control walk and the silhouettes take 10-13 s a test, and the two
- *  left out took a tenth of the browser suite's time. */
-const CASES: { size: Size; schemes: Scheme[] }[] = [
-  { size: PHONE, schemes: ['light', 'dark'] },
-  { size: PHONE_ON_ITS_SIDE, schemes: ['dark'] },
-  { size: TABLET, schemes: ['light', 'dark'] },
-  { size: TABLET_ON_ITS_SIDE, schemes: ['light'] },
+ *  left out took a tenth of the browser suite's time. The silhouettes are compared in every
+ *  scheme given (the background they are cut from is the scheme's); the control walk, whose
+ *  checks do not depend on colours, runs in the one named `walk`: light on the phone, dark on
+ *  the tablet, so that each scheme is walked upright and on its side. */
+const CASES: { size: Size; schemes: Scheme[]; walk: Scheme }[] = [
+  { size: PHONE, schemes: ['light', 'dark'], walk: 'light' },
+  { size: PHONE_ON_ITS_SIDE, schemes: ['dark'], walk: 'dark' },
+  { size: TABLET, schemes: ['light', 'dark'], walk: 'dark' },
+  { size: TABLET_ON_ITS_SIDE, schemes: ['light'], walk: 'light' },
 ];
 
 function handheld(size: Size, colorScheme: Scheme): void {
@@ -100,12 +103,12 @@ function toolbarControls(page: Page): Locator {
   return page.locator('#toolbar').locator(':is(button, a, select, input[type=radio], label.button):not([hidden])');
 }
 
-for (const { size, schemes } of CASES) {
+for (const { size, schemes, walk } of CASES) {
   for (const scheme of schemes) {
     test.describe(`${size.name} ${size.width}×${size.height}, ${scheme}`, () => {
       handheld(size, scheme);
 
-      test('the view covers most of the screen and every control is on screen or one menu tap away, named and working', async ({ page }) => {
+      if (scheme === walk) test('the view covers most of the screen and every control is on screen or one menu tap away, named and working', async ({ page }) => {
         test.slow();
         await openViewer(page, '?testhooks&autoplay=1');
         expect(await canvasShare(page, size), 'share of the screen the 3D view covers').toBeGreaterThanOrEqual(0.6);
