@@ -76,12 +76,15 @@ impl<C: Code> From<&Warning<C>> for WarningInfo {
 }
 
 /// `Sphere,1` for dupecount 1, `Sphere` for 0; the name as it reads ([`Name::readable`]: up to
-/// a NUL, UTF-8 where its bytes are), as the GLB names it.
+/// a NUL, UTF-8 where its bytes are). An empty name is `NoName`, as trueSpace spells it in its
+/// ASCII files (`NoName,1`, not `,1`).
 pub fn node_name(name: &Name) -> String {
+    let text = name.readable();
+    let text = if text.is_empty() { "NoName".to_string() } else { text };
     if name.dupecount == 0 {
-        name.readable()
+        text
     } else {
-        format!("{},{}", name.readable(), name.dupecount)
+        format!("{text},{}", name.dupecount)
     }
 }
 
