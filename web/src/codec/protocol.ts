@@ -55,7 +55,7 @@ export interface FileInfo {
 
 /** trueSpace's polygon objects (PolH chunks): what the gallery's cards and the viewer's stats
  *  count as a file's objects. Groups hold objects and are not counted; the glTF's node count
- *  is not used, as a mesh with its own axes becomes two nodes there. */
+ *  is not used, as each mesh is two nodes there (its place, and its mesh under it). */
 export function polygonObjects(info: FileInfo): number {
   return info.chunks.filter((c) => c.type === 'PolH').length;
 }
