@@ -76,10 +76,15 @@ test('several dropped models become a gallery: a card per file with its picture,
     const state = expectedState(file);
     states.add(state);
     await expect(card).toHaveAttribute('data-state', state);
+    // Errors and warnings as the model's own lists say them: the sentence and its place, not
+    // the file's name again (the card names it) with the chunk before the sentence.
     if (state === 'error') {
-      await expect(card.locator('.card-error')).toContainText(openError(file.name, file.bytes)!.message);
+      const error = openError(file.name, file.bytes)!;
+      await expect(card.locator('.card-error')).toContainText(error.text);
+      await expect(card.locator('.card-error')).not.toContainText(file.name);
       continue;
     }
+    for (const line of await card.locator('.card-warning:not(.more)').allTextContents()) expect(line, file.name).not.toContain(`${file.name}:`);
     const info = infoOf(file.name, file.bytes);
     await expect(card).toContainText(info.flavour === 'ascii' ? 'ASCII' : 'binary');
     await expect(card).toContainText(`${info.chunks.filter((c) => c.type === 'PolH').length} object`);
@@ -101,6 +106,17 @@ test('several dropped models become a gallery: a card per file with its picture,
     return seen.size;
   });
   expect(colours).toBeGreaterThan(8);
+  // The converter's warning on it, the sentence with its place.
+  await expect(gallery.locator('[data-testid=card][data-name="spider_4_3_ascii.cob"] .card-warning', { hasText: 'degenerate' }))
+    .toHaveText('Mesh.1: 56 degenerate faces (zero area or fewer than 3 distinct points) skipped (chunk PolH #211536116, line 2, byte offset 32 (0x20))');
+  // Drawn on the grey of trueSpace's own thumbnails, as the BitM cards beside it are.
+  const corner = (name: string) => gallery.locator(`[data-testid=card][data-name="${name}"] img.card-picture`).evaluate((img: HTMLImageElement) => {
+    const context = new OffscreenCanvas(img.naturalWidth, img.naturalHeight).getContext('2d')!;
+    context.drawImage(img, 0, 0);
+    return [...context.getImageData(0, 0, 1, 1).data];
+  });
+  expect(await corner('spider_6_6.cob'), 'a BitM thumbnail').toEqual([191, 191, 191, 255]);
+  expect(await corner('spider_4_3_ascii.cob'), 'our render').toEqual([191, 191, 191, 255]);
 });
 
 test('the gallery filters by name and sorts by name, size and problems', async ({ page }) => {

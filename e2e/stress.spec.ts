@@ -26,7 +26,7 @@ function stateOf(name: string, bytes: Uint8Array): CardState {
 test('500 files dropped at once: every card says its outcome and no task blocks the page', async ({ page }, info) => {
   test.setTimeout(120_000);
   // Four spheres of both flavours, a binary one cut in half (it opens what comes before the cut,
-  // with a warning) and one cut inside its first chunk (an error naming the file).
+  // with a warning) and one cut inside its first chunk (an error saying where).
   const variants = [
     synthSphere(info.outputPath('a.cob'), 6, 4, 'ascii'),
     synthSphere(info.outputPath('b.cob'), 8, 6, 'binary'),
@@ -64,7 +64,8 @@ test('500 files dropped at once: every card says its outcome and no task blocks 
   for (const file of files) {
     const card = byName.get(file.name);
     expect(card?.state, file.name).toBe(expected[file.variant]);
-    if (card?.state === 'error') expect(card.error, `${file.name} names itself`).toContain(file.name);
+    // The codec's sentence and where in the file (the card names the file).
+    if (card?.state === 'error') expect(card.error, file.name).toContain(`${openError(file.name, variants[file.variant]!)!.text} (byte offset `);
   }
   await responsive(page);
 

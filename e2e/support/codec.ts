@@ -59,12 +59,12 @@ export function exportOf(name: string, bytes: Uint8Array, format: 'ascii' | 'bin
 }
 
 /** The error the codec throws for a file (its JSON), or null when the file opens. */
-export function openError(name: string, bytes: Uint8Array): { code: string; offset: number | null; message: string } | null {
+export function openError(name: string, bytes: Uint8Array): { code: string; offset: number | null; message: string; text: string } | null {
   try {
     Document.open(name, bytes).free();
     return null;
   } catch (thrown) {
-    return JSON.parse((thrown as Error).message) as { code: string; offset: number | null; message: string };
+    return JSON.parse((thrown as Error).message) as { code: string; offset: number | null; message: string; text: string };
   }
 }
 

@@ -2,6 +2,7 @@
 // the filter or given their picture, so a gallery of hundreds stays cheap to update.
 import type { ArchiveEntry, ArchiveState } from '../state/store';
 import { capByCode } from '../ui/capped';
+import { sentenceWithPlace } from '../ui/place';
 import { entryOrder, folderOf, insertSorted, passes, visibleEntries } from './order';
 
 /** Warnings of one code a card lists before it counts the rest. */
@@ -30,6 +31,12 @@ function facts(entry: ArchiveEntry): string {
   return parts.join(' · ');
 }
 
+/** A card's line for an error or warning, as the model's own lists show it: the sentence and
+ *  its place (the card names the file, which a converter's message would repeat). */
+function problem(className: string, item: Parameters<typeof sentenceWithPlace>[0]): HTMLElement {
+  return text('li', className, sentenceWithPlace(item));
+}
+
 function makeCard(entry: ArchiveEntry, onOpen: (key: string) => void): HTMLLIElement {
   const card = document.createElement('li');
   card.className = 'card';
@@ -55,10 +62,10 @@ function makeCard(entry: ArchiveEntry, onOpen: (key: string) => void): HTMLLIEle
   const problems = document.createElement('ul');
   problems.className = 'card-problems';
   const error = entry.scan?.error;
-  if (error) problems.append(text('li', 'card-error', error.message));
+  if (error) problems.append(problem('card-error', error));
   // A card names a few of each kind; the model's own lists have them all.
   const { shown, hidden } = capByCode(entry.scan?.warnings ?? [], CARD_WARNINGS_PER_CODE);
-  for (const warning of shown) problems.append(text('li', 'card-warning', warning.message));
+  for (const warning of shown) problems.append(problem('card-warning', warning));
   for (const [code, count] of hidden) problems.append(text('li', 'card-warning more', `${count.toLocaleString('en')} more ${code} warning${count === 1 ? '' : 's'}`));
   if (problems.childElementCount > 0) card.append(problems);
   // Anywhere on the card opens it; the button is its keyboard handle.

@@ -7,6 +7,8 @@ import { boundsOf, frameCamera } from '../viewer/framing';
 import { parseGlb } from '../viewer/glb';
 
 const SIZE = 96;
+/** The background of every BitM thumbnail in the corpus (191, 191, 191). */
+export const THUMBNAIL_GREY = 0xbfbfbf;
 let renderer: THREE.WebGLRenderer | null = null;
 let canvas: OffscreenCanvas | null = null;
 let unavailable = false;
@@ -17,6 +19,9 @@ function rendererFor(): THREE.WebGLRenderer | null {
     canvas = new OffscreenCanvas(SIZE, SIZE);
     renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, preserveDrawingBuffer: true });
     renderer.setSize(SIZE, SIZE, false);
+    // trueSpace's thumbnails are drawn on its grey: ours on the same, so that a gallery's cards
+    // look alike whichever had a BitM.
+    renderer.setClearColor(THUMBNAIL_GREY, 1);
   } catch {
     unavailable = true;
     renderer = null;

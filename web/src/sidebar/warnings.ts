@@ -1,7 +1,7 @@
 // The warnings list: what the reader and the converter noticed (missing textures, dropped
 // chunks, stale sizes), each with its place; past PER_CODE of one code, the rest are counted.
 import type { CodecWarning } from '../codec/protocol';
-import { sentenceAndPlace } from '../ui/place';
+import { sentenceWithPlace } from '../ui/place';
 import { capByCode, moreRow } from '../ui/capped';
 
 /** Fills the warnings box: its count, and the list unless the user hid it (a choice kept
@@ -18,8 +18,7 @@ export function showWarnings(box: HTMLElement, warnings: readonly CodecWarning[]
   for (const warning of shown) {
     const li = document.createElement('li');
     li.dataset.code = warning.code;
-    const { sentence, place } = sentenceAndPlace(warning);
-    li.textContent = place ? `${sentence} (${place})` : sentence;
+    li.textContent = sentenceWithPlace(warning);
     fragment.append(li);
   }
   for (const [code, n] of hidden) fragment.append(moreRow(code, n, 'warning', () => showWarnings(box, warnings, true)));

@@ -32,3 +32,9 @@ export function sentenceAndPlace(item: { message: string; text?: string } & Plac
   const sentence = item.text ?? item.message;
   return { sentence, place: item.text !== undefined && nowhere(item) ? '' : describePlace(item) };
 }
+
+/** The one-line form every list of errors and warnings shows: `sentence (place)`. */
+export function sentenceWithPlace(item: Parameters<typeof sentenceAndPlace>[0]): string {
+  const { sentence, place } = sentenceAndPlace(item);
+  return place ? `${sentence} (${place})` : sentence;
+}
