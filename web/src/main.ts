@@ -15,6 +15,7 @@ import { ChunkTree } from './sidebar/tree';
 import { initialState, Store } from './state/store';
 import { ToolbarMenu } from './ui/menu';
 import { SidebarPanel } from './ui/sidebar';
+import { watchCoverage } from './ui/covered';
 import { Splitter } from './ui/splitter';
 import { Tabs } from './ui/tabs';
 import { progressAt } from './ui/progress';
@@ -61,6 +62,8 @@ const sidebar = new SidebarPanel({
   toggle: element('#btn-sidebar'),
   close: element('#btn-sidebar-close'),
 });
+// On a phone the drawer lies over the view: the model is drawn in what it leaves in sight.
+watchCoverage(element('#viewport'), element('#sidebar'), (area) => viewer.setUncovered(area));
 menu.onOpen = () => sidebar.closeDrawer(false);
 sidebar.onOpen = () => menu.close(false);
 const splitter = new Splitter(element('#splitter'), element('#sidebar'), element('.main'));

@@ -37,6 +37,14 @@ export interface SceneCounts {
   animations: number;
 }
 
+/** A rectangle of the view in CSS pixels from its top left corner. */
+export interface ViewArea {
+  left: number;
+  top: number;
+  width: number;
+  height: number;
+}
+
 export class Viewer {
   readonly canvas: HTMLCanvasElement;
   private readonly renderer: THREE.WebGLRenderer;
@@ -70,6 +78,8 @@ export class Viewer {
   private retired: THREE.Object3D[] = [];
   /** Null with `?upload=plain`: three.js uploads everything in the first frame (for comparison). */
   private readonly uploads: StagedUploads | null;
+  /** The part of the view a panel over it leaves in sight (null: all of it). */
+  private uncovered: ViewArea | null = null;
   /** Called with the chunk index of a tapped object, or null for a tap on nothing. */
   onPick: (chunk: number | null) => void = () => {};
 
@@ -415,6 +425,17 @@ export class Viewer {
     }
   }
 
+  /**
+   * Draws the view's picture fitted and centred in `area`, the part of the view that a panel
+   * over it (a phone's drawer) leaves in sight, so that the model is not framed under the
+   * panel; null: in the whole view again.
+   */
+  setUncovered(area: ViewArea | null): void {
+    this.uncovered = area;
+    this.applyViewOffset();
+    this.requestRender();
+  }
+
   private resize(): void {
     const width = Math.max(1, this.container.clientWidth);
     const height = Math.max(1, this.container.clientHeight);
@@ -422,7 +443,26 @@ export class Viewer {
     this.perspective.aspect = width / height;
     this.perspective.updateProjectionMatrix();
     setOrthoFrustum(this.orthographic, this.orthographic.top, width / height);
+    this.applyViewOffset();
     this.requestRender();
+  }
+
+  private applyViewOffset(): void {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    const area = this.uncovered;
+    for (const camera of [this.perspective, this.orthographic]) {
+      if (!area) {
+        camera.clearViewOffset();
+        continue;
+      }
+      // The whole view's picture, scaled down to fit the area, is a window's worth of a larger
+      // picture whose centre lies at the area's centre: three.js's view offset draws that
+      // window. Picking unprojects through the same matrix, so taps still hit what they show.
+      const scale = Math.min(1, area.width / width, area.height / height);
+      const [full, fullHeight] = [width * scale, height * scale];
+      camera.setViewOffset(full, fullHeight, full / 2 - (area.left + area.width / 2), fullHeight / 2 - (area.top + area.height / 2), width, height);
+    }
   }
 
   private applyWireframe(): void {
