@@ -5,6 +5,7 @@
 import type { Page } from '@playwright/test';
 import { expect, openViewer, test } from './support/fixtures';
 import { GRID, silhouetteOf, viewShot, type Silhouette } from './support/silhouette';
+import { gesture } from './support/touch';
 
 /** Where the model is drawn on the canvas, in its pixels: the drawer hidden from the shot
  *  alone (it keeps its place, so the view keeps its framing). */
@@ -87,6 +88,17 @@ for (const size of [{ name: 'upright', width: 390, height: 844 }, { name: 'on it
       await expect(drawer).toBeHidden();
       await expect(page.locator('[data-testid=stats]')).toBeVisible();
       expect(await modelBox(page), 'drawn as before the drawer opened').toEqual(whole);
+
+      // Two fingers moving together in the strip move the model with them, not slower (the
+      // picture there is smaller than the view it was framed for).
+      await page.locator('#btn-sidebar').tap();
+      await expect(drawer).toBeVisible();
+      const before = await modelBox(page);
+      const at = { x: canvas.x + free.x + free.width / 2, y: canvas.y + free.y + free.height / 2 };
+      const fingers = [{ x: at.x - 30, y: at.y }, { x: at.x + 30, y: at.y }];
+      await gesture(page, fingers, fingers.map((p) => ({ x: p.x + 40, y: p.y })));
+      const after = await modelBox(page);
+      expect(Math.abs(after.x + after.width / 2 - (before.x + before.width / 2) - 40), 'moved as far as the fingers').toBeLessThan(8);
     });
   });
 }

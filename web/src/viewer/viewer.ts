@@ -451,6 +451,10 @@ export class Viewer {
     const width = Math.max(1, this.container.clientWidth);
     const height = Math.max(1, this.container.clientHeight);
     const area = this.uncovered;
+    const scale = area ? Math.min(1, area.width / width, area.height / height) : 1;
+    // OrbitControls turns a finger's pixels into the whole view's: in the smaller picture the
+    // model would trail the fingers by `scale`.
+    this.controls.panSpeed = 1 / scale;
     for (const camera of [this.perspective, this.orthographic]) {
       if (!area) {
         camera.clearViewOffset();
@@ -459,7 +463,6 @@ export class Viewer {
       // The whole view's picture, scaled down to fit the area, is a window's worth of a larger
       // picture whose centre lies at the area's centre: three.js's view offset draws that
       // window. Picking unprojects through the same matrix, so taps still hit what they show.
-      const scale = Math.min(1, area.width / width, area.height / height);
       const [full, fullHeight] = [width * scale, height * scale];
       camera.setViewOffset(full, fullHeight, full / 2 - (area.left + area.width / 2), fullHeight / 2 - (area.top + area.height / 2), width, height);
     }
