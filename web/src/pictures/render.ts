@@ -8,7 +8,7 @@ import { parseGlb } from '../viewer/glb';
 
 const SIZE = 96;
 /** The background of every BitM thumbnail in the corpus (191, 191, 191). */
-export const THUMBNAIL_GREY = 0xbfbfbf;
+const THUMBNAIL_GREY = 0xbfbfbf;
 let renderer: THREE.WebGLRenderer | null = null;
 let canvas: OffscreenCanvas | null = null;
 let unavailable = false;
