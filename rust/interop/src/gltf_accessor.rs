@@ -1,7 +1,8 @@
 //! A glTF accessor's elements as f32s, whatever its component type: floats, and the integers
 //! KHR_mesh_quantization allows (gltfpack's default output), normalized to [0, 1] or [−1, 1] or
 //! taken as they are, with sparse substitutions applied. The `gltf` crate's readers take every
-//! POSITION and NORMAL as f32s, whatever the bytes are.
+//! POSITION and NORMAL as f32s, whatever the bytes are. Index accessors are read here too, as
+//! u32s, so that no element is read by the crate's readers.
 //!
 //! The accessor and its sparse views are checked to lie inside their buffers before anything
 //! is read ([`check`], called for every accessor of the file).
@@ -61,17 +62,34 @@ fn component(b: &[u8], t: DataType, normalized: bool) -> f32 {
 /// The elements of `a` (of `N` components, as the caller checked), from `buffers`; checked
 /// by [`check`] before.
 pub fn floats<const N: usize>(a: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<[f32; N]>, ImportError> {
-    let place = format!("accessors[{}]", a.index());
     let (t, normalized) = (a.data_type(), a.normalized());
     let width = t.size();
-    let read = |b: &[u8]| -> [f32; N] { std::array::from_fn(|j| component(&b[j * width..], t, normalized)) };
+    elements(a, buffers, |b| std::array::from_fn(|j| component(&b[j * width..], t, normalized)))
+}
+
+/// The elements of an index accessor (U8, U16 or U32, as the caller checked), as u32s: read
+/// here rather than by the `gltf` crate's reader, which underflows on an accessor of no
+/// elements (glTF asks for one at least; found by the `import` fuzz target). Checked by
+/// [`check`] before.
+pub fn indices(a: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<u32>, ImportError> {
+    let t = a.data_type();
+    elements(a, buffers, |b| match t {
+        DataType::U8 => u32::from(b[0]),
+        DataType::U16 => u32::from(u16::from_le_bytes([b[0], b[1]])),
+        _ => u32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+    })
+}
+
+/// Each element of `a` read by `read` from its bytes, sparse substitutions applied.
+fn elements<E>(a: &gltf::Accessor, buffers: &[Vec<u8>], read: impl Fn(&[u8]) -> E) -> Result<Vec<E>, ImportError> {
+    let place = format!("accessors[{}]", a.index());
     let Some(view) = a.view() else {
         return Err(err(place, "has no bufferView (an all-zero accessor), which is not supported"));
     };
     let buffer = &buffers[view.buffer().index()];
     let stride = view.stride().unwrap_or(a.size());
     let base = view.offset() + a.offset();
-    let mut out: Vec<[f32; N]> = (0..a.count()).map(|k| read(&buffer[base + k * stride..])).collect();
+    let mut out: Vec<E> = (0..a.count()).map(|k| read(&buffer[base + k * stride..])).collect();
     if let Some(sparse) = a.sparse() {
         let (indices, values) = (sparse.indices(), sparse.values());
         let (iv, vv) = (indices.view(), values.view());

@@ -348,7 +348,6 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
     }
     for p in m.primitives() {
         let place = format!("meshes[{}].primitives[{}]", m.index(), p.index());
-        let reader = p.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
         let check = |semantic: &str, a: Option<gltf::Accessor>, dims: &[gltf::accessor::Dimensions], types: &[gltf::accessor::DataType]| -> Result<(), ImportError> {
             if let Some(a) = a {
                 if !dims.contains(&a.dimensions()) || !types.contains(&a.data_type()) {
@@ -378,8 +377,8 @@ fn mesh(m: &gltf::Mesh, buffers: &[Vec<u8>], warnings: &mut Vec<String>) -> Resu
         if let (Some(uvs), Some(x)) = (uvs.as_mut(), &transform) {
             transform_uvs(uvs, x.offset(), x.rotation(), x.scale());
         }
-        let indices: Vec<u32> = match reader.read_indices() {
-            Some(i) => i.into_u32().collect(),
+        let indices: Vec<u32> = match p.indices() {
+            Some(a) => crate::gltf_accessor::indices(&a, buffers)?,
             None => (0..positions.len() as u32).collect(),
         };
         if let Some(bad) = indices.iter().find(|&&i| i as usize >= positions.len()) {

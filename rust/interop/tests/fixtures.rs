@@ -501,3 +501,35 @@ fn two_gltf_images_of_one_name_go_beside_the_cob_as_two_files_the_second_numbere
     textures.sort();
     assert_eq!(textures, [b"skin.bmp".to_vec(), b"skin~2.bmp".to_vec()]);
 }
+
+#[test]
+fn an_index_accessor_of_no_elements_gives_no_face_and_the_empty_model_is_refused_without_a_panic() {
+    // glTF asks every accessor for one element at least; the gltf crate's reader computed the
+    // last element's end as `count - 1` strides unchecked, which underflowed (a panic with
+    // overflow checks, the test build's and the fuzzer's; found by the `import` fuzz target).
+    // The indices are read by our own accessor reader now: none, so no face, so nothing to write.
+    let json = gltf_json("tri.bin", 3).replace(r#""componentType":5123,"count":3"#, r#""componentType":5123,"count":0"#);
+    let files = FileSet(vec![("tri.bin".into(), triangle_bin())]);
+    let e = fails(json.as_bytes(), Source::Gltf, &files);
+    assert_eq!(e.place, "model");
+    assert!(e.message.contains("no mesh with a triangle"), "{e}");
+}
+
+#[test]
+fn index_accessors_of_every_width_read_by_our_reader_give_their_triangle() {
+    // U8, U16 and U32 index accessors of one triangle (0 1 2), read by our accessor reader:
+    // a width misread gives indices past the three vertices, which is an error.
+    for (component, width) in [(5121u32, 1usize), (5123, 2), (5125, 4)] {
+        let mut bin = triangle_bin()[..36].to_vec();
+        for i in [0u32, 1, 2] {
+            bin.extend_from_slice(&i.to_le_bytes()[..width]);
+        }
+        let json = gltf_json("tri.bin", 3)
+            .replace(r#""componentType":5123,"count":3"#, &format!(r#""componentType":{component},"count":3"#))
+            .replace(r#""byteOffset":36,"byteLength":6"#, &format!(r#""byteOffset":36,"byteLength":{}"#, 3 * width))
+            .replace(r#""byteLength":44"#, &format!(r#""byteLength":{}"#, bin.len()));
+        let files = FileSet(vec![("tri.bin".into(), bin)]);
+        let done = to_cob(json.as_bytes(), Source::Gltf, "t", &files, Flavour::Binary).unwrap_or_else(|e| panic!("{component}: {e}"));
+        assert_eq!(done.counts.faces, 1, "{component}");
+    }
+}
