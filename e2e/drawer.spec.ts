@@ -9,12 +9,24 @@ import { gesture } from './support/touch';
 
 /** Where the model is drawn on the canvas, in its pixels: the drawer hidden from the shot
  *  alone (it keeps its place, so the view keeps its framing). */
-async function modelShape(page: Page): Promise<Silhouette> {
+async function shapeNow(page: Page): Promise<Silhouette> {
   const drawer = page.locator('#sidebar');
   await drawer.evaluate((e) => { (e as HTMLElement).style.visibility = 'hidden'; });
   const png = await viewShot(page);
   await drawer.evaluate((e) => { (e as HTMLElement).style.visibility = ''; });
   return silhouetteOf(page, [png]);
+}
+
+/** The silhouette once two shots in a row agree: on a loaded machine a shot just after the
+ *  drawer opens or a gesture ends can still show the frame before (a cold `npm test` saw it). */
+async function modelShape(page: Page): Promise<Silhouette> {
+  let last = await shapeNow(page);
+  for (let tries = 0; tries < 20; tries++) {
+    const next = await shapeNow(page);
+    if (JSON.stringify(next.box) === JSON.stringify(last.box)) return next;
+    last = next;
+  }
+  throw new Error(`the view did not settle: last box ${JSON.stringify(last.box)}`);
 }
 
 async function modelBox(page: Page): Promise<Silhouette['box']> {
@@ -49,6 +61,9 @@ for (const size of [{ name: 'upright', width: 390, height: 844 }, { name: 'on it
       await page.locator('#btn-sidebar').tap();
       const drawer = page.locator('#sidebar');
       await expect(drawer).toBeVisible();
+      // The view has been told what the drawer leaves (left top width height).
+      const canvasElement = page.locator('canvas');
+      await expect(canvasElement).toHaveAttribute('data-uncovered', /^\d+ \d+ \d+ \d+$/);
       // The stats and the thumbnail would cover the model in that strip: the drawer says more.
       await expect(page.locator('[data-testid=stats]')).toBeHidden();
       await expect(page.locator('#thumbnail')).toBeHidden();
@@ -86,6 +101,7 @@ for (const size of [{ name: 'upright', width: 390, height: 844 }, { name: 'on it
 
       await page.locator('#btn-sidebar-close').tap();
       await expect(drawer).toBeHidden();
+      await expect(canvasElement).toHaveAttribute('data-uncovered', '');
       await expect(page.locator('[data-testid=stats]')).toBeVisible();
       expect(await modelBox(page), 'drawn as before the drawer opened').toEqual(whole);
 
@@ -93,6 +109,7 @@ for (const size of [{ name: 'upright', width: 390, height: 844 }, { name: 'on it
       // picture there is smaller than the view it was framed for).
       await page.locator('#btn-sidebar').tap();
       await expect(drawer).toBeVisible();
+      await expect(canvasElement).toHaveAttribute('data-uncovered', /^\d+ \d+ \d+ \d+$/);
       const before = await modelBox(page);
       const at = { x: canvas.x + free.x + free.width / 2, y: canvas.y + free.y + free.height / 2 };
       const fingers = [{ x: at.x - 30, y: at.y }, { x: at.x + 30, y: at.y }];

@@ -432,6 +432,7 @@ export class Viewer {
    */
   setUncovered(area: ViewArea | null): void {
     this.uncovered = area;
+    this.canvas.dataset.uncovered = area ? [area.left, area.top, area.width, area.height].map(Math.round).join(' ') : '';
     this.applyViewOffset();
     this.requestRender();
   }
