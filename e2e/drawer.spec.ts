@@ -10,11 +10,7 @@ import { gesture } from './support/touch';
 /** Where the model is drawn on the canvas, in its pixels: the drawer hidden from the shot
  *  alone (it keeps its place, so the view keeps its framing). */
 async function shapeNow(page: Page): Promise<Silhouette> {
-  const drawer = page.locator('#sidebar');
-  await drawer.evaluate((e) => { (e as HTMLElement).style.visibility = 'hidden'; });
-  const png = await viewShot(page);
-  await drawer.evaluate((e) => { (e as HTMLElement).style.visibility = ''; });
-  return silhouetteOf(page, [png]);
+  return silhouetteOf(page, [await viewShot(page, '#sidebar')]);
 }
 
 /** The silhouette once two shots in a row agree: on a loaded machine a shot just after the

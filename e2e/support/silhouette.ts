@@ -14,10 +14,11 @@ export interface Silhouette {
   cells: number[];
 }
 
-/** A PNG of the canvas alone, the overlays over it (buttons, stats, warnings) hidden. */
-export async function viewShot(page: Page): Promise<Buffer> {
+/** A PNG of the canvas alone, the overlays over it (buttons, stats, warnings, and whatever
+ *  `alsoOver` selects, such as a phone's drawer) hidden; hidden, they keep their place. */
+export async function viewShot(page: Page, alsoOver = ''): Promise<Buffer> {
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-  const overlays = '.viewport > :not(canvas)';
+  const overlays = alsoOver ? `.viewport > :not(canvas), ${alsoOver}` : '.viewport > :not(canvas)';
   await page.evaluate((selector) => {
     for (const e of document.querySelectorAll<HTMLElement>(selector)) e.style.visibility = 'hidden';
   }, overlays);
