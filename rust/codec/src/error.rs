@@ -368,6 +368,9 @@ warning_codes! {
         UndecodedChunk = "undecoded-chunk",
         /// The file ends without an `END ` chunk.
         MissingEnd = "missing-end",
+        /// An ASCII file's last line is `END` without a chunk header's fields (`END`, `END X`):
+        /// read as the END chunk, and written back as it was.
+        LooseEnd = "loose-end",
         /// Bytes after the `END ` chunk (kept and written back).
         TrailingData = "trailing-data",
         /// A binary chunk that reads only in part as its version's layout (bytes after it, a tail

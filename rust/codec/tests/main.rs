@@ -18,6 +18,7 @@ mod crossing;
 mod deferred_layout;
 mod error_causes;
 mod extras_kept;
+mod loose_end;
 mod progress;
 mod registry_versions;
 mod regressions;

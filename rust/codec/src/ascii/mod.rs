@@ -79,6 +79,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
     let mut warnings = Vec::new();
     let mut chunks = Vec::new();
     let mut after_end = Vec::new();
+    let mut end_line = None;
     let mut line: u32 = 2;
     if bytes.windows(2).take(4096).any(|w| w == b"\r\n") {
         warnings.push(warn(WarningCode::Crlf, Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
@@ -97,6 +98,18 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
             break;
         }
         let Some(h) = scan::header_line(bytes, pos) else {
+            if let Some(line_end) = scan::loose_end(bytes, pos) {
+                let text = &bytes[pos..line_end];
+                let place = Place { chunk: Some((ChunkType::END, 0)), offset: pos as u64, line, column: 1 };
+                let message = format!("the last line reads `{}`, not an END chunk header such as `END V1.00 Id 0 Parent 0 Size 0`; read as the end of the file, and written back as it is", cursor::show(text));
+                warnings.push(warn(WarningCode::LooseEnd, place, message));
+                end_line = Some(text.to_vec());
+                after_end = bytes[line_end..].to_vec();
+                let header = ChunkHeader { kind: ChunkType::END, major: 1, minor: 0, id: 0, parent: 0 };
+                let span = Span { offset: pos as u64, line, declared_size: 0, len: (line_end - pos) as u64 };
+                chunks.push(Chunk::new(header, span, Body::End));
+                break;
+            }
             let place = place_in(bytes, pos, line, pos, chunks.last().map(|c: &Chunk| (c.header.kind, c.header.id)));
             let end = bytes[pos..].iter().position(|&c| c == b'\n').map_or(bytes.len(), |i| pos + i).min(pos + 60);
             return Err(Error::new(
@@ -166,7 +179,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
         ticker.at(pos);
     }
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
-    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, line_breaks, encoding: TextEncoding::Bytes } };
+    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, end_line, line_breaks, encoding: TextEncoding::Bytes } };
     // Chunks read exactly against the writer's layout: the same check `check_layout` makes later
     // for a file read with it deferred, so that both give one result.
     if layout == Layout::Check {

@@ -126,8 +126,27 @@ impl Fields<'_> {
     }
 }
 
-/// Where this chunk's body ends: at the next chunk header line (or the end of the file).
-/// Returns the end and whether the declared size pointed there.
+/// A last line reading `END`, `END X` or `END V1.00` (no header: a file written by hand or by a
+/// program of its own) ends the file as the END chunk does. Only as the last line: with more
+/// after it, it is text of the chunk it is in. Returns where the line's text ends (before a
+/// `\r` or `\n`).
+pub fn loose_end(bytes: &[u8], start: usize) -> Option<usize> {
+    let rest = bytes.get(start..)?;
+    if !rest.starts_with(b"END") || !matches!(rest.get(3), None | Some(b' ' | b'\t' | b'\r' | b'\n')) {
+        return None;
+    }
+    let line_end = rest.iter().position(|&c| c == b'\n' || c == b'\r').map_or(bytes.len(), |i| start + i);
+    bytes[line_end..].iter().all(u8::is_ascii_whitespace).then_some(line_end)
+}
+
+/// Whether the line at `p` starts the next chunk: a chunk header, or the file's last line
+/// written as a loose END.
+fn next_chunk_at(bytes: &[u8], p: usize) -> bool {
+    header_line(bytes, p).is_some() || loose_end(bytes, p).is_some()
+}
+
+/// Where this chunk's body ends: at the next chunk header line, a loose END (or the end of the
+/// file). Returns the end and whether the declared size pointed there.
 pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
     // Fast path: trust the size when it lands exactly on a header line.
     if h.declared_size >= 1 {
@@ -136,14 +155,14 @@ pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
             if end == bytes.len() && end > h.newline {
                 return (end, true);
             }
-            if end < bytes.len() && end > h.newline && bytes[end - 1] == b'\n' && header_line(bytes, end).is_some() {
+            if end < bytes.len() && end > h.newline && bytes[end - 1] == b'\n' && next_chunk_at(bytes, end) {
                 return (end, true);
             }
         }
     }
     let mut p = h.body_start;
     while p < bytes.len() {
-        if header_line(bytes, p).is_some() {
+        if next_chunk_at(bytes, p) {
             return (p, false);
         }
         match bytes[p..].iter().position(|&c| c == b'\n') {
@@ -154,11 +173,11 @@ pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
     (bytes.len(), false)
 }
 
-/// The first line in `start..end` that reads as a chunk header, if any.
+/// The first line in `start..end` that reads as a chunk header or a loose END, if any.
 pub fn header_inside(bytes: &[u8], start: usize, end: usize) -> Option<usize> {
     let mut p = start;
     while p < end {
-        if header_line(&bytes[..end], p).is_some() {
+        if header_line(&bytes[..end], p).is_some() || loose_end(bytes, p).is_some() {
             return Some(p);
         }
         p = bytes[p..end].iter().position(|&c| c == b'\n').map(|i| p + i + 1)?;

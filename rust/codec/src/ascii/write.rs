@@ -40,6 +40,10 @@ fn write_lines(file: &File) -> Result<Written, Error> {
         // An END of a version we do not know still ends the file (its binary bytes, if any, are
         // what the reader said ASCII cannot hold).
         if matches!(chunk.body, Body::End) || (h.kind == ChunkType::END && matches!(&chunk.body, Body::Raw(r) if r.flavour != Flavour::Ascii)) {
+            if let Some(line) = file.extras.end_line.as_ref().filter(|_| i + 1 == n) {
+                bytes.extend_from_slice(line);
+                continue;
+            }
             push_header(&mut bytes, h);
             bytes.extend_from_slice(format!("{:>8}", 0).as_bytes());
             if i + 1 < n {

@@ -51,6 +51,13 @@ pub fn write(file: &File) -> Result<Written, Error> {
                 message: format!("binary stores 3 rows of the transform; the 4th row {row:?} (not 0 0 0 1) was left out"),
             });
         }
+        if let (Body::End, Some(line)) = (&chunk.body, &file.extras.end_line) {
+            warnings.push(Warning {
+                code: WarningCode::NormalisedChunk,
+                place: place(buf.len()),
+                message: format!("the file's last line `{}` is written as binary's END chunk", crate::ascii::cursor::show(line)),
+            });
+        }
         let start = buf.len();
         buf.extend_from_slice(&h.kind.0);
         buf.extend_from_slice(&h.major.to_le_bytes());

@@ -52,6 +52,10 @@ pub struct FileExtras {
     /// short or damaged past reading on (no `END `), the bytes from where reading stopped.
     #[serde(serialize_with = "serde_text::byte_count")]
     pub after_end: Vec<u8>,
+    /// An ASCII file's last line when it ends the file without being an END chunk header
+    /// (`END`, `END X`: written by hand or by a program of its own), written back in its place.
+    #[serde(serialize_with = "serde_text::byte_count_opt")]
+    pub end_line: Option<Vec<u8>>,
     /// How an ASCII file ends its lines, so that the ASCII writer ends them the same way.
     pub line_breaks: LineBreaks,
     /// The text encoding an editor saved an ASCII file in, so that the ASCII writer uses it too.
