@@ -22,6 +22,7 @@ mod loose_end;
 mod progress;
 mod registry_versions;
 mod regressions;
+mod repeated_lines;
 mod roundtrip_corpus;
 mod roundtrip_props;
 mod salvage_every_type;

@@ -29,11 +29,14 @@ pub struct Fields<'c, 'a> {
     pub normalised: Vec<String>,
     /// Fields that were read as written: a tolerant read with none keeps the chunk as text.
     pub read: usize,
+    /// The label a tolerant search found last (its index in `labels`): a line with it again
+    /// where the next field is looked for repeats the field just read (a line pasted twice).
+    last: Option<usize>,
 }
 
 impl<'c, 'a> Fields<'c, 'a> {
     pub fn new(c: &'c mut Cursor<'a>, mode: Mode, labels: &'static [&'static [u8]]) -> Fields<'c, 'a> {
-        Fields { c, mode, labels, warnings: Vec::new(), normalised: Vec::new(), read: 0 }
+        Fields { c, mode, labels, warnings: Vec::new(), normalised: Vec::new(), read: 0, last: None }
     }
 
     pub fn tolerant(&self) -> bool {
@@ -165,6 +168,10 @@ impl<'c, 'a> Fields<'c, 'a> {
             }
             return Ok(());
         }
+        // Its label's line pasted twice (`Transform` twice): the block starts after the repeat.
+        if let Some(label) = self.last.map(|k| self.labels[k]) {
+            self.skip_repeats_of(label);
+        }
         let mut k = 0;
         while k < slots.len() {
             self.c.skip_ws();
@@ -236,7 +243,7 @@ impl<'c, 'a> Fields<'c, 'a> {
     fn find(&mut self, label: &[u8], what: &str) -> bool {
         let save = self.c.pos;
         self.c.skip_ws();
-        let first = self.c.pos;
+        let mut first = self.c.pos;
         let file = self.c.file();
         let mut p = first;
         // A line that starts with no label is a stray line (a note left by hand): passed over
@@ -254,9 +261,22 @@ impl<'c, 'a> Fields<'c, 'a> {
                     self.warn(WarningCode::SkippedText, first, format!("`{}` before {what} (`{}`) is not part of it; skipped", skipped.trim_end(), show(label)));
                 }
                 self.c.pos = p + label.len();
+                self.last = self.labels.iter().position(|l| l.eq_ignore_ascii_case(label));
                 return true;
-            } else if self.labels.iter().any(|l| self.label_at(p, l)) {
-                break;
+            } else if let Some(k) = self.labels.iter().position(|l| self.label_at(p, l)) {
+                if !(line_start && (self.last == Some(k) || repeats_line_before(file, p))) {
+                    break;
+                }
+                // The field just read, again: the first is kept, the repeat passed over (and
+                // kept with the chunk's text), and the search goes on.
+                let end = file[p..self.c.end].iter().position(|&b| b == b'\n').map_or(self.c.end, |i| p + i);
+                let repeat = show(&file[p..end.min(p + 60)]);
+                self.warn(WarningCode::SkippedText, p, format!("`{}` repeats the {} just read; the first is kept, this line skipped", repeat.trim_end(), show(self.labels[k])));
+                if p == first {
+                    first = (end + 1).min(self.c.end);
+                }
+                p = end;
+                continue;
             }
             while p < self.c.end && !file[p].is_ascii_whitespace() {
                 p += 1;
@@ -291,10 +311,40 @@ impl<'c, 'a> Fields<'c, 'a> {
         if self.c.bytes().get(..label.len()).is_some_and(|head| head.eq_ignore_ascii_case(label)) {
             self.note_case(p, label);
             self.c.pos = p + label.len();
+            self.last = self.labels.iter().position(|l| l.eq_ignore_ascii_case(label));
             return true;
         }
         self.c.pos = save;
         false
+    }
+
+    /// Tolerant: past lines that start with `label` again right after its field was read (a
+    /// list's label and count pasted twice), each with a warning; the first is kept.
+    pub fn skip_repeats_of(&mut self, label: &[u8]) {
+        loop {
+            let save = self.c.pos;
+            self.c.skip_ws();
+            let p = self.c.pos;
+            if self.mode == Mode::Strict || !self.label_at(p, label) {
+                self.c.pos = save;
+                return;
+            }
+            let line = self.c.rest_of_line();
+            let repeat = show(&line[..line.len().min(60)]);
+            self.warn(WarningCode::SkippedText, p, format!("`{}` repeats the {} just read; the first is kept, this line skipped", repeat.trim_end(), show(label)));
+        }
+    }
+
+    /// Past their count, items that are the one before them again (lines pasted twice): each
+    /// `repeats` entry is an item's index, where its line starts and the line. Dropped, the
+    /// last first, until the count is met, each with a warning; the first of each is kept.
+    pub fn drop_repeats<T>(&mut self, items: &mut Vec<T>, mut repeats: Vec<(usize, usize, &[u8])>, count: usize, what: &str) {
+        while items.len() > count {
+            let Some((k, at, line)) = repeats.pop() else { return };
+            items.remove(k);
+            let shown = show(&line[..line.len().min(60)]);
+            self.warn(WarningCode::SkippedText, at, format!("`{}` repeats the {what} before it; the first is kept, this line skipped", shown.trim_end()));
+        }
     }
 
     /// Whether a label of this chunk type comes next (after white space); nothing is consumed.
@@ -333,4 +383,13 @@ impl<'c, 'a> Fields<'c, 'a> {
             }
         }
     }
+}
+
+/// Whether the line at `p` (past its leading blanks) is the line before it again, blanks aside:
+/// a line pasted twice, whichever labels it holds (`shader: phong  facet: auto40`).
+fn repeats_line_before(file: &[u8], p: usize) -> bool {
+    let Some(nl) = file[..p].iter().rposition(|&b| b == b'\n') else { return false };
+    let before_start = file[..nl].iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+    let end = file[p..].iter().position(|&b| b == b'\n').map_or(file.len(), |i| p + i);
+    file[before_start..nl].trim_ascii() == file[p..end].trim_ascii()
 }

@@ -131,7 +131,10 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> Option<(Channel, Fields<'
     let frames_at = f.c.pos;
     let frames = f.field(b"frames", "the key count", 0, |c| c.u16("the frame count")).expect(tolerant);
     let mut keys = Vec::new();
+    let mut repeats = Vec::new();
     while !f.c.at_end() {
+        f.c.skip_ws();
+        let line_at = f.c.pos;
         if !f.eat(b"time") {
             f.skip_line("a key");
             continue;
@@ -147,8 +150,15 @@ pub fn read_tolerant<'c, 'a>(c: &'c mut Cursor<'a>) -> Option<(Channel, Fields<'
                 (tcb, [p[0], p[1], p[2], 0.0])
             }
         };
-        keys.push(Key { time, acc, tcb, value });
+        let key = Key { time, acc, tcb, value };
+        if keys.last() == Some(&key) {
+            let line = &f.c.file()[line_at..f.c.pos];
+            repeats.push((keys.len(), line_at, line));
+        }
+        keys.push(key);
     }
+    // More keys than `frames`, some the key before them again: lines pasted twice.
+    f.drop_repeats(&mut keys, repeats, usize::from(frames), "key");
     if usize::from(frames) != keys.len() {
         f.warn(WarningCode::SalvagedField, frames_at, format!("`frames` says {frames}, but {} key(s) were read; the keys read are kept", keys.len()));
     }

@@ -67,6 +67,7 @@ fn section(f: &mut Fields, (label, word, what): (&[u8], &[u8], &str)) -> Declare
     match std::str::from_utf8(line).ok().and_then(|s| s.trim_ascii_end().parse::<usize>().ok()) {
         Some(n) => {
             f.read += 1;
+            f.skip_repeats_of(label);
             (Some(n), at)
         }
         None => {

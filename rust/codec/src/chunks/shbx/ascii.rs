@@ -117,6 +117,8 @@ fn params_strict(c: &mut Cursor, n: usize) -> Result<Vec<ShaderParam>, Error> {
 /// Parameter lines up to the record's `Flags:` or the next record, whatever the count says.
 fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
     let mut params = Vec::with_capacity(n);
+    // Parameters that are the one before them again: where, and their line.
+    let mut repeats = Vec::new();
     let count_at = f.c.pos;
     loop {
         f.c.skip_ws();
@@ -127,6 +129,9 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
         let line = f.c.rest_of_line();
         match parse_param(line) {
             Ok(p) => {
+                if params.last() == Some(&p) {
+                    repeats.push((params.len(), at, line));
+                }
                 f.read += 1;
                 if line.last().is_some_and(|&b| b == b' ' || b == b'\t') {
                     f.quiet(at, "blanks after a shader parameter dropped");
@@ -150,6 +155,9 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
             },
         }
     }
+    // More lines than the count, and some repeat the one before them: lines pasted twice, the
+    // first of each kept.
+    f.drop_repeats(&mut params, repeats, n, "shader parameter");
     if params.len() != n {
         f.warn(WarningCode::SalvagedField, count_at, format!("`Number of parameters: {n}`, but {} parameter lines follow; all of them were read", params.len()));
     }
