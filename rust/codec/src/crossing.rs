@@ -43,6 +43,12 @@ pub fn bound_chunks(file: &File, flavour: Flavour) -> Vec<Warning> {
             Some(Warning::new(WarningCode::FlavourBound, place, message))
         })
         .collect();
+    if flavour == Flavour::Binary && !file.extras.before_chunks.is_empty() {
+        let message = format!("the {} bytes of text before the first chunk cannot be written as binary; a binary copy leaves them out", file.extras.before_chunks.len());
+        // The text ends where the first chunk starts, and starts on the line after the file header.
+        let offset = file.chunks.first().map_or(0, |c| c.span.offset.saturating_sub(file.extras.before_chunks.len() as u64));
+        bound.push(Warning::new(WarningCode::FlavourBound, Place { offset, line: 2, column: 1, chunk: None }, message));
+    }
     let after = &file.extras.after_end;
     if flavour == Flavour::Ascii && !after.is_empty() && !ascii::ends_with_end(file) {
         let last = file.chunks.last();

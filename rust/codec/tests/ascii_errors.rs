@@ -18,7 +18,9 @@ fn text_that_is_not_a_chunk_header_is_an_error_naming_its_line_and_column() {
         .into_iter()
         .collect::<Vec<u8>>();
     assert!(ascii::read(&bytes).is_ok());
-    let e = ascii::read(&doc("hello world\nUnit V0.01 Id 1 Parent 0 Size 00000009\nUnits 2\n")).unwrap_err();
+    // Text before the first chunk is kept when a chunk header follows it (ascii_salvage.rs);
+    // with none after it, the file holds no chunk.
+    let e = ascii::read(&doc("hello world\nUnits 2\n")).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::BadChunkHeader);
     assert_eq!((e.place.line, e.place.column), (2, 1));
     assert!(e.to_string().contains("line 2 column 1"), "{e}");
@@ -111,6 +113,8 @@ fn a_size_field_a_damaged_byte_made_no_number_still_heads_its_chunk() {
     let unit = |size: &str| read(format!("Caligari V00.01ALH             \nUnit V0.01 Id 1 Parent 0 Size {size}\nUnits 2\nEND  V1.00 Id 0 Parent 0 Size        0").as_bytes());
     assert!(unit("00000009").is_ok() && unit("0000O009").is_ok());
     for size in ["00000009 4", "0000000000000009"] {
-        assert!(unit(size).is_err(), "{size}");
+        let d = unit(size).expect("the text before END is kept");
+        assert!(d.file.chunks.iter().all(|c| c.header.kind != ChunkType(*b"Unit")), "{size}: no Unit chunk");
+        assert!(!d.file.extras.before_chunks.is_empty(), "{size}");
     }
 }

@@ -18,6 +18,7 @@ mod crossing;
 mod deferred_layout;
 mod error_causes;
 mod extras_kept;
+mod irregular_headers;
 mod loose_end;
 mod progress;
 mod registry_versions;

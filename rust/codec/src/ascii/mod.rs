@@ -80,6 +80,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
     let mut chunks = Vec::new();
     let mut after_end = Vec::new();
     let mut end_line = None;
+    let mut before_chunks = Vec::new();
     let mut line: u32 = 2;
     if bytes.windows(2).take(4096).any(|w| w == b"\r\n") {
         warnings.push(warn(WarningCode::Crlf, Place { chunk: None, offset: 0, line: 1, column: 1 }, "the file has CRLF line endings (it went through a text conversion); read anyway"));
@@ -112,6 +113,16 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
             }
             let place = place_in(bytes, pos, line, pos, chunks.last().map(|c: &Chunk| (c.header.kind, c.header.id)));
             let end = bytes[pos..].iter().position(|&c| c == b'\n').map_or(bytes.len(), |i| pos + i).min(pos + 60);
+            // Text before the first chunk header (only there can a line be no chunk's: later
+            // ones belong to the chunk before them) is kept, and the chunks after it read.
+            if let Some(first) = scan::next_header(bytes, pos).filter(|_| chunks.is_empty() && before_chunks.is_empty()) {
+                let message = format!("`{}` and what follows up to line {} is before the first chunk header and no chunk; kept and written back", cursor::show(&bytes[pos..end]), line + count_newlines(&bytes[pos..first]));
+                warnings.push(warn(WarningCode::SkippedText, Place { chunk: None, ..place }, message));
+                before_chunks = bytes[pos..first].to_vec();
+                line += count_newlines(&bytes[pos..first]);
+                pos = first;
+                continue;
+            }
             return Err(Error::new(
                 ErrorKind::BadChunkHeader,
                 Place { chunk: None, ..place },
@@ -123,6 +134,14 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
         };
         let who = Some((h.header.kind, h.header.id));
         let header_place = Place { chunk: who, offset: h.start as u64, line, column: 1 };
+        // Blanks before a header were passed over above, as those between chunks are.
+        let line_start = bytes[..h.start].iter().rposition(|&c| c == b'\n').map_or(0, |i| i + 1);
+        if h.irregular || line_start < h.start {
+            let text = &bytes[line_start..h.newline];
+            let shown = cursor::show(text.strip_suffix(b"\r").unwrap_or(text).trim_ascii());
+            let hd = &h.header;
+            warnings.push(warn(WarningCode::SalvagedField, header_place, format!("the chunk header `{shown}` is not as trueSpace writes it (blanks, tabs or case); read as `{} V{}.{:02} Id {} Parent {}`, and written back so", hd.kind.display().trim_end(), hd.major, hd.minor, hd.id, hd.parent)));
+        }
         if let Some(field) = h.damaged_size {
             let shown = cursor::show(field.trim_ascii_end());
             warnings.push(warn(WarningCode::StaleSize, header_place, format!("its Size field reads `{shown}`, which is no number (a damaged byte); the chunk runs to the next chunk header, and is written back with the size it has")));
@@ -179,7 +198,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker, layout: Layout, lea
         ticker.at(pos);
     }
     let line_breaks = if crlf { LineBreaks::Crlf { sizes_count_cr: sizes_count_cr.unwrap_or(false) } } else { LineBreaks::Lf };
-    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, after_end, end_line, line_breaks, encoding: TextEncoding::Bytes } };
+    let mut file = File { flavour: Flavour::Ascii, chunks, extras: FileExtras { header_padding: None, before_chunks, after_end, end_line, line_breaks, encoding: TextEncoding::Bytes } };
     // Chunks read exactly against the writer's layout: the same check `check_layout` makes later
     // for a file read with it deferred, so that both give one result.
     if layout == Layout::Check {

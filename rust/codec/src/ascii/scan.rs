@@ -13,6 +13,10 @@ pub struct HeaderLine {
     /// The Size field as written when it is not a number (a damaged byte: `Size M0015541`):
     /// the size is then unknown (-1), and the body runs to the next header as ever.
     pub damaged_size: Option<[u8; 12]>,
+    /// Written otherwise than trueSpace writes headers (blanks before it or between its fields,
+    /// tabs, its words or type in another case): read all the same, and written back in
+    /// trueSpace's form.
+    pub irregular: bool,
     /// Offset of the first byte of the line.
     pub start: usize,
     /// Offset just past the line's `\n` (or the end of the file).
@@ -47,26 +51,43 @@ pub fn file_header(bytes: &[u8]) -> Result<usize, Error> {
     }
 }
 
-/// Parses the line starting at `start` as a chunk header, if it is one.
+/// Parses the line starting at `start` as a chunk header, if it is one. Besides trueSpace's own
+/// form, a header an editor or another program changed reads too: blanks before it, runs of
+/// blanks or tabs between its fields, its words and a known chunk type in another case
+/// (`polh v0.06 id 2  parent 0  size 00000137`). Such a header is [`HeaderLine::irregular`].
 pub fn header_line(bytes: &[u8], start: usize) -> Option<HeaderLine> {
     let rest = bytes.get(start..)?;
-    if rest.len() < 6 || &rest[4..6] != b" V" || !rest[..4].iter().all(|c| (0x20..0x7f).contains(c)) {
+    let lead = rest.iter().take(8).take_while(|&&c| c == b' ' || c == b'\t').count();
+    let mut written: [u8; 4] = rest.get(lead..lead + 4)?.try_into().ok()?;
+    // `END ` holds its blank (a tab, when an editor made every blank one).
+    let tab_in_type = written[3] == b'\t';
+    if tab_in_type {
+        written[3] = b' ';
+    }
+    if written[0] == b' ' || !written.iter().all(|c| (0x20..0x7f).contains(c)) {
+        return None;
+    }
+    // Every type but `END ` is followed by a blank.
+    let after_type = rest[lead + 4..].iter().take_while(|&&c| c == b' ' || c == b'\t').count();
+    let v = lead + 4 + after_type;
+    if (after_type == 0 && written[3] != b' ') || !matches!(rest.get(v), Some(b'V' | b'v')) || !rest.get(v + 1).is_some_and(u8::is_ascii_digit) {
         return None;
     }
     let newline = rest.iter().position(|&c| c == b'\n').map(|i| start + i).unwrap_or(bytes.len());
-    let mut line = &bytes[start + 6..newline];
+    let mut line = &bytes[start + v + 1..newline];
     if let Some(l) = line.strip_suffix(b"\r") {
         line = l;
     }
-    let mut p = Fields { s: line };
+    let mut p = Fields { s: line, irregular: lead > 0 || tab_in_type || rest[v] != b'V' || after_type != 1 || rest[lead + 4] == b'\t' };
     let major = p.num()?;
     p.lit(b".")?;
     let minor = p.num()?;
-    p.lit(b" Id ")?;
+    p.word(b"Id")?;
     let id = p.num()?;
-    p.lit(b" Parent ")?;
+    p.word(b"Parent")?;
     let parent = p.num()?;
-    p.lit(b" Size ")?;
+    p.word(b"Size")?;
+    let irregular = p.irregular;
     p.blanks();
     let field = p.s;
     let neg = p.s.first() == Some(&b'-');
@@ -90,11 +111,14 @@ pub fn header_line(bytes: &[u8], start: usize) -> Option<HeaderLine> {
             (-1, Some(kept))
         }
     };
-    let kind = ChunkType([rest[0], rest[1], rest[2], rest[3]]);
+    let written = ChunkType(written);
+    // A known type in another case is that type (`POLH`, `mat1`).
+    let kind = crate::registry::KINDS.iter().map(|k| k.code).find(|k| k.0.eq_ignore_ascii_case(&written.0)).unwrap_or(written);
     Some(HeaderLine {
         header: ChunkHeader { kind, major: u16::try_from(major).ok()?, minor: u16::try_from(minor).ok()?, id: u32::try_from(id).ok()?, parent: u32::try_from(parent).ok()? },
         declared_size,
         damaged_size,
+        irregular: irregular || kind != written,
         start,
         body_start: (newline + 1).min(bytes.len()),
         newline,
@@ -103,6 +127,8 @@ pub fn header_line(bytes: &[u8], start: usize) -> Option<HeaderLine> {
 
 struct Fields<'a> {
     s: &'a [u8],
+    /// Something in the line is not as trueSpace writes it (blanks, case).
+    irregular: bool,
 }
 
 impl Fields<'_> {
@@ -117,6 +143,22 @@ impl Fields<'_> {
     }
     fn lit(&mut self, l: &[u8]) -> Option<()> {
         self.s = self.s.strip_prefix(l)?;
+        Some(())
+    }
+    /// ` Id ` as trueSpace writes it, or with more blanks or tabs around it, in any case.
+    fn word(&mut self, w: &[u8]) -> Option<()> {
+        let before = self.s.iter().take_while(|&&c| c == b' ' || c == b'\t').count();
+        let written = self.s.get(before..before + w.len())?;
+        if before == 0 || !written.eq_ignore_ascii_case(w) {
+            return None;
+        }
+        let after = self.s[before + w.len()..].iter().take_while(|&&c| c == b' ' || c == b'\t').count();
+        if after == 0 {
+            return None;
+        }
+        // Size's number may be padded with blanks (`Size        0`); the other fields' are not.
+        self.irregular |= before != 1 || self.s.first() == Some(&b'\t') || written != w || (w != b"Size" && after != 1) || self.s[before + w.len()..][..after].contains(&b'\t');
+        self.s = &self.s[before + w.len() + after..];
         Some(())
     }
     fn blanks(&mut self) {
@@ -171,6 +213,18 @@ pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
         }
     }
     (bytes.len(), false)
+}
+
+/// The next line from `start` on (at a line's start) that reads as a chunk header, if any.
+pub fn next_header(bytes: &[u8], start: usize) -> Option<usize> {
+    let mut p = start;
+    while p < bytes.len() {
+        if header_line(bytes, p).is_some() {
+            return Some(p);
+        }
+        p = bytes[p..].iter().position(|&c| c == b'\n').map(|i| p + i + 1)?;
+    }
+    None
 }
 
 /// The first line in `start..end` that reads as a chunk header or a loose END, if any.

@@ -32,6 +32,7 @@ fn write_lines(file: &File) -> Result<Written, Error> {
     let nl: &[u8] = if crlf { b"\r\n" } else { b"\n" };
     let mut bytes = FILE_HEADER[..31].to_vec();
     bytes.extend_from_slice(nl);
+    bytes.extend_from_slice(&file.extras.before_chunks);
     let mut warnings = Vec::new();
     let n = file.chunks.len();
     for (i, chunk) in file.chunks.iter().enumerate() {

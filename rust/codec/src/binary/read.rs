@@ -153,6 +153,7 @@ pub(crate) fn read_ticked(bytes: &[u8], ticker: &mut Ticker) -> Result<Decoded, 
         header_padding: (bytes[18..header::LEN] != header::bytes(Flavour::Binary)[18..]).then(|| bytes[18..header::LEN].to_vec()),
         after_end: bytes.get(pos..).unwrap_or(&[]).to_vec(),
         end_line: None,
+        before_chunks: Vec::new(),
         line_breaks: LineBreaks::Lf,
         encoding: TextEncoding::Bytes,
     };

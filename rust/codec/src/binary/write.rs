@@ -14,6 +14,10 @@ pub fn write(file: &File) -> Result<Written, Error> {
         buf[18..header::LEN].copy_from_slice(padding);
     }
     let mut warnings = Vec::new();
+    if !file.extras.before_chunks.is_empty() {
+        let message = format!("the {} bytes of ASCII text before the first chunk cannot be written as binary; they were left out", file.extras.before_chunks.len());
+        warnings.push(Warning { code: WarningCode::DroppedChunk, place: Place { offset: header::LEN as u64, ..Place::default() }, message });
+    }
     for chunk in &file.chunks {
         let h = &chunk.header;
         let place = |offset: usize| Place { chunk: Some((h.kind, h.id)), offset: offset as u64, ..Place::default() };

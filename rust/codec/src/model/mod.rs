@@ -47,6 +47,10 @@ pub struct FileExtras {
     /// Bytes 18..32 of a binary header when they are not trueSpace's 13 spaces and newline.
     #[serde(serialize_with = "serde_text::byte_count_opt")]
     pub header_padding: Option<Vec<u8>>,
+    /// ASCII text between the file header and the first chunk header (a note typed there, a
+    /// first chunk whose header line was lost): kept and written back in its place.
+    #[serde(serialize_with = "serde_text::byte_count")]
+    pub before_chunks: Vec<u8>,
     /// Everything after the `END ` chunk: binary bytes after its 20-byte header, or the ASCII
     /// text after `Size        0` (a final newline an editor added, say). In a binary file cut
     /// short or damaged past reading on (no `END `), the bytes from where reading stopped.
