@@ -88,3 +88,21 @@ fn each_repeated(name: &str, bytes: &[u8], lines: Vec<(usize, usize)>) {
         }
     }
 }
+
+#[test]
+fn a_channel_of_a_hundred_thousand_pasted_keys_keeps_the_first_and_folds_the_warnings() {
+    // Hostile: one key pasted 100,000 times past a count of 1. Dropping the repeats one at a
+    // time from the list took five billion moves (74 s in this test; a file ten times as big,
+    // two hours); they go in one pass (about a second here).
+    let key = "time 0 acc 0 orientation 1  0 0 0\n";
+    let text = format!(
+        "Caligari V00.01ALH             \nChan V0.12 Id 5 Parent 0 Size 00000000\nName Spin\ntype Rotate\nflags 0 frames 1\n{}END  V1.00 Id 0 Parent 0 Size        0",
+        key.repeat(100_001)
+    );
+    let d = read(text.as_bytes()).unwrap();
+    let cobweb_codec::Body::Channel(ch) = &d.file.chunks[0].body else { panic!("{:?}", d.file.chunks[0].body) };
+    assert_eq!(ch.keys.len(), 1, "the first key is kept, its repeats dropped");
+    let repeats = d.warnings.iter().filter(|w| w.code == WarningCode::SkippedText).count();
+    assert!((1..=11).contains(&repeats), "the repeats' warnings fold: {repeats}");
+    assert!(write(&d.file, Flavour::Ascii).unwrap().bytes == text.as_bytes(), "written back as it came");
+}

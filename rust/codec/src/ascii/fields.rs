@@ -336,15 +336,23 @@ impl<'c, 'a> Fields<'c, 'a> {
     }
 
     /// Past their count, items that are the one before them again (lines pasted twice): each
-    /// `repeats` entry is an item's index, where its line starts and the line. Dropped, the
-    /// last first, until the count is met, each with a warning; the first of each is kept.
-    pub fn drop_repeats<T>(&mut self, items: &mut Vec<T>, mut repeats: Vec<(usize, usize, &[u8])>, count: usize, what: &str) {
-        while items.len() > count {
-            let Some((k, at, line)) = repeats.pop() else { return };
-            items.remove(k);
+    /// `repeats` entry is an item's index (in increasing order), where its line starts and the
+    /// line. The last ones are dropped until the count is met, each with a warning; the first of
+    /// each is kept. One pass: a hostile file may hold millions of them.
+    pub fn drop_repeats<T>(&mut self, items: &mut Vec<T>, repeats: Vec<(usize, usize, &[u8])>, count: usize, what: &str) {
+        let extra = items.len().saturating_sub(count).min(repeats.len());
+        let dropped = &repeats[repeats.len() - extra..];
+        for &(_, at, line) in dropped {
             let shown = show(&line[..line.len().min(60)]);
             self.warn(WarningCode::SkippedText, at, format!("`{}` repeats the {what} before it; the first is kept, this line skipped", shown.trim_end()));
         }
+        let mut next = dropped.iter().map(|r| r.0).peekable();
+        let mut k = 0;
+        items.retain(|_| {
+            let drop = next.next_if_eq(&k).is_some();
+            k += 1;
+            !drop
+        });
     }
 
     /// Whether a label of this chunk type comes next (after white space); nothing is consumed.
