@@ -106,3 +106,20 @@ fn a_channel_of_a_hundred_thousand_pasted_keys_keeps_the_first_and_folds_the_war
     assert!((1..=11).contains(&repeats), "the repeats' warnings fold: {repeats}");
     assert!(write(&d.file, Flavour::Ascii).unwrap().bytes == text.as_bytes(), "written back as it came");
 }
+
+#[test]
+fn a_repeat_before_a_missing_field_is_told_once() {
+    // The molecule's first mesh with `Name Sphere` twice and its `center` line gone: the search
+    // for the centre passes over the repeat and finds nothing, the one for the x axis passes
+    // over it again and finds it. One warning for the repeat, one for the centre.
+    let bytes = corpus_file("assimp/molecule_ascii.cob");
+    let text = String::from_utf8(bytes).unwrap();
+    let name = text.find("\nName Sphere\n").unwrap() + 1;
+    let center_end = name + text[name..].find("\ncenter ").unwrap() + 1;
+    let center_end = center_end + text[center_end..].find('\n').unwrap() + 1;
+    let edited = format!("{}Name Sphere\nName Sphere\n{}", &text[..name], &text[center_end..]);
+    let d = read(edited.as_bytes()).unwrap();
+    let repeats: Vec<_> = d.warnings.iter().filter(|w| w.message.contains("repeats")).collect();
+    assert_eq!(repeats.len(), 1, "{repeats:?}");
+    assert!(d.warnings.iter().any(|w| w.message.contains("no `center`")), "{:?}", d.warnings);
+}

@@ -246,6 +246,8 @@ impl<'c, 'a> Fields<'c, 'a> {
         let mut first = self.c.pos;
         let file = self.c.file();
         let mut p = first;
+        // Lines that repeat the one before them or the field just read: where, and their label.
+        let mut repeats: Vec<(usize, usize, usize)> = Vec::new();
         // A line that starts with no label is a stray line (a note left by hand): passed over
         // whole, whatever words it holds.
         let mut line_start = file[..first].iter().rev().find(|b| !matches!(b, b' ' | b'\t' | b'\r')).is_none_or(|&b| b == b'\n');
@@ -262,6 +264,12 @@ impl<'c, 'a> Fields<'c, 'a> {
                 }
                 self.c.pos = p + label.len();
                 self.last = self.labels.iter().position(|l| l.eq_ignore_ascii_case(label));
+                // Said only now: a search that finds nothing passes over them unsaid (the next
+                // one may pass over them again).
+                for (at, end, k) in repeats {
+                    let repeat = show(&file[at..end.min(at + 60)]);
+                    self.warn(WarningCode::SkippedText, at, format!("`{}` repeats the {} just read; the first is kept, this line skipped", repeat.trim_end(), show(self.labels[k])));
+                }
                 return true;
             } else if let Some(k) = self.labels.iter().position(|l| self.label_at(p, l)) {
                 if !(line_start && (self.last == Some(k) || repeats_line_before(file, p))) {
@@ -270,8 +278,7 @@ impl<'c, 'a> Fields<'c, 'a> {
                 // The field just read, again: the first is kept, the repeat passed over (and
                 // kept with the chunk's text), and the search goes on.
                 let end = file[p..self.c.end].iter().position(|&b| b == b'\n').map_or(self.c.end, |i| p + i);
-                let repeat = show(&file[p..end.min(p + 60)]);
-                self.warn(WarningCode::SkippedText, p, format!("`{}` repeats the {} just read; the first is kept, this line skipped", repeat.trim_end(), show(self.labels[k])));
+                repeats.push((p, end, k));
                 if p == first {
                     first = (end + 1).min(self.c.end);
                 }
