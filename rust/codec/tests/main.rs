@@ -24,6 +24,7 @@ mod progress;
 mod registry_versions;
 mod regressions;
 mod repeated_lines;
+mod respaced_lines;
 mod roundtrip_corpus;
 mod roundtrip_props;
 mod salvage_every_type;

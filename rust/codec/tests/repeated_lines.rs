@@ -15,7 +15,7 @@ use common::corpus_file;
 
 /// Lines that start with a label: a letter first, and neither a chunk header (a second header is
 /// a second chunk) nor a face entry (a face of its own).
-fn labelled_lines(bytes: &[u8]) -> Vec<(usize, usize)> {
+pub fn labelled_lines(bytes: &[u8]) -> Vec<(usize, usize)> {
     let mut lines = Vec::new();
     let mut start = 0;
     for (i, &b) in bytes.iter().enumerate() {
@@ -47,11 +47,7 @@ fn a_labelled_line_of_the_dwarf_pasted_twice_loses_nothing_either() {
     // The textured material, its shaders, the mesh and its first animation channels: the dwarf
     // with the 1,475 channels after its first four left out (40,000 key lines of the forms the
     // four hold), so that each mutant reads in milliseconds.
-    let dwarf = corpus_file("assimp/dwarf_ascii.cob");
-    let headers: Vec<usize> = (0..dwarf.len() - 5).filter(|&i| dwarf[i] == b'\n' && dwarf[i + 5..].starts_with(b" V0.")).map(|i| i + 1).collect();
-    let chan: Vec<usize> = headers.iter().copied().filter(|&h| dwarf[h..].starts_with(b"Chan ")).collect();
-    let after = headers.iter().copied().find(|&h| h > chan[4] && !dwarf[h..].starts_with(b"Chan ")).unwrap();
-    let bytes = [&dwarf[..chan[4]], &dwarf[after..]].concat();
+    let bytes = common::dwarf_with_four_channels();
     let key = |line: &[u8]| line.starts_with(b"time");
     let mut keys = 0;
     let lines: Vec<(usize, usize)> = labelled_lines(&bytes)

@@ -223,19 +223,28 @@ impl<'c, 'a> Fields<'c, 'a> {
     }
 
     /// Whether a label of this chunk type starts at `p` (and ends at a word boundary). A
-    /// tolerant read takes it in any case (`World vertices`, `RGB`).
+    /// tolerant read takes it in any case (`World vertices`, `RGB`), and with more blanks or tabs
+    /// between its words (`Shader  class:`).
     fn label_at(&self, p: usize, label: &[u8]) -> bool {
+        self.label_len_at(p, label).is_some()
+    }
+
+    /// How many bytes of the file at `p` the label takes, if it is there (see [`Fields::label_at`]).
+    fn label_len_at(&self, p: usize, label: &[u8]) -> Option<usize> {
         let s = &self.c.file()[p.min(self.c.end)..self.c.end];
-        let same = match s.get(..label.len()) {
-            Some(head) if self.mode == Mode::Tolerant => head.eq_ignore_ascii_case(label),
-            Some(head) => head == label,
-            None => false,
-        };
-        if !same {
-            return false;
-        }
+        let n = if self.mode == Mode::Tolerant { loose_label_len(s, label)? } else { s.starts_with(label).then_some(label.len())? };
         let ends_word = matches!(label.last(), Some(b':' | b'#'));
-        ends_word || s.get(label.len()).is_none_or(|b| b.is_ascii_whitespace())
+        (ends_word || s.get(n).is_none_or(|b| b.is_ascii_whitespace())).then_some(n)
+    }
+
+    /// Tolerant: whether `label` comes next (after white space), as [`Fields::label_at`] reads
+    /// labels; nothing is consumed.
+    pub fn at(&mut self, label: &[u8]) -> bool {
+        let save = self.c.pos;
+        self.c.skip_ws();
+        let found = self.label_at(self.c.pos, label);
+        self.c.pos = save;
+        found
     }
 
     /// Tolerant: moves past `label` if it comes before any other label of the chunk, skipping
@@ -256,13 +265,13 @@ impl<'c, 'a> Fields<'c, 'a> {
                 while p < self.c.end && file[p] != b'\n' {
                     p += 1;
                 }
-            } else if self.label_at(p, label) {
-                self.note_case(p, label);
+            } else if let Some(n) = self.label_len_at(p, label) {
+                self.note_case(p, label, n);
                 if p > first {
                     let skipped = show(&file[first..p.min(first + 60)]);
                     self.warn(WarningCode::SkippedText, first, format!("`{}` before {what} (`{}`) is not part of it; skipped", skipped.trim_end(), show(label)));
                 }
-                self.c.pos = p + label.len();
+                self.c.pos = p + n;
                 self.last = self.labels.iter().position(|l| l.eq_ignore_ascii_case(label));
                 // Said only now: a search that finds nothing passes over them unsaid (the next
                 // one may pass over them again).
@@ -298,9 +307,10 @@ impl<'c, 'a> Fields<'c, 'a> {
         false
     }
 
-    /// Tolerant: a label written in another case than trueSpace's is read, and said.
-    fn note_case(&mut self, p: usize, label: &[u8]) {
-        let written = &self.c.file()[p..p + label.len()];
+    /// Tolerant: a label written in another case or with other blanks than trueSpace's (`n`
+    /// bytes at `p`) is read, and said.
+    fn note_case(&mut self, p: usize, label: &[u8], n: usize) {
+        let written = &self.c.file()[p..p + n];
         if written != label {
             let message = format!("`{}` read as `{}`", show(written), show(label));
             self.warn(WarningCode::SalvagedField, p, message);
@@ -315,9 +325,9 @@ impl<'c, 'a> Fields<'c, 'a> {
         let save = self.c.pos;
         self.c.skip_ws();
         let p = self.c.pos;
-        if self.c.bytes().get(..label.len()).is_some_and(|head| head.eq_ignore_ascii_case(label)) {
-            self.note_case(p, label);
-            self.c.pos = p + label.len();
+        if let Some(n) = loose_label_len(self.c.bytes(), label) {
+            self.note_case(p, label, n);
+            self.c.pos = p + n;
             self.last = self.labels.iter().position(|l| l.eq_ignore_ascii_case(label));
             return true;
         }
@@ -407,4 +417,25 @@ fn repeats_line_before(file: &[u8], p: usize) -> bool {
     let before_start = file[..nl].iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
     let end = file[p..].iter().position(|&b| b == b'\n').map_or(file.len(), |i| p + i);
     file[before_start..nl].trim_ascii() == file[p..end].trim_ascii()
+}
+
+/// How many bytes at the start of `s` read as `label` in any case, each blank in the label
+/// standing for one or more blanks or tabs (`Shader  class:`, `World\tVertices`).
+fn loose_label_len(s: &[u8], label: &[u8]) -> Option<usize> {
+    let mut i = 0;
+    for &l in label {
+        if l == b' ' {
+            let run = s.get(i..)?.iter().take_while(|&&c| c == b' ' || c == b'\t').count();
+            if run == 0 {
+                return None;
+            }
+            i += run;
+        } else {
+            if !s.get(i)?.eq_ignore_ascii_case(&l) {
+                return None;
+            }
+            i += 1;
+        }
+    }
+    Some(i)
 }

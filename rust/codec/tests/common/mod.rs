@@ -22,6 +22,17 @@ pub const ASCII_FILES: &[&str] = &[
 
 use cobweb_codec::*;
 
+/// The dwarf (ASCII) with the 1,475 channels after its first four left out: its thumbnail, mesh,
+/// textured materials and shaders, and channels of each key form, in a file that reads in
+/// milliseconds (the whole dwarf holds 40,000 key lines).
+pub fn dwarf_with_four_channels() -> Vec<u8> {
+    let dwarf = corpus_file("assimp/dwarf_ascii.cob");
+    let headers: Vec<usize> = (0..dwarf.len() - 5).filter(|&i| dwarf[i] == b'\n' && dwarf[i + 5..].starts_with(b" V0.")).map(|i| i + 1).collect();
+    let chan: Vec<usize> = headers.iter().copied().filter(|&h| dwarf[h..].starts_with(b"Chan ")).collect();
+    let after = headers.iter().copied().find(|&h| h > chan[4] && !dwarf[h..].starts_with(b"Chan ")).expect("a chunk after the channels");
+    [&dwarf[..chan[4]], &dwarf[after..]].concat()
+}
+
 /// A square face with a square hole in it: entry 0 is the face, entry 1 the hole.
 pub fn square_with_hole(minor: u16) -> PolyMesh {
     let (draw_flags, radiosity_quality) = match minor {

@@ -81,7 +81,7 @@ fn read_fields(f: &mut Fields) -> Result<ShaderBox, Error> {
             let line = c.rest_of_line();
             match parse_names(line) {
                 Some((long, short)) => Ok((long, short, None)),
-                None => match parse_names_loose(line).filter(|_| tolerant) {
+                None => match parse_names(&squeeze_blanks(line)).or_else(|| parse_names_loose(line)).filter(|_| tolerant) {
                     Some((long, short)) => Ok((long, short, Some(at))),
                     None => Err(c_err(c, at, "expected `\"long name\" (short name)`".into())),
                 },
@@ -122,7 +122,7 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
     let count_at = f.c.pos;
     loop {
         f.c.skip_ws();
-        if f.c.remaining() == 0 || f.c.looking_at(b"Flags:") || f.c.looking_at(b"Shader class:") {
+        if f.c.remaining() == 0 || f.at(b"Flags:") || f.at(b"Shader class:") {
             break;
         }
         let at = f.c.pos;
@@ -173,7 +173,7 @@ fn wrapped_param(f: &mut Fields, line: &[u8]) -> Option<(ShaderParam, String)> {
         return None;
     }
     f.c.skip_ws();
-    if f.c.looking_at(b"Flags:") || f.c.looking_at(b"Shader class:") {
+    if f.at(b"Flags:") || f.at(b"Shader class:") {
         return None;
     }
     let save = f.c.pos;
@@ -194,6 +194,12 @@ fn parse_param_loose(line: &[u8]) -> Option<(ShaderParam, String)> {
     let trimmed = line.trim_ascii_end();
     if let Ok(p) = parse_param(trimmed) {
         return Some((p, "blanks after the value dropped".into()));
+    }
+    // Blanks or tabs an editor added between the words (`file  name:\tstring "a.bmp"`).
+    let squeezed = squeeze_blanks(trimmed);
+    let trimmed = &squeezed[..];
+    if let Ok(p) = parse_param(trimmed) {
+        return Some((p, "blanks or tabs between its words read as one blank".into()));
     }
     if let Some(read) = other_type_word(trimmed) {
         return Some(read);
@@ -307,6 +313,25 @@ fn parse_names_loose(line: &[u8]) -> Option<(Vec<u8>, Vec<u8>)> {
             Some((long, short))
         }
     }
+}
+
+/// The line with each run of blanks or tabs outside double quotes made one blank, and none at
+/// its ends.
+fn squeeze_blanks(line: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(line.len());
+    let mut quoted = false;
+    for &b in line.trim_ascii() {
+        let blank = b == b' ' || b == b'\t';
+        if blank && !quoted {
+            if out.last() != Some(&b' ') {
+                out.push(b' ');
+            }
+            continue;
+        }
+        quoted ^= b == b'"';
+        out.push(b);
+    }
+    out
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
