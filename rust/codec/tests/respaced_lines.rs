@@ -52,3 +52,17 @@ fn a_line_respaced_with_blanks_or_tabs_between_its_words_reads_as_it_did() {
         }
     }
 }
+
+#[test]
+fn a_shader_parameter_named_flags_is_a_parameter_and_the_records_flags_in_capitals_end_it() {
+    // Hand-written: the record's `Flags:` typed in capitals (so the strict read fails), and a
+    // parameter whose name is `flags` (a type word after the name makes it a parameter).
+    let text = "Caligari V00.01ALH             \nShBx V0.04 Id 2 Parent 0 Size 00000000\nShader class: color\nShader name: \"plain color\" (plain)\nNumber of parameters: 2\ncolour: color (255, 255, 255)\nflags: float 1\nFLAGS: 3\nEND  V1.00 Id 0 Parent 0 Size        0";
+    let d = read(text.as_bytes()).unwrap();
+    let cobweb_codec::Body::ShaderBox(b) = &d.file.chunks[0].body else { panic!("{:?}", d.warnings) };
+    let record = &b.records[0];
+    let names: Vec<&[u8]> = record.params.iter().map(|p| &p.name[..]).collect();
+    assert_eq!(names, [&b"colour"[..], b"flags"], "{:?}", d.warnings);
+    assert_eq!(record.params[1].value, cobweb_codec::ShaderValue::Float(1.0));
+    assert_eq!(record.flags, Some(3));
+}

@@ -122,7 +122,7 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
     let count_at = f.c.pos;
     loop {
         f.c.skip_ws();
-        if f.c.remaining() == 0 || f.at(b"Flags:") || f.at(b"Shader class:") {
+        if f.c.remaining() == 0 || at_record_label(f) {
             break;
         }
         let at = f.c.pos;
@@ -164,6 +164,20 @@ fn params_tolerant(f: &mut Fields, n: usize) -> Vec<ShaderParam> {
     params
 }
 
+/// Whether the next line is the record's `Flags:` or the next record's `Shader class:`, in any
+/// case or spacing; a `flags: float 1` line (a type after the name) is a parameter.
+fn at_record_label(f: &mut Fields) -> bool {
+    if f.at(b"Shader class:") {
+        return true;
+    }
+    if !f.at(b"Flags:") {
+        return false;
+    }
+    let rest = f.c.bytes();
+    let line = &rest[..rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len())];
+    split_param_name(&squeeze_blanks(line)).is_none()
+}
+
 /// A parameter an editor wrapped: this line and the next read as one. The cursor is left at
 /// the next line (the caller moves past it).
 fn wrapped_param(f: &mut Fields, line: &[u8]) -> Option<(ShaderParam, String)> {
@@ -173,7 +187,7 @@ fn wrapped_param(f: &mut Fields, line: &[u8]) -> Option<(ShaderParam, String)> {
         return None;
     }
     f.c.skip_ws();
-    if f.at(b"Flags:") || f.at(b"Shader class:") {
+    if at_record_label(f) {
         return None;
     }
     let save = f.c.pos;
