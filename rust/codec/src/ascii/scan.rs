@@ -202,39 +202,27 @@ pub fn body_end(bytes: &[u8], h: &HeaderLine) -> (usize, bool) {
             }
         }
     }
-    let mut p = h.body_start;
-    while p < bytes.len() {
-        if next_chunk_at(bytes, p) {
-            return (p, false);
-        }
-        match bytes[p..].iter().position(|&c| c == b'\n') {
-            Some(i) => p += i + 1,
-            None => break,
-        }
-    }
-    (bytes.len(), false)
+    (first_line(bytes, h.body_start, bytes.len(), |p| next_chunk_at(bytes, p)).unwrap_or(bytes.len()), false)
 }
 
-/// The next line from `start` on (at a line's start) that reads as a chunk header, if any.
-pub fn next_header(bytes: &[u8], start: usize) -> Option<usize> {
-    let mut p = start;
-    while p < bytes.len() {
-        if header_line(bytes, p).is_some() {
-            return Some(p);
-        }
-        p = bytes[p..].iter().position(|&c| c == b'\n').map(|i| p + i + 1)?;
-    }
-    None
-}
-
-/// The first line in `start..end` that reads as a chunk header or a loose END, if any.
-pub fn header_inside(bytes: &[u8], start: usize, end: usize) -> Option<usize> {
+/// The first line starting in `start..end` (at a line's start) for which `is` holds.
+fn first_line(bytes: &[u8], start: usize, end: usize, is: impl Fn(usize) -> bool) -> Option<usize> {
     let mut p = start;
     while p < end {
-        if header_line(&bytes[..end], p).is_some() || loose_end(bytes, p).is_some() {
+        if is(p) {
             return Some(p);
         }
         p = bytes[p..end].iter().position(|&c| c == b'\n').map(|i| p + i + 1)?;
     }
     None
+}
+
+/// The next line from `start` on (at a line's start) that reads as a chunk header, if any.
+pub fn next_header(bytes: &[u8], start: usize) -> Option<usize> {
+    first_line(bytes, start, bytes.len(), |p| header_line(bytes, p).is_some())
+}
+
+/// The first line in `start..end` that reads as a chunk header or a loose END, if any.
+pub fn header_inside(bytes: &[u8], start: usize, end: usize) -> Option<usize> {
+    first_line(bytes, start, end, |p| header_line(&bytes[..end], p).is_some() || loose_end(bytes, p).is_some())
 }
