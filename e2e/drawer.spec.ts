@@ -7,7 +7,7 @@ import { expect, openViewer, test } from './support/fixtures';
 import { GRID, silhouetteOf, viewShot, type Silhouette } from './support/silhouette';
 import { gesture } from './support/touch';
 
-/** Where the model is drawn on the canvas, in its pixels: the drawer hidden from the shot
+/** Where the model is drawn on the canvas now, in its pixels: the drawer hidden from the shot
  *  alone (it keeps its place, so the view keeps its framing). */
 async function shapeNow(page: Page): Promise<Silhouette> {
   return silhouetteOf(page, [await viewShot(page, '#sidebar')]);
